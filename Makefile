@@ -1,0 +1,41 @@
+# pandapen: `make demo` sets up .venv and runs the seed's job; `make test` checks everything.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-stamp
+OUT := out
+
+.PHONY: demo test lint typecheck pytest bench docs-figures clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[dev]"
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/pandapen trace --radius 0.1 --period 5 --out $(OUT)
+	$(BIN)/pandapen torques --force -5,0,0 --out $(OUT)
+
+test: lint typecheck pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+typecheck: $(STAMP)
+	$(BIN)/mypy
+
+pytest: $(STAMP)
+	$(BIN)/pytest
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench.py
+
+docs-figures: $(STAMP)
+	$(BIN)/pandapen trace --out docs/figures
+	$(BIN)/pandapen torques --out docs/figures
+	rm -f docs/figures/*.csv
+
+clean:
+	rm -rf $(VENV) $(OUT) .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,181 @@
+"""What the commands do with the library, and how their results are shown."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+import click
+import numpy as np
+
+import pandapen as pp
+
+__all__ = ["Job", "emit", "run_torques", "run_trace"]
+
+
+@dataclass
+class Job:
+    """A command's result: JSON payload, summary lines and warnings for stderr."""
+
+    payload: dict[str, Any]
+    summary: list[str]
+    warnings: list[str] = field(default_factory=list)
+
+
+def emit(job: Job, as_json: bool) -> None:
+    """Print warnings on stderr and the JSON object or the summary on stdout."""
+    for warning in job.warnings:
+        click.echo(f"warning: {warning}", err=True)
+    if as_json:
+        click.echo(json.dumps(job.payload, indent=2))
+    else:
+        click.echo("\n".join(job.summary))
+
+
+def _vector(values: Any) -> list[float]:
+    return [float(v) for v in np.asarray(values).ravel()]
+
+
+def _fmt(values: Any, digits: int = 4) -> str:
+    return "[" + ", ".join(f"{v:.{digits}f}" for v in np.asarray(values).ravel()) + "]"
+
+
+def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:
+    """Load the model, trace the circle, check motion limits; the common part of both jobs."""
+    model = pp.load_model(pen_length_m=options["pen_length"], pen_mass_kg=options["pen_mass"])
+    spec = pp.CircleSpec(options["radius"], options["period"], options["steps"])
+    trace = pp.trace_circle(model, spec, closed_loop=not options["open_loop"])
+    motion = pp.check_motion_limits(model, trace)
+    path = trace.path
+    payload: dict[str, Any] = {
+        "start": _vector(path.start_in_world),
+        "center": _vector(path.center_in_world),
+        "radius": spec.radius_m,
+        "period": spec.period_s,
+        "steps": spec.steps,
+        "closed_loop": trace.closed_loop,
+        "max_position_error_m": trace.max_position_error_m,
+        "max_orientation_error_rad": trace.max_orientation_error_rad,
+        "final_position_error_m": trace.final_position_error_m,
+        "max_condition_number": float(trace.condition_number.max()),
+        "joint_names": list(trace.joint_names),
+        "q_min": _vector(trace.q_rad.min(axis=0)),
+        "q_max": _vector(trace.q_rad.max(axis=0)),
+        "qd_peak_rad_s": _vector(np.abs(trace.qd_rad_s).max(axis=0)),
+        "within_joint_limits": not motion.joints("position"),
+        "joint_limit_violations": list(motion.joints("position")),
+        "within_velocity_limits": not motion.joints("velocity"),
+        "velocity_limit_violations": list(motion.joints("velocity")),
+        "limit_violations": [_violation(v) for v in motion.violations],
+    }
+    mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
+    summary = [
+        f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}",
+        f"  start S  = {_fmt(path.start_in_world)} m, centre = {_fmt(path.center_in_world)} m",
+        f"  max error: position {trace.max_position_error_m:.3g} m, "
+        f"orientation {trace.max_orientation_error_rad:.3g} rad "
+        f"(at t = T: {trace.final_position_error_m:.3g} m)",
+        f"  Jacobian condition number: max {trace.condition_number.max():.3g}",
+        "  joint range used [rad]:",
+        *(
+            f"    {name}: {lo:+.4f} .. {hi:+.4f}   limits [{low:+.4f}, {up:+.4f}]"
+            for name, lo, hi, low, up in zip(
+                trace.joint_names,
+                trace.q_rad.min(axis=0),
+                trace.q_rad.max(axis=0),
+                model.lower_limits_rad,
+                model.upper_limits_rad,
+                strict=True,
+            )
+        ),
+    ]
+    warnings = [v.describe() for v in motion.violations]
+    if not motion.ok:
+        summary.append(
+            "  NOT executable on a real Panda as is: "
+            + "; ".join(f"{q} exceeds its {kind} limits" for q, kind in _by_joint(motion))
+        )
+    return model, trace, motion, Job(payload, summary, warnings)
+
+
+def _by_joint(report: pp.LimitReport) -> list[tuple[str, str]]:
+    return [(v.joint, v.quantity) for v in report.violations]
+
+
+def _violation(v: pp.LimitViolation) -> dict[str, Any]:
+    return {
+        "joint": v.joint,
+        "quantity": v.quantity,
+        "unit": v.unit,
+        "lower": v.lower,
+        "upper": v.upper,
+        "first_time_s": v.first_time_s,
+        "worst_value": v.worst_value,
+        "worst_time_s": v.worst_time_s,
+    }
+
+
+def run_trace(options: dict[str, Any]) -> Job:
+    """``pandapen trace``: the circle, its limits check, trace.csv and trace.png."""
+    model, trace, _, job = _trace(options)
+    out = pp.prepare_output_dir(options["out"])
+    files = [pp.write_csv(out / "trace.csv", *pp.trace_table(trace))]
+    if not options["no_plot"]:
+        files.append(pp.plot_trace(model, trace, out / "trace.png"))
+    job.payload["files"] = [str(f) for f in files]
+    job.summary.append("  wrote " + ", ".join(str(f) for f in files))
+    return job
+
+
+def run_torques(options: dict[str, Any]) -> Job:
+    """``pandapen torques``: quasi-static torques along the circle, torques.csv and .png."""
+    model, trace, _, job = _trace(options)
+    wrench = pp.Wrench(options["force"], options["moment"])
+    profile = pp.torque_profile(model, trace, wrench)
+    effort = pp.check_effort_limits(model, profile)
+    out = pp.prepare_output_dir(options["out"])
+    files = [pp.write_csv(out / "torques.csv", *pp.torque_table(profile))]
+    if not options["no_plot"]:
+        files.append(pp.plot_torques(model, profile, out / "torques.png"))
+    tau = profile.tau_Nm
+    payload = {
+        "joint_names": list(profile.joint_names),
+        "force": _vector(wrench.force_in_world_N),
+        "moment": _vector(wrench.moment_in_world_Nm),
+        "radius": trace.path.spec.radius_m,
+        "period": trace.path.spec.period_s,
+        "steps": trace.path.spec.steps,
+        "tau_start_Nm": _vector(tau[0]),
+        "tau_min_Nm": _vector(tau.min(axis=0)),
+        "tau_max_Nm": _vector(tau.max(axis=0)),
+        "effort_limit_Nm": _vector(model.effort_limits_Nm),
+        "within_effort_limits": effort.ok,
+        "effort_limit_violations": list(effort.joints()),
+        "within_joint_limits": job.payload["within_joint_limits"],
+        "joint_limit_violations": job.payload["joint_limit_violations"],
+        "files": [str(f) for f in files],
+    }
+    summary = [
+        f"quasi-static torques tau = g(q) - J^T F along the circle "
+        f"(r = {trace.path.spec.radius_m:g} m, T = {trace.path.spec.period_s:g} s)",
+        f"  F = {_fmt(wrench.force_in_world_N, 3)} N, M = {_fmt(wrench.moment_in_world_Nm, 3)} Nm"
+        " (on the pen, world axes, at the tip)",
+        "  joint   tau(0)    min       max       limit  [Nm]",
+        *(
+            f"  {name:5s} {t0:+9.3f} {lo:+9.3f} {hi:+9.3f}   {lim:6.1f}"
+            for name, t0, lo, hi, lim in zip(
+                profile.joint_names,
+                tau[0],
+                tau.min(axis=0),
+                tau.max(axis=0),
+                model.effort_limits_Nm,
+                strict=True,
+            )
+        ),
+        "  all torques within the effort limits"
+        if effort.ok
+        else "  effort limits exceeded by " + ", ".join(effort.joints()),
+        "  wrote " + ", ".join(str(f) for f in files),
+    ]
+    return Job(payload, summary, job.warnings + [v.describe() for v in effort.violations])

@@ -1,0 +1,63 @@
+"""pandapen: kinematics and statics of a Franka Emika Panda drawing with a pen.
+
+Load the Panda-with-pen model, trace a circle on a vertical board by resolved-rate
+control, and compute the quasi-static joint torques while the board pushes on the pen::
+
+    import pandapen
+
+    model = pandapen.load_model()                      # joint 3 locked at 0, 0.1 m pen
+    trace = pandapen.trace_circle(model, pandapen.CircleSpec(radius_m=0.1, period_s=5.0))
+    torques = pandapen.torque_profile(model, trace, pandapen.Wrench([-5.0, 0.0, 0.0]))
+
+Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
+"""
+
+from pandapen.errors import (
+    InvalidParameterError,
+    OutputError,
+    PandapenError,
+    SingularityError,
+    TrackingError,
+)
+from pandapen.export import prepare_output_dir, torque_table, trace_table, write_csv
+from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
+from pandapen.model import JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
+from pandapen.path import CirclePath, CircleSpec, circle_path
+from pandapen.plots import plot_torques, plot_trace
+from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
+from pandapen.tracking import Trace, trace_circle
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "JOINT_NAMES",
+    "PEN_FRAME",
+    "SEED_START",
+    "CirclePath",
+    "CircleSpec",
+    "InvalidParameterError",
+    "LimitReport",
+    "LimitViolation",
+    "OutputError",
+    "PandapenError",
+    "PenModel",
+    "SingularityError",
+    "TorqueProfile",
+    "Trace",
+    "TrackingError",
+    "Wrench",
+    "__version__",
+    "check_effort_limits",
+    "check_motion_limits",
+    "circle_path",
+    "load_model",
+    "plot_torques",
+    "plot_trace",
+    "prepare_output_dir",
+    "quasi_static_torques",
+    "torque_profile",
+    "torque_table",
+    "trace_circle",
+    "trace_table",
+    "write_csv",
+]

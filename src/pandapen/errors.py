@@ -1,0 +1,94 @@
+"""Exceptions raised by pandapen: one root, specific subclasses that carry the facts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = [
+    "InvalidParameterError",
+    "OutputError",
+    "PandapenError",
+    "SingularityError",
+    "TrackingError",
+]
+
+
+class PandapenError(Exception):
+    """Root of every error pandapen raises on purpose."""
+
+
+class InvalidParameterError(PandapenError, ValueError):
+    """A parameter is out of its valid range or malformed.
+
+    Attributes:
+        name: Name of the parameter, as the user wrote it (``radius_m``, ``--force``).
+        value: The offending value.
+        valid: Human-readable description of the valid range.
+    """
+
+    def __init__(self, name: str, value: object, valid: str) -> None:
+        self.name = name
+        self.value = value
+        self.valid = valid
+        super().__init__(f"invalid {name} {value!r}: expected {valid}")
+
+
+class TrackingError(PandapenError):
+    """The pen could not follow the path: the trajectory would be garbage.
+
+    Attributes:
+        time_s: Time along the path at which tracking failed [s].
+        sample: Index of the sample at which tracking failed.
+        position_error_m: Pen-tip position error there [m].
+        reason: What went wrong, in words.
+    """
+
+    def __init__(self, time_s: float, sample: int, position_error_m: float, reason: str) -> None:
+        self.time_s = time_s
+        self.sample = sample
+        self.position_error_m = position_error_m
+        self.reason = reason
+        super().__init__(f"tracking failed at t = {time_s:.3f} s (sample {sample}): {reason}")
+
+
+class SingularityError(TrackingError):
+    """The pen-tip Jacobian became (nearly) singular along the path.
+
+    Attributes:
+        sigma_min: Smallest singular value of the 6x6 Jacobian there.
+        condition_number: Its condition number there.
+        max_condition_number: The largest condition number allowed.
+    """
+
+    def __init__(
+        self,
+        time_s: float,
+        sample: int,
+        position_error_m: float,
+        sigma_min: float,
+        condition_number: float,
+        max_condition_number: float,
+    ) -> None:
+        self.sigma_min = sigma_min
+        self.condition_number = condition_number
+        self.max_condition_number = max_condition_number
+        reason = (
+            f"the pen-tip Jacobian is near-singular (condition number {condition_number:.3g} "
+            f"> {max_condition_number:.3g}, smallest singular value {sigma_min:.3g}); "
+            "the circle is too large or leaves the arm's reach from this start"
+        )
+        super().__init__(time_s, sample, position_error_m, reason)
+
+
+class OutputError(PandapenError):
+    """An output file or folder cannot be written.
+
+    Attributes:
+        path: The path that could not be written.
+        reason: Why.
+    """
+
+    def __init__(self, path: Path | str, reason: str) -> None:
+        self.path = Path(path)
+        self.reason = reason
+        super().__init__(f"cannot write {self.path}: {reason}")

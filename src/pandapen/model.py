@@ -1,0 +1,204 @@
+"""The Panda-with-pen model: the URDF loaded into Pinocchio, joints locked, the pen frame set."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pandapen._checks import FloatArray, finite_vector, nonnegative_float, positive_float
+from pandapen.errors import InvalidParameterError
+
+__all__ = [
+    "DEFAULT_PEN_LENGTH_M",
+    "JOINT_NAMES",
+    "PEN_FRAME",
+    "SEED_START",
+    "PenModel",
+    "load_model",
+]
+
+JOINT_NAMES: tuple[str, ...] = ("q1", "q2", "q3", "q4", "q5", "q6", "q7")
+"""Names pandapen uses for the Panda's joints ``panda_joint1`` ... ``panda_joint7``."""
+
+URDF_JOINT_NAMES: tuple[str, ...] = tuple(f"panda_joint{i}" for i in range(1, 8))
+
+SEED_START: tuple[float, ...] = (0.0, 0.0, 0.0, -math.pi / 2, 0.0, math.pi, 0.0)
+"""The seed's q(0) = [0, 0, 0, pi/2, 0, pi, 0] written in the URDF's joint convention [rad]."""
+
+PEN_FRAME = "pen_tip"
+FLANGE_FRAME = "panda_link8"
+DEFAULT_PEN_LENGTH_M = 0.1
+
+
+@dataclass(frozen=True, eq=False)
+class PenModel:
+    """The Panda with a pen on its flange, as two Pinocchio models.
+
+    ``full`` has all seven joints (it gives the torque that a locked joint must hold);
+    ``reduced`` has the locked joints removed (its pen-tip Jacobian is square when one
+    joint is locked). Configurations passed to and returned by pandapen are always full
+    seven-vectors ``q1 ... q7`` [rad], the locked entries at their locked values.
+
+    Attributes:
+        full: Pinocchio model with the seven arm joints.
+        reduced: Pinocchio model without the locked joints.
+        pen_length_m: Pen length beyond the flange [m].
+        pen_mass_kg: Pen mass [kg], a uniform rod from the flange to the tip.
+        locked_joints: ``(name, value [rad])`` pairs of the locked joints.
+        joint_names: Names of the free joints, in the reduced model's order.
+        free_indices: Index in the full seven-vector of each free joint.
+        pen_frame_id: Id of the ``pen_tip`` frame in ``reduced``.
+        full_pen_frame_id: Id of the ``pen_tip`` frame in ``full``.
+    """
+
+    full: Any
+    reduced: Any
+    pen_length_m: float
+    pen_mass_kg: float
+    locked_joints: tuple[tuple[str, float], ...]
+    joint_names: tuple[str, ...]
+    free_indices: tuple[int, ...]
+    pen_frame_id: int
+    full_pen_frame_id: int
+
+    @property
+    def lower_limits_rad(self) -> FloatArray:
+        """Lower position limits of the seven joints [rad]."""
+        return np.array(self.full.lowerPositionLimit, dtype=np.float64)
+
+    @property
+    def upper_limits_rad(self) -> FloatArray:
+        """Upper position limits of the seven joints [rad]."""
+        return np.array(self.full.upperPositionLimit, dtype=np.float64)
+
+    @property
+    def velocity_limits_rad_s(self) -> FloatArray:
+        """Velocity limits of the seven joints [rad/s]."""
+        return np.array(self.full.velocityLimit, dtype=np.float64)
+
+    @property
+    def effort_limits_Nm(self) -> FloatArray:
+        """Effort limits of the seven joints [Nm]."""
+        return np.array(self.full.effortLimit, dtype=np.float64)
+
+    def seed_start(self) -> FloatArray:
+        """The seed's start pose as a full configuration, locked joints at their values [rad]."""
+        q = np.array(SEED_START, dtype=np.float64)
+        for name, value in self.locked_joints:
+            q[JOINT_NAMES.index(name)] = value
+        return q
+
+    def check_configuration(self, q: Sequence[float] | FloatArray, name: str = "q") -> FloatArray:
+        """Validate a full configuration and return it as an array.
+
+        Raises:
+            InvalidParameterError: If ``q`` is not seven finite numbers or a locked joint is
+                not at its locked value.
+        """
+        array = finite_vector(name, q, len(JOINT_NAMES))
+        for joint, value in self.locked_joints:
+            index = JOINT_NAMES.index(joint)
+            if abs(array[index] - value) > 1e-12:
+                raise InvalidParameterError(
+                    f"{name}[{joint}]", float(array[index]), f"{value} (the joint is locked)"
+                )
+        return array
+
+    def free(self, q: FloatArray) -> FloatArray:
+        """Return the free-joint part of full configurations ``(..., 7)`` [rad]."""
+        return q[..., list(self.free_indices)]
+
+    def pen_tip_pose(self, q: Sequence[float] | FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Forward kinematics of the pen tip.
+
+        Args:
+            q: Full configuration [rad].
+
+        Returns:
+            The pen tip's position in the world [m] and its rotation matrix (columns: the
+            tip frame's axes in world coordinates).
+        """
+        import pinocchio as pin
+
+        array = self.check_configuration(q)
+        data = self.full.createData()
+        pin.framesForwardKinematics(self.full, data, array)
+        placement = data.oMf[self.full_pen_frame_id]
+        return placement.translation.copy(), placement.rotation.copy()
+
+
+def load_model(
+    pen_length_m: float = DEFAULT_PEN_LENGTH_M,
+    pen_mass_kg: float = 0.0,
+    locked_joints: Mapping[str, float] | None = None,
+) -> PenModel:
+    """Load the Panda-with-pen URDF into Pinocchio.
+
+    Args:
+        pen_length_m: Pen length from the flange (``panda_link8``) to the tip [m]; the
+            seed's d7 is 0.107 m + ``pen_length_m``.
+        pen_mass_kg: Pen mass [kg], modelled as a uniform rod on the flange's z axis.
+        locked_joints: Joints to lock and their values [rad], by name ``q1`` ... ``q7``.
+            Defaults to ``{"q3": 0.0}``, the seed's choice, which leaves a square 6x6
+            pen-tip Jacobian.
+
+    Returns:
+        The loaded model.
+
+    Raises:
+        InvalidParameterError: If a parameter is out of range or a joint name is unknown.
+    """
+    import pinocchio as pin
+
+    from pandapen_urdf import urdf_path
+
+    length = positive_float("pen_length_m", pen_length_m)
+    mass = nonnegative_float("pen_mass_kg", pen_mass_kg)
+    locks = dict({"q3": 0.0} if locked_joints is None else locked_joints)
+
+    full = pin.buildModelFromUrdf(str(urdf_path()))
+    _set_pen(pin, full, length, mass)
+
+    lock_ids: list[int] = []
+    reference = np.array(SEED_START, dtype=np.float64)
+    for name, value in sorted(locks.items()):
+        if name not in JOINT_NAMES:
+            raise InvalidParameterError("locked joint", name, f"one of {', '.join(JOINT_NAMES)}")
+        index = JOINT_NAMES.index(name)
+        lower, upper = full.lowerPositionLimit[index], full.upperPositionLimit[index]
+        number = float(value)
+        if not (math.isfinite(number) and lower <= number <= upper):
+            raise InvalidParameterError(f"{name} lock value", value, f"[{lower}, {upper}] rad")
+        reference[index] = number
+        lock_ids.append(full.getJointId(URDF_JOINT_NAMES[index]))
+    reduced = pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full.copy()
+
+    free = tuple(i for i, name in enumerate(JOINT_NAMES) if name not in locks)
+    return PenModel(
+        full=full,
+        reduced=reduced,
+        pen_length_m=length,
+        pen_mass_kg=mass,
+        locked_joints=tuple((name, float(reference[JOINT_NAMES.index(name)])) for name in locks),
+        joint_names=tuple(JOINT_NAMES[i] for i in free),
+        free_indices=free,
+        pen_frame_id=reduced.getFrameId(PEN_FRAME),
+        full_pen_frame_id=full.getFrameId(PEN_FRAME),
+    )
+
+
+def _set_pen(pin: Any, model: Any, length_m: float, mass_kg: float) -> None:
+    """Place the pen tip ``length_m`` beyond the flange and add the pen's inertia."""
+    flange = model.frames[model.getFrameId(FLANGE_FRAME)]
+    tip_in_joint = flange.placement * pin.SE3(np.eye(3), np.array([0.0, 0.0, length_m]))
+    for name in ("pen_joint", PEN_FRAME):
+        model.frames[model.getFrameId(name)].placement = tip_in_joint
+    if mass_kg > 0.0:
+        # Uniform rod along z from the flange to the tip: centre at half length.
+        rod = np.diag([length_m**2 / 12.0, length_m**2 / 12.0, 0.0]) * mass_kg
+        centre = flange.placement * pin.SE3(np.eye(3), np.array([0.0, 0.0, length_m / 2]))
+        model.appendBodyToJoint(flange.parentJoint, pin.Inertia(mass_kg, np.zeros(3), rod), centre)

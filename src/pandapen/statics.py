@@ -1,0 +1,135 @@
+"""Quasi-static joint torques: tau = g(q) - J(q)^T F while the board pushes on the pen."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pandapen._checks import FloatArray, finite_vector
+from pandapen.model import JOINT_NAMES, PenModel
+from pandapen.tracking import Trace
+
+__all__ = ["TorqueProfile", "Wrench", "quasi_static_torques", "torque_profile"]
+
+
+@dataclass(frozen=True)
+class Wrench:
+    """The wrench the board applies to the pen, at the pen tip, in world axes.
+
+    The seed's F = [-5, 0, 0, 0, 0, 0]: the pen presses the board (+x) and the board
+    pushes back on the pen with -5 N along x.
+
+    Attributes:
+        force_in_world_N: Force on the pen [N], shape (3,).
+        moment_in_world_Nm: Moment on the pen about its tip [Nm], shape (3,).
+    """
+
+    force_in_world_N: FloatArray = field(default_factory=lambda: np.array([-5.0, 0.0, 0.0]))
+    moment_in_world_Nm: FloatArray = field(default_factory=lambda: np.zeros(3))
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "force_in_world_N", finite_vector("force", self.force_in_world_N, 3)
+        )
+        object.__setattr__(
+            self, "moment_in_world_Nm", finite_vector("moment", self.moment_in_world_Nm, 3)
+        )
+
+    @property
+    def vector(self) -> FloatArray:
+        """The wrench as [fx, fy, fz, mx, my, mz], Pinocchio's (linear, angular) order."""
+        return np.concatenate([self.force_in_world_N, self.moment_in_world_Nm])
+
+
+@dataclass(frozen=True)
+class TorqueProfile:
+    """Quasi-static joint torques along a trajectory, one row per sample.
+
+    ``tau_Nm = gravity_Nm + contact_Nm`` where ``contact_Nm = -J^T F``. Columns are the
+    seven joints ``q1 ... q7``; a locked joint's column is the torque its brake or motor
+    must hold.
+
+    Attributes:
+        t_s: Sample times [s].
+        q_rad: Full arm configuration at each sample [rad].
+        wrench: The wrench the board applies to the pen.
+        joint_names: ``q1`` ... ``q7``.
+        tau_Nm: Joint torques the motors apply [Nm].
+        gravity_Nm: Gravity part g(q) [Nm].
+        contact_Nm: Contact part -J(q)^T F [Nm].
+    """
+
+    t_s: FloatArray
+    q_rad: FloatArray
+    wrench: Wrench
+    joint_names: tuple[str, ...]
+    tau_Nm: FloatArray
+    gravity_Nm: FloatArray
+    contact_Nm: FloatArray
+
+
+def quasi_static_torques(
+    model: PenModel, q_rad: Sequence[float] | FloatArray, wrench: Wrench | None = None
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Quasi-static torques at one configuration of the seven-joint arm.
+
+    From M qdd + C qd + g = tau + J^T F with qd = qdd = 0: tau = g(q) - J^T F, with g
+    from Pinocchio's ``computeGeneralizedGravity`` and J the pen-tip Jacobian in world
+    axes at the tip (``LOCAL_WORLD_ALIGNED``), the frame F is given in.
+
+    Args:
+        model: The Panda-with-pen model.
+        q_rad: Full configuration [rad], shape (7,).
+        wrench: Wrench on the pen; defaults to the seed's F = [-5, 0, 0, 0, 0, 0].
+
+    Returns:
+        ``(tau, gravity, contact)`` [Nm], each of shape (7,).
+    """
+    q = finite_vector("q", q_rad, len(JOINT_NAMES))
+    profile = _torques(model, q[None, :], wrench or Wrench())
+    return profile[0][0], profile[1][0], profile[2][0]
+
+
+def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) -> TorqueProfile:
+    """Quasi-static torques at every sample of a trace.
+
+    Args:
+        model: The model the trace was made with.
+        trace: The traced trajectory.
+        wrench: Wrench on the pen; defaults to the seed's F = [-5, 0, 0, 0, 0, 0].
+
+    Returns:
+        The torque profile, one row per trace sample.
+    """
+    wrench = wrench or Wrench()
+    tau, gravity, contact = _torques(model, trace.q_rad, wrench)
+    return TorqueProfile(
+        t_s=trace.t_s,
+        q_rad=trace.q_rad,
+        wrench=wrench,
+        joint_names=JOINT_NAMES,
+        tau_Nm=tau,
+        gravity_Nm=gravity,
+        contact_Nm=contact,
+    )
+
+
+def _torques(
+    model: PenModel, q_rad: FloatArray, wrench: Wrench
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Gravity and contact torques of the full model at each row of ``q_rad``."""
+    import pinocchio as pin
+
+    full, frame = model.full, model.full_pen_frame_id
+    data = full.createData()
+    f = wrench.vector
+    gravity = np.empty_like(q_rad)
+    contact = np.empty_like(q_rad)
+    for k, q in enumerate(q_rad):
+        gravity[k] = pin.computeGeneralizedGravity(full, data, q)
+        contact[k] = -(
+            pin.computeFrameJacobian(full, data, q, frame, pin.LOCAL_WORLD_ALIGNED).T @ f
+        )
+    return gravity + contact, gravity, contact

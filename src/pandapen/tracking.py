@@ -1,0 +1,272 @@
+"""Resolved-rate tracking of the circle with the square 6x6 pen-tip Jacobian."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._checks import FloatArray, positive_float
+from pandapen.errors import InvalidParameterError, SingularityError, TrackingError
+from pandapen.model import JOINT_NAMES, PenModel
+from pandapen.path import CirclePath, CircleSpec, circle_path
+
+__all__ = ["DEFAULT_MAX_CONDITION_NUMBER", "DEFAULT_MAX_POSITION_ERROR_M", "Trace", "trace_circle"]
+
+DEFAULT_MAX_CONDITION_NUMBER = 1.0e3
+"""Largest condition number of the pen-tip Jacobian accepted along a path."""
+
+DEFAULT_MAX_POSITION_ERROR_M = 1.0e-3
+"""Largest pen-tip position error accepted along a path [m]."""
+
+
+@dataclass(frozen=True)
+class Trace:
+    """A traced circle: the joint trajectory and how well the pen followed the path.
+
+    Arrays have one row per sample, N + 1 in all, from t = 0 to t = T.
+
+    Attributes:
+        path: The desired path.
+        closed_loop: Whether pose feedback was used (False: the seed's pure integration).
+        joint_names: ``q1`` ... ``q7``, the columns of ``q_rad`` and ``qd_rad_s``.
+        free_indices: Columns of the joints that moved (the others are locked).
+        q_rad: Full arm configuration at each sample, shape (N + 1, 7) [rad].
+        qd_rad_s: Joint velocity commanded at each sample, shape (N + 1, 7) [rad/s].
+        pen_tip_in_world: Pen-tip position reached, shape (N + 1, 3) [m].
+        position_error_m: Distance from the desired position, shape (N + 1,) [m].
+        orientation_error_rad: Angle from the start orientation, shape (N + 1,) [rad].
+        singular_values: Singular values of the 6x6 Jacobian, largest first, (N + 1, 6).
+    """
+
+    path: CirclePath
+    closed_loop: bool
+    joint_names: tuple[str, ...]
+    free_indices: tuple[int, ...]
+    q_rad: FloatArray
+    qd_rad_s: FloatArray
+    pen_tip_in_world: FloatArray
+    position_error_m: FloatArray
+    orientation_error_rad: FloatArray
+    singular_values: FloatArray
+
+    @property
+    def t_s(self) -> FloatArray:
+        """Sample times [s]."""
+        return self.path.t_s
+
+    @property
+    def condition_number(self) -> FloatArray:
+        """Condition number of the pen-tip Jacobian at each sample."""
+        return self.singular_values[:, 0] / self.singular_values[:, -1]
+
+    @property
+    def max_position_error_m(self) -> float:
+        """Largest pen-tip position error along the path [m]."""
+        return float(self.position_error_m.max())
+
+    @property
+    def max_orientation_error_rad(self) -> float:
+        """Largest pen orientation error along the path [rad]."""
+        return float(self.orientation_error_rad.max())
+
+    @property
+    def final_position_error_m(self) -> float:
+        """Position error at t = T: the drift of an open-loop trace [m]."""
+        return float(self.position_error_m[-1])
+
+
+def trace_circle(
+    model: PenModel,
+    spec: CircleSpec | None = None,
+    *,
+    q_start: Sequence[float] | FloatArray | None = None,
+    closed_loop: bool = True,
+    max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
+    max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+) -> Trace:
+    """Draw a circle by resolved-rate control, q_{k+1} = q_k + J^-1 dx_k.
+
+    J is the pen tip's 6x6 frame Jacobian in world axes at the tip
+    (``LOCAL_WORLD_ALIGNED``), dx_k the pen-tip motion asked of step k: position and
+    orientation, the orientation held at its start value (omega = 0).
+
+    Open loop (the seed), dx_k = v_des(t_k) dt. Closed loop (default), each step aims at
+    the next desired pose, dx_k = x_des(t_{k+1}) - x_des(t_k) + e_k + c_k, where e_k is
+    the pose error (position difference and ``log3`` of the rotation error) and
+    c_k = sum_{j<=k} e_j cancels the one-step linearisation residual. That is
+    proportional and integral feedback with gains 1/dt and 1/dt^2; it holds every sample
+    on the circle to about 1e-8 m with the default 1000 steps.
+
+    Args:
+        model: The Panda-with-pen model; exactly one joint locked (square Jacobian).
+        spec: Circle radius, period and steps; defaults to ``CircleSpec()``.
+        q_start: Full start configuration [rad]; defaults to the seed's start pose.
+        closed_loop: Use pose feedback (True) or the seed's pure integration (False).
+        max_position_error_m: Largest position error accepted at any sample [m].
+        max_condition_number: Largest Jacobian condition number accepted at any sample.
+
+    Returns:
+        The trace, every sample checked against the two bounds.
+
+    Raises:
+        InvalidParameterError: If a parameter is out of range.
+        SingularityError: If the Jacobian becomes near-singular along the path.
+        TrackingError: If the pen leaves the path by more than ``max_position_error_m``.
+    """
+    import pinocchio as pin
+
+    spec = CircleSpec() if spec is None else spec
+    tolerance = positive_float("max_position_error_m", max_position_error_m)
+    max_condition = positive_float("max_condition_number", max_condition_number)
+    reduced = model.reduced
+    if reduced.nv != 6:
+        raise InvalidParameterError(
+            "locked_joints", dict(model.locked_joints), "exactly one locked joint (6x6 Jacobian)"
+        )
+    q_full = model.check_configuration(model.seed_start() if q_start is None else q_start)
+    q = model.free(q_full).copy()
+
+    data = reduced.createData()
+    frame = model.pen_frame_id
+    world_aligned = pin.LOCAL_WORLD_ALIGNED
+    pin.framesForwardKinematics(reduced, data, q)
+    start = data.oMf[frame]
+    rotation_start = start.rotation.copy()
+    path = circle_path(start.translation, spec)
+    _check_reach(model, path)
+
+    n, dt = spec.steps, spec.dt_s
+    x_des, v_des = path.position_in_world, path.velocity_in_world
+    step_des = np.zeros((n + 1, 6))
+    step_des[:-1, :3] = np.diff(x_des, axis=0) if closed_loop else v_des[:-1] * dt
+    feedforward = np.zeros(6)
+    q_out = np.empty((n + 1, 6))
+    dq_out = np.empty((n + 1, 6))
+    tip = np.empty((n + 1, 3))
+    error = np.empty((n + 1, 6))
+    jacobian = np.empty((n + 1, 6, 6))
+
+    compensation = np.zeros(6)
+    if closed_loop:
+        # Warm start: the residual of a trial first step, so sample 1 is on the path too.
+        jac0 = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
+        q_trial = q + np.linalg.solve(jac0, step_des[0])
+        pin.framesForwardKinematics(reduced, data, q_trial)
+        reached = data.oMf[frame]
+        compensation[:3] = x_des[1] - reached.translation
+        compensation[3:] = pin.log3(rotation_start @ reached.rotation.T)
+
+    solve, log3 = np.linalg.solve, pin.log3
+    jacobian_of, placement_of = pin.computeFrameJacobian, pin.updateFramePlacement
+    with np.errstate(all="ignore"):
+        try:
+            for k in range(n + 1):
+                jac = jacobian_of(reduced, data, q, frame, world_aligned)
+                placement = placement_of(reduced, data, frame)
+                e = error[k]
+                tip[k] = placement.translation
+                e[:3] = x_des[k] - tip[k]
+                e[3:] = log3(rotation_start @ placement.rotation.T)
+                jacobian[k] = jac
+                q_out[k] = q
+                if k == n:
+                    feedforward[:3] = v_des[k]
+                    dq_out[k] = solve(jac, feedforward)
+                    break
+                if closed_loop:
+                    compensation += e
+                    dq = solve(jac, step_des[k] + e + compensation)
+                else:
+                    dq = solve(jac, step_des[k])
+                dq_out[k] = dq / dt
+                q = q + dq
+        except np.linalg.LinAlgError:
+            error_m = float(np.linalg.norm(error[k, :3]))
+            raise SingularityError(
+                float(path.t_s[k]), k, error_m, 0.0, np.inf, max_condition
+            ) from None
+
+    singular_values = np.linalg.svd(jacobian, compute_uv=False)
+    position_error = np.linalg.norm(error[:, :3], axis=1)
+    orientation_error = np.linalg.norm(error[:, 3:], axis=1)
+    _check_tracking(path, closed_loop, singular_values, position_error, tolerance, max_condition)
+
+    q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
+    q_rad[:, list(model.free_indices)] = q_out
+    qd_rad_s = np.zeros_like(q_rad)
+    qd_rad_s[:, list(model.free_indices)] = dq_out
+    return Trace(
+        path=path,
+        closed_loop=closed_loop,
+        joint_names=JOINT_NAMES,
+        free_indices=model.free_indices,
+        q_rad=q_rad,
+        qd_rad_s=qd_rad_s,
+        pen_tip_in_world=tip,
+        position_error_m=position_error,
+        orientation_error_rad=orientation_error,
+        singular_values=singular_values,
+    )
+
+
+def _check_reach(model: PenModel, path: CirclePath) -> None:
+    """Raise if a desired point lies beyond an upper bound of the arm's reach.
+
+    The bound is the sum of the distances between consecutive joint origins from joint 2
+    (the shoulder, on joint 1's axis) to the pen tip: no configuration reaches farther.
+    """
+    full = model.full
+    shoulder = np.array(full.jointPlacements[1].translation) + np.array(
+        full.jointPlacements[2].translation
+    )
+    reach = sum(float(np.linalg.norm(full.jointPlacements[j].translation)) for j in range(3, 8))
+    reach += float(np.linalg.norm(full.frames[model.full_pen_frame_id].placement.translation))
+    distance = np.linalg.norm(path.position_in_world - shoulder, axis=1)
+    beyond = np.flatnonzero(distance > reach)
+    if beyond.size:
+        k = int(beyond[0])
+        raise TrackingError(
+            float(path.t_s[k]),
+            k,
+            float("nan"),
+            f"the circle passes {distance[k]:.3f} m from the shoulder, beyond the arm's "
+            f"reach of {reach:.3f} m",
+        )
+
+
+def _check_tracking(
+    path: CirclePath,
+    closed_loop: bool,
+    singular_values: FloatArray,
+    position_error: FloatArray,
+    tolerance: float,
+    max_condition: float,
+) -> None:
+    """Raise at the first sample where the Jacobian is near-singular or the pen is off."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        condition = singular_values[:, 0] / singular_values[:, -1]
+    singular = ~(condition <= max_condition)
+    off_path = ~(position_error <= tolerance)
+    bad = np.flatnonzero(singular | off_path)
+    if bad.size == 0:
+        return
+    k = int(bad[0])
+    time_s, error = float(path.t_s[k]), float(position_error[k])
+    if singular[k]:
+        raise SingularityError(
+            time_s, k, error, float(singular_values[k, -1]), float(condition[k]), max_condition
+        )
+    if closed_loop:
+        reason = (
+            f"the pen is {error:.3g} m off the circle (more than {tolerance:.3g} m) where the "
+            f"Jacobian's condition number is {condition[k]:.3g}: the circle runs into a "
+            "singular configuration (too large, or out of reach from this start)"
+        )
+    else:
+        reason = (
+            f"the open-loop pen drifted {error:.3g} m off the circle (more than "
+            f"{tolerance:.3g} m); use the closed-loop tracker or more steps"
+        )
+    raise TrackingError(time_s, k, error, reason)
