@@ -62,7 +62,7 @@ def finite_vector(name: str, value: Sequence[float] | FloatArray, size: int) -> 
     """
     valid = f"{size} finite numbers"
     try:
-        array = np.asarray(value, dtype=np.float64)
+        array = np.array(value, dtype=np.float64)  # a copy: never alias the caller's memory
     except (TypeError, ValueError):
         raise InvalidParameterError(name, value, valid) from None
     if array.shape != (size,) or not np.all(np.isfinite(array)):

@@ -130,6 +130,30 @@ class PenModel:
         placement = data.oMf[self.full_pen_frame_id]
         return placement.translation.copy(), placement.rotation.copy()
 
+    def pen_tip_jacobian(self, q: Sequence[float] | FloatArray) -> FloatArray:
+        """The pen tip's frame Jacobian over the free joints, in world axes at the tip.
+
+        Pinocchio's ``LOCAL_WORLD_ALIGNED`` Jacobian: rows (vx, vy, vz, wx, wy, wz) are the
+        pen tip's linear velocity [m/s] and angular velocity [rad/s] in world axes, per
+        unit rate of each free joint. (``WORLD`` would give the velocity of the point at
+        the world origin, not the tip's.)
+
+        Args:
+            q: Full configuration [rad].
+
+        Returns:
+            The Jacobian, shape (6, number of free joints); 6x6 with one joint locked.
+        """
+        import pinocchio as pin
+
+        array = self.check_configuration(q)
+        data = self.reduced.createData()
+        return np.array(
+            pin.computeFrameJacobian(
+                self.reduced, data, self.free(array), self.pen_frame_id, pin.LOCAL_WORLD_ALIGNED
+            )
+        )
+
 
 def load_model(
     pen_length_m: float = DEFAULT_PEN_LENGTH_M,

@@ -1,0 +1,107 @@
+"""Resolved-rate tracking: the traced samples against the circle, drift, singularities."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+
+
+def test_closed_loop_holds_every_sample_on_the_circle(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    # Independent check: forward kinematics of each traced configuration.
+    for k in range(0, 1001, 50):
+        position, rotation = model.pen_tip_pose(seed_trace.q_rad[k])
+        np.testing.assert_allclose(position, seed_trace.path.position_in_world[k], atol=1e-6)
+        np.testing.assert_allclose(rotation[:, 2], [1.0, 0.0, 0.0], atol=1e-6)
+    assert seed_trace.max_position_error_m < 1e-6
+    assert seed_trace.max_orientation_error_rad < 1e-6
+
+
+def test_reported_errors_agree_with_forward_kinematics(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    start_rotation = model.pen_tip_pose(seed_trace.q_rad[0])[1]
+    for k in (1, 333, 1000):
+        position, rotation = model.pen_tip_pose(seed_trace.q_rad[k])
+        distance = np.linalg.norm(position - seed_trace.path.position_in_world[k])
+        angle = math.acos(np.clip((np.trace(start_rotation.T @ rotation) - 1) / 2, -1, 1))
+        assert seed_trace.position_error_m[k] == pytest.approx(distance, abs=1e-12)
+        assert seed_trace.orientation_error_rad[k] == pytest.approx(angle, abs=1e-7)
+
+
+def test_open_loop_drifts_and_closed_loop_does_not(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+    open_loop = pp.trace_circle(model, pp.CircleSpec(), closed_loop=False)
+    assert open_loop.max_position_error_m > 1e-5
+    assert open_loop.max_position_error_m > 1000 * seed_trace.max_position_error_m
+    # The seed's Euler integration: drift shrinks about linearly with the step.
+    finer = pp.trace_circle(model, pp.CircleSpec(steps=4000), closed_loop=False)
+    ratio = open_loop.max_position_error_m / finer.max_position_error_m
+    assert 3.0 < ratio < 5.0
+
+
+def test_joint_rates_integrate_to_the_traced_configurations(seed_trace: pp.Trace) -> None:
+    dt = seed_trace.path.spec.dt_s
+    np.testing.assert_allclose(
+        seed_trace.q_rad[:-1] + seed_trace.qd_rad_s[:-1] * dt, seed_trace.q_rad[1:], atol=1e-12
+    )
+
+
+def test_joint_rates_move_the_pen_along_the_circle(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    # The rates are secants over one step: tangent to the circle to O(dt).
+    speed = 2 * math.pi * 0.1 / 5.0
+    for k in (0, 250, 1000):
+        jacobian = model.pen_tip_jacobian(seed_trace.q_rad[k])
+        twist = jacobian @ seed_trace.qd_rad_s[k, list(model.free_indices)]
+        velocity = seed_trace.path.velocity_in_world[k]
+        np.testing.assert_allclose(twist[:3], velocity, atol=speed * 0.01)
+        np.testing.assert_allclose(twist[3:], 0.0, atol=1e-3)
+
+
+def test_seed_circle_turns_joints_5_and_7_a_full_revolution(seed_trace: pp.Trace) -> None:
+    q = seed_trace.q_rad
+    assert q[-1, 4] - q[0, 4] == pytest.approx(2 * math.pi, abs=1e-6)
+    assert q[-1, 6] - q[0, 6] == pytest.approx(-2 * math.pi, abs=1e-6)
+    np.testing.assert_array_equal(q[:, 2], 0.0)  # joint 3 stays locked
+
+
+def test_period_scales_time_but_not_the_geometry(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+    slow = pp.trace_circle(model, pp.CircleSpec(period_s=200.0))
+    np.testing.assert_allclose(slow.q_rad, seed_trace.q_rad, atol=1e-9)
+    np.testing.assert_allclose(slow.qd_rad_s, seed_trace.qd_rad_s / 40.0, atol=1e-9)
+
+
+@pytest.mark.parametrize("radius", [0.6, 5.0])
+def test_circle_out_of_reach_stops_with_the_time_it_fails(model: pp.PenModel, radius: float) -> None:
+    with pytest.raises(pp.TrackingError) as info:
+        pp.trace_circle(model, pp.CircleSpec(radius_m=radius))
+    assert 0.0 < info.value.time_s < 5.0
+    assert f"t = {info.value.time_s:.3f} s" in str(info.value)
+
+
+def test_condition_number_bound_raises_a_singularity_error(model: pp.PenModel) -> None:
+    with pytest.raises(pp.SingularityError) as info:
+        pp.trace_circle(model, pp.CircleSpec(), max_condition_number=30.0)
+    assert info.value.time_s == 0.0
+    assert info.value.condition_number == pytest.approx(38.55, abs=0.01)
+
+
+def test_tracking_needs_exactly_one_locked_joint() -> None:
+    free = pp.load_model(locked_joints={})
+    with pytest.raises(pp.InvalidParameterError, match="exactly one locked joint"):
+        pp.trace_circle(free)
+
+
+def test_start_can_be_given_and_is_checked(model: pp.PenModel) -> None:
+    q = model.seed_start()
+    q[0] = 0.2
+    trace = pp.trace_circle(model, pp.CircleSpec(steps=200), q_start=q)
+    np.testing.assert_allclose(trace.path.start_in_world, model.pen_tip_pose(q)[0])
+    with pytest.raises(pp.InvalidParameterError):
+        pp.trace_circle(model, q_start=[0.0] * 6)
