@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from conftest import random_configuration
 
 import pandapen as pp
+from conftest import random_configuration
 
 
 def test_joint3_is_locked_leaving_six_named_joints(model: pp.PenModel) -> None:
@@ -49,7 +49,9 @@ def test_pen_mass_adds_a_rod_centred_half_way_along_the_pen() -> None:
     )
     half = pp.load_model(pen_length_m=0.05)
     jac = half.full.createData()
-    j_mid = pin.computeFrameJacobian(half.full, jac, q, half.full_pen_frame_id, pin.LOCAL_WORLD_ALIGNED)
+    j_mid = pin.computeFrameJacobian(
+        half.full, jac, q, half.full_pen_frame_id, pin.LOCAL_WORLD_ALIGNED
+    )
     expected = -j_mid[:3].T @ (0.2 * np.array([0.0, 0.0, -9.81]))
     np.testing.assert_allclose(dg, expected, atol=1e-10)
 

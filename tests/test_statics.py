@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
-from conftest import random_configuration
-from urdf_reference import link_poses, parse
 
 import pandapen as pp
+from conftest import random_configuration
 from pandapen_urdf import urdf_path
+from urdf_reference import link_poses, parse
 
 GRAVITY = 9.81
 

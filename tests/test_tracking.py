@@ -34,7 +34,9 @@ def test_reported_errors_agree_with_forward_kinematics(
         assert seed_trace.orientation_error_rad[k] == pytest.approx(angle, abs=1e-7)
 
 
-def test_open_loop_drifts_and_closed_loop_does_not(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+def test_open_loop_drifts_and_closed_loop_does_not(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
     open_loop = pp.trace_circle(model, pp.CircleSpec(), closed_loop=False)
     assert open_loop.max_position_error_m > 1e-5
     assert open_loop.max_position_error_m > 1000 * seed_trace.max_position_error_m
@@ -78,7 +80,9 @@ def test_period_scales_time_but_not_the_geometry(model: pp.PenModel, seed_trace:
 
 
 @pytest.mark.parametrize("radius", [0.6, 5.0])
-def test_circle_out_of_reach_stops_with_the_time_it_fails(model: pp.PenModel, radius: float) -> None:
+def test_circle_out_of_reach_stops_with_the_time_it_fails(
+    model: pp.PenModel, radius: float
+) -> None:
     with pytest.raises(pp.TrackingError) as info:
         pp.trace_circle(model, pp.CircleSpec(radius_m=radius))
     assert 0.0 < info.value.time_s < 5.0

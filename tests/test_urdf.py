@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from urdf_reference import parse
 
 from pandapen_urdf import urdf_path
+from urdf_reference import Parsed, parse
 
 ARM_LINKS = [f"panda_link{i}" for i in range(9)]
 ARM_JOINTS = [f"panda_joint{i}" for i in range(1, 9)]
@@ -24,17 +24,17 @@ def example_robot_data_urdf() -> Path:
 
 
 @pytest.fixture(scope="module")
-def ours() -> tuple[dict, dict]:
+def ours() -> Parsed:
     return parse(urdf_path())
 
 
 @pytest.fixture(scope="module")
-def theirs() -> tuple[dict, dict]:
+def theirs() -> Parsed:
     return parse(example_robot_data_urdf())
 
 
 @pytest.mark.parametrize("name", ARM_JOINTS)
-def test_arm_joints_match_example_robot_data(name: str, ours: tuple, theirs: tuple) -> None:
+def test_arm_joints_match_example_robot_data(name: str, ours: Parsed, theirs: Parsed) -> None:
     a, b = ours[0][name], theirs[0][name]
     assert (a.kind, a.parent, a.child) == (b.kind, b.parent, b.child)
     np.testing.assert_array_equal(a.xyz, b.xyz)
@@ -44,7 +44,7 @@ def test_arm_joints_match_example_robot_data(name: str, ours: tuple, theirs: tup
 
 
 @pytest.mark.parametrize("name", ARM_LINKS)
-def test_arm_inertials_match_example_robot_data(name: str, ours: tuple, theirs: tuple) -> None:
+def test_arm_inertials_match_example_robot_data(name: str, ours: Parsed, theirs: Parsed) -> None:
     a, b = ours[1][name], theirs[1][name]
     assert a.mass == b.mass
     np.testing.assert_array_equal(a.xyz, b.xyz)
@@ -52,13 +52,13 @@ def test_arm_inertials_match_example_robot_data(name: str, ours: tuple, theirs: 
     assert a.inertia == b.inertia
 
 
-def test_hand_and_fingers_are_removed(ours: tuple) -> None:
+def test_hand_and_fingers_are_removed(ours: Parsed) -> None:
     joints, inertials = ours
     assert set(joints) == {*ARM_JOINTS, "pen_joint"}
     assert set(inertials) == set(ARM_LINKS)
 
 
-def test_pen_tip_is_a_tenth_of_a_metre_beyond_the_flange_along_z(ours: tuple) -> None:
+def test_pen_tip_is_a_tenth_of_a_metre_beyond_the_flange_along_z(ours: Parsed) -> None:
     pen = ours[0]["pen_joint"]
     assert (pen.kind, pen.parent, pen.child) == ("fixed", "panda_link8", "pen_tip")
     np.testing.assert_array_equal(pen.xyz, [0.0, 0.0, 0.1])

@@ -37,7 +37,10 @@ class Inertial:
     inertia: dict[str, float]
 
 
-def parse(path: Path) -> tuple[dict[str, Joint], dict[str, Inertial]]:
+Parsed = tuple[dict[str, Joint], dict[str, Inertial]]
+
+
+def parse(path: Path) -> Parsed:
     root = ET.parse(path).getroot()
     joints: dict[str, Joint] = {}
     for j in root.findall("joint"):
@@ -85,13 +88,13 @@ def rotation_rpy(rpy: np.ndarray) -> np.ndarray:
     rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
     ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
     rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    return rz @ ry @ rx
+    return np.asarray(rz @ ry @ rx)
 
 
 def rotation_axis(axis: np.ndarray, angle: float) -> np.ndarray:
     k = axis / np.linalg.norm(axis)
     skew = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + np.sin(angle) * skew + (1 - np.cos(angle)) * skew @ skew
+    return np.asarray(np.eye(3) + np.sin(angle) * skew + (1 - np.cos(angle)) * skew @ skew)
 
 
 def homogeneous(rotation: np.ndarray, translation: np.ndarray) -> np.ndarray:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -14,7 +14,7 @@ from pandapen.tracking import Trace
 __all__ = ["TorqueProfile", "Wrench", "quasi_static_torques", "torque_profile"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Wrench:
     """The wrench the board applies to the pen, at the pen tip, in world axes.
 
@@ -26,15 +26,22 @@ class Wrench:
         moment_in_world_Nm: Moment on the pen about its tip [Nm], shape (3,).
     """
 
-    force_in_world_N: FloatArray = field(default_factory=lambda: np.array([-5.0, 0.0, 0.0]))
-    moment_in_world_Nm: FloatArray = field(default_factory=lambda: np.zeros(3))
+    force_in_world_N: FloatArray
+    moment_in_world_Nm: FloatArray
 
-    def __post_init__(self) -> None:
+    def __init__(
+        self,
+        force_in_world_N: Sequence[float] | FloatArray = (-5.0, 0.0, 0.0),
+        moment_in_world_Nm: Sequence[float] | FloatArray = (0.0, 0.0, 0.0),
+    ) -> None:
+        """Validate and store the wrench.
+
+        Raises:
+            InvalidParameterError: If either part is not three finite numbers.
+        """
+        object.__setattr__(self, "force_in_world_N", finite_vector("force", force_in_world_N, 3))
         object.__setattr__(
-            self, "force_in_world_N", finite_vector("force", self.force_in_world_N, 3)
-        )
-        object.__setattr__(
-            self, "moment_in_world_Nm", finite_vector("moment", self.moment_in_world_Nm, 3)
+            self, "moment_in_world_Nm", finite_vector("moment", moment_in_world_Nm, 3)
         )
 
     @property

@@ -188,7 +188,7 @@ def trace_circle(
                 float(path.t_s[k]), k, error_m, 0.0, np.inf, max_condition
             ) from None
 
-    singular_values = np.linalg.svd(jacobian, compute_uv=False)
+    singular_values = np.asarray(np.linalg.svd(jacobian, compute_uv=False), dtype=np.float64)
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
     _check_tracking(path, closed_loop, singular_values, position_error, tolerance, max_condition)

@@ -10,7 +10,7 @@ import click
 __all__ = ["POSITIVE_FLOAT", "POSITIVE_INT", "VECTOR3", "NonNegativeFloat", "PositiveFloat"]
 
 
-class PositiveFloat(click.ParamType):
+class PositiveFloat(click.ParamType[float]):
     """A finite number > 0 (click's FLOAT accepts nan and inf)."""
 
     name = "number"
@@ -28,7 +28,7 @@ class PositiveFloat(click.ParamType):
         return number
 
 
-class NonNegativeFloat(click.ParamType):
+class NonNegativeFloat(click.ParamType[float]):
     """A finite number >= 0."""
 
     name = "number"
@@ -46,7 +46,7 @@ class NonNegativeFloat(click.ParamType):
         return number
 
 
-class PositiveInt(click.ParamType):
+class PositiveInt(click.ParamType[int]):
     """A whole number >= 1."""
 
     name = "integer"
@@ -62,7 +62,7 @@ class PositiveInt(click.ParamType):
         return number
 
 
-class Vector3(click.ParamType):
+class Vector3(click.ParamType[tuple[float, float, float]]):
     """Three finite numbers separated by commas, e.g. ``-5,0,0``."""
 
     name = "x,y,z"

@@ -7,7 +7,7 @@ The library is imported inside the commands so that ``pandapen --help`` stays fa
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -26,10 +26,17 @@ F = TypeVar("F", bound=Callable[..., Any])
 class _Group(click.Group):
     """A group that reports every error in one line on stderr, without a traceback."""
 
-    def main(self, *args: Any, standalone_mode: bool = True, **kwargs: Any) -> Any:
+    def main(
+        self,
+        args: Sequence[str] | None = None,
+        prog_name: str | None = None,
+        complete_var: str | None = None,
+        standalone_mode: bool = True,
+        **extra: Any,
+    ) -> Any:
         """Run the command line; exit with pandapen's exit codes."""
         try:
-            result = super().main(*args, standalone_mode=False, **kwargs)
+            result = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
         except click.UsageError as exc:
             where = exc.ctx.command_path if exc.ctx else "pandapen"
             _fail(f"{where}: {exc.format_message()} (see '{where} --help')", EXIT_BAD_INPUT)

@@ -1,0 +1,196 @@
+"""The click front end: JSON, files, and one-line errors for every bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from pandapen_cli.main import cli
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_trace_json_reports_the_seed_circle_and_its_limit_violations(tmp_path: Path) -> None:
+    code, stdout, stderr = run("trace", "--json", "--out", str(tmp_path))
+    assert code == 0
+    report = json.loads(stdout)
+    np.testing.assert_allclose(report["start"], [0.6735, 0.0, 0.8195], atol=1e-9)
+    np.testing.assert_allclose(report["center"], [0.6735, 0.0, 0.7195], atol=1e-9)
+    assert (report["radius"], report["period"], report["steps"]) == (0.1, 5.0, 1000)
+    assert report["max_position_error_m"] < 1e-6
+    assert report["max_orientation_error_rad"] < 1e-6
+    assert report["joint_names"] == ["q1", "q2", "q3", "q4", "q5", "q6", "q7"]
+    assert report["within_joint_limits"] is False
+    assert report["joint_limit_violations"] == ["q5", "q7"]
+    assert report["q_max"][4] == pytest.approx(2 * np.pi, abs=1e-6)
+    assert report["q_min"][6] == pytest.approx(-2 * np.pi, abs=1e-6)
+    assert sorted(Path(f).name for f in report["files"]) == ["trace.csv", "trace.png"]
+    assert "q5 position leaves" in stderr
+    assert "q7 position leaves" in stderr
+
+
+def test_torques_json_defaults_to_the_seed_force_and_200_s(tmp_path: Path) -> None:
+    code, stdout, _ = run("torques", "--json", "--no-plot", "--out", str(tmp_path))
+    assert code == 0
+    report = json.loads(stdout)
+    assert report["period"] == 200.0
+    assert report["force"] == [-5.0, 0.0, 0.0]
+    assert report["moment"] == [0.0, 0.0, 0.0]
+    assert report["effort_limit_Nm"] == [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]
+    assert report["within_effort_limits"] is True
+    assert report["tau_start_Nm"][1] == pytest.approx(-21.8143, abs=1e-4)
+    assert [Path(f).name for f in report["files"]] == ["torques.csv"]
+    for low, high in zip(report["tau_min_Nm"], report["tau_max_Nm"], strict=True):
+        assert low <= high
+
+
+def test_open_loop_reproduces_the_seed_and_reports_its_drift(tmp_path: Path) -> None:
+    code, stdout, _ = run("trace", "--open-loop", "--json", "--no-plot", "--out", str(tmp_path))
+    assert code == 0
+    report = json.loads(stdout)
+    assert report["closed_loop"] is False
+    assert 1e-5 < report["max_position_error_m"] < 1e-3
+
+
+def test_human_summary_says_plainly_that_the_seed_circle_breaks_limits(tmp_path: Path) -> None:
+    code, stdout, _ = run("trace", "--no-plot", "--out", str(tmp_path))
+    assert code == 0
+    assert "NOT executable on a real Panda" in stdout
+    assert "q5 exceeds its position limits" in stdout
+
+
+BAD_INPUTS = [
+    ("trace", "--radius", "0"),
+    ("trace", "--radius", "-0.1"),
+    ("trace", "--radius", "nan"),
+    ("trace", "--radius", "inf"),
+    ("trace", "--radius", "abc"),
+    ("trace", "--period", "0"),
+    ("trace", "--period", "-5"),
+    ("trace", "--period", "nan"),
+    ("trace", "--period", "inf"),
+    ("trace", "--steps", "0"),
+    ("trace", "--steps", "-3"),
+    ("trace", "--steps", "2.5"),
+    ("trace", "--steps", "nan"),
+    ("torques", "--force", "5,0"),
+    ("torques", "--force", "a,b,c"),
+    ("torques", "--force", "1,2,3,4"),
+    ("torques", "--force", "nan,0,0"),
+    ("torques", "--moment", "0,inf,0"),
+    ("trace", "--pen-length", "0"),
+    ("trace", "--radius", "0.6"),
+    ("trace", "--radius", "5"),
+    ("torques", "--radius", "0.6"),
+]
+
+
+@pytest.mark.parametrize("args", BAD_INPUTS, ids=[" ".join(a) for a in BAD_INPUTS])
+def test_bad_input_gets_one_line_and_writes_nothing(tmp_path: Path, args: tuple[str, ...]) -> None:
+    out = tmp_path / "out"
+    code, stdout, stderr = run(*args, "--out", str(out))
+    assert code != 0
+    assert stdout == ""
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1, stderr
+    assert lines[0].startswith("error: ")
+    assert "Traceback" not in stderr
+    option = next((a for a in args if a.startswith("--")), None)
+    if option and args[-1] not in ("0.6", "5"):
+        assert option in lines[0]
+    assert not out.exists()
+
+
+def test_bad_value_exits_2_and_failed_tracking_exits_1(tmp_path: Path) -> None:
+    assert run("trace", "--radius", "-1", "--out", str(tmp_path))[0] == 2
+    code, _, stderr = run("trace", "--radius", "0.6", "--out", str(tmp_path))
+    assert code == 1
+    assert "t = " in stderr
+    assert "singular" in stderr
+
+
+@pytest.mark.parametrize("inside", [False, True])
+def test_out_that_is_a_file_or_below_one_is_refused(tmp_path: Path, inside: bool) -> None:
+    blocker = tmp_path / "blocker"
+    blocker.write_text("keep me")
+    out = blocker / "sub" if inside else blocker
+    code, stdout, stderr = run("trace", "--no-plot", "--out", str(out))
+    assert code == 1
+    assert stdout == ""
+    assert len(stderr.strip().splitlines()) == 1
+    assert str(out) in stderr
+    assert blocker.read_text() == "keep me"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["blocker"]
+
+
+def test_files_are_complete_and_no_temporaries_are_left(tmp_path: Path) -> None:
+    code, _, _ = run("torques", "--period", "5", "--out", str(tmp_path))
+    assert code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["torques.csv", "torques.png"]
+    assert (tmp_path / "torques.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert len((tmp_path / "torques.csv").read_text().splitlines()) == 1002
+
+
+def console_script() -> Path:
+    return Path(sys.executable).parent / "pandapen"
+
+
+def test_installed_console_script_runs_the_trace(tmp_path: Path) -> None:
+    done = subprocess.run(
+        [
+            str(console_script()),
+            "trace",
+            "--steps",
+            "200",
+            "--json",
+            "--no-plot",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["steps"] == 200
+    assert (tmp_path / "trace.csv").exists()
+
+
+def test_python_dash_m_pandapen_runs_the_cli() -> None:
+    done = subprocess.run(
+        [sys.executable, "-m", "pandapen", "torques", "--help"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0
+    assert "--force" in done.stdout
+    assert "board applies to the pen" in done.stdout
+
+
+def test_help_and_import_load_neither_numpy_nor_pinocchio_nor_matplotlib() -> None:
+    probe = (
+        "import sys\n"
+        "from pandapen_cli.main import cli\n"
+        "try:\n"
+        "    cli(['--help'])\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "assert 'numpy' not in sys.modules, 'numpy'\n"
+        "import pandapen\n"
+        "heavy = {'pinocchio', 'matplotlib'} & set(sys.modules)\n"
+        "assert not heavy, heavy\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, check=False
+    )
+    assert done.returncode == 0, done.stderr
