@@ -38,7 +38,8 @@ def _vector(values: Any) -> list[float]:
 
 
 def _fmt(values: Any, digits: int = 4) -> str:
-    return "[" + ", ".join(f"{v:.{digits}f}" for v in np.asarray(values).ravel()) + "]"
+    rounded = (round(float(v), digits) + 0.0 for v in np.asarray(values).ravel())  # no "-0.0"
+    return "[" + ", ".join(f"{v:.{digits}f}" for v in rounded) + "]"
 
 
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:

@@ -21,6 +21,8 @@ __all__ = ["plot_torques", "plot_trace"]
 
 _DESIRED = {"color": "0.55", "linestyle": "--", "linewidth": 1.2}
 _LIMIT = {"color": "tab:red", "linestyle": "--", "linewidth": 1.0}
+# Fixed margins: constrained layout would double the drawing time.
+_SPACING = {"left": 0.05, "right": 0.985, "bottom": 0.07, "top": 0.9, "wspace": 0.28, "hspace": 0.5}
 
 
 def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
@@ -35,7 +37,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
         The path written.
     """
     figure = _figure(15.0, 9.5)
-    grid = figure.add_gridspec(3, 4, height_ratios=[1.5, 1.0, 1.0])
+    grid = figure.add_gridspec(3, 4, height_ratios=[1.5, 1.0, 1.0], **_SPACING)
     tip, desired = trace.pen_tip_in_world, trace.path.position_in_world
     mode = "closed loop" if trace.closed_loop else "open loop (seed)"
     spec = trace.path.spec
@@ -66,9 +68,11 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
 
     errors = figure.add_subplot(grid[0, 2])
     floor = 1e-16
-    errors.semilogy(trace.t_s, np.maximum(trace.position_error_m, floor), label="position [m]")
+    # Sample 0 is the start itself (zero error): plot from sample 1.
+    t = trace.t_s[1:]
+    errors.semilogy(t, np.maximum(trace.position_error_m[1:], floor), label="position [m]")
     errors.semilogy(
-        trace.t_s, np.maximum(trace.orientation_error_rad, floor), label="orientation [rad]"
+        t, np.maximum(trace.orientation_error_rad[1:], floor), label="orientation [rad]"
     )
     errors.set(xlabel="t [s]", title="Tracking error")
     errors.legend(fontsize="small")
@@ -108,7 +112,7 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
         The path written.
     """
     figure = _figure(15.0, 7.0)
-    grid = figure.add_gridspec(2, 4)
+    grid = figure.add_gridspec(2, 4, **_SPACING)
     force = ", ".join(f"{v:g}" for v in profile.wrench.force_in_world_N)
     moment = ", ".join(f"{v:g}" for v in profile.wrench.moment_in_world_Nm)
     figure.suptitle(
@@ -119,8 +123,19 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
         ax = figure.add_subplot(grid[j // 4, j % 4])
         ax.plot(profile.t_s, profile.gravity_Nm[:, j], color="tab:green", linewidth=1.0)
         ax.plot(profile.t_s, profile.contact_Nm[:, j], color="tab:orange", linewidth=1.0)
-        _with_limits(ax, profile.t_s, profile.tau_Nm[:, j], -effort[j], effort[j], "tab:blue")
-        ax.set_title(f"tau{name[1:]} [Nm]", fontsize="medium")
+        tau = profile.tau_Nm[:, j]
+        used = float(np.abs(tau).max()) / effort[j]
+        if used >= 0.5:  # near the limits: show them; far below, they would flatten the curve
+            _with_limits(ax, profile.t_s, tau, -effort[j], effort[j], "tab:blue")
+        else:
+            ax.plot(profile.t_s, tau, color="tab:blue", linewidth=1.5)
+            ax.set_xlim(float(profile.t_s[0]), float(profile.t_s[-1]))
+            ax.grid(True, alpha=0.3)
+        ax.set_title(
+            f"tau{name[1:]} [Nm], peak {used:.0%} of the {effort[j]:g} Nm limit",
+            fontsize="medium",
+            color="tab:red" if used > 1.0 else "black",
+        )
         if j >= 3:
             ax.set_xlabel("t [s]")
     legend = figure.add_subplot(grid[1, 3])
@@ -128,16 +143,16 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
     legend.plot([], [], color="tab:blue", label="tau (total)")
     legend.plot([], [], color="tab:green", label="gravity g(q)")
     legend.plot([], [], color="tab:orange", label="contact -J^T F")
-    legend.plot([], [], label="effort limits", **_LIMIT)
+    legend.plot([], [], label="effort limits (shown from 50% use)", **_LIMIT)
     legend.legend(loc="center")
     return _save(figure, path)
 
 
 def _figure(width: float, height: float) -> Any:
-    """A pyplot-free figure with constrained layout."""
+    """A pyplot-free figure (no global backend state)."""
     from matplotlib.figure import Figure
 
-    return Figure(figsize=(width, height), layout="constrained")
+    return Figure(figsize=(width, height))
 
 
 def _with_limits(

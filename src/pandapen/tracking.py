@@ -160,28 +160,33 @@ def trace_circle(
 
     solve, log3 = np.linalg.solve, pin.log3
     jacobian_of, placement_of = pin.computeFrameJacobian, pin.updateFramePlacement
+    k = 0
     with np.errstate(all="ignore"):
         try:
-            for k in range(n + 1):
+            while True:
+                # Measure sample k: Jacobian, pen-tip pose and its error.
                 jac = jacobian_of(reduced, data, q, frame, world_aligned)
                 placement = placement_of(reduced, data, frame)
                 e = error[k]
-                tip[k] = placement.translation
-                e[:3] = x_des[k] - tip[k]
+                position = placement.translation
+                tip[k] = position
+                e[:3] = x_des[k] - position
                 e[3:] = log3(rotation_start @ placement.rotation.T)
                 jacobian[k] = jac
                 q_out[k] = q
                 if k == n:
                     feedforward[:3] = v_des[k]
-                    dq_out[k] = solve(jac, feedforward)
+                    dq_out[k] = solve(jac, feedforward) * dt  # the rate at t = T, as a step
                     break
+                # Step k -> k + 1.
                 if closed_loop:
                     compensation += e
                     dq = solve(jac, step_des[k] + e + compensation)
                 else:
                     dq = solve(jac, step_des[k])
-                dq_out[k] = dq / dt
+                dq_out[k] = dq
                 q = q + dq
+                k += 1
         except np.linalg.LinAlgError:
             error_m = float(np.linalg.norm(error[k, :3]))
             raise SingularityError(
@@ -196,7 +201,7 @@ def trace_circle(
     q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
     q_rad[:, list(model.free_indices)] = q_out
     qd_rad_s = np.zeros_like(q_rad)
-    qd_rad_s[:, list(model.free_indices)] = dq_out
+    qd_rad_s[:, list(model.free_indices)] = dq_out / dt
     return Trace(
         path=path,
         closed_loop=closed_loop,

@@ -1,0 +1,93 @@
+"""Benchmarks: prints medians and ratios measured in one run (not a test).
+
+Run with ``make bench``. Figures:
+- tracer: us per step of ``trace_circle`` (1000 steps, output arrays, SVD and checks
+  included) against a plain loop of ``computeFrameJacobian`` + ``numpy.linalg.solve``;
+- ms per 1000-step trace and per 1000-sample torque profile;
+- CLI wall time: ``pandapen --help`` against ``python -c "import numpy"``, and a whole
+  ``pandapen trace`` with its plots against importing pinocchio and matplotlib.pyplot.
+"""
+
+from __future__ import annotations
+
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+import pandapen as pp
+
+REPEATS = 15
+
+
+def median_s(function: Callable[[], object], repeats: int = REPEATS) -> float:
+    function()  # warm up
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def baseline_loop(model: pp.PenModel, steps: int) -> Callable[[], None]:
+    reduced, frame = model.reduced, model.pen_frame_id
+    data = reduced.createData()
+    q0 = model.free(model.seed_start())
+    rhs = np.full(6, 1e-4)
+
+    def run() -> None:
+        q = q0.copy()
+        for _ in range(steps):
+            jacobian = pin.computeFrameJacobian(reduced, data, q, frame, pin.LOCAL_WORLD_ALIGNED)
+            q = q + np.linalg.solve(jacobian, rhs)
+
+    return run
+
+
+def wall_s(command: list[str], repeats: int = 5) -> float:
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> None:
+    model = pp.load_model()
+    spec = pp.CircleSpec(radius_m=0.1, period_s=5.0, steps=1000)
+    trace = pp.trace_circle(model, spec)
+
+    tracer = median_s(lambda: pp.trace_circle(model, spec))
+    baseline = median_s(baseline_loop(model, spec.steps))
+    torques = median_s(lambda: pp.torque_profile(model, trace))
+    print(f"tracer step      {tracer / spec.steps * 1e6:7.2f} us  (trace_circle, 1000 steps)")
+    print(f"baseline step    {baseline / spec.steps * 1e6:7.2f} us  (computeFrameJacobian + solve)")
+    print(f"  ratio tracer / baseline      {tracer / baseline:5.2f}")
+    print(f"trace, 1000 steps              {tracer * 1e3:7.2f} ms")
+    print(f"torque profile, 1000 samples   {torques * 1e3:7.2f} ms")
+
+    bindir = Path(sys.executable).parent
+    cli = str(bindir / "pandapen")
+    with tempfile.TemporaryDirectory() as out:
+        help_s = wall_s([cli, "--help"])
+        numpy_s = wall_s([sys.executable, "-c", "import numpy"])
+        trace_s = wall_s([cli, "trace", "--out", out])
+        imports_s = wall_s([sys.executable, "-c", "import pinocchio, matplotlib.pyplot"])
+    print(f"pandapen --help                {help_s * 1e3:7.1f} ms")
+    print(f"python -c 'import numpy'       {numpy_s * 1e3:7.1f} ms")
+    print(f"  ratio                        {help_s / numpy_s:5.2f}")
+    print(f"pandapen trace (with plots)    {trace_s * 1e3:7.1f} ms")
+    print(f"import pinocchio, pyplot       {imports_s * 1e3:7.1f} ms")
+    print(f"  ratio                        {trace_s / imports_s:5.2f}")
+
+
+if __name__ == "__main__":
+    main()
