@@ -1,0 +1,69 @@
+"""The wheel carries the library, the CLI and the URDF, and finds the URDF once installed."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> None:
+    wheels = tmp_path / "wheels"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--quiet",
+            "--no-deps",
+            "-w",
+            str(wheels),
+            str(ROOT),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    (wheel,) = wheels.glob("pandapen-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    assert "pandapen_urdf/panda_pen.urdf" in names
+    assert "pandapen/__init__.py" in names
+    assert "pandapen_cli/main.py" in names
+
+    target = tmp_path / "site"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--target",
+            str(target),
+            str(wheel),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    probe = (
+        "import pandapen, pandapen_urdf\n"
+        "assert pandapen.__file__.startswith(%r), pandapen.__file__\n"
+        "model = pandapen.load_model()\n"
+        "print(model.pen_tip_pose(model.seed_start())[0][2])\n" % str(target)
+    )
+    env = {**os.environ, "PYTHONPATH": str(target)}
+    done = subprocess.run(
+        [sys.executable, "-c", probe],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    assert abs(float(done.stdout) - 0.8195) < 1e-12
