@@ -52,9 +52,9 @@ def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> 
     )
     probe = (
         "import pandapen, pandapen_urdf\n"
-        "assert pandapen.__file__.startswith(%r), pandapen.__file__\n"
+        f"assert pandapen.__file__.startswith({str(target)!r}), pandapen.__file__\n"
         "model = pandapen.load_model()\n"
-        "print(model.pen_tip_pose(model.seed_start())[0][2])\n" % str(target)
+        "print(model.pen_tip_pose(model.seed_start())[0][2])\n"
     )
     env = {**os.environ, "PYTHONPATH": str(target)}
     done = subprocess.run(
