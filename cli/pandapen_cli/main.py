@@ -88,6 +88,15 @@ def _circle_options(default_period_s: float) -> Callable[[F], F]:
                 help="Integration steps N (N + 1 samples, dt = period / N).",
             ),
             click.option(
+                "--model",
+                "geometry",
+                type=click.Choice(["urdf", "seed-dh"]),
+                default="urdf",
+                show_default=True,
+                help="Arm geometry: the real Panda's URDF, or the seed's rounded D-H table "
+                "(massless; its joint angles in the seed's convention).",
+            ),
+            click.option(
                 "--open-loop",
                 is_flag=True,
                 help="Integrate q' = J^-1 x' without pose feedback, as the seed does.",

@@ -44,12 +44,17 @@ def _fmt(values: Any, digits: int = 4) -> str:
 
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:
     """Load the model, trace the circle, check motion limits; the common part of both jobs."""
-    model = pp.load_model(pen_length_m=options["pen_length"], pen_mass_kg=options["pen_mass"])
+    model = pp.load_model(
+        pen_length_m=options["pen_length"],
+        pen_mass_kg=options["pen_mass"],
+        geometry=options["geometry"],
+    )
     spec = pp.CircleSpec(options["radius"], options["period"], options["steps"])
     trace = pp.trace_circle(model, spec, closed_loop=not options["open_loop"])
     motion = pp.check_motion_limits(model, trace)
     path = trace.path
     payload: dict[str, Any] = {
+        "model": model.geometry,
         "start": _vector(path.start_in_world),
         "center": _vector(path.center_in_world),
         "radius": spec.radius_m,
@@ -72,7 +77,8 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     }
     mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
     summary = [
-        f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}",
+        f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}, "
+        f"{model.geometry} model",
         f"  start S  = {_fmt(path.start_in_world)} m, centre = {_fmt(path.center_in_world)} m",
         f"  max error: position {trace.max_position_error_m:.3g} m, "
         f"orientation {trace.max_orientation_error_rad:.3g} rad "

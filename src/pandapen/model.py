@@ -14,6 +14,7 @@ from pandapen.errors import InvalidParameterError
 
 __all__ = [
     "DEFAULT_PEN_LENGTH_M",
+    "GEOMETRIES",
     "JOINT_NAMES",
     "PEN_FRAME",
     "SEED_START",
@@ -28,6 +29,9 @@ URDF_JOINT_NAMES: tuple[str, ...] = tuple(f"panda_joint{i}" for i in range(1, 8)
 
 SEED_START: tuple[float, ...] = (0.0, 0.0, 0.0, -math.pi / 2, 0.0, math.pi, 0.0)
 """The seed's q(0) = [0, 0, 0, pi/2, 0, pi, 0] written in the URDF's joint convention [rad]."""
+
+GEOMETRIES: tuple[str, ...] = ("urdf", "seed-dh")
+"""The arm geometries: the real arm's URDF, or the seed's rounded D-H table."""
 
 PEN_FRAME = "pen_tip"
 FLANGE_FRAME = "panda_link8"
@@ -44,6 +48,10 @@ class PenModel:
     seven-vectors ``q1 ... q7`` [rad], the locked entries at their locked values.
 
     Attributes:
+        geometry: ``"urdf"`` (the real arm) or ``"seed-dh"`` (the seed's D-H table, whose
+            joint angles follow the seed's convention).
+        start: The seed's start pose q(0) in this geometry's convention [rad].
+        has_inertia: Whether the links carry masses (the seed's D-H table gives none).
         full: Pinocchio model with the seven arm joints.
         reduced: Pinocchio model without the locked joints.
         pen_length_m: Pen length beyond the flange [m].
@@ -55,6 +63,9 @@ class PenModel:
         full_pen_frame_id: Id of the ``pen_tip`` frame in ``full``.
     """
 
+    geometry: str
+    start: tuple[float, ...]
+    has_inertia: bool
     full: Any
     reduced: Any
     pen_length_m: float
@@ -87,7 +98,7 @@ class PenModel:
 
     def seed_start(self) -> FloatArray:
         """The seed's start pose as a full configuration, locked joints at their values [rad]."""
-        q = np.array(SEED_START, dtype=np.float64)
+        q = np.array(self.start, dtype=np.float64)
         for name, value in self.locked_joints:
             q[JOINT_NAMES.index(name)] = value
         return q
@@ -159,8 +170,9 @@ def load_model(
     pen_length_m: float = DEFAULT_PEN_LENGTH_M,
     pen_mass_kg: float = 0.0,
     locked_joints: Mapping[str, float] | None = None,
+    geometry: str = "urdf",
 ) -> PenModel:
-    """Load the Panda-with-pen URDF into Pinocchio.
+    """Load the Panda with its pen into Pinocchio.
 
     Args:
         pen_length_m: Pen length from the flange (``panda_link8``) to the tip [m]; the
@@ -169,6 +181,8 @@ def load_model(
         locked_joints: Joints to lock and their values [rad], by name ``q1`` ... ``q7``.
             Defaults to ``{"q3": 0.0}``, the seed's choice, which leaves a square 6x6
             pen-tip Jacobian.
+        geometry: ``"urdf"`` (default): the real arm's URDF from example-robot-data.
+            ``"seed-dh"``: the seed's D-H table, massless, in the seed's joint convention.
 
     Returns:
         The loaded model.
@@ -178,17 +192,27 @@ def load_model(
     """
     import pinocchio as pin
 
+    from pandapen.seed_dh import SEED_DH_START, build_seed_dh_model
     from pandapen_urdf import urdf_path
 
+    if geometry not in GEOMETRIES:
+        raise InvalidParameterError("geometry", geometry, " or ".join(GEOMETRIES))
     length = positive_float("pen_length_m", pen_length_m)
     mass = nonnegative_float("pen_mass_kg", pen_mass_kg)
     locks = dict({"q3": 0.0} if locked_joints is None else locked_joints)
 
     full = pin.buildModelFromUrdf(str(urdf_path()))
-    _set_pen(pin, full, length, mass)
+    if geometry == "urdf":
+        _set_pen(pin, full, length, mass)
+        start, joint_names = SEED_START, URDF_JOINT_NAMES
+    else:
+        if mass > 0.0:
+            raise InvalidParameterError("pen_mass_kg", mass, "0 for seed-dh (it has no masses)")
+        full = build_seed_dh_model(pin, full, length)
+        start, joint_names = SEED_DH_START, tuple(f"dh_joint{i}" for i in range(1, 8))
 
     lock_ids: list[int] = []
-    reference = np.array(SEED_START, dtype=np.float64)
+    reference = np.array(start, dtype=np.float64)
     for name, value in sorted(locks.items()):
         if name not in JOINT_NAMES:
             raise InvalidParameterError("locked joint", name, f"one of {', '.join(JOINT_NAMES)}")
@@ -198,11 +222,14 @@ def load_model(
         if not (math.isfinite(number) and lower <= number <= upper):
             raise InvalidParameterError(f"{name} lock value", value, f"[{lower}, {upper}] rad")
         reference[index] = number
-        lock_ids.append(full.getJointId(URDF_JOINT_NAMES[index]))
+        lock_ids.append(full.getJointId(joint_names[index]))
     reduced = pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full.copy()
 
     free = tuple(i for i, name in enumerate(JOINT_NAMES) if name not in locks)
     return PenModel(
+        geometry=geometry,
+        start=tuple(float(v) for v in start),
+        has_inertia=geometry == "urdf",
         full=full,
         reduced=reduced,
         pen_length_m=length,

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._checks import FloatArray, finite_vector
+from pandapen.errors import InvalidParameterError
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.tracking import Trace
 
@@ -109,6 +110,9 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
 
     Returns:
         The torque profile, one row per trace sample.
+
+    Raises:
+        InvalidParameterError: If the model has no masses (``seed-dh``).
     """
     wrench = wrench or Wrench()
     tau, gravity, contact = _torques(model, trace.q_rad, wrench)
@@ -128,6 +132,11 @@ def _torques(
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Gravity and contact torques of the full model at each row of ``q_rad``."""
     import pinocchio as pin
+
+    if not model.has_inertia:
+        raise InvalidParameterError(
+            "model", model.geometry, "urdf for torques (the seed's D-H table gives no masses)"
+        )
 
     full, frame = model.full, model.full_pen_frame_id
     data = full.createData()
