@@ -21,7 +21,7 @@ from pandapen.errors import (
 )
 from pandapen.export import prepare_output_dir, torque_table, trace_table, write_csv
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
-from pandapen.model import JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
+from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
 from pandapen.path import CirclePath, CircleSpec, circle_path
 from pandapen.plots import plot_torques, plot_trace
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
@@ -30,6 +30,7 @@ from pandapen.tracking import Trace, trace_circle
 __version__ = "0.1.0"
 
 __all__ = [
+    "GEOMETRIES",
     "JOINT_NAMES",
     "PEN_FRAME",
     "SEED_START",
