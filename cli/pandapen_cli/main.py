@@ -13,7 +13,7 @@ from typing import Any, TypeVar
 
 import click
 
-from pandapen_cli.params import POSITIVE_FLOAT, POSITIVE_INT, VECTOR3, NonNegativeFloat
+from pandapen_cli.params import NONNEGATIVE_FLOAT, POSITIVE_FLOAT, POSITIVE_INT, VECTOR3
 
 __all__ = ["cli", "main"]
 
@@ -110,7 +110,7 @@ def _circle_options(default_period_s: float) -> Callable[[F], F]:
             ),
             click.option(
                 "--pen-mass",
-                type=NonNegativeFloat(),
+                type=NONNEGATIVE_FLOAT,
                 default=0.0,
                 show_default=True,
                 help="Pen mass [kg], a uniform rod on the flange axis.",

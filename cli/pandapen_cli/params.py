@@ -7,13 +7,17 @@ from typing import Any
 
 import click
 
-__all__ = ["POSITIVE_FLOAT", "POSITIVE_INT", "VECTOR3", "NonNegativeFloat", "PositiveFloat"]
+__all__ = ["NONNEGATIVE_FLOAT", "POSITIVE_FLOAT", "POSITIVE_INT", "VECTOR3", "FiniteFloat"]
 
 
-class PositiveFloat(click.ParamType[float]):
-    """A finite number > 0 (click's FLOAT accepts nan and inf)."""
+class FiniteFloat(click.ParamType[float]):
+    """A finite number > 0, or >= 0 (click's FLOAT accepts nan and inf)."""
 
     name = "number"
+
+    def __init__(self, allow_zero: bool = False) -> None:
+        self.allow_zero = allow_zero
+        self.valid = "a finite number >= 0" if allow_zero else "a finite number > 0"
 
     def convert(
         self, value: Any, param: click.Parameter | None, ctx: click.Context | None
@@ -23,26 +27,8 @@ class PositiveFloat(click.ParamType[float]):
             number = float(value)
         except (TypeError, ValueError):
             self.fail(f"{value!r} is not a number", param, ctx)
-        if not math.isfinite(number) or number <= 0.0:
-            self.fail(f"{value!r} is not a finite number > 0", param, ctx)
-        return number
-
-
-class NonNegativeFloat(click.ParamType[float]):
-    """A finite number >= 0."""
-
-    name = "number"
-
-    def convert(
-        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
-    ) -> float:
-        """Parse ``value`` or fail with a message naming the option."""
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            self.fail(f"{value!r} is not a number", param, ctx)
-        if not math.isfinite(number) or number < 0.0:
-            self.fail(f"{value!r} is not a finite number >= 0", param, ctx)
+        if not math.isfinite(number) or number < 0.0 or (number == 0.0 and not self.allow_zero):
+            self.fail(f"{value!r} is not {self.valid}", param, ctx)
         return number
 
 
@@ -85,6 +71,7 @@ class Vector3(click.ParamType[tuple[float, float, float]]):
         return numbers[0], numbers[1], numbers[2]
 
 
-POSITIVE_FLOAT = PositiveFloat()
+POSITIVE_FLOAT = FiniteFloat()
+NONNEGATIVE_FLOAT = FiniteFloat(allow_zero=True)
 POSITIVE_INT = PositiveInt()
 VECTOR3 = Vector3()
