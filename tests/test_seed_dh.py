@@ -126,3 +126,10 @@ def test_cli_model_option_selects_the_seed_geometry(tmp_path: Path) -> None:
     refused = CliRunner().invoke(cli, ["torques", "--model", "seed-dh", "--out", str(tmp_path)])
     assert refused.exit_code == 2
     assert "no masses" in refused.stderr
+
+
+def test_cli_model_choices_are_the_library_geometries() -> None:
+    # The CLI spells the choices out so that --help need not import the library.
+    trace_command = cli.commands["trace"]
+    option = next(p for p in trace_command.params if p.name == "geometry")
+    assert tuple(option.type.choices) == pp.GEOMETRIES  # type: ignore[attr-defined]

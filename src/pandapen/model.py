@@ -192,7 +192,7 @@ def load_model(
     """
     import pinocchio as pin
 
-    from pandapen.seed_dh import SEED_DH_START, build_seed_dh_model
+    from pandapen.seed_dh import SEED_DH_JOINT_NAMES, SEED_DH_START, build_seed_dh_model
     from pandapen_urdf import urdf_path
 
     if geometry not in GEOMETRIES:
@@ -209,7 +209,7 @@ def load_model(
         if mass > 0.0:
             raise InvalidParameterError("pen_mass_kg", mass, "0 for seed-dh (it has no masses)")
         full = build_seed_dh_model(pin, full, length)
-        start, joint_names = SEED_DH_START, tuple(f"dh_joint{i}" for i in range(1, 8))
+        start, joint_names = SEED_DH_START, SEED_DH_JOINT_NAMES
 
     lock_ids: list[int] = []
     reference = np.array(start, dtype=np.float64)

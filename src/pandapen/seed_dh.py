@@ -16,6 +16,7 @@ import numpy as np
 __all__ = [
     "SEED_DH_ALPHA_RAD",
     "SEED_DH_A_M",
+    "SEED_DH_JOINT_NAMES",
     "SEED_DH_START",
     "URDF_TO_SEED_SIGNS",
     "build_seed_dh_model",
@@ -42,6 +43,9 @@ def seed_dh_d(pen_length_m: float = 0.1) -> tuple[float, ...]:
 
 SEED_DH_START = (0.0, 0.0, 0.0, math.pi / 2, 0.0, math.pi, 0.0)
 """The seed's q(0) in its own D-H convention [rad]."""
+
+SEED_DH_JOINT_NAMES = tuple(f"dh_joint{i}" for i in range(1, 8))
+"""Pinocchio joint names of the D-H model, for q1 ... q7."""
 
 URDF_TO_SEED_SIGNS = (1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0)
 """q_seed = sign * q_urdf: joints 2, 4 and 7 turn the other way in the seed's table."""
@@ -72,7 +76,7 @@ def build_seed_dh_model(pin: Any, urdf_model: Any, pen_length_m: float) -> Any:
     parent, frame = 0, 0
     for i in range(7):
         placement = pin.SE3.Identity() if i == 0 else _constant(pin, i - 1, d)
-        parent = model.addJoint(parent, pin.JointModelRZ(), placement, f"dh_joint{i + 1}")
+        parent = model.addJoint(parent, pin.JointModelRZ(), placement, SEED_DH_JOINT_NAMES[i])
         frame = model.addJointFrame(parent, frame)
         model.appendBodyToJoint(parent, pin.Inertia.Zero(), pin.SE3.Identity())
     tip = pin.Frame("pen_tip", parent, frame, _constant(pin, 6, d), pin.FrameType.OP_FRAME)
