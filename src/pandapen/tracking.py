@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -37,7 +38,8 @@ class Trace:
         pen_tip_in_world: Pen-tip position reached, shape (N + 1, 3) [m].
         position_error_m: Distance from the desired position, shape (N + 1,) [m].
         orientation_error_rad: Angle from the start orientation, shape (N + 1,) [rad].
-        singular_values: Singular values of the 6x6 Jacobian, largest first, (N + 1, 6).
+        jacobian: The 6x6 pen-tip Jacobian at each sample, world axes at the tip
+            (``LOCAL_WORLD_ALIGNED``; rows vx, vy, vz, wx, wy, wz), (N + 1, 6, 6).
     """
 
     path: CirclePath
@@ -49,7 +51,12 @@ class Trace:
     pen_tip_in_world: FloatArray
     position_error_m: FloatArray
     orientation_error_rad: FloatArray
-    singular_values: FloatArray
+    jacobian: FloatArray
+
+    @cached_property
+    def singular_values(self) -> FloatArray:
+        """Singular values of the Jacobian at each sample, largest first, (N + 1, 6)."""
+        return _singular_values(self.jacobian)
 
     @property
     def t_s(self) -> FloatArray:
@@ -115,6 +122,7 @@ def trace_circle(
         SingularityError: If the Jacobian becomes near-singular along the path.
         TrackingError: If the pen leaves the path by more than ``max_position_error_m``.
     """
+    import eigenpy
     import pinocchio as pin
 
     spec = CircleSpec() if spec is None else spec
@@ -141,62 +149,51 @@ def trace_circle(
     x_des, v_des = path.position_in_world, path.velocity_in_world
     step_des = np.zeros((n + 1, 6))
     step_des[:-1, :3] = np.diff(x_des, axis=0) if closed_loop else v_des[:-1] * dt
-    feedforward = np.zeros(6)
+    step_des[-1, :3] = v_des[-1] * dt  # the rate at t = T, as a step (not taken)
     q_out = np.empty((n + 1, 6))
     dq_out = np.empty((n + 1, 6))
     tip = np.empty((n + 1, 3))
     error = np.empty((n + 1, 6))
     jacobian = np.empty((n + 1, 6, 6))
+    # Eigen's partial-pivoting LU (eigenpy, Pinocchio's own binding) solves a 6x6 system
+    # in about a third of numpy.linalg.solve's time, most of which is Python overhead.
+    lu = eigenpy.PartialPivLU(6)
 
     compensation = np.zeros(6)
     if closed_loop:
         # Warm start: the residual of a trial first step, so sample 1 is on the path too.
-        jac0 = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
-        q_trial = q + np.linalg.solve(jac0, step_des[0])
-        pin.framesForwardKinematics(reduced, data, q_trial)
+        lu.compute(pin.computeFrameJacobian(reduced, data, q, frame, world_aligned))
+        pin.framesForwardKinematics(reduced, data, q + lu.solve(step_des[0]))
         reached = data.oMf[frame]
         compensation[:3] = x_des[1] - reached.translation
         compensation[3:] = pin.log3(rotation_start @ reached.rotation.T)
 
-    solve, log3 = np.linalg.solve, pin.log3
-    jacobian_of, placement_of = pin.computeFrameJacobian, pin.updateFramePlacement
-    k = 0
-    with np.errstate(all="ignore"):
-        try:
-            while True:
-                # Measure sample k: Jacobian, pen-tip pose and its error.
-                jac = jacobian_of(reduced, data, q, frame, world_aligned)
-                placement = placement_of(reduced, data, frame)
-                e = error[k]
-                position = placement.translation
-                tip[k] = position
-                e[:3] = x_des[k] - position
-                e[3:] = log3(rotation_start @ placement.rotation.T)
-                jacobian[k] = jac
-                q_out[k] = q
-                if k == n:
-                    feedforward[:3] = v_des[k]
-                    dq_out[k] = solve(jac, feedforward) * dt  # the rate at t = T, as a step
-                    break
-                # Step k -> k + 1.
-                if closed_loop:
-                    compensation += e
-                    dq = solve(jac, step_des[k] + e + compensation)
-                else:
-                    dq = solve(jac, step_des[k])
-                dq_out[k] = dq
-                q = q + dq
-                k += 1
-        except np.linalg.LinAlgError:
-            error_m = float(np.linalg.norm(error[k, :3]))
-            raise SingularityError(
-                float(path.t_s[k]), k, error_m, 0.0, np.inf, max_condition
-            ) from None
+    log3, jacobian_of, placement_of = pin.log3, pin.computeFrameJacobian, pin.updateFramePlacement
+    factor, solve = lu.compute, lu.solve
+    for k in range(n + 1):
+        # Measure sample k: the Jacobian, the pen-tip pose and its error.
+        jac = jacobian_of(reduced, data, q, frame, world_aligned)
+        placement = placement_of(reduced, data, frame)
+        jacobian[k] = jac
+        q_out[k] = q
+        position = placement.translation
+        tip[k] = position
+        e = error[k]
+        e[:3] = x_des[k] - position
+        e[3:] = log3(rotation_start.dot(placement.rotation.T))
+        # Step k -> k + 1 (at k = N, the rate at t = T as a step, not taken).
+        factor(jac)
+        if closed_loop and k < n:
+            compensation += e
+            dq = solve(step_des[k] + e + compensation)
+        else:
+            dq = solve(step_des[k])
+        dq_out[k] = dq
+        q = q + dq
 
-    singular_values = np.asarray(np.linalg.svd(jacobian, compute_uv=False), dtype=np.float64)
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    _check_tracking(path, closed_loop, singular_values, position_error, tolerance, max_condition)
+    _check_tracking(path, closed_loop, jacobian, position_error, tolerance, max_condition)
 
     q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
     q_rad[:, list(model.free_indices)] = q_out
@@ -212,8 +209,24 @@ def trace_circle(
         pen_tip_in_world=tip,
         position_error_m=position_error,
         orientation_error_rad=orientation_error,
-        singular_values=singular_values,
+        jacobian=jacobian,
     )
+
+
+def _singular_values(jacobian: FloatArray) -> FloatArray:
+    """Singular values of a stack of square matrices, largest first.
+
+    From the eigenvalues of J^T J (batched ``eigvalsh``, 40% cheaper than a batched SVD):
+    the relative error of the smallest is about eps * cond^2, below 1e-9 for every
+    condition number a trace accepts.
+    """
+    finite = np.isfinite(jacobian).all(axis=(1, 2))
+    gram = np.matmul(jacobian.transpose(0, 2, 1), jacobian)
+    gram[~finite] = 0.0
+    eigenvalues = np.linalg.eigvalsh(gram)[:, ::-1]
+    sigma = np.sqrt(np.clip(eigenvalues, 0.0, None))
+    sigma[~finite] = np.nan  # a trace gone non-finite past a singularity
+    return np.asarray(sigma, dtype=np.float64)
 
 
 def _check_reach(model: PenModel, path: CirclePath) -> None:
@@ -244,29 +257,47 @@ def _check_reach(model: PenModel, path: CirclePath) -> None:
 def _check_tracking(
     path: CirclePath,
     closed_loop: bool,
-    singular_values: FloatArray,
+    jacobian: FloatArray,
     position_error: FloatArray,
     tolerance: float,
     max_condition: float,
 ) -> None:
-    """Raise at the first sample where the Jacobian is near-singular or the pen is off."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        condition = singular_values[:, 0] / singular_values[:, -1]
-    singular = ~(condition <= max_condition)
-    off_path = ~(position_error <= tolerance)
-    bad = np.flatnonzero(singular | off_path)
-    if bad.size == 0:
+    """Raise at the first sample where the Jacobian is near-singular or the pen is off.
+
+    The condition number is bounded first by ||J||_F ||J^-1||_F (at least cond(J), at
+    most 6 cond(J)), from one batched inverse; only the samples that this bound does not
+    clear get an exact SVD.
+    """
+    with np.errstate(all="ignore"):
+        try:
+            inverse = np.linalg.inv(jacobian)
+        except np.linalg.LinAlgError:  # an exactly singular sample: bound every one exactly
+            inverse = np.full_like(jacobian, np.inf)
+        bound = np.linalg.norm(jacobian, axis=(1, 2)) * np.linalg.norm(inverse, axis=(1, 2))
+    off_path = np.flatnonzero(~(position_error <= tolerance))
+    first_off = int(off_path[0]) if off_path.size else len(position_error)
+    for k in np.flatnonzero(~(bound <= max_condition)):
+        if k >= first_off:
+            break
+        sigma = _singular_values(jacobian[k : k + 1])[0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            condition = float(sigma[0] / sigma[-1])
+        if not condition <= max_condition:
+            error = float(position_error[k])
+            raise SingularityError(
+                float(path.t_s[k]), int(k), error, float(sigma[-1]), condition, max_condition
+            )
+    if first_off == len(position_error):
         return
-    k = int(bad[0])
+    k = first_off
     time_s, error = float(path.t_s[k]), float(position_error[k])
-    if singular[k]:
-        raise SingularityError(
-            time_s, k, error, float(singular_values[k, -1]), float(condition[k]), max_condition
-        )
+    sigma = _singular_values(jacobian[k : k + 1])[0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        condition = float(sigma[0] / sigma[-1])
     if closed_loop:
         reason = (
             f"the pen is {error:.3g} m off the circle (more than {tolerance:.3g} m) where the "
-            f"Jacobian's condition number is {condition[k]:.3g}: the circle runs into a "
+            f"Jacobian's condition number is {condition:.3g}: the circle runs into a "
             "singular configuration (too large, or out of reach from this start)"
         )
     else:
