@@ -6,8 +6,10 @@ stays fast and no global backend is touched.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import wraps
 from pathlib import Path
-from typing import Any
+from typing import Any, ParamSpec, TypeVar
 
 import numpy as np
 
@@ -19,12 +21,33 @@ from pandapen.tracking import Trace
 
 __all__ = ["plot_torques", "plot_trace"]
 
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
 _DESIRED = {"color": "0.55", "linestyle": "--", "linewidth": 1.2}
 _LIMIT = {"color": "tab:red", "linestyle": "--", "linewidth": 1.0}
 # Fixed margins: constrained layout would double the drawing time.
 _SPACING = {"left": 0.05, "right": 0.985, "bottom": 0.07, "top": 0.9, "wspace": 0.28, "hspace": 0.5}
 
+# Titles at a fixed height: placing them automatically above the tick labels measures
+# every tick label of every panel and takes about a third of the drawing time.
+_STYLE = {"axes.titley": 1.0, "axes.titlepad": 5.0}
 
+
+def _styled(function: Callable[_P, _R]) -> Callable[_P, _R]:
+    """Run a plotting function under the figures' style settings."""
+
+    @wraps(function)
+    def styled(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        import matplotlib
+
+        with matplotlib.rc_context(_STYLE):
+            return function(*args, **kwargs)
+
+    return styled
+
+
+@_styled
 def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     """Draw the circle (3-D and the board's y-z view), errors and joint angles to a PNG.
 
@@ -46,18 +69,18 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     )
 
     ax3d = figure.add_subplot(grid[0, 0], projection="3d")
-    ax3d.plot(*desired.T, label="desired", **_DESIRED)
-    ax3d.plot(*tip.T, color="tab:blue", linewidth=1.5, label="pen tip")
-    ax3d.scatter(*trace.path.start_in_world, color="k", s=12, label="start S")
+    ax3d.plot(*desired.T, **_DESIRED)
+    ax3d.plot(*tip.T, color="tab:blue", linewidth=1.5)
+    ax3d.scatter(*trace.path.start_in_world, color="k", s=12)
     ax3d.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="3-D (world frame)")
     ax3d.set_box_aspect((1.0, 1.0, 1.0))
     _equal_3d(ax3d, np.vstack([desired, tip]))
-    ax3d.legend(loc="upper left", fontsize="small")
 
     board = figure.add_subplot(grid[0, 1])
     board.plot(desired[:, 1], desired[:, 2], label="desired", **_DESIRED)
     board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=1.5, label="pen tip")
     board.plot(*trace.path.center_in_world[1:], "k+", label="centre")
+    board.plot(*trace.path.start_in_world[1:], "k.", label="start S")
     board.set(
         xlabel="y [m]",
         ylabel="z [m]",
@@ -100,6 +123,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     return _save(figure, path)
 
 
+@_styled
 def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> Path:
     """Draw each joint's quasi-static torque against time, with its effort limits, to a PNG.
 
