@@ -29,10 +29,6 @@ _LIMIT = {"color": "tab:red", "linestyle": "--", "linewidth": 1.0}
 # Fixed margins: constrained layout would double the drawing time.
 _SPACING = {"left": 0.05, "right": 0.985, "bottom": 0.07, "top": 0.9, "wspace": 0.28, "hspace": 0.5}
 
-# Titles at a fixed height: placing them automatically above the tick labels measures
-# every tick label of every panel and takes about a third of the drawing time.
-_STYLE = {"axes.titley": 1.0, "axes.titlepad": 5.0}
-
 
 def _styled(function: Callable[_P, _R]) -> Callable[_P, _R]:
     """Run a plotting function under the figures' style settings."""
@@ -41,7 +37,9 @@ def _styled(function: Callable[_P, _R]) -> Callable[_P, _R]:
     def styled(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         import matplotlib
 
-        with matplotlib.rc_context(_STYLE):
+        # Titles at a fixed height: placing them automatically above the tick labels
+        # measures every tick label of every panel, a sixth of the drawing time.
+        with matplotlib.rc_context({"axes.titley": 1.0, "axes.titlepad": 5.0}):
             return function(*args, **kwargs)
 
     return styled

@@ -276,7 +276,7 @@ def _check_tracking(
         bound = np.linalg.norm(jacobian, axis=(1, 2)) * np.linalg.norm(inverse, axis=(1, 2))
     off_path = np.flatnonzero(~(position_error <= tolerance))
     first_off = int(off_path[0]) if off_path.size else len(position_error)
-    for k in np.flatnonzero(~(bound <= max_condition)):
+    for k in map(int, np.flatnonzero(~(bound <= max_condition))):
         if k >= first_off:
             break
         sigma = _singular_values(jacobian[k : k + 1])[0]
@@ -285,7 +285,7 @@ def _check_tracking(
         if not condition <= max_condition:
             error = float(position_error[k])
             raise SingularityError(
-                float(path.t_s[k]), int(k), error, float(sigma[-1]), condition, max_condition
+                float(path.t_s[k]), k, error, float(sigma[-1]), condition, max_condition
             )
     if first_off == len(position_error):
         return
