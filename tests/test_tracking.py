@@ -109,3 +109,29 @@ def test_start_can_be_given_and_is_checked(model: pp.PenModel) -> None:
     np.testing.assert_allclose(trace.path.start_in_world, model.pen_tip_pose(q)[0])
     with pytest.raises(pp.InvalidParameterError):
         pp.trace_circle(model, q_start=[0.0] * 6)
+
+
+def test_stored_jacobians_and_singular_values_match_the_model(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    for k in (0, 400, 1000):
+        jacobian = model.pen_tip_jacobian(seed_trace.q_rad[k])
+        np.testing.assert_allclose(seed_trace.jacobian[k], jacobian, atol=1e-12)
+        np.testing.assert_allclose(
+            seed_trace.singular_values[k], np.linalg.svd(jacobian, compute_uv=False), rtol=1e-9
+        )
+
+
+def test_a_bound_just_above_the_peak_condition_number_is_accepted(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    # The cheap Frobenius screen exceeds 39 along this path: the exact check must decide.
+    peak = float(seed_trace.condition_number.max())
+    frobenius = np.linalg.norm(seed_trace.jacobian, axis=(1, 2)) * np.linalg.norm(
+        np.linalg.inv(seed_trace.jacobian), axis=(1, 2)
+    )
+    assert frobenius.max() > peak * 1.01
+    trace = pp.trace_circle(model, pp.CircleSpec(), max_condition_number=peak * 1.0001)
+    assert trace.condition_number.max() == pytest.approx(peak, rel=1e-9)
+    with pytest.raises(pp.SingularityError):
+        pp.trace_circle(model, pp.CircleSpec(), max_condition_number=peak * 0.9999)
