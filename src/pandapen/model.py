@@ -171,6 +171,7 @@ def load_model(
     pen_mass_kg: float = 0.0,
     locked_joints: Mapping[str, float] | None = None,
     geometry: str = "urdf",
+    dh_offset_m: float | None = None,
 ) -> PenModel:
     """Load the Panda with its pen into Pinocchio.
 
@@ -183,6 +184,8 @@ def load_model(
             pen-tip Jacobian.
         geometry: ``"urdf"`` (default): the real arm's URDF from example-robot-data.
             ``"seed-dh"``: the seed's D-H table, massless, in the seed's joint convention.
+        dh_offset_m: For ``"seed-dh"`` only, the table's a3 [m]: the seed's rounded
+            0.088 m by default; the Panda's 0.0825 m reproduces the URDF's geometry.
 
     Returns:
         The loaded model.
@@ -192,7 +195,12 @@ def load_model(
     """
     import pinocchio as pin
 
-    from pandapen.seed_dh import SEED_DH_JOINT_NAMES, SEED_DH_START, build_seed_dh_model
+    from pandapen.seed_dh import (
+        SEED_DH_JOINT_NAMES,
+        SEED_DH_OFFSET_M,
+        SEED_DH_START,
+        build_seed_dh_model,
+    )
     from pandapen_urdf import urdf_path
 
     if geometry not in GEOMETRIES:
@@ -201,6 +209,10 @@ def load_model(
     mass = nonnegative_float("pen_mass_kg", pen_mass_kg)
     locks = dict({"q3": 0.0} if locked_joints is None else locked_joints)
 
+    if geometry == "urdf" and dh_offset_m is not None:
+        raise InvalidParameterError("dh_offset_m", dh_offset_m, "None for the urdf geometry")
+    offset = positive_float("dh_offset_m", SEED_DH_OFFSET_M if dh_offset_m is None else dh_offset_m)
+
     full = pin.buildModelFromUrdf(str(urdf_path()))
     if geometry == "urdf":
         _set_pen(pin, full, length, mass)
@@ -208,7 +220,7 @@ def load_model(
     else:
         if mass > 0.0:
             raise InvalidParameterError("pen_mass_kg", mass, "0 for seed-dh (it has no masses)")
-        full = build_seed_dh_model(pin, full, length)
+        full = build_seed_dh_model(pin, full, length, offset)
         start, joint_names = SEED_DH_START, SEED_DH_JOINT_NAMES
 
     lock_ids: list[int] = []

@@ -1,0 +1,10 @@
+"""Figures for reports: the circle drawn, joint angles and torques against their limits.
+
+matplotlib is imported inside the functions, without pyplot, so importing pandapen
+stays fast and no global backend is touched. Every figure is written atomically.
+"""
+
+from pandapen.plots.torques import plot_torques
+from pandapen.plots.trace import plot_trace
+
+__all__ = ["plot_torques", "plot_trace"]

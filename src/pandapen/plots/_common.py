@@ -1,0 +1,79 @@
+"""What every figure shares: a pyplot-free figure, the style, limit bands, atomic saving."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import wraps
+from pathlib import Path
+from typing import Any, ParamSpec, TypeVar
+
+import numpy as np
+
+from pandapen._checks import FloatArray
+from pandapen.export import atomic_path
+
+__all__ = ["DESIRED", "LIMIT", "SPACING", "equal_3d", "new_figure", "save", "styled", "with_limits"]
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+DESIRED = {"color": "0.55", "linestyle": "--", "linewidth": 1.2}
+LIMIT = {"color": "tab:red", "linestyle": "--", "linewidth": 1.0}
+# Fixed margins: constrained layout would double the drawing time.
+SPACING = {"left": 0.05, "right": 0.985, "bottom": 0.07, "top": 0.9, "wspace": 0.28, "hspace": 0.5}
+
+
+def styled(function: Callable[_P, _R]) -> Callable[_P, _R]:
+    """Run a plotting function under the figures' style settings."""
+
+    @wraps(function)
+    def styled(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        import matplotlib
+
+        # Titles at a fixed height: placing them automatically above the tick labels
+        # measures every tick label of every panel, a sixth of the drawing time.
+        with matplotlib.rc_context({"axes.titley": 1.0, "axes.titlepad": 5.0}):
+            return function(*args, **kwargs)
+
+    return styled
+
+
+def new_figure(width: float, height: float) -> Any:
+    """A pyplot-free figure (no global backend state)."""
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(width, height))
+
+
+def with_limits(
+    ax: Any, t: FloatArray, values: FloatArray, lower: float, upper: float, color: str
+) -> None:
+    """Plot ``values`` with dashed limit lines and shade what lies outside them."""
+    ax.plot(t, values, color=color, linewidth=1.5)
+    low = min(lower, float(values.min()))
+    high = max(upper, float(values.max()))
+    margin = 0.05 * (high - low or 1.0)
+    ax.axhline(lower, **LIMIT)
+    ax.axhline(upper, **LIMIT)
+    ax.axhspan(low - margin, lower, color="tab:red", alpha=0.12)
+    ax.axhspan(upper, high + margin, color="tab:red", alpha=0.12)
+    ax.set_ylim(low - margin, high + margin)
+    ax.set_xlim(float(t[0]), float(t[-1]))
+    ax.grid(True, alpha=0.3)
+
+
+def equal_3d(ax: Any, points: FloatArray) -> None:
+    """Give a 3-D axes equal scales around ``points``."""
+    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+    half = 0.5 * float(np.ptp(points, axis=0).max()) or 0.05
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+
+
+def save(figure: Any, path: Path | str) -> Path:
+    """Save ``figure`` as a PNG, atomically."""
+    target = Path(path)
+    with atomic_path(target) as temporary:
+        figure.savefig(temporary, format="png", dpi=110)
+    return target

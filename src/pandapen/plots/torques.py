@@ -1,0 +1,62 @@
+"""The torque figure: each joint's quasi-static torque, its gravity and contact parts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pandapen.model import PenModel
+from pandapen.plots._common import LIMIT, SPACING, new_figure, save, styled, with_limits
+from pandapen.statics import TorqueProfile
+
+__all__ = ["plot_torques"]
+
+
+@styled
+def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> Path:
+    """Draw each joint's quasi-static torque against time, with its effort limits, to a PNG.
+
+    Args:
+        model: The model the torques were computed with (for the effort limits).
+        profile: The torque profile.
+        path: Destination PNG file, written atomically.
+
+    Returns:
+        The path written.
+    """
+    figure = new_figure(15.0, 7.0)
+    grid = figure.add_gridspec(2, 4, **SPACING)
+    force = ", ".join(f"{v:g}" for v in profile.wrench.force_in_world_N)
+    moment = ", ".join(f"{v:g}" for v in profile.wrench.moment_in_world_Nm)
+    figure.suptitle(
+        f"Quasi-static joint torques tau = g(q) - J^T F, F = [{force}] N, M = [{moment}] Nm"
+    )
+    effort = model.effort_limits_Nm
+    for j, name in enumerate(profile.joint_names):
+        ax = figure.add_subplot(grid[j // 4, j % 4])
+        ax.plot(profile.t_s, profile.gravity_Nm[:, j], color="tab:green", linewidth=1.0)
+        ax.plot(profile.t_s, profile.contact_Nm[:, j], color="tab:orange", linewidth=1.0)
+        tau = profile.tau_Nm[:, j]
+        used = float(np.abs(tau).max()) / effort[j]
+        if used >= 0.5:  # near the limits: show them; far below, they would flatten the curve
+            with_limits(ax, profile.t_s, tau, -effort[j], effort[j], "tab:blue")
+        else:
+            ax.plot(profile.t_s, tau, color="tab:blue", linewidth=1.5)
+            ax.set_xlim(float(profile.t_s[0]), float(profile.t_s[-1]))
+            ax.grid(True, alpha=0.3)
+        ax.set_title(
+            f"tau{name[1:]} [Nm], peak {used:.0%} of the {effort[j]:g} Nm limit",
+            fontsize="medium",
+            color="tab:red" if used > 1.0 else "black",
+        )
+        if j >= 3:
+            ax.set_xlabel("t [s]")
+    legend = figure.add_subplot(grid[1, 3])
+    legend.axis("off")
+    legend.plot([], [], color="tab:blue", label="tau (total)")
+    legend.plot([], [], color="tab:green", label="gravity g(q)")
+    legend.plot([], [], color="tab:orange", label="contact -J^T F")
+    legend.plot([], [], label="effort limits (shown from 50% use)", **LIMIT)
+    legend.legend(loc="center")
+    return save(figure, path)

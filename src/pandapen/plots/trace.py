@@ -1,0 +1,98 @@
+"""The trace figure: the circle drawn, tracking error, Jacobian condition, joint angles."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pandapen.model import PenModel
+from pandapen.plots._common import (
+    DESIRED,
+    LIMIT,
+    SPACING,
+    equal_3d,
+    new_figure,
+    save,
+    styled,
+    with_limits,
+)
+from pandapen.tracking import Trace
+
+__all__ = ["plot_trace"]
+
+
+@styled
+def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
+    """Draw the circle (3-D and the board's y-z view), errors and joint angles to a PNG.
+
+    Args:
+        model: The model the trace was made with (for the joint limits).
+        trace: The traced circle.
+        path: Destination PNG file, written atomically.
+
+    Returns:
+        The path written.
+    """
+    figure = new_figure(15.0, 9.5)
+    grid = figure.add_gridspec(3, 4, height_ratios=[1.5, 1.0, 1.0], **SPACING)
+    tip, desired = trace.pen_tip_in_world, trace.path.position_in_world
+    mode = "closed loop" if trace.closed_loop else "open loop (seed)"
+    spec = trace.path.spec
+    figure.suptitle(
+        f"Pen-tip circle r = {spec.radius_m:g} m in {spec.period_s:g} s, {spec.steps} steps, {mode}"
+    )
+
+    ax3d = figure.add_subplot(grid[0, 0], projection="3d")
+    ax3d.plot(*desired.T, **DESIRED)
+    ax3d.plot(*tip.T, color="tab:blue", linewidth=1.5)
+    ax3d.scatter(*trace.path.start_in_world, color="k", s=12)
+    ax3d.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="3-D (world frame)")
+    ax3d.set_box_aspect((1.0, 1.0, 1.0))
+    equal_3d(ax3d, np.vstack([desired, tip]))
+
+    board = figure.add_subplot(grid[0, 1])
+    board.plot(desired[:, 1], desired[:, 2], label="desired", **DESIRED)
+    board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=1.5, label="pen tip")
+    board.plot(*trace.path.center_in_world[1:], "k+", label="centre")
+    board.plot(*trace.path.start_in_world[1:], "k.", label="start S")
+    board.set(
+        xlabel="y [m]",
+        ylabel="z [m]",
+        aspect="equal",
+        title=f"Board plane x = {trace.path.start_in_world[0]:.4f} m",
+    )
+    board.legend(fontsize="small")
+
+    errors = figure.add_subplot(grid[0, 2])
+    floor = 1e-16
+    # Sample 0 is the start itself (zero error): plot from sample 1.
+    t = trace.t_s[1:]
+    errors.semilogy(t, np.maximum(trace.position_error_m[1:], floor), label="position [m]")
+    errors.semilogy(
+        t, np.maximum(trace.orientation_error_rad[1:], floor), label="orientation [rad]"
+    )
+    errors.set(xlabel="t [s]", title="Tracking error")
+    errors.legend(fontsize="small")
+    errors.grid(True, which="major", alpha=0.3)
+
+    condition = figure.add_subplot(grid[0, 3])
+    condition.plot(trace.t_s, trace.condition_number, color="tab:purple")
+    condition.set(xlabel="t [s]", title="Jacobian condition number")
+    condition.grid(True, alpha=0.3)
+
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    for j, name in enumerate(trace.joint_names):
+        ax = figure.add_subplot(grid[1 + j // 4, j % 4])
+        with_limits(ax, trace.t_s, trace.q_rad[:, j], lower[j], upper[j], "tab:blue")
+        locked = j not in trace.free_indices
+        ax.set_title(f"{name} [rad]" + (" (locked)" if locked else ""), fontsize="medium")
+        if j // 4 == 1 or j == 3:
+            ax.set_xlabel("t [s]")
+    legend = figure.add_subplot(grid[2, 3])
+    legend.axis("off")
+    legend.plot([], [], color="tab:blue", label="joint angle")
+    legend.plot([], [], label="position limits", **LIMIT)
+    legend.fill_between([], [], [], color="tab:red", alpha=0.12, label="outside the limits")
+    legend.legend(loc="center")
+    return save(figure, path)
