@@ -11,6 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from conftest import random_configuration
 from pandapen_cli.main import cli
 
 # The seed's second D-H table, typed in again here: the test's own reference.
@@ -93,13 +94,18 @@ def test_urdf_angles_map_to_the_seed_convention_by_signs(
 ) -> None:
     signs = np.array([1, -1, 1, -1, 1, 1, -1])
     np.testing.assert_allclose(signs * model.seed_start(), seed_model.seed_start())
+    # The table with the Panda's 0.0825 m elbow offset is the URDF's geometry exactly.
+    exact = pp.load_model(geometry="seed-dh", dh_offset_m=0.0825)
     for _ in range(5):
-        q = rng.uniform(-1.0, 1.0, 7)
-        q[2] = 0.0
-        urdf_tip, _ = model.pen_tip_pose(q)
+        q = random_configuration(model, rng)
+        urdf_tip, urdf_rotation = model.pen_tip_pose(q)
+        exact_tip, exact_rotation = exact.pen_tip_pose(signs * q)
+        np.testing.assert_allclose(exact_tip, urdf_tip, atol=1e-12)
+        # D-H frame 7 has the pen along -z (d7 < 0), the URDF's pen frame along +z.
+        np.testing.assert_allclose(exact_rotation, urdf_rotation @ np.diag([1, -1, -1]), atol=1e-12)
+        # The seed's 0.088 m moves the pen by at most 2 x 5.5 mm (two offsets).
         seed_tip, _ = seed_model.pen_tip_pose(signs * q)
-        # Same arm but for the table's 0.088 m where the Panda has 0.0825 m.
-        assert np.linalg.norm(urdf_tip - seed_tip) < 0.025
+        assert np.linalg.norm(seed_tip - urdf_tip) <= 2 * 0.0055 + 1e-12
 
 
 def test_seed_dh_limits_are_the_urdf_limits_in_the_seed_convention(

@@ -61,8 +61,13 @@ def _fail(message: str, code: int) -> None:
     sys.exit(code)
 
 
-def _circle_options(default_period_s: float) -> Callable[[F], F]:
-    """Options shared by the commands that trace a circle."""
+def _circle_options(
+    default_period_s: float, *, geometry: bool = True, pen_mass: bool = True
+) -> Callable[[F], F]:
+    """Options shared by the commands that trace a circle.
+
+    ``--model`` and ``--pen-mass`` are left out where they do not apply.
+    """
 
     def decorate(command: F) -> F:
         options = [
@@ -87,7 +92,8 @@ def _circle_options(default_period_s: float) -> Callable[[F], F]:
                 show_default=True,
                 help="Integration steps N (N + 1 samples, dt = period / N).",
             ),
-            click.option(
+            geometry
+            and click.option(
                 "--model",
                 "geometry",
                 type=click.Choice(["urdf", "seed-dh"]),
@@ -108,7 +114,8 @@ def _circle_options(default_period_s: float) -> Callable[[F], F]:
                 show_default=True,
                 help="Pen length beyond the flange [m].",
             ),
-            click.option(
+            pen_mass
+            and click.option(
                 "--pen-mass",
                 type=NONNEGATIVE_FLOAT,
                 default=0.0,
@@ -131,7 +138,8 @@ def _circle_options(default_period_s: float) -> Callable[[F], F]:
             ),
         ]
         for option in reversed(options):
-            command = option(command)
+            if option:
+                command = option(command)
         return command
 
     return decorate
@@ -159,10 +167,10 @@ def trace(**options: Any) -> None:
     axes at the tip. Joint position and velocity limits are checked along the path: a
     violation is a warning on stderr and a field in the JSON, not an error.
     """
-    from pandapen_cli import report
+    from pandapen_cli.output import emit
+    from pandapen_cli.report import run_trace
 
-    job = report.run_trace(options)
-    report.emit(job, options["as_json"])
+    emit(run_trace(options), options["as_json"])
 
 
 @cli.command()
@@ -190,10 +198,26 @@ def torques(**options: Any) -> None:
     M q'' + C q' + g = tau + J^T F with q' = q'' = 0). The default period is the seed's
     200 s, slow enough for the quasi-static assumption.
     """
-    from pandapen_cli import report
+    from pandapen_cli.output import emit
+    from pandapen_cli.report import run_torques
 
-    job = report.run_torques(options)
-    report.emit(job, options["as_json"])
+    emit(run_torques(options), options["as_json"])
+
+
+@cli.command()
+@_circle_options(default_period_s=5.0, geometry=False, pen_mass=False)
+def compare(**options: Any) -> None:
+    """Draw the same circle on the seed's D-H table and on the real arm's URDF.
+
+    The seed's table rounds the Panda's elbow offset a3 = -a4 from 0.0825 m to 0.088 m.
+    The table shows both start points and centres, the joint trajectories (in the seed's
+    joint convention), the Jacobian at the start, and how far the rounding moves the pen
+    for the same joint angles; writes compare.png.
+    """
+    from pandapen_cli.compare import run_compare
+    from pandapen_cli.output import emit
+
+    emit(run_compare(options), options["as_json"])
 
 
 def main() -> None:

@@ -2,44 +2,14 @@
 
 from __future__ import annotations
 
-import json
-from dataclasses import dataclass, field
 from typing import Any
 
-import click
 import numpy as np
 
 import pandapen as pp
+from pandapen_cli.output import Job, fmt, listed
 
-__all__ = ["Job", "emit", "run_torques", "run_trace"]
-
-
-@dataclass
-class Job:
-    """A command's result: JSON payload, summary lines and warnings for stderr."""
-
-    payload: dict[str, Any]
-    summary: list[str]
-    warnings: list[str] = field(default_factory=list)
-
-
-def emit(job: Job, as_json: bool) -> None:
-    """Print warnings on stderr and the JSON object or the summary on stdout."""
-    for warning in job.warnings:
-        click.echo(f"warning: {warning}", err=True)
-    if as_json:
-        click.echo(json.dumps(job.payload, indent=2))
-    else:
-        click.echo("\n".join(job.summary))
-
-
-def _vector(values: Any) -> list[float]:
-    return [float(v) for v in np.asarray(values).ravel()]
-
-
-def _fmt(values: Any, digits: int = 4) -> str:
-    rounded = (round(float(v), digits) + 0.0 for v in np.asarray(values).ravel())  # no "-0.0"
-    return "[" + ", ".join(f"{v:.{digits}f}" for v in rounded) + "]"
+__all__ = ["run_torques", "run_trace"]
 
 
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:
@@ -55,8 +25,8 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     path = trace.path
     payload: dict[str, Any] = {
         "model": model.geometry,
-        "start": _vector(path.start_in_world),
-        "center": _vector(path.center_in_world),
+        "start": listed(path.start_in_world),
+        "center": listed(path.center_in_world),
         "radius": spec.radius_m,
         "period": spec.period_s,
         "steps": spec.steps,
@@ -66,9 +36,9 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "final_position_error_m": trace.final_position_error_m,
         "max_condition_number": float(trace.condition_number.max()),
         "joint_names": list(trace.joint_names),
-        "q_min": _vector(trace.q_rad.min(axis=0)),
-        "q_max": _vector(trace.q_rad.max(axis=0)),
-        "qd_peak_rad_s": _vector(np.abs(trace.qd_rad_s).max(axis=0)),
+        "q_min": listed(trace.q_rad.min(axis=0)),
+        "q_max": listed(trace.q_rad.max(axis=0)),
+        "qd_peak_rad_s": listed(np.abs(trace.qd_rad_s).max(axis=0)),
         "within_joint_limits": not motion.joints("position"),
         "joint_limit_violations": list(motion.joints("position")),
         "within_velocity_limits": not motion.joints("velocity"),
@@ -79,7 +49,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     summary = [
         f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}, "
         f"{model.geometry} model",
-        f"  start S  = {_fmt(path.start_in_world)} m, centre = {_fmt(path.center_in_world)} m",
+        f"  start S  = {fmt(path.start_in_world)} m, centre = {fmt(path.center_in_world)} m",
         f"  max error: position {trace.max_position_error_m:.3g} m, "
         f"orientation {trace.max_orientation_error_rad:.3g} rad "
         f"(at t = T: {trace.final_position_error_m:.3g} m)",
@@ -148,15 +118,15 @@ def run_torques(options: dict[str, Any]) -> Job:
     tau = profile.tau_Nm
     payload = {
         "joint_names": list(profile.joint_names),
-        "force": _vector(wrench.force_in_world_N),
-        "moment": _vector(wrench.moment_in_world_Nm),
+        "force": listed(wrench.force_in_world_N),
+        "moment": listed(wrench.moment_in_world_Nm),
         "radius": trace.path.spec.radius_m,
         "period": trace.path.spec.period_s,
         "steps": trace.path.spec.steps,
-        "tau_start_Nm": _vector(tau[0]),
-        "tau_min_Nm": _vector(tau.min(axis=0)),
-        "tau_max_Nm": _vector(tau.max(axis=0)),
-        "effort_limit_Nm": _vector(model.effort_limits_Nm),
+        "tau_start_Nm": listed(tau[0]),
+        "tau_min_Nm": listed(tau.min(axis=0)),
+        "tau_max_Nm": listed(tau.max(axis=0)),
+        "effort_limit_Nm": listed(model.effort_limits_Nm),
         "within_effort_limits": effort.ok,
         "effort_limit_violations": list(effort.joints()),
         "within_joint_limits": job.payload["within_joint_limits"],
@@ -166,7 +136,7 @@ def run_torques(options: dict[str, Any]) -> Job:
     summary = [
         f"quasi-static torques tau = g(q) - J^T F along the circle "
         f"(r = {trace.path.spec.radius_m:g} m, T = {trace.path.spec.period_s:g} s)",
-        f"  F = {_fmt(wrench.force_in_world_N, 3)} N, M = {_fmt(wrench.moment_in_world_Nm, 3)} Nm"
+        f"  F = {fmt(wrench.force_in_world_N, 3)} N, M = {fmt(wrench.moment_in_world_Nm, 3)} Nm"
         " (on the pen, world axes, at the tip)",
         "  joint   tau(0)    min       max       limit  [Nm]",
         *(

@@ -12,6 +12,7 @@ control, and compute the quasi-static joint torques while the board pushes on th
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
 """
 
+from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.errors import (
     InvalidParameterError,
     OutputError,
@@ -23,7 +24,8 @@ from pandapen.export import prepare_output_dir, torque_table, trace_table, write
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
 from pandapen.path import CirclePath, CircleSpec, circle_path
-from pandapen.plots import plot_torques, plot_trace
+from pandapen.plots import plot_comparison, plot_torques, plot_trace
+from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
 from pandapen.tracking import Trace, trace_circle
 
@@ -32,10 +34,14 @@ __version__ = "0.1.0"
 __all__ = [
     "GEOMETRIES",
     "JOINT_NAMES",
+    "PANDA_OFFSET_M",
     "PEN_FRAME",
+    "SEED_DH_OFFSET_M",
     "SEED_START",
+    "URDF_TO_SEED_SIGNS",
     "CirclePath",
     "CircleSpec",
+    "GeometryComparison",
     "InvalidParameterError",
     "LimitReport",
     "LimitViolation",
@@ -51,7 +57,9 @@ __all__ = [
     "check_effort_limits",
     "check_motion_limits",
     "circle_path",
+    "compare_geometries",
     "load_model",
+    "plot_comparison",
     "plot_torques",
     "plot_trace",
     "prepare_output_dir",

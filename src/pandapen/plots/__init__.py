@@ -4,7 +4,8 @@ matplotlib is imported inside the functions, without pyplot, so importing pandap
 stays fast and no global backend is touched. Every figure is written atomically.
 """
 
+from pandapen.plots.comparison import plot_comparison
 from pandapen.plots.torques import plot_torques
 from pandapen.plots.trace import plot_trace
 
-__all__ = ["plot_torques", "plot_trace"]
+__all__ = ["plot_comparison", "plot_torques", "plot_trace"]
