@@ -35,6 +35,7 @@ bench: $(STAMP)
 docs-figures: $(STAMP)
 	$(BIN)/pandapen trace --out docs/figures
 	$(BIN)/pandapen torques --out docs/figures
+	$(BIN)/pandapen compare --out docs/figures
 	rm -f docs/figures/*.csv
 
 clean:

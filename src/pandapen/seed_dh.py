@@ -3,7 +3,8 @@
 Standard D-H: A_i = Rot z(theta_i) Trans z(d_i) Trans x(a_i) Rot x(alpha_i), theta_i = q_i.
 Joint i turns about z_{i-1}; in Pinocchio each joint is a revolute-z joint placed at the
 constant part Trans z(d) Trans x(a) Rot x(alpha) of the previous link's A, and the pen tip
-is the constant part of A_7. The table rounds the Panda's 0.0825 m offsets to 0.088 m.
+is the constant part of A_7. The table rounds the Panda's 0.0825 m elbow offset (a3 = -a4)
+to 0.088 m; a6 = 0.088 m is the Panda's own.
 """
 
 from __future__ import annotations
