@@ -11,7 +11,13 @@ from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.statics import TorqueProfile
 from pandapen.tracking import Trace
 
-__all__ = ["LimitReport", "LimitViolation", "check_effort_limits", "check_motion_limits"]
+__all__ = [
+    "LimitReport",
+    "LimitViolation",
+    "check_effort_limits",
+    "check_motion_limits",
+    "find_violations",
+]
 
 
 @dataclass(frozen=True)
@@ -20,8 +26,9 @@ class LimitViolation:
 
     Attributes:
         joint: Joint name, ``q1`` ... ``q7``.
-        quantity: ``"position"``, ``"velocity"`` or ``"effort"``.
-        unit: Unit of the values (``rad``, ``rad/s``, ``Nm``).
+        quantity: ``"position"``, ``"velocity"``, ``"acceleration"``, ``"jerk"`` or
+            ``"effort"``.
+        unit: Unit of the values (``rad``, ``rad/s``, ``rad/s^2``, ``rad/s^3``, ``Nm``).
         lower: Lower limit.
         upper: Upper limit.
         first_time_s: First time the quantity is outside the limits [s].
@@ -80,7 +87,7 @@ def check_motion_limits(model: PenModel, trace: Trace) -> LimitReport:
     """
     velocity = model.velocity_limits_rad_s
     return LimitReport(
-        _violations(
+        find_violations(
             trace.t_s,
             trace.q_rad,
             model.lower_limits_rad,
@@ -88,7 +95,7 @@ def check_motion_limits(model: PenModel, trace: Trace) -> LimitReport:
             "position",
             "rad",
         )
-        + _violations(trace.t_s, trace.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+        + find_violations(trace.t_s, trace.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
     )
 
 
@@ -103,10 +110,12 @@ def check_effort_limits(model: PenModel, profile: TorqueProfile) -> LimitReport:
         Effort violations, per joint.
     """
     effort = model.effort_limits_Nm
-    return LimitReport(_violations(profile.t_s, profile.tau_Nm, -effort, effort, "effort", "Nm"))
+    return LimitReport(
+        find_violations(profile.t_s, profile.tau_Nm, -effort, effort, "effort", "Nm")
+    )
 
 
-def _violations(
+def find_violations(
     t_s: FloatArray,
     values: FloatArray,
     lower: FloatArray,
@@ -114,7 +123,19 @@ def _violations(
     quantity: str,
     unit: str,
 ) -> tuple[LimitViolation, ...]:
-    """Per-joint violations of ``lower <= values <= upper`` (columns are joints)."""
+    """Per-joint violations of ``lower <= values <= upper``.
+
+    Args:
+        t_s: Sample times, (K,) [s].
+        values: One column per joint ``q1 ... q7``, (K, 7).
+        lower: Lower limits, (7,).
+        upper: Upper limits, (7,).
+        quantity: What the values are, e.g. ``"position"``.
+        unit: Their unit, e.g. ``"rad"``.
+
+    Returns:
+        One violation per joint that leaves its limits, in joint order.
+    """
     found = []
     excess = np.maximum(lower - values, values - upper)
     for j, name in enumerate(JOINT_NAMES):

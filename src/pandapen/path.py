@@ -9,8 +9,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._checks import FloatArray, finite_vector, positive_float, positive_int
+from pandapen.errors import InvalidParameterError
 
-__all__ = ["CirclePath", "CircleSpec", "circle_path"]
+__all__ = ["TIMINGS", "CirclePath", "CircleSpec", "circle_path", "time_law"]
+
+TIMINGS: tuple[str, ...] = ("constant", "smooth")
+"""Time laws: the seed's constant angular speed, or a rest-to-rest quintic."""
 
 
 @dataclass(frozen=True)
@@ -21,16 +25,22 @@ class CircleSpec:
         radius_m: Circle radius [m].
         period_s: Time to draw the whole circle once [s].
         steps: Number of integration steps N; the path has N + 1 samples, dt = T / N.
+        timing: ``"constant"`` (the seed): constant angular speed 2 pi / T, so the pen
+            jumps from rest to full speed at t = 0 and stops dead at T. ``"smooth"``: a
+            rest-to-rest quintic, zero velocity and acceleration at both ends, finite jerk.
     """
 
     radius_m: float = 0.1
     period_s: float = 5.0
     steps: int = 1000
+    timing: str = "constant"
 
     def __post_init__(self) -> None:
         positive_float("radius_m", self.radius_m)
         positive_float("period_s", self.period_s)
         positive_int("steps", self.steps)
+        if self.timing not in TIMINGS:
+            raise InvalidParameterError("timing", self.timing, " or ".join(TIMINGS))
 
     @property
     def dt_s(self) -> float:
@@ -44,7 +54,8 @@ class CirclePath:
 
     The board is the plane x = start_x. The circle's centre is ``radius_m`` below the
     start point, so the pen starts at the circle's top and draws counter-clockwise seen
-    from +x: theta(t) = pi/2 + 2 pi t / T, y = c_y + r cos(theta), z = c_z + r sin(theta).
+    from +x: theta(t) = pi/2 + 2 pi s(t), y = c_y + r cos(theta), z = c_z + r sin(theta),
+    with s(t) from ``time_law`` (s = t / T for the seed's constant speed).
 
     Attributes:
         spec: The circle drawn.
@@ -54,6 +65,7 @@ class CirclePath:
         theta_rad: Angle on the circle at each sample, shape (N + 1,) [rad].
         position_in_world: Desired pen-tip position, shape (N + 1, 3) [m].
         velocity_in_world: Desired pen-tip velocity, shape (N + 1, 3) [m/s].
+        acceleration_in_world: Desired pen-tip acceleration, shape (N + 1, 3) [m/s^2].
     """
 
     spec: CircleSpec
@@ -63,6 +75,7 @@ class CirclePath:
     theta_rad: FloatArray
     position_in_world: FloatArray
     velocity_in_world: FloatArray
+    acceleration_in_world: FloatArray
 
 
 def circle_path(start_in_world: Sequence[float] | FloatArray, spec: CircleSpec) -> CirclePath:
@@ -79,14 +92,53 @@ def circle_path(start_in_world: Sequence[float] | FloatArray, spec: CircleSpec) 
         InvalidParameterError: If the start point is not three finite numbers.
     """
     start = finite_vector("start_in_world", start_in_world, 3)
-    radius, period = spec.radius_m, spec.period_s
+    radius = spec.radius_m
     center = start - np.array([0.0, 0.0, radius])
-    t = np.linspace(0.0, period, spec.steps + 1)
-    omega = 2.0 * math.pi / period
-    theta = math.pi / 2 + omega * t
+    t = np.linspace(0.0, spec.period_s, spec.steps + 1)
+    s, s_rate, s_acceleration = time_law(t, spec.period_s, spec.timing)
+    theta = math.pi / 2 + 2.0 * math.pi * s
+    theta_rate, theta_acceleration = 2.0 * math.pi * s_rate, 2.0 * math.pi * s_acceleration
     cos, sin = np.cos(theta), np.sin(theta)
+    zero = np.zeros_like(t)
     position = np.column_stack(
         [np.full_like(t, center[0]), center[1] + radius * cos, center[2] + radius * sin]
     )
-    velocity = np.column_stack([np.zeros_like(t), -radius * omega * sin, radius * omega * cos])
-    return CirclePath(spec, start, center, t, theta, position, velocity)
+    velocity = radius * np.column_stack([zero, -sin * theta_rate, cos * theta_rate])
+    acceleration = radius * np.column_stack(
+        [
+            zero,
+            -cos * theta_rate**2 - sin * theta_acceleration,
+            -sin * theta_rate**2 + cos * theta_acceleration,
+        ]
+    )
+    return CirclePath(spec, start, center, t, theta, position, velocity, acceleration)
+
+
+def time_law(
+    t_s: FloatArray, period_s: float, timing: str = "constant"
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The fraction s(t) of the circle drawn at each time, and its derivatives.
+
+    ``constant``: s = t / T. ``smooth``: s = 10 u^3 - 15 u^4 + 6 u^5 with u = t / T, so
+    s' and s'' vanish at both ends; the peak speed is 15/8 of the constant law's.
+
+    Args:
+        t_s: Times in [0, T] [s].
+        period_s: T [s].
+        timing: One of ``TIMINGS``.
+
+    Returns:
+        s [-], ds/dt [1/s] and d2s/dt2 [1/s^2], each shaped like ``t_s``.
+
+    Raises:
+        InvalidParameterError: If ``timing`` is unknown.
+    """
+    u = np.asarray(t_s, dtype=np.float64) / period_s
+    if timing == "constant":
+        return u, np.full_like(u, 1.0 / period_s), np.zeros_like(u)
+    if timing == "smooth":
+        s = u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
+        rate = 30.0 * u**2 * (1.0 - u) ** 2 / period_s
+        acceleration = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / period_s**2
+        return s, rate, acceleration
+    raise InvalidParameterError("timing", timing, " or ".join(TIMINGS))

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._checks import FloatArray, finite_vector
+from pandapen.dynamics import dynamic_torques
 from pandapen.errors import InvalidParameterError
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.tracking import Trace
@@ -57,7 +58,8 @@ class TorqueProfile:
 
     ``tau_Nm = gravity_Nm + contact_Nm`` where ``contact_Nm = -J^T F``. Columns are the
     seven joints ``q1 ... q7``; a locked joint's column is the torque its brake or motor
-    must hold.
+    must hold. ``dynamic_Nm`` is what the quasi-static assumption leaves out, so the full
+    inverse dynamics is ``tau_Nm + dynamic_Nm``.
 
     Attributes:
         t_s: Sample times [s].
@@ -67,6 +69,7 @@ class TorqueProfile:
         tau_Nm: Joint torques the motors apply [Nm].
         gravity_Nm: Gravity part g(q) [Nm].
         contact_Nm: Contact part -J(q)^T F [Nm].
+        dynamic_Nm: Inertial torques M(q) q'' + C(q, q') q' along the path [Nm].
     """
 
     t_s: FloatArray
@@ -76,6 +79,17 @@ class TorqueProfile:
     tau_Nm: FloatArray
     gravity_Nm: FloatArray
     contact_Nm: FloatArray
+    dynamic_Nm: FloatArray
+
+    @property
+    def full_dynamics_Nm(self) -> FloatArray:
+        """Torques of the full inverse dynamics, tau + M q'' + C q' [Nm]."""
+        return self.tau_Nm + self.dynamic_Nm
+
+    @property
+    def max_dynamic_torque_Nm(self) -> float:
+        """Largest |M q'' + C q'| over joints and samples [Nm]."""
+        return float(np.abs(self.dynamic_Nm).max())
 
 
 def quasi_static_torques(
@@ -101,7 +115,7 @@ def quasi_static_torques(
 
 
 def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) -> TorqueProfile:
-    """Quasi-static torques at every sample of a trace.
+    """Quasi-static torques at every sample of a trace, and the inertial part they omit.
 
     Args:
         model: The model the trace was made with.
@@ -124,6 +138,7 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
         tau_Nm=tau,
         gravity_Nm=gravity,
         contact_Nm=contact,
+        dynamic_Nm=dynamic_torques(model, trace),
     )
 
 

@@ -1,0 +1,246 @@
+"""Could a real Panda execute this trace? Every joint limit, and the Jacobian's conditioning.
+
+Position, velocity and torque limits are the URDF's (in the model's joint convention);
+acceleration and jerk limits are Franka's published ones. The motion is checked as
+executed from rest to rest (``motion.joint_motion``); torques are the full inverse
+dynamics, quasi-static part plus inertial part, with the board's wrench on the pen.
+Conditioning is judged like MoveIt Servo: a slow-down band from a condition number of
+about 17, a halt from about 30.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from pandapen._checks import FloatArray, positive_float
+from pandapen.errors import InvalidParameterError
+from pandapen.limits import LimitViolation, find_violations
+from pandapen.model import JOINT_NAMES, PenModel
+from pandapen.motion import JointMotion, joint_motion, published_limits
+from pandapen.statics import TorqueProfile, Wrench, torque_profile
+from pandapen.tracking import Trace
+
+__all__ = [
+    "DEFAULT_HALT_CONDITION",
+    "DEFAULT_SLOWDOWN_CONDITION",
+    "Conditioning",
+    "FeasibilityReport",
+    "JointUsage",
+    "check_feasibility",
+]
+
+DEFAULT_SLOWDOWN_CONDITION = 17.0
+"""Condition number from which a MoveIt-Servo-like controller slows down."""
+
+DEFAULT_HALT_CONDITION = 30.0
+"""Condition number at which it halts."""
+
+
+@dataclass(frozen=True)
+class JointUsage:
+    """What one joint uses of its limits along the motion (peaks are absolute values).
+
+    Attributes:
+        joint: ``q1`` ... ``q7``.
+        q_min_rad: Lowest position reached [rad].
+        q_max_rad: Highest position reached [rad].
+        q_lower_rad: Lower position limit [rad].
+        q_upper_rad: Upper position limit [rad].
+        qd_peak_rad_s: Peak speed [rad/s].
+        qd_limit_rad_s: Velocity limit [rad/s].
+        qdd_peak_rad_s2: Peak acceleration [rad/s^2].
+        qdd_limit_rad_s2: Acceleration limit [rad/s^2].
+        jerk_peak_rad_s3: Peak jerk [rad/s^3].
+        jerk_limit_rad_s3: Jerk limit [rad/s^3].
+        tau_peak_Nm: Peak torque of the full dynamics, NaN without masses [Nm].
+        tau_limit_Nm: Torque limit [Nm].
+    """
+
+    joint: str
+    q_min_rad: float
+    q_max_rad: float
+    q_lower_rad: float
+    q_upper_rad: float
+    qd_peak_rad_s: float
+    qd_limit_rad_s: float
+    qdd_peak_rad_s2: float
+    qdd_limit_rad_s2: float
+    jerk_peak_rad_s3: float
+    jerk_limit_rad_s3: float
+    tau_peak_Nm: float
+    tau_limit_Nm: float
+
+
+@dataclass(frozen=True)
+class Conditioning:
+    """The pen-tip Jacobian along the path.
+
+    Attributes:
+        sigma_min: Smallest singular value over the path.
+        sigma_min_time_s: When it is reached [s].
+        condition_max: Largest condition number over the path.
+        condition_max_time_s: When it is reached [s].
+        slowdown_condition: Start of the slow-down band.
+        halt_condition: Condition number at which a controller halts.
+        first_slowdown_time_s: First time in the slow-down band or beyond, or None.
+        first_halt_time_s: First time at or beyond the halt threshold, or None.
+        condition_number: Condition number at each sample, (N + 1,).
+        smallest_singular_value: Smallest singular value at each sample, (N + 1,).
+    """
+
+    sigma_min: float
+    sigma_min_time_s: float
+    condition_max: float
+    condition_max_time_s: float
+    slowdown_condition: float
+    halt_condition: float
+    first_slowdown_time_s: float | None
+    first_halt_time_s: float | None
+    condition_number: FloatArray
+    smallest_singular_value: FloatArray
+
+
+@dataclass(frozen=True)
+class FeasibilityReport:
+    """Everything a real Panda would object to along a trace.
+
+    Attributes:
+        joints: Per-joint usage of every limit.
+        violations: Every limit broken, with the first time it is broken.
+        conditioning: The Jacobian's conditioning along the path.
+        motion: The motion checked, from rest to rest.
+        torques: The torques checked, or None for a model without masses.
+    """
+
+    joints: tuple[JointUsage, ...]
+    violations: tuple[LimitViolation, ...]
+    conditioning: Conditioning
+    motion: JointMotion
+    torques: TorqueProfile | None
+
+    @property
+    def feasible(self) -> bool:
+        """True when no limit is broken and the conditioning never reaches the halt band."""
+        return not self.violations and self.conditioning.first_halt_time_s is None
+
+    @property
+    def first_failure(self) -> str | None:
+        """The limit that fails first, in words, or None when the motion is feasible."""
+        events = [(v.first_time_s, v.describe()) for v in self.violations]
+        halt = self.conditioning.first_halt_time_s
+        if halt is not None:
+            events.append(
+                (
+                    halt,
+                    f"the Jacobian's condition number reaches {self.conditioning.halt_condition:g}"
+                    f" (halt) at t = {halt:.3f} s",
+                )
+            )
+        return min(events)[1] if events else None
+
+
+def check_feasibility(
+    model: PenModel,
+    trace: Trace,
+    wrench: Wrench | None = None,
+    *,
+    slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION,
+    halt_condition: float = DEFAULT_HALT_CONDITION,
+) -> FeasibilityReport:
+    """Check a trace against every joint limit and the Jacobian's conditioning.
+
+    Args:
+        model: The model the trace was made with.
+        trace: The traced circle.
+        wrench: The board's wrench on the pen, for the torques; the seed's by default.
+        slowdown_condition: Condition number where the slow-down band starts.
+        halt_condition: Condition number where a controller halts.
+
+    Returns:
+        The report. Torques are left out (NaN, no effort check) for a model without masses.
+
+    Raises:
+        InvalidParameterError: If a threshold is not positive or slow-down exceeds halt.
+    """
+    slowdown = positive_float("slowdown_condition", slowdown_condition)
+    halt = positive_float("halt_condition", halt_condition)
+    if slowdown > halt:
+        raise InvalidParameterError(
+            "slowdown_condition", slowdown, f"at most the halt condition {halt:g}"
+        )
+    motion = joint_motion(trace)
+    published = published_limits()
+    t = motion.t_s
+    velocity, effort = model.velocity_limits_rad_s, model.effort_limits_Nm
+    acceleration, jerk = published.qdd_max_rad_s2, published.jerk_max_rad_s3
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    violations = (
+        find_violations(t, motion.q_rad, lower, upper, "position", "rad")
+        + find_violations(t, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+        + find_violations(
+            t, motion.qdd_rad_s2, -acceleration, acceleration, "acceleration", "rad/s^2"
+        )
+        + find_violations(t, motion.jerk_rad_s3, -jerk, jerk, "jerk", "rad/s^3")
+    )
+    torques = torque_profile(model, trace, wrench) if model.has_inertia else None
+    tau_peak = np.full(len(JOINT_NAMES), math.nan)
+    if torques is not None:
+        full = torques.full_dynamics_Nm
+        tau_peak = np.abs(full).max(axis=0)
+        violations += find_violations(t, full, -effort, effort, "effort", "Nm")
+
+    def peak(values: FloatArray) -> FloatArray:
+        return np.asarray(np.abs(values).max(axis=0), dtype=np.float64)
+
+    usage = tuple(
+        JointUsage(
+            joint=name,
+            q_min_rad=float(motion.q_rad[:, j].min()),
+            q_max_rad=float(motion.q_rad[:, j].max()),
+            q_lower_rad=float(lower[j]),
+            q_upper_rad=float(upper[j]),
+            qd_peak_rad_s=float(peak(motion.qd_rad_s)[j]),
+            qd_limit_rad_s=float(velocity[j]),
+            qdd_peak_rad_s2=float(peak(motion.qdd_rad_s2)[j]),
+            qdd_limit_rad_s2=float(acceleration[j]),
+            jerk_peak_rad_s3=float(peak(motion.jerk_rad_s3)[j]),
+            jerk_limit_rad_s3=float(jerk[j]),
+            tau_peak_Nm=float(tau_peak[j]),
+            tau_limit_Nm=float(effort[j]),
+        )
+        for j, name in enumerate(JOINT_NAMES)
+    )
+    order = {name: j for j, name in enumerate(JOINT_NAMES)}
+    violations = tuple(sorted(violations, key=lambda v: (order[v.joint], v.first_time_s)))
+    return FeasibilityReport(
+        usage, violations, _conditioning(trace, slowdown, halt), motion, torques
+    )
+
+
+def _conditioning(trace: Trace, slowdown: float, halt: float) -> Conditioning:
+    """Smallest singular value, largest condition number, and the first band crossings."""
+    sigma = trace.singular_values[:, -1]
+    condition = trace.condition_number
+    t = trace.t_s
+
+    def first(mask: npt.NDArray[np.bool_]) -> float | None:
+        hits = np.flatnonzero(mask)
+        return float(t[hits[0]]) if hits.size else None
+
+    k_sigma, k_condition = int(np.argmin(sigma)), int(np.argmax(condition))
+    return Conditioning(
+        sigma_min=float(sigma[k_sigma]),
+        sigma_min_time_s=float(t[k_sigma]),
+        condition_max=float(condition[k_condition]),
+        condition_max_time_s=float(t[k_condition]),
+        slowdown_condition=slowdown,
+        halt_condition=halt,
+        first_slowdown_time_s=first(condition >= slowdown),
+        first_halt_time_s=first(condition >= halt),
+        condition_number=condition,
+        smallest_singular_value=sigma,
+    )

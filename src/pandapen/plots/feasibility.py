@@ -1,0 +1,97 @@
+"""The feasibility figure: every joint's use of each limit over time, and the conditioning."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pandapen._checks import FloatArray
+from pandapen.feasibility import FeasibilityReport
+from pandapen.model import JOINT_NAMES
+from pandapen.plots._common import LIMIT, SPACING, new_figure, save, styled
+
+__all__ = ["plot_feasibility"]
+
+_SHOWN = 2.0  # panels show -2 .. 2 times the limit; the title gives the true peak
+
+
+@styled
+def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
+    """Draw each joint's use of its limits, and the Jacobian's condition number.
+
+    Position, velocity, acceleration, jerk and torque are drawn as fractions of their
+    limits; the condition number with the slow-down and halt bands.
+
+    Args:
+        report: The feasibility report of a trace.
+        path: Destination PNG file, written atomically.
+
+    Returns:
+        The path written.
+    """
+    figure = new_figure(15.0, 8.0)
+    grid = figure.add_gridspec(2, 3, **SPACING)
+    verdict = "feasible" if report.feasible else "NOT feasible on a real Panda"
+    figure.suptitle(f"Joint limits and conditioning along the circle: {verdict}")
+    motion, joints = report.motion, report.joints
+    t = motion.t_s
+    lower = np.array([u.q_lower_rad for u in joints])
+    upper = np.array([u.q_upper_rad for u in joints])
+    # Position mapped to [-1, 1] over each joint's range; the rest divided by the limit.
+    position = 2.0 * (motion.q_rad - lower) / (upper - lower) - 1.0
+    panels: list[tuple[str, FloatArray | None]] = [
+        ("position (-1 lower, +1 upper limit)", position),
+        ("velocity / limit", motion.qd_rad_s / [u.qd_limit_rad_s for u in joints]),
+        ("acceleration / limit", motion.qdd_rad_s2 / [u.qdd_limit_rad_s2 for u in joints]),
+        ("jerk / limit", motion.jerk_rad_s3 / [u.jerk_limit_rad_s3 for u in joints]),
+        (
+            "torque (full dynamics) / limit",
+            None
+            if report.torques is None
+            else report.torques.full_dynamics_Nm / [u.tau_limit_Nm for u in joints],
+        ),
+    ]
+    for i, (title, values) in enumerate(panels):
+        ax = figure.add_subplot(grid[i // 3, i % 3])
+        if values is None:
+            ax.text(0.5, 0.5, "no masses in this model", ha="center", transform=ax.transAxes)
+            ax.set_title(title, fontsize="medium")
+            continue
+        for j, name in enumerate(JOINT_NAMES):
+            ax.plot(t, values[:, j], linewidth=1.2, label=name)
+        peak = float(np.abs(values).max())
+        ax.axhline(1.0, **LIMIT)
+        ax.axhline(-1.0, **LIMIT)
+        ax.axhspan(1.0, _SHOWN, color="tab:red", alpha=0.12)
+        ax.axhspan(-_SHOWN, -1.0, color="tab:red", alpha=0.12)
+        ax.set_ylim(-_SHOWN, _SHOWN)
+        ax.set_xlim(float(t[0]), float(t[-1]))
+        ax.grid(True, alpha=0.3)
+        ax.set_title(
+            f"{title}, peak {peak:.3g}",
+            fontsize="medium",
+            color="tab:red" if peak > 1.0 else "black",
+        )
+        if i >= 3:
+            ax.set_xlabel("t [s]")
+        if i == 0:
+            ax.legend(fontsize="small", ncols=4, loc="lower center")
+
+    conditioning = report.conditioning
+    ax = figure.add_subplot(grid[1, 2])
+    ax.plot(t, conditioning.condition_number, color="tab:purple")
+    top = max(conditioning.condition_max, conditioning.halt_condition) * 1.1
+    band = (conditioning.slowdown_condition, conditioning.halt_condition)
+    ax.axhspan(*band, color="tab:orange", alpha=0.15)
+    ax.axhspan(conditioning.halt_condition, top, color="tab:red", alpha=0.12)
+    ax.set_ylim(0.0, top)
+    ax.set_xlim(float(t[0]), float(t[-1]))
+    ax.grid(True, alpha=0.3)
+    ax.set(xlabel="t [s]")
+    ax.set_title(
+        f"Jacobian condition number (slow-down {conditioning.slowdown_condition:g}, "
+        f"halt {conditioning.halt_condition:g})",
+        fontsize="medium",
+    )
+    return save(figure, path)
