@@ -13,7 +13,9 @@ Importing pandapen does not import Pinocchio or matplotlib; they load on first u
 """
 
 from pandapen.compare import GeometryComparison, compare_geometries
+from pandapen.dynamics import dynamic_torques, trajectory_rates
 from pandapen.errors import (
+    InfeasibleError,
     InvalidParameterError,
     OutputError,
     PandapenError,
@@ -21,10 +23,19 @@ from pandapen.errors import (
     TrackingError,
 )
 from pandapen.export import prepare_output_dir, torque_table, trace_table, write_csv
+from pandapen.feasibility import (
+    DEFAULT_HALT_CONDITION,
+    DEFAULT_SLOWDOWN_CONDITION,
+    Conditioning,
+    FeasibilityReport,
+    JointUsage,
+    check_feasibility,
+)
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
-from pandapen.path import CirclePath, CircleSpec, circle_path
-from pandapen.plots import plot_comparison, plot_torques, plot_trace
+from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
+from pandapen.path import TIMINGS, CirclePath, CircleSpec, circle_path, time_law
+from pandapen.plots import plot_comparison, plot_feasibility, plot_torques, plot_trace
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
 from pandapen.tracking import Trace, trace_circle
@@ -32,22 +43,31 @@ from pandapen.tracking import Trace, trace_circle
 __version__ = "0.1.0"
 
 __all__ = [
+    "DEFAULT_HALT_CONDITION",
+    "DEFAULT_SLOWDOWN_CONDITION",
     "GEOMETRIES",
     "JOINT_NAMES",
     "PANDA_OFFSET_M",
     "PEN_FRAME",
     "SEED_DH_OFFSET_M",
     "SEED_START",
+    "TIMINGS",
     "URDF_TO_SEED_SIGNS",
     "CirclePath",
     "CircleSpec",
+    "Conditioning",
+    "FeasibilityReport",
     "GeometryComparison",
+    "InfeasibleError",
     "InvalidParameterError",
+    "JointMotion",
+    "JointUsage",
     "LimitReport",
     "LimitViolation",
     "OutputError",
     "PandapenError",
     "PenModel",
+    "PublishedLimits",
     "SingularityError",
     "TorqueProfile",
     "Trace",
@@ -55,18 +75,25 @@ __all__ = [
     "Wrench",
     "__version__",
     "check_effort_limits",
+    "check_feasibility",
     "check_motion_limits",
     "circle_path",
     "compare_geometries",
+    "dynamic_torques",
+    "joint_motion",
     "load_model",
     "plot_comparison",
+    "plot_feasibility",
     "plot_torques",
     "plot_trace",
     "prepare_output_dir",
+    "published_limits",
     "quasi_static_torques",
+    "time_law",
     "torque_profile",
     "torque_table",
     "trace_circle",
     "trace_table",
+    "trajectory_rates",
     "write_csv",
 ]

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = [
+    "InfeasibleError",
     "InvalidParameterError",
     "OutputError",
     "PandapenError",
@@ -92,3 +93,15 @@ class OutputError(PandapenError):
         self.path = Path(path)
         self.reason = reason
         super().__init__(f"cannot write {self.path}: {reason}")
+
+
+class InfeasibleError(PandapenError):
+    """No motion of the kind asked for stays inside the robot's limits.
+
+    Attributes:
+        reason: What was tried and the limit that fails first.
+    """
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(reason)

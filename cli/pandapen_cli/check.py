@@ -1,0 +1,145 @@
+"""``pandapen check``: could a real Panda draw this circle? The feasibility report."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pandapen as pp
+from pandapen_cli.output import Job, listed
+
+__all__ = ["feasibility_payload", "feasibility_summary", "run_check"]
+
+
+def _time(value: float | None) -> str:
+    return "-" if value is None else f"{value:.3f}"
+
+
+def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
+    """The report as JSON: per-joint usage, conditioning, violations with first times."""
+    c = report.conditioning
+    return {
+        "feasible": report.feasible,
+        "first_failure": report.first_failure,
+        "joints": [
+            {key: value for key, value in vars(usage).items() if value == value}  # drop NaN
+            for usage in report.joints
+        ],
+        "sigma_min": c.sigma_min,
+        "sigma_min_time_s": c.sigma_min_time_s,
+        "condition_max": c.condition_max,
+        "condition_max_time_s": c.condition_max_time_s,
+        "slowdown_condition": c.slowdown_condition,
+        "halt_condition": c.halt_condition,
+        "first_slowdown_time_s": c.first_slowdown_time_s,
+        "first_halt_time_s": c.first_halt_time_s,
+        "max_dynamic_torque_Nm": None
+        if report.torques is None
+        else report.torques.max_dynamic_torque_Nm,
+        "violations": [
+            {
+                "joint": v.joint,
+                "quantity": v.quantity,
+                "unit": v.unit,
+                "lower": v.lower,
+                "upper": v.upper,
+                "first_time_s": v.first_time_s,
+                "worst_value": v.worst_value,
+                "worst_time_s": v.worst_time_s,
+            }
+            for v in report.violations
+        ],
+    }
+
+
+def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
+    """The per-joint table, the conditioning and the verdict, for a human."""
+    first: dict[tuple[str, str], float] = {
+        (v.joint, v.quantity): v.first_time_s for v in report.violations
+    }
+
+    def cell(used: float, limit: float, joint: str, quantity: str) -> str:
+        mark = "!" if (joint, quantity) in first else " "
+        return f"{used:9.3g}/{limit:<7.4g}{mark}"
+
+    lines = [
+        "  joint  position used [rad]   limits              |qd| peak/limit  "
+        "|qdd| peak/limit  jerk peak/limit    |tau| peak/limit  first broken [s]",
+    ]
+    for u in report.joints:
+        times = [
+            f"{quantity} {first[(u.joint, quantity)]:.3f}"
+            for quantity in ("position", "velocity", "acceleration", "jerk", "effort")
+            if (u.joint, quantity) in first
+        ]
+        position_mark = "!" if (u.joint, "position") in first else " "
+        tau = (
+            "        -        "
+            if u.tau_peak_Nm != u.tau_peak_Nm
+            else cell(u.tau_peak_Nm, u.tau_limit_Nm, u.joint, "effort")
+        )
+        lines.append(
+            f"  {u.joint:5s} {u.q_min_rad:+8.4f} .. {u.q_max_rad:+8.4f}{position_mark}"
+            f" [{u.q_lower_rad:+.4f}, {u.q_upper_rad:+.4f}]"
+            f" {cell(u.qd_peak_rad_s, u.qd_limit_rad_s, u.joint, 'velocity')}"
+            f" {cell(u.qdd_peak_rad_s2, u.qdd_limit_rad_s2, u.joint, 'acceleration')}"
+            f" {cell(u.jerk_peak_rad_s3, u.jerk_limit_rad_s3, u.joint, 'jerk')}"
+            f" {tau} {', '.join(times) or '-'}"
+        )
+    c = report.conditioning
+    lines += [
+        f"  Jacobian: smallest singular value {c.sigma_min:.4g} (t = {c.sigma_min_time_s:.3f} s), "
+        f"condition number up to {c.condition_max:.3g} (t = {c.condition_max_time_s:.3f} s)",
+        f"    slow-down band from {c.slowdown_condition:g}: first at t = "
+        f"{_time(c.first_slowdown_time_s)} s; halt at {c.halt_condition:g}: first at t = "
+        f"{_time(c.first_halt_time_s)} s",
+    ]
+    if report.torques is not None:
+        lines.append(
+            "  inertial torques M q'' + C q' (left out by the quasi-static model): up to "
+            f"{report.torques.max_dynamic_torque_Nm:.3g} Nm"
+        )
+    lines.append(
+        "  FEASIBLE on a real Panda: every limit holds"
+        if report.feasible
+        else f"  NOT feasible on a real Panda; first: {report.first_failure}"
+    )
+    return lines
+
+
+def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> Job:
+    """Check a trace against every limit; write feasibility.png when ``--out`` is given."""
+    wrench = pp.Wrench(options["force"], options["moment"])
+    report = pp.check_feasibility(
+        model,
+        trace,
+        wrench,
+        slowdown_condition=options["slowdown_condition"],
+        halt_condition=options["halt_condition"],
+    )
+    files = []
+    if options["out"] is not None:
+        out = pp.prepare_output_dir(options["out"])
+        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
+    spec = trace.path.spec
+    payload = {
+        "model": model.geometry,
+        "radius": spec.radius_m,
+        "period": spec.period_s,
+        "steps": spec.steps,
+        "timing": spec.timing,
+        "start": listed(trace.path.start_in_world),
+        "q_start": listed(trace.q_rad[0]),
+        "force": listed(wrench.force_in_world_N),
+        "moment": listed(wrench.moment_in_world_Nm),
+        **feasibility_payload(report),
+        "files": [str(f) for f in files],
+    }
+    summary = [
+        f"feasibility of the circle r = {spec.radius_m:g} m in {spec.period_s:g} s "
+        f"({spec.timing} timing, {model.geometry} model), from q = "
+        f"{', '.join(f'{v:+.3f}' for v in trace.q_rad[0])}",
+        *feasibility_summary(report),
+    ]
+    if files:
+        summary.append("  wrote " + ", ".join(str(f) for f in files))
+    return Job(payload, summary)

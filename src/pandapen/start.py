@@ -1,0 +1,232 @@
+"""Where the arm starts: the seed's pose, a given one, or one found so the circle is feasible.
+
+The task fixes the pen's pose at the start, S and the pen along +x; the arm configuration
+that reaches it does not. With joint 3 locked, each lock value leaves a handful of
+inverse-kinematics branches. ``find_start`` solves the pen pose for a grid of joint-3
+lock values from several initial guesses (Pinocchio's damped Newton on the frame pose,
+``log6`` error), traces the circle from every distinct solution, and keeps the one that
+stays inside every position and velocity limit with the largest margin, preferring a
+well-conditioned Jacobian.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._checks import FloatArray
+from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
+from pandapen.feasibility import DEFAULT_HALT_CONDITION
+from pandapen.limits import LimitViolation, find_violations
+from pandapen.model import JOINT_NAMES, PenModel, load_model
+from pandapen.motion import joint_motion
+from pandapen.path import CircleSpec
+from pandapen.tracking import Trace, trace_circle
+
+__all__ = ["StartChoice", "find_start", "pen_pose_target", "solve_start"]
+
+_Q3 = JOINT_NAMES.index("q3")
+START_TOLERANCE_M = 5e-3
+"""A given start may miss S by this much; it is then refined onto S [m]."""
+START_TOLERANCE_RAD = 0.05
+"""... and the pen's orientation by this much [rad]."""
+
+
+@dataclass(frozen=True)
+class StartChoice:
+    """A start configuration chosen by ``find_start`` and why.
+
+    Attributes:
+        q_rad: The full start configuration [rad], q3 at its lock value.
+        margin_rad: Smallest distance to a position limit along the circle [rad].
+        margin_joint: The joint that comes closest to its position limits.
+        peak_speed_use: Largest |qd| / velocity limit along the circle.
+        condition_max: Largest Jacobian condition number along the circle.
+        candidates: Distinct configurations that reach the pen pose and were traced.
+        feasible: How many of them keep the circle inside every position and velocity limit.
+        reason: One sentence for the user.
+    """
+
+    q_rad: FloatArray
+    margin_rad: float
+    margin_joint: str
+    peak_speed_use: float
+    condition_max: float
+    candidates: int
+    feasible: int
+    reason: str
+
+
+def pen_pose_target(model: PenModel) -> tuple[FloatArray, FloatArray]:
+    """The pen pose the task fixes: the one the seed's start pose gives on ``model``.
+
+    Returns:
+        ``(position [m], rotation)`` of the pen tip in the world.
+    """
+    return model.pen_tip_pose(model.seed_start())
+
+
+def solve_start(
+    model: PenModel,
+    guess_rad: Sequence[float] | FloatArray,
+    position_in_world: FloatArray,
+    rotation_in_world: FloatArray,
+    *,
+    iterations: int = 200,
+    tolerance: float = 1e-11,
+) -> FloatArray | None:
+    """Inverse kinematics of the pen pose with the model's locked joints at their values.
+
+    Damped Newton steps on the frame error ``log6(oMf^-1 oMdes)`` with the local frame
+    Jacobian, clamped to the position limits.
+
+    Args:
+        model: The model, joint 3 locked at the value wanted.
+        guess_rad: Full initial configuration [rad].
+        position_in_world: Pen-tip position to reach [m].
+        rotation_in_world: Pen-tip orientation to reach.
+        iterations: Newton iterations at most.
+        tolerance: Pose error accepted (norm of the 6-vector log) [m, rad].
+
+    Returns:
+        The full configuration, or None if the iterations did not converge.
+    """
+    import pinocchio as pin
+
+    reduced, frame = model.reduced, model.pen_frame_id
+    data = reduced.createData()
+    target = pin.SE3(np.asarray(rotation_in_world), np.asarray(position_in_world))
+    lower, upper = reduced.lowerPositionLimit, reduced.upperPositionLimit
+    q = np.clip(model.free(model.check_configuration(guess_rad, "guess")), lower, upper)
+    for _ in range(iterations):
+        pin.framesForwardKinematics(reduced, data, q)
+        offset = data.oMf[frame].actInv(target)
+        error = pin.log6(offset).vector
+        if np.linalg.norm(error) < tolerance:
+            full = model.seed_start()
+            for name, value in model.locked_joints:
+                full[JOINT_NAMES.index(name)] = value
+            full[list(model.free_indices)] = q
+            return full
+        jacobian = pin.computeFrameJacobian(reduced, data, q, frame, pin.LOCAL)
+        jacobian = pin.Jlog6(offset.inverse()) @ jacobian
+        step = np.linalg.solve(jacobian.T @ jacobian + 1e-10 * np.eye(len(q)), jacobian.T @ error)
+        q = np.clip(q + step, lower, upper)
+    return None
+
+
+def find_start(
+    spec: CircleSpec | None = None,
+    *,
+    pen_length_m: float = 0.1,
+    pen_mass_kg: float = 0.0,
+    lock_values_rad: Sequence[float] | None = None,
+    guesses_per_lock: int = 8,
+    halt_condition: float = DEFAULT_HALT_CONDITION,
+    seed: int = 0,
+) -> tuple[PenModel, StartChoice]:
+    """Search the start configurations that put the pen at the seed's pose for a feasible one.
+
+    Args:
+        spec: The circle to draw; defaults to ``CircleSpec()``.
+        pen_length_m: Pen length [m].
+        pen_mass_kg: Pen mass [kg].
+        lock_values_rad: Joint-3 lock values to try [rad]; by default 15 values across
+            its range (0, the seed's, among them).
+        guesses_per_lock: Random initial guesses per lock value, besides the seed's pose.
+        halt_condition: Condition numbers below this are preferred.
+        seed: Seed of the random guesses (the search is deterministic).
+
+    Returns:
+        The model with joint 3 locked at the chosen value, and the choice.
+
+    Raises:
+        InfeasibleError: If no start keeps the circle inside the limits; the message
+            names the limit that fails first for the best candidate.
+    """
+    spec = CircleSpec() if spec is None else spec
+    reference = load_model(pen_length_m, pen_mass_kg)
+    position, rotation = pen_pose_target(reference)
+    q3_lower, q3_upper = (
+        reference.full.lowerPositionLimit[_Q3],
+        reference.full.upperPositionLimit[_Q3],
+    )
+    values = (
+        np.linspace(q3_lower + 0.1, q3_upper - 0.1, 15)
+        if lock_values_rad is None
+        else np.asarray(lock_values_rad, dtype=np.float64)
+    )
+    rng = np.random.default_rng(seed)
+    screening = CircleSpec(spec.radius_m, spec.period_s, min(spec.steps, 250), spec.timing)
+    found: list[tuple[tuple[bool, float, float], PenModel, FloatArray, Trace, str]] = []
+    closest: tuple[float, LimitViolation] | None = None
+    tried = 0
+    for value in values:
+        try:
+            model = load_model(pen_length_m, pen_mass_kg, {"q3": float(value)})
+        except InvalidParameterError:
+            continue
+        solutions: list[FloatArray] = []
+        guesses = [model.seed_start()] + [
+            rng.uniform(model.lower_limits_rad, model.upper_limits_rad)
+            for _ in range(guesses_per_lock)
+        ]
+        for guess in guesses:
+            guess[_Q3] = value
+            q = solve_start(model, guess, position, rotation)
+            if q is None or any(np.abs(q - other).max() < 1e-3 for other in solutions):
+                continue
+            solutions.append(q)
+        for q in solutions:
+            tried += 1
+            try:
+                trace = trace_circle(model, screening, q_start=q)
+            except PandapenError:
+                continue
+            violations, margin, joint, speed = _screen(model, trace)
+            if violations:
+                first = min(violations, key=lambda v: v.first_time_s)
+                if closest is None or first.first_time_s > closest[0]:
+                    closest = (first.first_time_s, first)
+                continue
+            condition = float(trace.condition_number.max())
+            score = (condition < halt_condition, margin, -condition)
+            found.append((score, model, q, trace, joint))
+    if not found:
+        detail = "" if closest is None else f"; the best start fails first: {closest[1].describe()}"
+        raise InfeasibleError(
+            f"no start configuration keeps the circle (r = {spec.radius_m:g} m, "
+            f"T = {spec.period_s:g} s) inside the position and velocity limits: "
+            f"{tried} configurations reaching the pen pose tried{detail}"
+        )
+    score, model, q, _, _ = max(found, key=lambda item: item[0])
+    trace = trace_circle(model, spec, q_start=q)
+    violations, margin, joint, speed = _screen(model, trace)
+    condition = float(trace.condition_number.max())
+    reason = (
+        f"joint 3 locked at {q[_Q3]:+.3f} rad: of {tried} configurations that put the pen at "
+        f"S pointing along +x, {len(found)} keep the circle inside every position and "
+        f"velocity limit; this one has the largest margin to the position limits "
+        f"({margin:.3f} rad, {joint}), peak speed {speed:.0%} of the limit and condition "
+        f"number at most {condition:.3g}"
+    )
+    if violations:  # the full-resolution trace disagrees with the screening: say so
+        reason += f" (but at full resolution: {violations[0].describe()})"
+    return model, StartChoice(q, margin, joint, speed, condition, tried, len(found), reason)
+
+
+def _screen(model: PenModel, trace: Trace) -> tuple[tuple[LimitViolation, ...], float, str, float]:
+    """Position and velocity violations, position margin (and its joint), peak speed use."""
+    motion = joint_motion(trace)
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    velocity = model.velocity_limits_rad_s
+    violations = find_violations(
+        motion.t_s, motion.q_rad, lower, upper, "position", "rad"
+    ) + find_violations(motion.t_s, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+    free = list(model.free_indices)
+    gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
+    worst = int(np.argmin(gap))
+    speed = float((np.abs(motion.qd_rad_s) / velocity).max())
+    return violations, float(gap[worst]), JOINT_NAMES[free[worst]], speed
