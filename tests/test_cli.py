@@ -33,7 +33,11 @@ def test_trace_json_reports_the_seed_circle_and_its_limit_violations(tmp_path: P
     assert report["joint_limit_violations"] == ["q5", "q7"]
     assert report["q_max"][4] == pytest.approx(2 * np.pi, abs=1e-6)
     assert report["q_min"][6] == pytest.approx(-2 * np.pi, abs=1e-6)
-    assert sorted(Path(f).name for f in report["files"]) == ["trace.csv", "trace.png"]
+    assert sorted(Path(f).name for f in report["files"]) == [
+        "feasibility.png",
+        "trace.csv",
+        "trace.png",
+    ]
     assert "q5 position leaves" in stderr
     assert "q7 position leaves" in stderr
 

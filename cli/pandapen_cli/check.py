@@ -11,7 +11,7 @@ __all__ = ["feasibility_payload", "feasibility_summary", "run_check"]
 
 
 def _time(value: float | None) -> str:
-    return "-" if value is None else f"{value:.3f}"
+    return "never" if value is None else f"t = {value:.3f} s"
 
 
 def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
@@ -59,7 +59,7 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
 
     def cell(used: float, limit: float, joint: str, quantity: str) -> str:
         mark = "!" if (joint, quantity) in first else " "
-        return f"{used:9.3g}/{limit:<7.4g}{mark}"
+        return f"{used:9.3g}/{limit:<6g}{mark}"
 
     lines = [
         "  joint  position used [rad]   limits              |qd| peak/limit  "
@@ -89,9 +89,8 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
     lines += [
         f"  Jacobian: smallest singular value {c.sigma_min:.4g} (t = {c.sigma_min_time_s:.3f} s), "
         f"condition number up to {c.condition_max:.3g} (t = {c.condition_max_time_s:.3f} s)",
-        f"    slow-down band from {c.slowdown_condition:g}: first at t = "
-        f"{_time(c.first_slowdown_time_s)} s; halt at {c.halt_condition:g}: first at t = "
-        f"{_time(c.first_halt_time_s)} s",
+        f"    slow-down band from {c.slowdown_condition:g}: first {_time(c.first_slowdown_time_s)};"
+        f" halt at {c.halt_condition:g}: first {_time(c.first_halt_time_s)}",
     ]
     if report.torques is not None:
         lines.append(

@@ -1,6 +1,7 @@
 """``pandapen`` commands: parse options, call the library, report, map errors to exit codes.
 
-Exit codes: 0 success; 1 the task failed (tracking, output); 2 bad input.
+Exit codes: 0 success; 1 the task failed (tracking, output); 2 bad input; 3 the motion
+is infeasible on a real Panda (``check``, or no feasible ``--start auto``).
 The library is imported inside the commands so that ``pandapen --help`` stays fast.
 """
 
@@ -13,12 +14,13 @@ from typing import Any, TypeVar
 
 import click
 
-from pandapen_cli.params import NONNEGATIVE_FLOAT, POSITIVE_FLOAT, POSITIVE_INT, VECTOR3
+from pandapen_cli.params import NONNEGATIVE_FLOAT, POSITIVE_FLOAT, POSITIVE_INT, START, VECTOR3
 
 __all__ = ["cli", "main"]
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
+EXIT_INFEASIBLE = 3
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -45,11 +47,15 @@ class _Group(click.Group):
         except click.Abort:
             _fail("pandapen: aborted", EXIT_FAILED)
         except Exception as exc:
-            from pandapen.errors import InvalidParameterError, PandapenError
+            from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
 
             if not isinstance(exc, PandapenError):
                 raise
-            code = EXIT_BAD_INPUT if isinstance(exc, InvalidParameterError) else EXIT_FAILED
+            code = EXIT_FAILED
+            if isinstance(exc, InvalidParameterError):
+                code = EXIT_BAD_INPUT
+            elif isinstance(exc, InfeasibleError):
+                code = EXIT_INFEASIBLE
             _fail(f"pandapen: {exc}", code)
         if standalone_mode:
             sys.exit(result if isinstance(result, int) else 0)
@@ -62,11 +68,17 @@ def _fail(message: str, code: int) -> None:
 
 
 def _circle_options(
-    default_period_s: float, *, geometry: bool = True, pen_mass: bool = True
+    default_period_s: float,
+    *,
+    geometry: bool = True,
+    pen_mass: bool = True,
+    start: bool = True,
+    out: Path | None = Path("out"),
 ) -> Callable[[F], F]:
     """Options shared by the commands that trace a circle.
 
-    ``--model`` and ``--pen-mass`` are left out where they do not apply.
+    ``--model``, ``--pen-mass`` and ``--start`` are left out where they do not apply;
+    ``out=None`` makes ``--out`` optional (no files unless it is given).
     """
 
     def decorate(command: F) -> F:
@@ -103,6 +115,25 @@ def _circle_options(
                 "(massless; its joint angles in the seed's convention).",
             ),
             click.option(
+                "--timing",
+                type=click.Choice(["constant", "smooth"]),
+                default="constant",
+                show_default=True,
+                help="Time law of the angle on the circle: the seed's constant speed (the pen "
+                "starts and stops abruptly), or a rest-to-rest quintic (zero velocity and "
+                "acceleration at both ends).",
+            ),
+            start
+            and click.option(
+                "--start",
+                type=START,
+                default="seed",
+                show_default=True,
+                help="Start configuration: the seed's pose; auto, a search for one that puts "
+                "the pen at the same S and keeps the circle inside the joint limits; or seven "
+                "joint angles q1,...,q7 [rad] (URDF convention; q3 is locked at its value).",
+            ),
+            click.option(
                 "--open-loop",
                 is_flag=True,
                 help="Integrate q' = J^-1 x' without pose feedback, as the seed does.",
@@ -125,9 +156,11 @@ def _circle_options(
             click.option(
                 "--out",
                 type=click.Path(path_type=Path),
-                default=Path("out"),
-                show_default=True,
-                help="Folder for the CSV and PNG files.",
+                default=out,
+                show_default=out is not None,
+                help="Folder for the CSV and PNG files."
+                if out is not None
+                else "Folder for feasibility.png (no files without it).",
             ),
             click.option("--no-plot", is_flag=True, help="Write the CSV only, no PNG."),
             click.option(
@@ -143,6 +176,24 @@ def _circle_options(
         return command
 
     return decorate
+
+
+def _wrench_options(command: F) -> F:
+    """``--force`` and ``--moment``: the wrench the board applies to the pen."""
+    command = click.option(
+        "--moment",
+        type=VECTOR3,
+        default="0,0,0",
+        show_default=True,
+        help="Moment mx,my,mz the board applies to the pen, about the tip [Nm].",
+    )(command)
+    return click.option(
+        "--force",
+        type=VECTOR3,
+        default="-5,0,0",
+        show_default=True,
+        help="Force fx,fy,fz the board applies to the pen, world axes [N].",
+    )(command)
 
 
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -175,20 +226,7 @@ def trace(**options: Any) -> None:
 
 @cli.command()
 @_circle_options(default_period_s=200.0)
-@click.option(
-    "--force",
-    type=VECTOR3,
-    default="-5,0,0",
-    show_default=True,
-    help="Force fx,fy,fz the board applies to the pen, world axes [N].",
-)
-@click.option(
-    "--moment",
-    type=VECTOR3,
-    default="0,0,0",
-    show_default=True,
-    help="Moment mx,my,mz the board applies to the pen, about the tip [Nm].",
-)
+@_wrench_options
 def torques(**options: Any) -> None:
     """Quasi-static joint torques tau = g(q) - J^T F along the circle; write torques.*.
 
@@ -205,7 +243,47 @@ def torques(**options: Any) -> None:
 
 
 @cli.command()
-@_circle_options(default_period_s=5.0, geometry=False, pen_mass=False)
+@_circle_options(default_period_s=5.0, out=None)
+@_wrench_options
+@click.option(
+    "--slowdown-condition",
+    type=POSITIVE_FLOAT,
+    default=17.0,
+    show_default=True,
+    help="Jacobian condition number where a servo controller starts slowing down.",
+)
+@click.option(
+    "--halt-condition",
+    type=POSITIVE_FLOAT,
+    default=30.0,
+    show_default=True,
+    help="Jacobian condition number where it halts (beyond it: infeasible).",
+)
+def check(**options: Any) -> int:
+    """Could a real Panda draw this circle? Every limit along the motion; exit 3 if not.
+
+    A per-joint table of the position range used and the peak speed, acceleration, jerk
+    and torque (full dynamics, with the board's wrench) against the Panda's limits
+    (URDF; Franka's published acceleration and jerk limits), the Jacobian's smallest
+    singular value and condition number against a slow-down and a halt band, and the
+    first time each limit is broken. The motion starts and ends at rest. Exit 0 when
+    everything holds, 3 when it does not.
+    """
+    from pandapen_cli.check import run_check
+    from pandapen_cli.output import emit
+    from pandapen_cli.report import build_trace
+
+    model, trace, note = build_trace(options)
+    job = run_check(model, trace, options)
+    if note:
+        job.summary.insert(1, f"  start: {note}")
+        job.payload["start_choice"] = note
+    emit(job, options["as_json"])
+    return 0 if job.payload["feasible"] else EXIT_INFEASIBLE
+
+
+@cli.command()
+@_circle_options(default_period_s=5.0, geometry=False, pen_mass=False, start=False)
 def compare(**options: Any) -> None:
     """Draw the same circle on the seed's D-H table and on the real arm's URDF.
 

@@ -1,4 +1,4 @@
-"""click parameter types for pandapen's options: positive numbers and 3-vectors."""
+"""click parameter types for pandapen's options: positive numbers, vectors, start poses."""
 
 from __future__ import annotations
 
@@ -7,7 +7,17 @@ from typing import Any
 
 import click
 
-__all__ = ["NONNEGATIVE_FLOAT", "POSITIVE_FLOAT", "POSITIVE_INT", "VECTOR3", "FiniteFloat"]
+__all__ = [
+    "NONNEGATIVE_FLOAT",
+    "POSITIVE_FLOAT",
+    "POSITIVE_INT",
+    "START",
+    "VECTOR3",
+    "FiniteFloat",
+    "PositiveInt",
+    "Start",
+    "Vector3",
+]
 
 
 class FiniteFloat(click.ParamType[float]):
@@ -48,6 +58,27 @@ class PositiveInt(click.ParamType[int]):
         return number
 
 
+def _numbers(
+    kind: click.ParamType[Any],
+    value: Any,
+    count: int,
+    example: str,
+    param: click.Parameter | None,
+    ctx: click.Context | None,
+) -> list[float]:
+    """``count`` finite numbers separated by commas, or a failure naming the option."""
+    parts = str(value).split(",")
+    if len(parts) != count:
+        kind.fail(f"{value!r} has {len(parts)} values; give {count}, like {example}", param, ctx)
+    try:
+        numbers = [float(part) for part in parts]
+    except ValueError:
+        kind.fail(f"{value!r} is not {count} numbers, like {example}", param, ctx)
+    if not all(math.isfinite(n) for n in numbers):
+        kind.fail(f"{value!r} has a value that is not finite", param, ctx)
+    return numbers
+
+
 class Vector3(click.ParamType[tuple[float, float, float]]):
     """Three finite numbers separated by commas, e.g. ``-5,0,0``."""
 
@@ -59,19 +90,28 @@ class Vector3(click.ParamType[tuple[float, float, float]]):
         """Parse ``value`` or fail with a message naming the option."""
         if isinstance(value, tuple):
             return value
-        parts = str(value).split(",")
-        if len(parts) != 3:
-            self.fail(f"{value!r} has {len(parts)} values; give three, like -5,0,0", param, ctx)
-        try:
-            numbers = [float(part) for part in parts]
-        except ValueError:
-            self.fail(f"{value!r} is not three numbers, like -5,0,0", param, ctx)
-        if not all(math.isfinite(n) for n in numbers):
-            self.fail(f"{value!r} has a value that is not finite", param, ctx)
-        return numbers[0], numbers[1], numbers[2]
+        x, y, z = _numbers(self, value, 3, "-5,0,0", param, ctx)
+        return x, y, z
+
+
+class Start(click.ParamType[str | tuple[float, ...]]):
+    """``seed``, ``auto``, or seven joint angles ``q1,...,q7`` [rad]."""
+
+    name = "seed|auto|q1,...,q7"
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> str | tuple[float, ...]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if isinstance(value, tuple) or value in ("seed", "auto"):
+            return value  # type: ignore[no-any-return]
+        if "," not in str(value):
+            self.fail(f"{value!r} is not seed, auto or seven numbers q1,...,q7", param, ctx)
+        return tuple(_numbers(self, value, 7, "1.2,0.89,-2,-1.44,1.86,2.47,-0.86", param, ctx))
 
 
 POSITIVE_FLOAT = FiniteFloat()
 NONNEGATIVE_FLOAT = FiniteFloat(allow_zero=True)
 POSITIVE_INT = PositiveInt()
 VECTOR3 = Vector3()
+START = Start()

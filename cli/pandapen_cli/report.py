@@ -9,18 +9,36 @@ import numpy as np
 import pandapen as pp
 from pandapen_cli.output import Job, fmt, listed
 
-__all__ = ["run_torques", "run_trace"]
+__all__ = ["build_trace", "run_torques", "run_trace"]
+
+
+def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | None]:
+    """Load the model for the ``--start`` asked for and trace the circle from it.
+
+    Returns:
+        The model (joint 3 locked where the start has it), the trace, and a sentence on
+        how ``--start auto`` chose its configuration (None otherwise).
+    """
+    spec = pp.CircleSpec(options["radius"], options["period"], options["steps"], options["timing"])
+    start = options.get("start", "seed")
+    lengths = {"pen_length_m": options["pen_length"], "pen_mass_kg": options["pen_mass"]}
+    note = None
+    q_start = None
+    if start == "seed":
+        model = pp.load_model(**lengths, geometry=options["geometry"])
+    elif start == "auto":
+        model, choice = pp.find_start(spec, **lengths, geometry=options["geometry"])
+        q_start, note = choice.q_rad, choice.reason
+    else:
+        model, q_start = pp.given_start(start, **lengths, geometry=options["geometry"])
+    trace = pp.trace_circle(model, spec, q_start=q_start, closed_loop=not options["open_loop"])
+    return model, trace, note
 
 
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:
     """Load the model, trace the circle, check motion limits; the common part of both jobs."""
-    model = pp.load_model(
-        pen_length_m=options["pen_length"],
-        pen_mass_kg=options["pen_mass"],
-        geometry=options["geometry"],
-    )
-    spec = pp.CircleSpec(options["radius"], options["period"], options["steps"])
-    trace = pp.trace_circle(model, spec, closed_loop=not options["open_loop"])
+    model, trace, note = build_trace(options)
+    spec = trace.path.spec
     motion = pp.check_motion_limits(model, trace)
     path = trace.path
     payload: dict[str, Any] = {
@@ -30,7 +48,10 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "radius": spec.radius_m,
         "period": spec.period_s,
         "steps": spec.steps,
+        "timing": spec.timing,
         "closed_loop": trace.closed_loop,
+        "q_start": listed(trace.q_rad[0]),
+        "start_choice": note,
         "max_position_error_m": trace.max_position_error_m,
         "max_orientation_error_rad": trace.max_orientation_error_rad,
         "final_position_error_m": trace.final_position_error_m,
@@ -48,7 +69,9 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
     summary = [
         f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}, "
-        f"{model.geometry} model",
+        f"{spec.timing} timing, {model.geometry} model",
+        *([f"  start: {note}"] if note else []),
+        f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
         f"  start S  = {fmt(path.start_in_world)} m, centre = {fmt(path.center_in_world)} m",
         f"  max error: position {trace.max_position_error_m:.3g} m, "
         f"orientation {trace.max_orientation_error_rad:.3g} rad "
@@ -94,12 +117,26 @@ def _violation(v: pp.LimitViolation) -> dict[str, Any]:
 
 
 def run_trace(options: dict[str, Any]) -> Job:
-    """``pandapen trace``: the circle, its limits check, trace.csv and trace.png."""
+    """``pandapen trace``: the circle, its limits check, trace.csv, trace.png, feasibility.png.
+
+    The feasibility facts (every limit, conditioning; torques with the seed's wrench) go
+    into the JSON under ``feasibility``.
+    """
+    from pandapen_cli.check import feasibility_payload
+
     model, trace, _, job = _trace(options)
+    report = pp.check_feasibility(model, trace)
+    job.payload["feasibility"] = feasibility_payload(report)
+    job.summary.append(
+        "  feasible on a real Panda (every limit; see pandapen check)"
+        if report.feasible
+        else f"  not feasible on a real Panda; first: {report.first_failure} (see pandapen check)"
+    )
     out = pp.prepare_output_dir(options["out"])
     files = [pp.write_csv(out / "trace.csv", *pp.trace_table(trace))]
     if not options["no_plot"]:
         files.append(pp.plot_trace(model, trace, out / "trace.png"))
+        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
     job.payload["files"] = [str(f) for f in files]
     job.summary.append("  wrote " + ", ".join(str(f) for f in files))
     return job
@@ -127,6 +164,7 @@ def run_torques(options: dict[str, Any]) -> Job:
         "tau_min_Nm": listed(tau.min(axis=0)),
         "tau_max_Nm": listed(tau.max(axis=0)),
         "effort_limit_Nm": listed(model.effort_limits_Nm),
+        "max_dynamic_torque_Nm": profile.max_dynamic_torque_Nm,
         "within_effort_limits": effort.ok,
         "effort_limit_violations": list(effort.joints()),
         "within_joint_limits": job.payload["within_joint_limits"],
@@ -150,6 +188,8 @@ def run_torques(options: dict[str, Any]) -> Job:
                 strict=True,
             )
         ),
+        "  inertial torques M q'' + C q' left out by the quasi-static model: up to "
+        f"{profile.max_dynamic_torque_Nm:.3g} Nm",
         "  all torques within the effort limits"
         if effort.ok
         else "  effort limits exceeded by " + ", ".join(effort.joints()),

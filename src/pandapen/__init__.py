@@ -37,6 +37,7 @@ from pandapen.motion import JointMotion, PublishedLimits, joint_motion, publishe
 from pandapen.path import TIMINGS, CirclePath, CircleSpec, circle_path, time_law
 from pandapen.plots import plot_comparison, plot_feasibility, plot_torques, plot_trace
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
+from pandapen.start import StartChoice, find_start, given_start, pen_pose_target, solve_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
 from pandapen.tracking import Trace, trace_circle
 
@@ -69,6 +70,7 @@ __all__ = [
     "PenModel",
     "PublishedLimits",
     "SingularityError",
+    "StartChoice",
     "TorqueProfile",
     "Trace",
     "TrackingError",
@@ -80,8 +82,11 @@ __all__ = [
     "circle_path",
     "compare_geometries",
     "dynamic_torques",
+    "find_start",
+    "given_start",
     "joint_motion",
     "load_model",
+    "pen_pose_target",
     "plot_comparison",
     "plot_feasibility",
     "plot_torques",
@@ -89,6 +94,7 @@ __all__ = [
     "prepare_output_dir",
     "published_limits",
     "quasi_static_torques",
+    "solve_start",
     "time_law",
     "torque_profile",
     "torque_table",

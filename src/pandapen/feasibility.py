@@ -130,17 +130,19 @@ class FeasibilityReport:
     @property
     def first_failure(self) -> str | None:
         """The limit that fails first, in words, or None when the motion is feasible."""
-        events = [(v.first_time_s, v.describe()) for v in self.violations]
+        order = ("position", "velocity", "acceleration", "jerk", "effort")
+        events = [(v.first_time_s, order.index(v.quantity), v.describe()) for v in self.violations]
         halt = self.conditioning.first_halt_time_s
         if halt is not None:
             events.append(
                 (
                     halt,
+                    len(order),
                     f"the Jacobian's condition number reaches {self.conditioning.halt_condition:g}"
                     f" (halt) at t = {halt:.3f} s",
                 )
             )
-        return min(events)[1] if events else None
+        return min(events)[2] if events else None
 
 
 def check_feasibility(

@@ -25,7 +25,7 @@ from pandapen.motion import joint_motion
 from pandapen.path import CircleSpec
 from pandapen.tracking import Trace, trace_circle
 
-__all__ = ["StartChoice", "find_start", "pen_pose_target", "solve_start"]
+__all__ = ["StartChoice", "find_start", "given_start", "pen_pose_target", "solve_start"]
 
 _Q3 = JOINT_NAMES.index("q3")
 START_TOLERANCE_M = 5e-3
@@ -60,12 +60,68 @@ class StartChoice:
 
 
 def pen_pose_target(model: PenModel) -> tuple[FloatArray, FloatArray]:
-    """The pen pose the task fixes: the one the seed's start pose gives on ``model``.
+    """The pen pose the task fixes: the one the seed's start pose (q3 = 0) gives.
+
+    Args:
+        model: The model; its geometry and pen decide the pose, whatever its locks.
 
     Returns:
         ``(position [m], rotation)`` of the pen tip in the world.
     """
-    return model.pen_tip_pose(model.seed_start())
+    import pinocchio as pin
+
+    data = model.full.createData()
+    pin.framesForwardKinematics(model.full, data, np.array(model.start, dtype=np.float64))
+    placement = data.oMf[model.full_pen_frame_id]
+    return placement.translation.copy(), placement.rotation.copy()
+
+
+def given_start(
+    q_rad: Sequence[float] | FloatArray,
+    *,
+    pen_length_m: float = 0.1,
+    pen_mass_kg: float = 0.0,
+    geometry: str = "urdf",
+) -> tuple[PenModel, FloatArray]:
+    """Accept a user's start configuration if it puts the pen at the seed's pen pose.
+
+    Joint 3 is locked at the value given. A configuration within 5 mm and 0.05 rad of
+    the pose (rounded numbers, say) is refined onto it by inverse kinematics.
+
+    Args:
+        q_rad: Full start configuration [rad].
+        pen_length_m: Pen length [m].
+        pen_mass_kg: Pen mass [kg].
+        geometry: ``"urdf"`` or ``"seed-dh"``.
+
+    Returns:
+        The model with joint 3 locked at ``q_rad[2]``, and the refined configuration.
+
+    Raises:
+        InvalidParameterError: If ``q_rad`` is malformed, q3 is outside its range, or the
+            pen is not at the pose (the message says how far off it is).
+    """
+    from pandapen._checks import finite_vector
+
+    q = finite_vector("start", q_rad, len(JOINT_NAMES))
+    model = load_model(pen_length_m, pen_mass_kg, {"q3": float(q[_Q3])}, geometry)
+    position, rotation = pen_pose_target(model)
+    reached, orientation = model.pen_tip_pose(q)
+    distance = float(np.linalg.norm(reached - position))
+    cosine = (np.trace(rotation.T @ orientation) - 1.0) / 2.0
+    angle = float(np.arccos(np.clip(cosine, -1.0, 1.0)))
+    refined = None
+    if distance <= START_TOLERANCE_M and angle <= START_TOLERANCE_RAD:
+        refined = solve_start(model, q, position, rotation)
+    if refined is None:
+        target = ", ".join(f"{v:.4f}" for v in position)
+        raise InvalidParameterError(
+            "--start",
+            ",".join(f"{v:g}" for v in q),
+            f"a configuration with the pen tip at S = ({target}) m pointing along +x; "
+            f"this one puts it {distance:.3g} m and {angle:.3g} rad away",
+        )
+    return model, refined
 
 
 def solve_start(
@@ -122,6 +178,7 @@ def find_start(
     *,
     pen_length_m: float = 0.1,
     pen_mass_kg: float = 0.0,
+    geometry: str = "urdf",
     lock_values_rad: Sequence[float] | None = None,
     guesses_per_lock: int = 8,
     halt_condition: float = DEFAULT_HALT_CONDITION,
@@ -133,6 +190,7 @@ def find_start(
         spec: The circle to draw; defaults to ``CircleSpec()``.
         pen_length_m: Pen length [m].
         pen_mass_kg: Pen mass [kg].
+        geometry: ``"urdf"`` or ``"seed-dh"``.
         lock_values_rad: Joint-3 lock values to try [rad]; by default 15 values across
             its range (0, the seed's, among them).
         guesses_per_lock: Random initial guesses per lock value, besides the seed's pose.
@@ -147,7 +205,7 @@ def find_start(
             names the limit that fails first for the best candidate.
     """
     spec = CircleSpec() if spec is None else spec
-    reference = load_model(pen_length_m, pen_mass_kg)
+    reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry)
     position, rotation = pen_pose_target(reference)
     q3_lower, q3_upper = (
         reference.full.lowerPositionLimit[_Q3],
@@ -165,7 +223,7 @@ def find_start(
     tried = 0
     for value in values:
         try:
-            model = load_model(pen_length_m, pen_mass_kg, {"q3": float(value)})
+            model = load_model(pen_length_m, pen_mass_kg, {"q3": float(value)}, geometry)
         except InvalidParameterError:
             continue
         solutions: list[FloatArray] = []

@@ -30,13 +30,17 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
     force = ", ".join(f"{v:g}" for v in profile.wrench.force_in_world_N)
     moment = ", ".join(f"{v:g}" for v in profile.wrench.moment_in_world_Nm)
     figure.suptitle(
-        f"Quasi-static joint torques tau = g(q) - J^T F, F = [{force}] N, M = [{moment}] Nm"
+        f"Quasi-static joint torques tau = g(q) - J^T F, F = [{force}] N, M = [{moment}] Nm; "
+        f"inertial part up to {profile.max_dynamic_torque_Nm:.2g} Nm"
     )
     effort = model.effort_limits_Nm
     for j, name in enumerate(profile.joint_names):
         ax = figure.add_subplot(grid[j // 4, j % 4])
         ax.plot(profile.t_s, profile.gravity_Nm[:, j], color="tab:green", linewidth=1.0)
         ax.plot(profile.t_s, profile.contact_Nm[:, j], color="tab:orange", linewidth=1.0)
+        ax.plot(
+            profile.t_s, profile.full_dynamics_Nm[:, j], color="k", linewidth=0.8, linestyle=":"
+        )
         tau = profile.tau_Nm[:, j]
         used = float(np.abs(tau).max()) / effort[j]
         if used >= 0.5:  # near the limits: show them; far below, they would flatten the curve
@@ -54,7 +58,8 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
             ax.set_xlabel("t [s]")
     legend = figure.add_subplot(grid[1, 3])
     legend.axis("off")
-    legend.plot([], [], color="tab:blue", label="tau (total)")
+    legend.plot([], [], color="tab:blue", label="tau, quasi-static (total)")
+    legend.plot([], [], color="k", linestyle=":", label="full dynamics (tau + M q'' + C q')")
     legend.plot([], [], color="tab:green", label="gravity g(q)")
     legend.plot([], [], color="tab:orange", label="contact -J^T F")
     legend.plot([], [], label="effort limits (shown from 50% use)", **LIMIT)
