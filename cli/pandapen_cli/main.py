@@ -133,6 +133,14 @@ def _circle_options(
                 "the pen at the same S and keeps the circle inside the joint limits; or seven "
                 "joint angles q1,...,q7 [rad] (URDF convention; q3 is locked at its value).",
             ),
+            start
+            and click.option(
+                "--free-joint3",
+                is_flag=True,
+                help="Track with all seven joints (joint 3 free from its start value), the "
+                "redundancy resolved within the position and velocity limits (saturation in "
+                "the null space).",
+            ),
             click.option(
                 "--open-loop",
                 is_flag=True,

@@ -31,6 +31,15 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
         q_start, note = choice.q_rad, choice.reason
     else:
         model, q_start = pp.given_start(start, **lengths, geometry=options["geometry"])
+    if options.get("free_joint3"):
+        if options["open_loop"]:
+            raise pp.InvalidParameterError(
+                "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
+            )
+        start_q = model.seed_start() if q_start is None else q_start
+        model = pp.load_model(**lengths, locked_joints={}, geometry=options["geometry"])
+        trace = pp.trace_circle_redundant(model, spec, q_start=start_q)
+        return model, trace, note
     trace = pp.trace_circle(model, spec, q_start=q_start, closed_loop=not options["open_loop"])
     return model, trace, note
 
@@ -50,6 +59,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "steps": spec.steps,
         "timing": spec.timing,
         "closed_loop": trace.closed_loop,
+        "free_joint3": len(trace.free_indices) == len(trace.joint_names),
         "q_start": listed(trace.q_rad[0]),
         "start_choice": note,
         "max_position_error_m": trace.max_position_error_m,
@@ -67,6 +77,8 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "limit_violations": [_violation(v) for v in motion.violations],
     }
     mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
+    if len(trace.free_indices) == len(trace.joint_names):
+        mode += ", all 7 joints (joint 3 free)"
     summary = [
         f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}, "
         f"{spec.timing} timing, {model.geometry} model",

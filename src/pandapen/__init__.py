@@ -36,6 +36,7 @@ from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenMo
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
 from pandapen.path import TIMINGS, CirclePath, CircleSpec, circle_path, time_law
 from pandapen.plots import plot_comparison, plot_feasibility, plot_torques, plot_trace
+from pandapen.redundant import trace_circle_redundant
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
 from pandapen.start import StartChoice, find_start, given_start, pen_pose_target, solve_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
@@ -99,6 +100,7 @@ __all__ = [
     "torque_profile",
     "torque_table",
     "trace_circle",
+    "trace_circle_redundant",
     "trace_table",
     "trajectory_rates",
     "write_csv",

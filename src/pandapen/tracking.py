@@ -13,7 +13,15 @@ from pandapen.errors import InvalidParameterError, SingularityError, TrackingErr
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.path import CirclePath, CircleSpec, circle_path
 
-__all__ = ["DEFAULT_MAX_CONDITION_NUMBER", "DEFAULT_MAX_POSITION_ERROR_M", "Trace", "trace_circle"]
+__all__ = [
+    "DEFAULT_MAX_CONDITION_NUMBER",
+    "DEFAULT_MAX_POSITION_ERROR_M",
+    "Trace",
+    "check_reach",
+    "check_tracking",
+    "jacobian_singular_values",
+    "trace_circle",
+]
 
 DEFAULT_MAX_CONDITION_NUMBER = 1.0e3
 """Largest condition number of the pen-tip Jacobian accepted along a path."""
@@ -56,7 +64,7 @@ class Trace:
     @cached_property
     def singular_values(self) -> FloatArray:
         """Singular values of the Jacobian at each sample, largest first, (N + 1, 6)."""
-        return _singular_values(self.jacobian)
+        return jacobian_singular_values(self.jacobian)
 
     @property
     def t_s(self) -> FloatArray:
@@ -143,7 +151,7 @@ def trace_circle(
     start = data.oMf[frame]
     rotation_start = start.rotation.copy()
     path = circle_path(start.translation, spec)
-    _check_reach(model, path)
+    check_reach(model, path)
 
     n, dt = spec.steps, spec.dt_s
     x_des, v_des = path.position_in_world, path.velocity_in_world
@@ -193,7 +201,7 @@ def trace_circle(
 
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    _check_tracking(path, closed_loop, jacobian, position_error, tolerance, max_condition)
+    check_tracking(path, closed_loop, jacobian, position_error, tolerance, max_condition)
 
     q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
     q_rad[:, list(model.free_indices)] = q_out
@@ -213,15 +221,15 @@ def trace_circle(
     )
 
 
-def _singular_values(jacobian: FloatArray) -> FloatArray:
-    """Singular values of a stack of square matrices, largest first.
+def jacobian_singular_values(jacobian: FloatArray) -> FloatArray:
+    """Singular values of a stack of 6 x n Jacobians (n >= 6), largest first, (K, 6).
 
-    From the eigenvalues of J^T J (batched ``eigvalsh``, 40% cheaper than a batched SVD):
+    From the eigenvalues of J J^T (batched ``eigvalsh``, 40% cheaper than a batched SVD):
     the relative error of the smallest is about eps * cond^2, below 1e-9 for every
     condition number a trace accepts.
     """
     finite = np.isfinite(jacobian).all(axis=(1, 2))
-    gram = np.matmul(jacobian.transpose(0, 2, 1), jacobian)
+    gram = np.matmul(jacobian, jacobian.transpose(0, 2, 1))
     gram[~finite] = 0.0
     eigenvalues = np.linalg.eigvalsh(gram)[:, ::-1]
     sigma = np.sqrt(np.clip(eigenvalues, 0.0, None))
@@ -229,7 +237,7 @@ def _singular_values(jacobian: FloatArray) -> FloatArray:
     return np.asarray(sigma, dtype=np.float64)
 
 
-def _check_reach(model: PenModel, path: CirclePath) -> None:
+def check_reach(model: PenModel, path: CirclePath) -> None:
     """Raise if a desired point lies beyond an upper bound of the arm's reach.
 
     The bound is the sum of the distances between consecutive joint origins from joint 2
@@ -254,7 +262,7 @@ def _check_reach(model: PenModel, path: CirclePath) -> None:
         )
 
 
-def _check_tracking(
+def check_tracking(
     path: CirclePath,
     closed_loop: bool,
     jacobian: FloatArray,
@@ -269,17 +277,21 @@ def _check_tracking(
     clear get an exact SVD.
     """
     with np.errstate(all="ignore"):
-        try:
-            inverse = np.linalg.inv(jacobian)
-        except np.linalg.LinAlgError:  # an exactly singular sample: bound every one exactly
-            inverse = np.full_like(jacobian, np.inf)
-        bound = np.linalg.norm(jacobian, axis=(1, 2)) * np.linalg.norm(inverse, axis=(1, 2))
+        if jacobian.shape[1] != jacobian.shape[2]:  # redundant: no inverse, exact values
+            sigma = jacobian_singular_values(jacobian)
+            bound = sigma[:, 0] / sigma[:, -1]
+        else:
+            try:
+                inverse = np.linalg.inv(jacobian)
+            except np.linalg.LinAlgError:  # an exactly singular sample: check each exactly
+                inverse = np.full_like(jacobian, np.inf)
+            bound = np.linalg.norm(jacobian, axis=(1, 2)) * np.linalg.norm(inverse, axis=(1, 2))
     off_path = np.flatnonzero(~(position_error <= tolerance))
     first_off = int(off_path[0]) if off_path.size else len(position_error)
     for k in map(int, np.flatnonzero(~(bound <= max_condition))):
         if k >= first_off:
             break
-        sigma = _singular_values(jacobian[k : k + 1])[0]
+        sigma = jacobian_singular_values(jacobian[k : k + 1])[0]
         with np.errstate(divide="ignore", invalid="ignore"):
             condition = float(sigma[0] / sigma[-1])
         if not condition <= max_condition:
@@ -291,7 +303,7 @@ def _check_tracking(
         return
     k = first_off
     time_s, error = float(path.t_s[k]), float(position_error[k])
-    sigma = _singular_values(jacobian[k : k + 1])[0]
+    sigma = jacobian_singular_values(jacobian[k : k + 1])[0]
     with np.errstate(divide="ignore", invalid="ignore"):
         condition = float(sigma[0] / sigma[-1])
     if closed_loop:
