@@ -1,4 +1,4 @@
-"""The circle on the board and its constant-speed time law."""
+"""The circle on the board and its time laws (constant speed, rest-to-rest quintic)."""
 
 from __future__ import annotations
 
@@ -59,3 +59,50 @@ def test_first_move_is_towards_minus_y_counter_clockwise_seen_from_plus_x() -> N
 def test_bad_circle_spec_is_refused(kwargs: dict[str, float]) -> None:
     with pytest.raises(pp.InvalidParameterError):
         pp.CircleSpec(**kwargs)  # type: ignore[arg-type]
+
+
+def test_smooth_time_law_starts_and_ends_at_rest_and_draws_the_whole_circle() -> None:
+    t = np.linspace(0.0, 5.0, 2001)
+    s, rate, acceleration = pp.time_law(t, 5.0, "smooth")
+    assert (s[0], s[-1]) == (0.0, 1.0)
+    np.testing.assert_allclose(
+        [rate[0], rate[-1], acceleration[0], acceleration[-1]], 0.0, atol=1e-15
+    )
+    # Derivatives against central differences of s.
+    dt = t[1] - t[0]
+    np.testing.assert_allclose(np.gradient(s, dt)[1:-1], rate[1:-1], atol=1e-6)
+    np.testing.assert_allclose(np.gradient(rate, dt)[1:-1], acceleration[1:-1], atol=1e-6)
+    # Peak speed 15/8 of the constant law's 1/T, at mid-period; jerk finite (60/T^3 at the ends).
+    assert rate.max() == pytest.approx(15 / 8 / 5.0, rel=1e-12)
+    jerk = np.gradient(acceleration, dt)
+    assert np.abs(jerk).max() == pytest.approx(60 / 5.0**3, rel=1e-2)
+
+
+def test_smooth_path_is_the_same_circle_with_zero_end_velocity() -> None:
+    constant = pp.circle_path(START, pp.CircleSpec(0.1, 5.0, 500))
+    smooth = pp.circle_path(START, pp.CircleSpec(0.1, 5.0, 500, "smooth"))
+    np.testing.assert_allclose(
+        smooth.position_in_world[[0, -1]], constant.position_in_world[[0, -1]], atol=1e-12
+    )
+    radius = np.linalg.norm(smooth.position_in_world - smooth.center_in_world, axis=1)
+    np.testing.assert_allclose(radius, 0.1, atol=1e-12)
+    np.testing.assert_allclose(smooth.velocity_in_world[[0, -1]], 0.0, atol=1e-15)
+    np.testing.assert_allclose(smooth.acceleration_in_world[[0, -1]], 0.0, atol=1e-15)
+    # The constant law's acceleration is centripetal: r w^2 towards the centre.
+    inward = constant.center_in_world - constant.position_in_world
+    np.testing.assert_allclose(
+        constant.acceleration_in_world, inward * (2 * np.pi / 5.0) ** 2, atol=1e-12
+    )
+
+
+def test_acceleration_is_the_time_derivative_of_velocity() -> None:
+    path = pp.circle_path(START, pp.CircleSpec(0.1, 5.0, 4000, "smooth"))
+    dt = path.spec.dt_s
+    numeric = np.gradient(path.velocity_in_world, dt, axis=0)
+    # Central differences err by dt^2 / 6 * (third derivative), about 2e-6 here.
+    np.testing.assert_allclose(numeric[1:-1], path.acceleration_in_world[1:-1], atol=1e-5)
+
+
+def test_unknown_timing_is_refused() -> None:
+    with pytest.raises(pp.InvalidParameterError, match="constant or smooth"):
+        pp.CircleSpec(timing="jerky")
