@@ -61,9 +61,12 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
         mark = "!" if (joint, quantity) in first else " "
         return f"{used:9.3g}/{limit:<6g}{mark}"
 
+    heads = ("|qd| [rad/s]", "|qdd| [rad/s^2]", "|jerk| [rad/s^3]", "|tau| [Nm]")
     lines = [
-        "  joint  position used [rad]   limits              |qd| peak/limit  "
-        "|qdd| peak/limit  jerk peak/limit    |tau| peak/limit  first broken [s]",
+        f"  {'':5s} {'position used [rad]':21s} {'limits [rad]':18s} "
+        + " ".join(f"{head:^17s}" for head in heads)
+        + " first broken [s]",
+        f"  {'joint':5s} {'':21s} {'':18s} " + " ".join(f"{'peak/limit':^17s}" for _ in heads),
     ]
     for u in report.joints:
         times = [
