@@ -219,6 +219,17 @@ def cli() -> None:
 
 @cli.command()
 @_circle_options(default_period_s=5.0)
+@click.option(
+    "--animate",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a self-contained HTML page that plays the arm drawing (needs the viz "
+    "extra: pip install 'pandapen[viz]').",
+)
+@click.option(
+    "--snapshot",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a PNG of the arm at a few instants with the ink trail.",
+)
 def trace(**options: Any) -> None:
     """Trace the circle by resolved rate; write trace.csv and trace.png.
 

@@ -149,6 +149,10 @@ def run_trace(options: dict[str, Any]) -> Job:
     if not options["no_plot"]:
         files.append(pp.plot_trace(model, trace, out / "trace.png"))
         files.append(pp.plot_feasibility(report, out / "feasibility.png"))
+    if options.get("snapshot") is not None:
+        files.append(pp.plot_snapshot(model, trace, options["snapshot"]))
+    if options.get("animate") is not None:
+        files.append(pp.animate_trace(model, trace, options["animate"]))
     job.payload["files"] = [str(f) for f in files]
     job.summary.append("  wrote " + ", ".join(str(f) for f in files))
     return job

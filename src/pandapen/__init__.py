@@ -12,11 +12,13 @@ control, and compute the quasi-static joint torques while the board pushes on th
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
 """
 
+from pandapen.animation import animate_trace
 from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.dynamics import dynamic_torques, trajectory_rates
 from pandapen.errors import (
     InfeasibleError,
     InvalidParameterError,
+    MissingDependencyError,
     OutputError,
     PandapenError,
     SingularityError,
@@ -35,7 +37,13 @@ from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, ch
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
 from pandapen.path import TIMINGS, CirclePath, CircleSpec, circle_path, time_law
-from pandapen.plots import plot_comparison, plot_feasibility, plot_torques, plot_trace
+from pandapen.plots import (
+    plot_comparison,
+    plot_feasibility,
+    plot_snapshot,
+    plot_torques,
+    plot_trace,
+)
 from pandapen.redundant import trace_circle_redundant
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
 from pandapen.start import StartChoice, find_start, given_start, pen_pose_target, solve_start
@@ -66,6 +74,7 @@ __all__ = [
     "JointUsage",
     "LimitReport",
     "LimitViolation",
+    "MissingDependencyError",
     "OutputError",
     "PandapenError",
     "PenModel",
@@ -77,6 +86,7 @@ __all__ = [
     "TrackingError",
     "Wrench",
     "__version__",
+    "animate_trace",
     "check_effort_limits",
     "check_feasibility",
     "check_motion_limits",
@@ -90,6 +100,7 @@ __all__ = [
     "pen_pose_target",
     "plot_comparison",
     "plot_feasibility",
+    "plot_snapshot",
     "plot_torques",
     "plot_trace",
     "prepare_output_dir",

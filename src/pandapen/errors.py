@@ -7,6 +7,7 @@ from pathlib import Path
 __all__ = [
     "InfeasibleError",
     "InvalidParameterError",
+    "MissingDependencyError",
     "OutputError",
     "PandapenError",
     "SingularityError",
@@ -105,3 +106,19 @@ class InfeasibleError(PandapenError):
     def __init__(self, reason: str) -> None:
         self.reason = reason
         super().__init__(reason)
+
+
+class MissingDependencyError(PandapenError):
+    """An optional dependency needed for a feature is not installed.
+
+    Attributes:
+        package: The missing package.
+        extra: The pandapen extra that installs it.
+    """
+
+    def __init__(self, package: str, extra: str, feature: str) -> None:
+        self.package = package
+        self.extra = extra
+        super().__init__(
+            f"{feature} needs {package}, which is not installed: pip install 'pandapen[{extra}]'"
+        )

@@ -1,0 +1,254 @@
+"""A self-contained HTML animation of the arm drawing, with Pinocchio's Meshcat visualizer.
+
+The Panda's own meshes (example-robot-data's ``panda_description``) follow the traced
+joint trajectory; a stick at the flange is the pen, a thin plate is the board, and the
+ink trail appears on the board as the pen passes. meshcat records the scene and the
+animation and writes one HTML file that embeds its viewer (three.js) and every mesh:
+it plays from disk, offline, with play/pause and a time slider under "Open Controls".
+The seed's D-H model has no meshes of its own (its frames are not the URDF's links): it
+is drawn as a stick figure, one rod per link.
+
+meshcat is an optional dependency: ``pip install 'pandapen[viz]'``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from itertools import pairwise
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._checks import FloatArray, positive_int
+from pandapen.errors import MissingDependencyError
+from pandapen.export import atomic_path
+from pandapen.model import PenModel
+from pandapen.tracking import Trace
+
+__all__ = ["BACKGROUND_RGB", "animate_trace"]
+
+BACKGROUND_RGB = (0.80, 0.84, 0.90)
+"""The page's uniform background colour (the Panda's links are white)."""
+
+_PEN_RADIUS_M = 0.006
+_TRAIL_RADIUS_M = 0.002
+_ROD_RADIUS_M = 0.02
+_TRAIL_SEGMENTS = 120
+
+
+def animate_trace(
+    model: PenModel, trace: Trace, path: Path | str, *, fps: int = 30, max_frames: int = 300
+) -> Path:
+    """Write an HTML page that plays the arm drawing the traced circle.
+
+    Args:
+        model: The model the trace was made with.
+        trace: The traced circle.
+        path: Destination HTML file, written atomically.
+        fps: Frames per second of the animation.
+        max_frames: Frames at most (the trace is subsampled to fit).
+
+    Returns:
+        The path written.
+
+    Raises:
+        MissingDependencyError: If meshcat is not installed.
+        InvalidParameterError: If ``fps`` or ``max_frames`` is not a positive integer.
+    """
+    frames_per_second = positive_int("fps", fps)
+    frame_budget = positive_int("max_frames", max_frames)
+    try:
+        import meshcat
+        import meshcat.animation
+        import meshcat.geometry as geometry
+        from pinocchio.visualize import MeshcatVisualizer
+    except ImportError as exc:
+        raise MissingDependencyError("meshcat", "viz", "the HTML animation") from exc
+    import pinocchio as pin
+
+    full = model.full
+    visual = _visual_model(pin, model)
+    with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its server's URL
+        viewer = meshcat.Visualizer()
+    try:
+        visualizer = MeshcatVisualizer(full, visual, visual)
+        visualizer.initViewer(viewer=viewer, open=False)
+        visualizer.loadViewerModel(rootNodeName="panda")
+        _stage(viewer, geometry, trace)
+        trail = _trail(viewer, geometry, trace.pen_tip_in_world)
+
+        count = min(frame_budget, len(trace.q_rad))
+        samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
+        duration_s = trace.path.spec.period_s
+        rate = frames_per_second * duration_s / max(count - 1, 1)  # frames so it plays in T
+        animation = meshcat.animation.Animation(default_framerate=frames_per_second)
+        data, geometry_data = full.createData(), visual.createData()
+        names = [
+            visualizer.getViewerNodeName(obj, pin.GeometryType.VISUAL)
+            for obj in visual.geometryObjects
+        ]
+        for index, k in enumerate(samples):
+            pin.forwardKinematics(full, data, trace.q_rad[k])
+            pin.updateGeometryPlacements(full, data, visual, geometry_data)
+            with animation.at_frame(viewer, round(index * rate)) as frame:
+                for name, placement in zip(names, geometry_data.oMg, strict=True):
+                    frame[name].set_transform(placement.homogeneous)
+                drawn = round(_TRAIL_SEGMENTS * k / (len(trace.q_rad) - 1))
+                for segment, node in enumerate(trail):
+                    frame[node].set_property("visible", "boolean", segment < drawn)
+        viewer.set_animation(animation, play=True, repetitions=1000)
+        html = viewer.static_html()
+    finally:
+        _stop(viewer)
+    target = Path(path)
+    with atomic_path(target) as temporary:
+        temporary.write_text(html, encoding="utf-8")
+    return target
+
+
+def _visual_model(pin: Any, model: PenModel) -> Any:
+    """The arm's visual geometry: URDF meshes and a pen, or a stick figure for seed-dh."""
+    coal = _coal()
+    if model.geometry == "urdf":
+        from pandapen_urdf import mesh_package_dir, urdf_path
+
+        visual = pin.buildGeomFromUrdf(
+            model.full,
+            str(urdf_path()),
+            pin.GeometryType.VISUAL,
+            package_dirs=[str(mesh_package_dir())],
+        )
+        frame = model.full.frames[model.full_pen_frame_id]
+        flange = model.full.frames[model.full.getFrameId("panda_link8")].placement
+        _rod(
+            pin,
+            coal,
+            visual,
+            "pen",
+            frame.parentJoint,
+            flange.translation,
+            frame.placement.translation,
+            _PEN_RADIUS_M,
+            (0.1, 0.1, 0.1, 1.0),
+        )
+        return visual
+    visual = pin.GeometryModel()
+    full = model.full
+    for joint in range(1, full.njoints):
+        children = [j for j in range(1, full.njoints) if full.parents[j] == joint]
+        ends = [full.jointPlacements[j].translation for j in children]
+        if joint == full.njoints - 1:
+            ends.append(full.frames[model.full_pen_frame_id].placement.translation)
+        for end in ends:
+            _rod(
+                pin,
+                coal,
+                visual,
+                f"link{joint}",
+                joint,
+                np.zeros(3),
+                end,
+                _ROD_RADIUS_M,
+                (0.95, 0.55, 0.1, 1.0),
+            )
+    return visual
+
+
+def _rod(
+    pin: Any,
+    coal: Any,
+    visual: Any,
+    name: str,
+    joint: int,
+    start: FloatArray,
+    end: FloatArray,
+    radius: float,
+    color: tuple[float, float, float, float],
+) -> None:
+    """Add a cylinder from ``start`` to ``end`` (in the joint's frame) to ``visual``."""
+    axis = np.asarray(end, dtype=np.float64) - np.asarray(start, dtype=np.float64)
+    length = float(np.linalg.norm(axis))
+    if length < 1e-9:
+        return
+    rotation = pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), axis / length)
+    placement = pin.SE3(rotation.matrix(), 0.5 * (np.asarray(start) + np.asarray(end)))
+    obj = pin.GeometryObject(
+        f"{name}_{visual.ngeoms}", joint, placement, coal.Cylinder(radius, length)
+    )
+    obj.meshColor = np.array(color)
+    visual.addGeometryObject(obj)
+
+
+def _stage(viewer: Any, geometry: Any, trace: Trace) -> None:
+    """A plain background (the links are white), the board, a camera on arm and board."""
+    viewer["/Grid"].set_property("visible", False)
+    viewer["/Axes"].set_property("visible", False)
+    viewer["/Background"].set_property("top_color", list(BACKGROUND_RGB))
+    viewer["/Background"].set_property("bottom_color", list(BACKGROUND_RGB))
+    path = trace.path
+    side = 2.6 * path.spec.radius_m
+    board = geometry.Box([0.004, side, side])
+    viewer["board"].set_object(board, geometry.MeshLambertMaterial(color=0xC8B99A, opacity=0.6))
+    centre = path.center_in_world + np.array([0.004, 0.0, 0.0])  # just behind the ink
+    viewer["board"].set_transform(_translation(centre))
+    target = 0.5 * (path.center_in_world + np.array([0.0, 0.0, 0.35]))
+    viewer["/Cameras/default"].set_transform(_translation(target))
+    # The camera's node is y-up: (x, y, z) there is (x, z, -y) in the world.
+    offset = np.array([0.8, -1.1, 0.4])
+    viewer["/Cameras/default/rotated/<object>"].set_property(
+        "position", [offset[0], offset[2], -offset[1]]
+    )
+
+
+def _trail(viewer: Any, geometry: Any, tip: FloatArray) -> list[str]:
+    """The ink: one short rod per arc of the traced path, hidden until the pen passes."""
+    nodes = []
+    points = tip[np.linspace(0, len(tip) - 1, _TRAIL_SEGMENTS + 1).round().astype(int)]
+    material = geometry.MeshLambertMaterial(color=0x1F3FBF)
+    for i, (a, b) in enumerate(pairwise(points)):
+        axis = b - a
+        length = float(np.linalg.norm(axis))
+        node = f"trail/{i:03d}"
+        nodes.append(node)
+        viewer[node].set_object(geometry.Cylinder(max(length, 1e-4), _TRAIL_RADIUS_M), material)
+        viewer[node].set_transform(_along(axis, 0.5 * (a + b)))
+        viewer[node].set_property("visible", False)
+    return nodes
+
+
+def _along(axis: FloatArray, centre: FloatArray) -> FloatArray:
+    """A transform whose y axis (meshcat's cylinder axis) points along ``axis``."""
+    norm = float(np.linalg.norm(axis))
+    y = axis / norm if norm > 0 else np.array([0.0, 1.0, 0.0])
+    helper = np.array([1.0, 0.0, 0.0]) if abs(y[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
+    x = np.cross(y, helper)
+    x /= np.linalg.norm(x)
+    z = np.cross(x, y)
+    transform = np.eye(4)
+    transform[:3, :3] = np.column_stack([x, y, z])
+    transform[:3, 3] = centre
+    return transform
+
+
+def _translation(offset: FloatArray) -> FloatArray:
+    transform = np.eye(4)
+    transform[:3, 3] = offset
+    return transform
+
+
+def _coal() -> Any:
+    try:
+        import coal
+    except ImportError:  # Pinocchio 3 before coal was renamed
+        import hppfcl as coal
+    return coal
+
+
+def _stop(viewer: Any) -> None:
+    """Stop the meshcat server process the viewer started."""
+    process = getattr(viewer.window, "server_proc", None)
+    if process is not None:
+        process.kill()
+        process.wait()

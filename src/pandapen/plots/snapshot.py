@@ -1,0 +1,79 @@
+"""A still of the arm drawing: a stick figure at a few instants, the ink trail, the board."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pandapen._checks import FloatArray, positive_int
+from pandapen.model import PenModel
+from pandapen.plots._common import equal_3d, new_figure, save, styled
+from pandapen.tracking import Trace
+
+__all__ = ["plot_snapshot", "stick_points"]
+
+
+def stick_points(model: PenModel, q_rad: FloatArray) -> FloatArray:
+    """The arm as a polyline: base, every joint origin, flange, pen tip, (K, 3) [m]."""
+    import pinocchio as pin
+
+    full = model.full
+    data = full.createData()
+    pin.framesForwardKinematics(full, data, q_rad)
+    points = [np.zeros(3)] + [np.array(data.oMi[j].translation) for j in range(1, full.njoints)]
+    if full.existFrame("panda_link8"):
+        points.append(np.array(data.oMf[full.getFrameId("panda_link8")].translation))
+    points.append(np.array(data.oMf[model.full_pen_frame_id].translation))
+    return np.array(points)
+
+
+@styled
+def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int = 5) -> Path:
+    """Draw the arm at a few instants of the trace with the trail the pen leaves.
+
+    Args:
+        model: The model the trace was made with.
+        trace: The traced circle.
+        path: Destination PNG file, written atomically.
+        instants: How many poses to draw, from t = 0 to t = T.
+
+    Returns:
+        The path written.
+    """
+    count = positive_int("instants", instants)
+    figure = new_figure(8.0, 7.0)
+    ax = figure.add_subplot(projection="3d")
+    spec = trace.path.spec
+    figure.suptitle(
+        f"The arm drawing the circle (r = {spec.radius_m:g} m, {spec.period_s:g} s), "
+        f"{model.geometry} model"
+    )
+    samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
+    colors = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:red", "tab:brown"]
+    everything = [trace.pen_tip_in_world]
+    for i, k in enumerate(samples):
+        points = stick_points(model, trace.q_rad[k])
+        everything.append(points)
+        color = colors[i % len(colors)]
+        ax.plot(
+            *points.T,
+            "-o",
+            color=color,
+            linewidth=2.5,
+            markersize=3,
+            label=f"t = {trace.t_s[k]:.2f} s",
+            alpha=0.35 + 0.65 * (i + 1) / count,
+        )
+    ax.plot(*trace.pen_tip_in_world.T, color="k", linewidth=1.5, label="ink trail")
+    centre, radius = trace.path.center_in_world, spec.radius_m
+    side = 1.3 * radius
+    y = centre[1] + side * np.array([-1, 1, 1, -1, -1])
+    z = centre[2] + side * np.array([-1, -1, 1, 1, -1])
+    ax.plot(np.full(5, centre[0]), y, z, color="0.5", linewidth=1.0, label="board")
+    ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
+    ax.set_box_aspect((1.0, 1.0, 1.0))
+    equal_3d(ax, np.vstack(everything))
+    ax.view_init(elev=20.0, azim=-60.0)
+    ax.legend(loc="upper left", fontsize="small")
+    return save(figure, path)
