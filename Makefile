@@ -36,6 +36,14 @@ docs-figures: $(STAMP)
 	$(BIN)/pandapen trace --out docs/figures
 	$(BIN)/pandapen torques --out docs/figures
 	$(BIN)/pandapen compare --out docs/figures
+	$(BIN)/pandapen trace --start auto --timing smooth --no-plot --out $(OUT) \
+		--snapshot docs/figures/snapshot.png --animate $(OUT)/animation.html
+	rm -rf $(OUT)/chromium-profile
+	chromium --headless --no-sandbox --disable-gpu --disable-background-networking \
+		--disable-component-update --no-first-run --user-data-dir=$(OUT)/chromium-profile \
+		--enable-unsafe-swiftshader --use-angle=swiftshader --window-size=900,600 \
+		--virtual-time-budget=3000 --screenshot=docs/figures/animation.png \
+		file://$(CURDIR)/$(OUT)/animation.html
 	rm -f docs/figures/*.csv
 
 clean:

@@ -13,8 +13,10 @@ meshcat is an optional dependency: ``pip install 'pandapen[viz]'``.
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import io
+import re
 from itertools import pairwise
 from pathlib import Path
 from typing import Any
@@ -22,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from pandapen._checks import FloatArray, positive_int
-from pandapen.errors import MissingDependencyError
+from pandapen.errors import InvalidParameterError, MissingDependencyError
 from pandapen.export import atomic_path
 from pandapen.model import PenModel
 from pandapen.tracking import Trace
@@ -33,13 +35,13 @@ BACKGROUND_RGB = (0.80, 0.84, 0.90)
 """The page's uniform background colour (the Panda's links are white)."""
 
 _PEN_RADIUS_M = 0.006
-_TRAIL_RADIUS_M = 0.002
+_TRAIL_RADIUS_M = 0.003
 _ROD_RADIUS_M = 0.02
 _TRAIL_SEGMENTS = 120
 
 
 def animate_trace(
-    model: PenModel, trace: Trace, path: Path | str, *, fps: int = 30, max_frames: int = 300
+    model: PenModel, trace: Trace, path: Path | str, *, max_frames: int = 300
 ) -> Path:
     """Write an HTML page that plays the arm drawing the traced circle.
 
@@ -47,18 +49,19 @@ def animate_trace(
         model: The model the trace was made with.
         trace: The traced circle.
         path: Destination HTML file, written atomically.
-        fps: Frames per second of the animation.
-        max_frames: Frames at most (the trace is subsampled to fit).
+        max_frames: Frames at most: the trace is subsampled to fit, and the frame rate
+            set so that the animation plays in the trace's period.
 
     Returns:
         The path written.
 
     Raises:
         MissingDependencyError: If meshcat is not installed.
-        InvalidParameterError: If ``fps`` or ``max_frames`` is not a positive integer.
+        InvalidParameterError: If ``max_frames`` is not a whole number >= 2.
     """
-    frames_per_second = positive_int("fps", fps)
     frame_budget = positive_int("max_frames", max_frames)
+    if frame_budget < 2:
+        raise InvalidParameterError("max_frames", max_frames, "a whole number >= 2")
     try:
         import meshcat
         import meshcat.animation
@@ -79,11 +82,12 @@ def animate_trace(
         _stage(viewer, geometry, trace)
         trail = _trail(viewer, geometry, trace.pen_tip_in_world)
 
+        # One keyframe per frame number: two keyframes at one time make three.js's
+        # interpolation divide by zero, and the objects vanish.
         count = min(frame_budget, len(trace.q_rad))
         samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
-        duration_s = trace.path.spec.period_s
-        rate = frames_per_second * duration_s / max(count - 1, 1)  # frames so it plays in T
-        animation = meshcat.animation.Animation(default_framerate=frames_per_second)
+        framerate = (count - 1) / trace.path.spec.period_s  # plays in real time
+        animation = meshcat.animation.Animation(default_framerate=framerate)
         data, geometry_data = full.createData(), visual.createData()
         names = [
             visualizer.getViewerNodeName(obj, pin.GeometryType.VISUAL)
@@ -92,20 +96,61 @@ def animate_trace(
         for index, k in enumerate(samples):
             pin.forwardKinematics(full, data, trace.q_rad[k])
             pin.updateGeometryPlacements(full, data, visual, geometry_data)
-            with animation.at_frame(viewer, round(index * rate)) as frame:
+            with animation.at_frame(viewer, index) as frame:
                 for name, placement in zip(names, geometry_data.oMg, strict=True):
                     frame[name].set_transform(placement.homogeneous)
                 drawn = round(_TRAIL_SEGMENTS * k / (len(trace.q_rad) - 1))
                 for segment, node in enumerate(trail):
                     frame[node].set_property("visible", "boolean", segment < drawn)
         viewer.set_animation(animation, play=True, repetitions=1000)
-        html = viewer.static_html()
+        html = _in_order(viewer.static_html())
     finally:
         _stop(viewer)
     target = Path(path)
     with atomic_path(target) as temporary:
         temporary.write_text(html, encoding="utf-8")
     return target
+
+
+_COMMAND = re.compile(
+    r'fetch\("data:application/octet-binary;base64,([A-Za-z0-9+/=]*)"\)\s*'
+    r"\.then\(res => res\.arrayBuffer\(\)\)\s*"
+    r"\.then\(buffer => viewer\.handle_command_bytearray\(new Uint8Array\(buffer\)\)\);"
+)
+
+
+def _in_order(html: str) -> str:
+    """Make the page start the animation only once every object of the scene exists.
+
+    meshcat's page fetches each command from a data URL and runs it when its fetch
+    resolves: the short animation command can run before a long mesh command and bind
+    to an object that does not exist yet, which then never moves. Here the scene's
+    commands run as they arrive, as before, and the animation's after all of them.
+    """
+    payloads = _COMMAND.findall(html)
+    first = _COMMAND.search(html)
+    if first is None:
+        return html
+    animation = [p for p in payloads if b"set_animation" in base64.b64decode(p)]
+    scene = [p for p in payloads if p not in animation]
+
+    def listed(items: list[str]) -> str:
+        return "[" + ",".join(f'"{item}"' for item in items) + "]"
+
+    script = (
+        "(() => {\n"
+        '  const load = (c) => fetch("data:application/octet-binary;base64," + c)\n'
+        "    .then((response) => response.arrayBuffer());\n"
+        "  const run = (buffer) => viewer.handle_command_bytearray(new Uint8Array(buffer));\n"
+        f"  const scene = {listed(scene)};\n"
+        f"  const animation = {listed(animation)};\n"
+        "  Promise.all(scene.map((c) => load(c).then(run)))\n"
+        "    .then(() => Promise.all(animation.map(load)))\n"
+        "    .then((buffers) => buffers.forEach(run));\n"
+        "})();"
+    )
+    body = _COMMAND.sub("", html[first.start() :])
+    return html[: first.start()] + script + body
 
 
 def _visual_model(pin: Any, model: PenModel) -> Any:
@@ -193,10 +238,12 @@ def _stage(viewer: Any, geometry: Any, trace: Trace) -> None:
     viewer["board"].set_object(board, geometry.MeshLambertMaterial(color=0xC8B99A, opacity=0.6))
     centre = path.center_in_world + np.array([0.004, 0.0, 0.0])  # just behind the ink
     viewer["board"].set_transform(_translation(centre))
-    target = 0.5 * (path.center_in_world + np.array([0.0, 0.0, 0.35]))
-    viewer["/Cameras/default"].set_transform(_translation(target))
+    # The camera looks at the world origin: shift the scene so that the point looked at,
+    # between the arm's base and the board, is there.
+    target = np.array([0.5 * path.center_in_world[0], 0.0, 0.6 * path.center_in_world[2]])
+    viewer.set_transform(_translation(-target))
     # The camera's node is y-up: (x, y, z) there is (x, z, -y) in the world.
-    offset = np.array([0.8, -1.1, 0.4])
+    offset = np.array([0.6, -0.85, 0.25])
     viewer["/Cameras/default/rotated/<object>"].set_property(
         "position", [offset[0], offset[2], -offset[1]]
     )
