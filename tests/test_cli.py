@@ -7,10 +7,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import click
 import numpy as np
 import pytest
 from click.testing import CliRunner
 
+import pandapen as pp
 from pandapen_cli.main import cli
 
 
@@ -198,3 +200,15 @@ def test_help_and_import_load_neither_numpy_nor_pinocchio_nor_matplotlib() -> No
         [sys.executable, "-c", probe], capture_output=True, text=True, check=False
     )
     assert done.returncode == 0, done.stderr
+
+
+def test_cli_defaults_repeat_the_library_constants() -> None:
+    # The CLI spells these out so that --help does not import numpy; keep them in step.
+    from pandapen_cli.main import check as check_command
+
+    defaults = {p.name: p.default for p in check_command.params}
+    assert defaults["slowdown_condition"] == pp.DEFAULT_SLOWDOWN_CONDITION
+    assert defaults["halt_condition"] == pp.DEFAULT_HALT_CONDITION
+    timing = next(p for p in check_command.params if p.name == "timing")
+    assert isinstance(timing.type, click.Choice)
+    assert tuple(timing.type.choices) == pp.TIMINGS

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Any
 
 import pandapen as pp
@@ -21,7 +22,7 @@ def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
         "feasible": report.feasible,
         "first_failure": report.first_failure,
         "joints": [
-            {key: value for key, value in vars(usage).items() if value == value}  # drop NaN
+            {key: value for key, value in asdict(usage).items() if value == value}  # drop NaN
             for usage in report.joints
         ],
         "sigma_min": c.sigma_min,
@@ -35,19 +36,7 @@ def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
         "max_dynamic_torque_Nm": None
         if report.torques is None
         else report.torques.max_dynamic_torque_Nm,
-        "violations": [
-            {
-                "joint": v.joint,
-                "quantity": v.quantity,
-                "unit": v.unit,
-                "lower": v.lower,
-                "upper": v.upper,
-                "first_time_s": v.first_time_s,
-                "worst_value": v.worst_value,
-                "worst_time_s": v.worst_time_s,
-            }
-            for v in report.violations
-        ],
+        "violations": [asdict(v) for v in report.violations],
     }
 
 

@@ -8,21 +8,20 @@ The library is imported inside the commands so that ``pandapen --help`` stays fa
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 import click
 
-from pandapen_cli.params import NONNEGATIVE_FLOAT, POSITIVE_FLOAT, POSITIVE_INT, START, VECTOR3
+from pandapen_cli.options import circle_options, wrench_options
+from pandapen_cli.params import POSITIVE_FLOAT
 
 __all__ = ["cli", "main"]
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
 EXIT_INFEASIBLE = 3
-
-F = TypeVar("F", bound=Callable[..., Any])
 
 
 class _Group(click.Group):
@@ -67,143 +66,6 @@ def _fail(message: str, code: int) -> None:
     sys.exit(code)
 
 
-def _circle_options(
-    default_period_s: float,
-    *,
-    geometry: bool = True,
-    pen_mass: bool = True,
-    start: bool = True,
-    out: Path | None = Path("out"),
-) -> Callable[[F], F]:
-    """Options shared by the commands that trace a circle.
-
-    ``--model``, ``--pen-mass`` and ``--start`` are left out where they do not apply;
-    ``out=None`` makes ``--out`` optional (no files unless it is given).
-    """
-
-    def decorate(command: F) -> F:
-        options = [
-            click.option(
-                "--radius",
-                type=POSITIVE_FLOAT,
-                default=0.1,
-                show_default=True,
-                help="Circle radius [m].",
-            ),
-            click.option(
-                "--period",
-                type=POSITIVE_FLOAT,
-                default=default_period_s,
-                show_default=True,
-                help="Time to draw the circle [s].",
-            ),
-            click.option(
-                "--steps",
-                type=POSITIVE_INT,
-                default=1000,
-                show_default=True,
-                help="Integration steps N (N + 1 samples, dt = period / N).",
-            ),
-            geometry
-            and click.option(
-                "--model",
-                "geometry",
-                type=click.Choice(["urdf", "seed-dh"]),
-                default="urdf",
-                show_default=True,
-                help="Arm geometry: the real Panda's URDF, or the seed's rounded D-H table "
-                "(massless; its joint angles in the seed's convention).",
-            ),
-            click.option(
-                "--timing",
-                type=click.Choice(["constant", "smooth"]),
-                default="constant",
-                show_default=True,
-                help="Time law of the angle on the circle: the seed's constant speed (the pen "
-                "starts and stops abruptly), or a rest-to-rest quintic (zero velocity and "
-                "acceleration at both ends).",
-            ),
-            start
-            and click.option(
-                "--start",
-                type=START,
-                default="seed",
-                show_default=True,
-                help="Start configuration: the seed's pose; auto, a search for one that puts "
-                "the pen at the same S and keeps the circle inside the joint limits; or seven "
-                "joint angles q1,...,q7 [rad] (URDF convention; q3 is locked at its value).",
-            ),
-            start
-            and click.option(
-                "--free-joint3",
-                is_flag=True,
-                help="Track with all seven joints (joint 3 free from its start value), the "
-                "redundancy resolved within the position and velocity limits (saturation in "
-                "the null space).",
-            ),
-            click.option(
-                "--open-loop",
-                is_flag=True,
-                help="Integrate q' = J^-1 x' without pose feedback, as the seed does.",
-            ),
-            click.option(
-                "--pen-length",
-                type=POSITIVE_FLOAT,
-                default=0.1,
-                show_default=True,
-                help="Pen length beyond the flange [m].",
-            ),
-            pen_mass
-            and click.option(
-                "--pen-mass",
-                type=NONNEGATIVE_FLOAT,
-                default=0.0,
-                show_default=True,
-                help="Pen mass [kg], a uniform rod on the flange axis.",
-            ),
-            click.option(
-                "--out",
-                type=click.Path(path_type=Path),
-                default=out,
-                show_default=out is not None,
-                help="Folder for the CSV and PNG files."
-                if out is not None
-                else "Folder for feasibility.png (no files without it).",
-            ),
-            click.option("--no-plot", is_flag=True, help="Write the CSV only, no PNG."),
-            click.option(
-                "--json",
-                "as_json",
-                is_flag=True,
-                help="Print one JSON object on stdout instead of a summary.",
-            ),
-        ]
-        for option in reversed(options):
-            if option:
-                command = option(command)
-        return command
-
-    return decorate
-
-
-def _wrench_options(command: F) -> F:
-    """``--force`` and ``--moment``: the wrench the board applies to the pen."""
-    command = click.option(
-        "--moment",
-        type=VECTOR3,
-        default="0,0,0",
-        show_default=True,
-        help="Moment mx,my,mz the board applies to the pen, about the tip [Nm].",
-    )(command)
-    return click.option(
-        "--force",
-        type=VECTOR3,
-        default="-5,0,0",
-        show_default=True,
-        help="Force fx,fy,fz the board applies to the pen, world axes [N].",
-    )(command)
-
-
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="pandapen")
 def cli() -> None:
@@ -218,7 +80,7 @@ def cli() -> None:
 
 
 @cli.command()
-@_circle_options(default_period_s=5.0)
+@circle_options(default_period_s=5.0)
 @click.option(
     "--animate",
     type=click.Path(path_type=Path, dir_okay=False),
@@ -244,8 +106,8 @@ def trace(**options: Any) -> None:
 
 
 @cli.command()
-@_circle_options(default_period_s=200.0)
-@_wrench_options
+@circle_options(default_period_s=200.0)
+@wrench_options
 def torques(**options: Any) -> None:
     """Quasi-static joint torques tau = g(q) - J^T F along the circle; write torques.*.
 
@@ -262,8 +124,8 @@ def torques(**options: Any) -> None:
 
 
 @cli.command()
-@_circle_options(default_period_s=5.0, out=None)
-@_wrench_options
+@circle_options(default_period_s=5.0, out=None)
+@wrench_options
 @click.option(
     "--slowdown-condition",
     type=POSITIVE_FLOAT,
@@ -302,7 +164,7 @@ def check(**options: Any) -> int:
 
 
 @cli.command()
-@_circle_options(default_period_s=5.0, geometry=False, pen_mass=False, start=False)
+@circle_options(default_period_s=5.0, geometry=False, pen_mass=False, start=False)
 def compare(**options: Any) -> None:
     """Draw the same circle on the seed's D-H table and on the real arm's URDF.
 

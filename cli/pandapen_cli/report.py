@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
@@ -74,7 +75,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "joint_limit_violations": list(motion.joints("position")),
         "within_velocity_limits": not motion.joints("velocity"),
         "velocity_limit_violations": list(motion.joints("velocity")),
-        "limit_violations": [_violation(v) for v in motion.violations],
+        "limit_violations": [asdict(v) for v in motion.violations],
     }
     mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
     if len(trace.free_indices) == len(trace.joint_names):
@@ -113,19 +114,6 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
 
 def _by_joint(report: pp.LimitReport) -> list[tuple[str, str]]:
     return [(v.joint, v.quantity) for v in report.violations]
-
-
-def _violation(v: pp.LimitViolation) -> dict[str, Any]:
-    return {
-        "joint": v.joint,
-        "quantity": v.quantity,
-        "unit": v.unit,
-        "lower": v.lower,
-        "upper": v.upper,
-        "first_time_s": v.first_time_s,
-        "worst_value": v.worst_value,
-        "worst_time_s": v.worst_time_s,
-    }
 
 
 def run_trace(options: dict[str, Any]) -> Job:

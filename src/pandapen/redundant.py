@@ -28,13 +28,8 @@ from pandapen._checks import FloatArray, nonnegative_float, positive_float
 from pandapen.errors import InvalidParameterError, TrackingError
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.path import CircleSpec, circle_path
-from pandapen.tracking import (
-    DEFAULT_MAX_CONDITION_NUMBER,
-    DEFAULT_MAX_POSITION_ERROR_M,
-    Trace,
-    check_reach,
-    check_tracking,
-)
+from pandapen.trace_checks import check_reach, check_tracking
+from pandapen.tracking import DEFAULT_MAX_CONDITION_NUMBER, DEFAULT_MAX_POSITION_ERROR_M, Trace
 
 __all__ = ["DEFAULT_NULL_SPACE_GAIN", "trace_circle_redundant"]
 
