@@ -210,5 +210,17 @@ def test_without_meshcat_the_message_says_how_to_install_it(
     )
     assert result.exit_code == 1
     assert "pip install 'pandapen[viz]'" in result.stderr
-    assert len(result.stderr.strip().splitlines()) <= 3  # the error, and the limit warnings
+    assert len(result.stderr.strip().splitlines()) == 1
     assert not target.exists()
+    assert not (tmp_path / "trace.csv").exists()  # refused before any work
+
+
+def test_an_unwritable_animation_path_is_refused_before_any_work(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    result = CliRunner().invoke(
+        cli, ["trace", "--animate", str(blocker / "draw.html"), "--out", str(tmp_path / "out")]
+    )
+    assert result.exit_code == 1
+    assert "cannot write" in result.stderr
+    assert not (tmp_path / "out").exists()

@@ -124,6 +124,12 @@ def run_trace(options: dict[str, Any]) -> Job:
     """
     from pandapen_cli.check import feasibility_payload
 
+    # Fail on a missing viewer or an unwritable extra output before the work, not after.
+    if options.get("animate") is not None:
+        pp.require_viewer()
+    for extra in ("animate", "snapshot"):
+        if options.get(extra) is not None:
+            pp.prepare_output_dir(options[extra].parent)
     model, trace, _, job = _trace(options)
     report = pp.check_feasibility(model, trace)
     job.payload["feasibility"] = feasibility_payload(report)

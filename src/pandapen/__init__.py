@@ -12,7 +12,7 @@ control, and compute the quasi-static joint torques while the board pushes on th
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
 """
 
-from pandapen.animation import animate_trace
+from pandapen.animation import animate_trace, require_viewer
 from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.dynamics import dynamic_torques, trajectory_rates
 from pandapen.errors import (
@@ -106,6 +106,7 @@ __all__ = [
     "prepare_output_dir",
     "published_limits",
     "quasi_static_torques",
+    "require_viewer",
     "solve_start",
     "time_law",
     "torque_profile",

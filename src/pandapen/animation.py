@@ -29,7 +29,7 @@ from pandapen.export import atomic_path
 from pandapen.model import PenModel
 from pandapen.tracking import Trace
 
-__all__ = ["BACKGROUND_RGB", "animate_trace"]
+__all__ = ["BACKGROUND_RGB", "animate_trace", "require_viewer"]
 
 BACKGROUND_RGB = (0.80, 0.84, 0.90)
 """The page's uniform background colour (the Panda's links are white)."""
@@ -38,6 +38,22 @@ _PEN_RADIUS_M = 0.006
 _TRAIL_RADIUS_M = 0.003
 _ROD_RADIUS_M = 0.02
 _TRAIL_SEGMENTS = 120
+
+
+def require_viewer() -> None:
+    """Check that the optional viewer is installed, before any work is done.
+
+    Raises:
+        MissingDependencyError: If meshcat is not installed.
+    """
+    import importlib.util
+
+    try:
+        found = importlib.util.find_spec("meshcat") is not None
+    except (ImportError, ValueError):  # a broken or stubbed-out meshcat
+        found = False
+    if not found:
+        raise MissingDependencyError("meshcat", "viz", "the HTML animation")
 
 
 def animate_trace(
