@@ -14,7 +14,7 @@ __all__ = ["run_compare"]
 
 def run_compare(options: dict[str, Any]) -> Job:
     """Trace the circle on both geometries, tabulate the differences, write compare.png."""
-    spec = pp.CircleSpec(options["radius"], options["period"], options["steps"])
+    spec = pp.CircleSpec(options["radius"], options["period"], options["steps"], options["timing"])
     c = pp.compare_geometries(
         spec, pen_length_m=options["pen_length"], closed_loop=not options["open_loop"]
     )
@@ -29,6 +29,7 @@ def run_compare(options: dict[str, Any]) -> Job:
         "radius": spec.radius_m,
         "period": spec.period_s,
         "steps": spec.steps,
+        "timing": spec.timing,
         "joint_convention": "seed (q_seed = signs * q_urdf)",
         "urdf_to_seed_signs": listed(pp.URDF_TO_SEED_SIGNS),
         "start_urdf": listed(c.urdf.path.start_in_world),
