@@ -134,9 +134,9 @@ def run_trace(options: dict[str, Any]) -> Job:
     report = pp.check_feasibility(model, trace)
     job.payload["feasibility"] = feasibility_payload(report)
     job.summary.append(
-        "  feasible on a real Panda (every limit; see pandapen check)"
+        "  feasible on a real Panda: every limit holds (pandapen check has the report)"
         if report.feasible
-        else f"  not feasible on a real Panda; first: {report.first_failure} (see pandapen check)"
+        else f"  first limit broken: {report.first_failure} (pandapen check has the report)"
     )
     out = pp.prepare_output_dir(options["out"])
     files = [pp.write_csv(out / "trace.csv", *pp.trace_table(trace))]
