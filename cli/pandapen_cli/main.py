@@ -73,7 +73,8 @@ def cli() -> None:
 
     The Panda has joint 3 locked at 0 and a pen on its flange; it starts at the seed's
     pose q(0) = [0, 0, 0, pi/2, 0, pi, 0] (D-H convention), which is
-    [0, 0, 0, -pi/2, 0, pi, 0] in the URDF's. The circle lies in the vertical board
+    [0, 0, 0, -pi/2, 0, pi, 0] in the URDF's (--start picks another configuration with
+    the same pen pose). The circle lies in the vertical board
     plane x = S_x through the start point S, which is the circle's top. World frame:
     the robot's base, z up, x towards the board. Units: m, s, rad, N, Nm.
     """
@@ -93,11 +94,13 @@ def cli() -> None:
     help="Also write a PNG of the arm at a few instants with the ink trail.",
 )
 def trace(**options: Any) -> None:
-    """Trace the circle by resolved rate; write trace.csv and trace.png.
+    """Trace the circle by resolved rate; write trace.csv, trace.png, feasibility.png.
 
     Joint velocities come from the inverse of the square 6x6 pen-tip Jacobian in world
-    axes at the tip. Joint position and velocity limits are checked along the path: a
-    violation is a warning on stderr and a field in the JSON, not an error.
+    axes at the tip (all seven joints with --free-joint3). Joint position and velocity
+    limits are checked along the path: a violation is a warning on stderr and a field in
+    the JSON, not an error. The JSON also carries the full feasibility report of
+    ``pandapen check``.
     """
     from pandapen_cli.output import emit
     from pandapen_cli.report import run_trace

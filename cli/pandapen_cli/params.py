@@ -99,6 +99,10 @@ class Start(click.ParamType[str | tuple[float, ...]]):
 
     name = "seed|auto|q1,...,q7"
 
+    def get_metavar(self, param: click.Parameter, ctx: click.Context) -> str:
+        """Show the choices as written (click would capitalise the name)."""
+        return self.name
+
     def convert(
         self, value: Any, param: click.Parameter | None, ctx: click.Context | None
     ) -> str | tuple[float, ...]:
