@@ -1,4 +1,4 @@
-"""The wheel carries the library, the CLI and the URDF, and finds the URDF once installed."""
+"""The wheel carries the library, the CLI, the URDF and the limits table, found once installed."""
 
 from __future__ import annotations
 
@@ -33,6 +33,8 @@ def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> 
     assert "pandapen_urdf/panda_pen.urdf" in names
     assert "pandapen/__init__.py" in names
     assert "pandapen_cli/main.py" in names
+    assert "pandapen/data/panda_joint_limits.csv" in names
+    assert "pandapen/plots/feasibility.py" in names
 
     target = tmp_path / "site"
     subprocess.run(
@@ -54,6 +56,7 @@ def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> 
         "import pandapen, pandapen_urdf\n"
         f"assert pandapen.__file__.startswith({str(target)!r}), pandapen.__file__\n"
         "model = pandapen.load_model()\n"
+        "assert pandapen.published_limits().jerk_max_rad_s3[1] == 3750.0\n"
         "print(model.pen_tip_pose(model.seed_start())[0][2])\n"
     )
     env = {**os.environ, "PYTHONPATH": str(target)}
