@@ -218,7 +218,7 @@ def find_start(
     )
     rng = np.random.default_rng(seed)
     screening = CircleSpec(spec.radius_m, spec.period_s, min(spec.steps, 250), spec.timing)
-    found: list[tuple[tuple[bool, float, float], PenModel, FloatArray, Trace, str]] = []
+    found: list[tuple[tuple[bool, float, float], PenModel, FloatArray]] = []
     closest: tuple[float, LimitViolation] | None = None
     tried = 0
     for value in values:
@@ -243,36 +243,38 @@ def find_start(
                 trace = trace_circle(model, screening, q_start=q)
             except PandapenError:
                 continue
-            violations, margin, joint, speed = _screen(model, trace)
+            violations, margin, _, _ = _screen(model, trace)
             if violations:
                 first = min(violations, key=lambda v: v.first_time_s)
                 if closest is None or first.first_time_s > closest[0]:
                     closest = (first.first_time_s, first)
                 continue
             condition = float(trace.condition_number.max())
-            score = (condition < halt_condition, margin, -condition)
-            found.append((score, model, q, trace, joint))
-    if not found:
-        detail = "" if closest is None else f"; the best start fails first: {closest[1].describe()}"
-        raise InfeasibleError(
-            f"no start configuration keeps the circle (r = {spec.radius_m:g} m, "
-            f"T = {spec.period_s:g} s) inside the position and velocity limits: "
-            f"{tried} configurations reaching the pen pose tried{detail}"
+            found.append(((condition < halt_condition, margin, -condition), model, q))
+    # The best candidates first; each is confirmed at the full resolution of the circle.
+    for _, model, q in sorted(found, key=lambda item: item[0], reverse=True):
+        try:
+            trace = trace_circle(model, spec, q_start=q)
+        except PandapenError:
+            continue
+        violations, margin, joint, speed = _screen(model, trace)
+        if violations:
+            continue
+        condition = float(trace.condition_number.max())
+        reason = (
+            f"joint 3 locked at {q[_Q3]:+.3f} rad: of {tried} configurations that put the pen "
+            f"at S pointing along +x, {len(found)} keep the circle inside every position and "
+            f"velocity limit; this one has the largest margin to the position limits "
+            f"({margin:.3f} rad, {joint}), peak speed {speed:.0%} of the limit and condition "
+            f"number at most {condition:.3g}"
         )
-    score, model, q, _, _ = max(found, key=lambda item: item[0])
-    trace = trace_circle(model, spec, q_start=q)
-    violations, margin, joint, speed = _screen(model, trace)
-    condition = float(trace.condition_number.max())
-    reason = (
-        f"joint 3 locked at {q[_Q3]:+.3f} rad: of {tried} configurations that put the pen at "
-        f"S pointing along +x, {len(found)} keep the circle inside every position and "
-        f"velocity limit; this one has the largest margin to the position limits "
-        f"({margin:.3f} rad, {joint}), peak speed {speed:.0%} of the limit and condition "
-        f"number at most {condition:.3g}"
+        return model, StartChoice(q, margin, joint, speed, condition, tried, len(found), reason)
+    detail = "" if closest is None else f"; the best start fails first: {closest[1].describe()}"
+    raise InfeasibleError(
+        f"no start configuration keeps the circle (r = {spec.radius_m:g} m, "
+        f"T = {spec.period_s:g} s) inside the position and velocity limits: "
+        f"{tried} configurations reaching the pen pose tried{detail}"
     )
-    if violations:  # the full-resolution trace disagrees with the screening: say so
-        reason += f" (but at full resolution: {violations[0].describe()})"
-    return model, StartChoice(q, margin, joint, speed, condition, tried, len(found), reason)
 
 
 def _screen(model: PenModel, trace: Trace) -> tuple[tuple[LimitViolation, ...], float, str, float]:
