@@ -23,7 +23,7 @@ from pandapen.limits import LimitViolation, find_violations
 from pandapen.model import JOINT_NAMES, PenModel, load_model
 from pandapen.motion import joint_motion
 from pandapen.path import CircleSpec
-from pandapen.tracking import Trace, trace_circle
+from pandapen.tracking import trace_circle
 
 __all__ = ["StartChoice", "find_start", "given_start", "pen_pose_target", "solve_start"]
 
@@ -239,36 +239,39 @@ def find_start(
             solutions.append(q)
         for q in solutions:
             tried += 1
-            try:
-                trace = trace_circle(model, screening, q_start=q)
-            except PandapenError:
+            screened = _screen(model, screening, q)
+            if screened is None:
                 continue
-            violations, margin, _, _ = _screen(model, trace)
-            if violations:
-                first = min(violations, key=lambda v: v.first_time_s)
+            if screened.violations:
+                first = min(screened.violations, key=lambda v: v.first_time_s)
                 if closest is None or first.first_time_s > closest[0]:
                     closest = (first.first_time_s, first)
                 continue
-            condition = float(trace.condition_number.max())
-            found.append(((condition < halt_condition, margin, -condition), model, q))
+            condition = screened.condition_max
+            found.append(((condition < halt_condition, screened.margin_rad, -condition), model, q))
     # The best candidates first; each is confirmed at the full resolution of the circle.
     for _, model, q in sorted(found, key=lambda item: item[0], reverse=True):
-        try:
-            trace = trace_circle(model, spec, q_start=q)
-        except PandapenError:
+        confirmed = _screen(model, spec, q)
+        if confirmed is None or confirmed.violations:
             continue
-        violations, margin, joint, speed = _screen(model, trace)
-        if violations:
-            continue
-        condition = float(trace.condition_number.max())
         reason = (
             f"joint 3 locked at {q[_Q3]:+.3f} rad: of {tried} configurations that put the pen "
             f"at S pointing along +x, {len(found)} keep the circle inside every position and "
             f"velocity limit; this one has the largest margin to the position limits "
-            f"({margin:.3f} rad, {joint}), peak speed {speed:.0%} of the limit and condition "
-            f"number at most {condition:.3g}"
+            f"({confirmed.margin_rad:.3f} rad, {confirmed.margin_joint}), peak speed "
+            f"{confirmed.peak_speed_use:.0%} of the limit and condition number at most "
+            f"{confirmed.condition_max:.3g}"
         )
-        return model, StartChoice(q, margin, joint, speed, condition, tried, len(found), reason)
+        return model, StartChoice(
+            q,
+            confirmed.margin_rad,
+            confirmed.margin_joint,
+            confirmed.peak_speed_use,
+            confirmed.condition_max,
+            tried,
+            len(found),
+            reason,
+        )
     detail = "" if closest is None else f"; the best start fails first: {closest[1].describe()}"
     raise InfeasibleError(
         f"no start configuration keeps the circle (r = {spec.radius_m:g} m, "
@@ -277,8 +280,26 @@ def find_start(
     )
 
 
-def _screen(model: PenModel, trace: Trace) -> tuple[tuple[LimitViolation, ...], float, str, float]:
-    """Position and velocity violations, position margin (and its joint), peak speed use."""
+@dataclass(frozen=True)
+class _Screened:
+    """What the search looks at in a trace from one candidate start."""
+
+    violations: tuple[LimitViolation, ...]
+    margin_rad: float
+    margin_joint: str
+    peak_speed_use: float
+    condition_max: float
+
+
+def _screen(model: PenModel, spec: CircleSpec, q: FloatArray) -> _Screened | None:
+    """Trace the circle from ``q``; its position and velocity violations, margin, speed.
+
+    Returns None when the circle cannot be traced from ``q`` at all.
+    """
+    try:
+        trace = trace_circle(model, spec, q_start=q)
+    except PandapenError:
+        return None
     motion = joint_motion(trace)
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     velocity = model.velocity_limits_rad_s
@@ -288,5 +309,10 @@ def _screen(model: PenModel, trace: Trace) -> tuple[tuple[LimitViolation, ...], 
     free = list(model.free_indices)
     gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
     worst = int(np.argmin(gap))
-    speed = float((np.abs(motion.qd_rad_s) / velocity).max())
-    return violations, float(gap[worst]), JOINT_NAMES[free[worst]], speed
+    return _Screened(
+        violations,
+        float(gap[worst]),
+        JOINT_NAMES[free[worst]],
+        float((np.abs(motion.qd_rad_s) / velocity).max()),
+        float(trace.condition_number.max()),
+    )
