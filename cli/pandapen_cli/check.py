@@ -60,7 +60,14 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
     for u in report.joints:
         times = [
             f"{quantity} {first[(u.joint, quantity)]:.3f}"
-            for quantity in ("position", "velocity", "acceleration", "jerk", "effort")
+            for quantity in (
+                "position",
+                "velocity",
+                "acceleration",
+                "jerk",
+                "effort",
+                "effort rate",
+            )
             if (u.joint, quantity) in first
         ]
         position_mark = "!" if (u.joint, "position") in first else " "

@@ -1,7 +1,7 @@
 """Could a real Panda execute this trace? Every joint limit, and the Jacobian's conditioning.
 
 Position, velocity and torque limits are the URDF's (in the model's joint convention);
-acceleration and jerk limits are Franka's published ones. The motion is checked as
+acceleration, jerk and torque-rate limits are Franka's published ones. The motion is checked as
 executed from rest to rest (``motion.joint_motion``); torques are the full inverse
 dynamics, quasi-static part plus inertial part, with the board's wrench on the pen.
 Conditioning is judged like MoveIt Servo: a slow-down band from a condition number of
@@ -58,6 +58,8 @@ class JointUsage:
         jerk_limit_rad_s3: Jerk limit [rad/s^3].
         tau_peak_Nm: Peak torque of the full dynamics, NaN without masses [Nm].
         tau_limit_Nm: Torque limit [Nm].
+        tau_rate_peak_Nm_s: Peak rate of change of that torque, NaN without masses [Nm/s].
+        tau_rate_limit_Nm_s: Torque-rate limit [Nm/s].
     """
 
     joint: str
@@ -73,6 +75,8 @@ class JointUsage:
     jerk_limit_rad_s3: float
     tau_peak_Nm: float
     tau_limit_Nm: float
+    tau_rate_peak_Nm_s: float
+    tau_rate_limit_Nm_s: float
 
 
 @dataclass(frozen=True)
@@ -130,7 +134,7 @@ class FeasibilityReport:
     @property
     def first_failure(self) -> str | None:
         """The limit that fails first, in words, or None when the motion is feasible."""
-        order = ("position", "velocity", "acceleration", "jerk", "effort")
+        order = ("position", "velocity", "acceleration", "jerk", "effort", "effort rate")
         events = [(v.first_time_s, order.index(v.quantity), v.describe()) for v in self.violations]
         halt = self.conditioning.first_halt_time_s
         if halt is not None:
@@ -190,10 +194,14 @@ def check_feasibility(
     )
     torques = torque_profile(model, trace, wrench) if model.has_inertia else None
     tau_peak = np.full(len(JOINT_NAMES), math.nan)
+    tau_rate_peak = np.full(len(JOINT_NAMES), math.nan)
+    torque_rate = published.tau_rate_max_Nm_s
     if torques is not None:
         full = torques.full_dynamics_Nm
-        tau_peak = np.abs(full).max(axis=0)
+        rate = np.gradient(full, trace.path.spec.dt_s, axis=0) if len(t) > 1 else 0.0 * full
+        tau_peak, tau_rate_peak = np.abs(full).max(axis=0), np.abs(rate).max(axis=0)
         violations += find_violations(t, full, -effort, effort, "effort", "Nm")
+        violations += find_violations(t, rate, -torque_rate, torque_rate, "effort rate", "Nm/s")
 
     def peak(values: FloatArray) -> FloatArray:
         return np.asarray(np.abs(values).max(axis=0), dtype=np.float64)
@@ -213,6 +221,8 @@ def check_feasibility(
             jerk_limit_rad_s3=float(jerk[j]),
             tau_peak_Nm=float(tau_peak[j]),
             tau_limit_Nm=float(effort[j]),
+            tau_rate_peak_Nm_s=float(tau_rate_peak[j]),
+            tau_rate_limit_Nm_s=float(torque_rate[j]),
         )
         for j, name in enumerate(JOINT_NAMES)
     )
