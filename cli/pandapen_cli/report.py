@@ -20,6 +20,10 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
         The model (joint 3 locked where the start has it), the trace, and a sentence on
         how ``--start auto`` chose its configuration (None otherwise).
     """
+    if options.get("free_joint3") and options["open_loop"]:
+        raise pp.InvalidParameterError(
+            "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
+        )
     spec = pp.CircleSpec(options["radius"], options["period"], options["steps"], options["timing"])
     start = options.get("start", "seed")
     lengths = {"pen_length_m": options["pen_length"], "pen_mass_kg": options["pen_mass"]}
@@ -33,10 +37,6 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
     else:
         model, q_start = pp.given_start(start, **lengths, geometry=options["geometry"])
     if options.get("free_joint3"):
-        if options["open_loop"]:
-            raise pp.InvalidParameterError(
-                "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
-            )
         start_q = model.seed_start() if q_start is None else q_start
         model = pp.load_model(**lengths, locked_joints={}, geometry=options["geometry"])
         trace = pp.trace_circle_redundant(model, spec, q_start=start_q)
@@ -51,6 +51,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     spec = trace.path.spec
     motion = pp.check_motion_limits(model, trace)
     path = trace.path
+    all_joints = len(trace.free_indices) == len(trace.joint_names)
     payload: dict[str, Any] = {
         "model": model.geometry,
         "start": listed(path.start_in_world),
@@ -60,7 +61,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "steps": spec.steps,
         "timing": spec.timing,
         "closed_loop": trace.closed_loop,
-        "free_joint3": len(trace.free_indices) == len(trace.joint_names),
+        "free_joint3": all_joints,
         "q_start": listed(trace.q_rad[0]),
         "start_choice": note,
         "max_position_error_m": trace.max_position_error_m,
@@ -78,7 +79,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
         "limit_violations": [asdict(v) for v in motion.violations],
     }
     mode = "closed loop" if trace.closed_loop else "open loop (seed's pure integration)"
-    if len(trace.free_indices) == len(trace.joint_names):
+    if all_joints:
         mode += ", all 7 joints (joint 3 free)"
     summary = [
         f"circle r = {spec.radius_m:g} m, T = {spec.period_s:g} s, {spec.steps} steps, {mode}, "

@@ -32,6 +32,8 @@ from pandapen.feasibility import (
     FeasibilityReport,
     JointUsage,
     check_feasibility,
+    condition_band,
+    motion_limit_violations,
 )
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
@@ -92,11 +94,13 @@ __all__ = [
     "check_motion_limits",
     "circle_path",
     "compare_geometries",
+    "condition_band",
     "dynamic_torques",
     "find_start",
     "given_start",
     "joint_motion",
     "load_model",
+    "motion_limit_violations",
     "pen_pose_target",
     "plot_comparison",
     "plot_feasibility",

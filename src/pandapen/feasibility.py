@@ -31,6 +31,8 @@ __all__ = [
     "FeasibilityReport",
     "JointUsage",
     "check_feasibility",
+    "condition_band",
+    "motion_limit_violations",
 ]
 
 DEFAULT_SLOWDOWN_CONDITION = 17.0
@@ -172,12 +174,7 @@ def check_feasibility(
     Raises:
         InvalidParameterError: If a threshold is not positive or slow-down exceeds halt.
     """
-    slowdown = positive_float("slowdown_condition", slowdown_condition)
-    halt = positive_float("halt_condition", halt_condition)
-    if slowdown > halt:
-        raise InvalidParameterError(
-            "slowdown_condition", slowdown, f"at most the halt condition {halt:g}"
-        )
+    slowdown, halt = condition_band(slowdown_condition, halt_condition)
     motion = joint_motion(trace)
     published = published_limits()
     t = motion.t_s
@@ -185,8 +182,7 @@ def check_feasibility(
     acceleration, jerk = published.qdd_max_rad_s2, published.jerk_max_rad_s3
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     violations = (
-        find_violations(t, motion.q_rad, lower, upper, "position", "rad")
-        + find_violations(t, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+        motion_limit_violations(model, motion)
         + find_violations(
             t, motion.qdd_rad_s2, -acceleration, acceleration, "acceleration", "rad/s^2"
         )
@@ -231,6 +227,32 @@ def check_feasibility(
     return FeasibilityReport(
         usage, violations, _conditioning(trace, slowdown, halt), motion, torques
     )
+
+
+def condition_band(slowdown_condition: float, halt_condition: float) -> tuple[float, float]:
+    """Validate a slow-down and halt pair of condition numbers.
+
+    Returns:
+        ``(slowdown, halt)`` as floats.
+
+    Raises:
+        InvalidParameterError: If either is not positive or slow-down exceeds halt.
+    """
+    slowdown = positive_float("slowdown_condition", slowdown_condition)
+    halt = positive_float("halt_condition", halt_condition)
+    if slowdown > halt:
+        raise InvalidParameterError(
+            "slowdown_condition", slowdown, f"at most the halt condition {halt:g}"
+        )
+    return slowdown, halt
+
+
+def motion_limit_violations(model: PenModel, motion: JointMotion) -> tuple[LimitViolation, ...]:
+    """Position and velocity violations of a rest-to-rest motion, against the URDF's limits."""
+    velocity = model.velocity_limits_rad_s
+    return find_violations(
+        motion.t_s, motion.q_rad, model.lower_limits_rad, model.upper_limits_rad, "position", "rad"
+    ) + find_violations(motion.t_s, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
 
 
 def _conditioning(trace: Trace, slowdown: float, halt: float) -> Conditioning:

@@ -18,8 +18,8 @@ import numpy as np
 
 from pandapen._checks import FloatArray
 from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
-from pandapen.feasibility import DEFAULT_HALT_CONDITION
-from pandapen.limits import LimitViolation, find_violations
+from pandapen.feasibility import DEFAULT_HALT_CONDITION, motion_limit_violations
+from pandapen.limits import LimitViolation
 from pandapen.model import JOINT_NAMES, PenModel, load_model
 from pandapen.motion import joint_motion
 from pandapen.path import CircleSpec
@@ -303,9 +303,7 @@ def _screen(model: PenModel, spec: CircleSpec, q: FloatArray) -> _Screened | Non
     motion = joint_motion(trace)
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     velocity = model.velocity_limits_rad_s
-    violations = find_violations(
-        motion.t_s, motion.q_rad, lower, upper, "position", "rad"
-    ) + find_violations(motion.t_s, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+    violations = motion_limit_violations(model, motion)
     free = list(model.free_indices)
     gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
     worst = int(np.argmin(gap))
