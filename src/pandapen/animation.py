@@ -98,8 +98,7 @@ def animate_trace(
         _stage(viewer, geometry, trace)
         trail = _trail(viewer, geometry, trace.pen_tip_in_world)
 
-        # One keyframe per frame number: two keyframes at one time make three.js's
-        # interpolation divide by zero, and the objects vanish.
+        # One keyframe per frame number, so that keyframe times are distinct.
         count = min(frame_budget, len(trace.q_rad))
         samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
         framerate = (count - 1) / trace.path.spec.period_s  # plays in real time
@@ -115,6 +114,8 @@ def animate_trace(
             with animation.at_frame(viewer, index) as frame:
                 for name, placement in zip(names, geometry_data.oMg, strict=True):
                     frame[name].set_transform(placement.homogeneous)
+                # Every segment's visibility at every frame: meshcat's tracks do not
+                # hold a boolean between sparse keyframes (seen in the browser).
                 drawn = round(_TRAIL_SEGMENTS * k / (len(trace.q_rad) - 1))
                 for segment, node in enumerate(trail):
                     frame[node].set_property("visible", "boolean", segment < drawn)
