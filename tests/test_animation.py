@@ -149,6 +149,13 @@ def test_the_browser_draws_the_arm_and_makes_no_request(
         assert drawn[height * 3 // 4 :, :].mean() < 0.01  # nothing but background below
         white = (scene > 225).all(axis=2).sum()  # the Panda's white links
         assert white > 1000
+
+    # The ink trail (bluish, shaded) grows between the two instants.
+    def ink(pixels: np.ndarray) -> int:
+        red, green, blue = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+        return int(((blue - red > 10) & (blue - green > 10) & (red < 140)).sum())
+
+    assert ink(late) > ink(early) + 30
     # It plays: the arm has moved between the two instants.
     moved = np.abs(early - late).sum(axis=2) > 60
     assert moved.sum() > 200
