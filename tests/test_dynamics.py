@@ -36,7 +36,7 @@ def test_inertial_power_is_the_rate_of_kinetic_energy(
     kinetic = np.array(
         [0.5 * v @ pin.crba(full, data, q) @ v for q, v in zip(smooth_trace.q_rad, qd, strict=True)]
     )
-    rate = np.gradient(kinetic, smooth_trace.path.spec.dt_s)
+    rate = np.gradient(kinetic, smooth_trace.path.dt_s)
     power = np.einsum("kj,kj->k", qd, profile.dynamic_Nm)
     scale = np.abs(power).max()
     assert scale > 1e-3

@@ -120,14 +120,14 @@ def test_torque_rate_is_the_rate_of_the_full_dynamics_torque(
     report = pp.check_feasibility(model, slow, pp.Wrench([0.0, 0.0, 0.0]))
     data = model.full.createData()
     gravity = np.array([pin.computeGeneralizedGravity(model.full, data, q) for q in slow.q_rad])
-    rate = np.abs(np.gradient(gravity, slow.path.spec.dt_s, axis=0)).max(axis=0)
+    rate = np.abs(np.gradient(gravity, slow.path.dt_s, axis=0)).max(axis=0)
     peaks = np.array([u.tau_rate_peak_Nm_s for u in report.joints])
     np.testing.assert_allclose(peaks[1], rate[1], rtol=0.05)
     assert np.all(peaks < 1000.0)
     assert "effort rate" not in {v.quantity for v in report.violations}
     # The same ramp 1000 times faster breaks the 1000 Nm/s torque-rate limit of joint 2.
     fast = dataclasses.replace(
-        slow, path=dataclasses.replace(slow.path, spec=pp.CircleSpec(0.1, 0.005, 1000))
+        slow, path=dataclasses.replace(slow.path, t_s=slow.path.t_s / 1000.0)
     )
     broken = pp.check_feasibility(model, fast, pp.Wrench([0.0, 0.0, 0.0]))
     assert "q2" in {v.joint for v in broken.violations if v.quantity == "effort rate"}

@@ -97,7 +97,7 @@ def test_smooth_path_is_the_same_circle_with_zero_end_velocity() -> None:
 
 def test_acceleration_is_the_time_derivative_of_velocity() -> None:
     path = pp.circle_path(START, pp.CircleSpec(0.1, 5.0, 4000, "smooth"))
-    dt = path.spec.dt_s
+    dt = path.dt_s
     numeric = np.gradient(path.velocity_in_world, dt, axis=0)
     # Central differences err by dt^2 / 6 * (third derivative), about 2e-6 here.
     np.testing.assert_allclose(numeric[1:-1], path.acceleration_in_world[1:-1], atol=1e-5)

@@ -47,7 +47,7 @@ def test_open_loop_drifts_and_closed_loop_does_not(
 
 
 def test_joint_rates_integrate_to_the_traced_configurations(seed_trace: pp.Trace) -> None:
-    dt = seed_trace.path.spec.dt_s
+    dt = seed_trace.path.dt_s
     np.testing.assert_allclose(
         seed_trace.q_rad[:-1] + seed_trace.qd_rad_s[:-1] * dt, seed_trace.q_rad[1:], atol=1e-12
     )

@@ -28,7 +28,7 @@ def trajectory_rates(trace: Trace) -> tuple[FloatArray, FloatArray]:
     Returns:
         ``(qd, qdd)``: (N + 1, 7) arrays [rad/s], [rad/s^2].
     """
-    dt = trace.path.spec.dt_s
+    dt = trace.path.dt_s
     if trace.q_rad.shape[0] < 3:
         zero = np.zeros_like(trace.q_rad)
         return zero, zero

@@ -53,7 +53,7 @@ def joint_motion(trace: Trace) -> JointMotion:
         Positions, velocities, accelerations and jerks at the trace's samples.
     """
     q = trace.q_rad
-    dt = trace.path.spec.dt_s
+    dt = trace.path.dt_s
     velocity = np.zeros_like(q)
     velocity[:-1] = np.diff(q, axis=0) / dt
     acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt

@@ -1,4 +1,4 @@
-"""The circle the pen draws on the board, and its time law."""
+"""The pen's path: sampled pen-tip poses with the pen state, and the circle as one such path."""
 
 from __future__ import annotations
 
@@ -7,11 +7,72 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._checks import FloatArray, finite_vector, positive_float, positive_int
+from pandapen.board import Board
 from pandapen.errors import InvalidParameterError
 
-__all__ = ["TIMINGS", "CirclePath", "CircleSpec", "circle_path", "time_law"]
+__all__ = ["TIMINGS", "CirclePath", "CircleSpec", "PenPath", "circle_path", "time_law"]
+
+MAX_SAMPLES = 2_000_000
+"""Most samples a path may have (about 0.5 GB of tracker arrays): a bound on memory."""
+
+
+@dataclass(frozen=True)
+class PenPath:
+    """What the pen tip must do: a pose at every sample, and whether it is on the board.
+
+    Every drawing is one of these, the seed's circle included. Samples are uniform in
+    time, N + 1 of them from t = 0. Tracking, torques, the limit checks, the figures, the
+    tables and the animation all take a path of this one type.
+
+    Attributes:
+        t_s: Sample times, (N + 1,), uniform [s].
+        position_in_world: Desired pen-tip position, (N + 1, 3) [m].
+        velocity_in_world: Desired pen-tip velocity, (N + 1, 3) [m/s].
+        acceleration_in_world: Desired pen-tip acceleration, (N + 1, 3) [m/s^2].
+        rotation_in_world: Desired pen-tip orientation, held along the path (3, 3).
+        pen_down: Whether the pen is on the board at each sample, (N + 1,).
+        stroke: Index of the stroke being drawn, -1 while the pen travels, (N + 1,).
+        board: The board drawn on.
+    """
+
+    t_s: FloatArray
+    position_in_world: FloatArray
+    velocity_in_world: FloatArray
+    acceleration_in_world: FloatArray
+    rotation_in_world: FloatArray
+    pen_down: npt.NDArray[np.bool_]
+    stroke: npt.NDArray[np.int64]
+    board: Board
+
+    @property
+    def dt_s(self) -> float:
+        """Sample period [s]."""
+        return float((self.t_s[-1] - self.t_s[0]) / max(len(self.t_s) - 1, 1))
+
+    @property
+    def duration_s(self) -> float:
+        """Time from the first sample to the last [s]."""
+        return float(self.t_s[-1] - self.t_s[0])
+
+    @property
+    def samples(self) -> int:
+        """Number of samples N + 1."""
+        return len(self.t_s)
+
+    @property
+    def stroke_count(self) -> int:
+        """Number of strokes drawn."""
+        return int(self.stroke.max()) + 1 if self.stroke.size else 0
+
+    def __repr__(self) -> str:
+        return (
+            f"{type(self).__name__}({self.samples} samples over {self.duration_s:g} s, "
+            f"{self.stroke_count} strokes, pen down {self.pen_down.mean():.0%} of the time)"
+        )
+
 
 TIMINGS: tuple[str, ...] = ("constant", "smooth")
 """Time laws: the seed's constant angular speed, or a rest-to-rest quintic."""
@@ -39,6 +100,8 @@ class CircleSpec:
         positive_float("radius_m", self.radius_m)
         positive_float("period_s", self.period_s)
         positive_int("steps", self.steps)
+        if self.steps + 1 > MAX_SAMPLES:
+            raise InvalidParameterError("steps", self.steps, f"at most {MAX_SAMPLES - 1}")
         if self.timing not in TIMINGS:
             raise InvalidParameterError("timing", self.timing, " or ".join(TIMINGS))
 
@@ -48,42 +111,40 @@ class CircleSpec:
         return self.period_s / self.steps
 
 
-@dataclass(frozen=True)
-class CirclePath:
-    """The sampled desired pen-tip path.
+@dataclass(frozen=True, repr=False)
+class CirclePath(PenPath):
+    """The circle as a pen path: one stroke, the pen down throughout.
 
-    The board is the plane x = start_x. The circle's centre is ``radius_m`` below the
-    start point, so the pen starts at the circle's top and draws counter-clockwise seen
-    from +x: theta(t) = pi/2 + 2 pi s(t), y = c_y + r cos(theta), z = c_z + r sin(theta),
+    The board is the plane x = start_x, normal -x, up +z, its origin at the centre.
+    The circle's centre is ``radius_m`` below the start point, so the pen starts at the
+    circle's top and draws counter-clockwise seen from +x: theta(t) = pi/2 + 2 pi s(t), y = c_y + r cos(theta), z = c_z + r sin(theta),
     with s(t) from ``time_law`` (s = t / T for the seed's constant speed).
 
-    Attributes:
+    Attributes (besides ``PenPath``'s):
         spec: The circle drawn.
         start_in_world: Start point S, the circle's top [m].
         center_in_world: Circle centre C = S - r z [m].
-        t_s: Sample times, shape (N + 1,) [s].
         theta_rad: Angle on the circle at each sample, shape (N + 1,) [rad].
-        position_in_world: Desired pen-tip position, shape (N + 1, 3) [m].
-        velocity_in_world: Desired pen-tip velocity, shape (N + 1, 3) [m/s].
-        acceleration_in_world: Desired pen-tip acceleration, shape (N + 1, 3) [m/s^2].
     """
 
     spec: CircleSpec
     start_in_world: FloatArray
     center_in_world: FloatArray
-    t_s: FloatArray
     theta_rad: FloatArray
-    position_in_world: FloatArray
-    velocity_in_world: FloatArray
-    acceleration_in_world: FloatArray
 
 
-def circle_path(start_in_world: Sequence[float] | FloatArray, spec: CircleSpec) -> CirclePath:
+def circle_path(
+    start_in_world: Sequence[float] | FloatArray,
+    spec: CircleSpec,
+    rotation_in_world: FloatArray | None = None,
+) -> CirclePath:
     """Sample the circle that starts at ``start_in_world`` at its top.
 
     Args:
         start_in_world: Start point S of the pen tip in the world [m].
         spec: Radius, period and number of steps.
+        rotation_in_world: Pen orientation held along the circle; by default the pen
+            along +x, as at the seed's start pose.
 
     Returns:
         The sampled path, N + 1 samples from t = 0 to t = T.
@@ -111,7 +172,22 @@ def circle_path(start_in_world: Sequence[float] | FloatArray, spec: CircleSpec) 
             -sin * theta_rate**2 + cos * theta_acceleration,
         ]
     )
-    return CirclePath(spec, start, center, t, theta, position, velocity, acceleration)
+    board = Board(center, (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (2.6 * radius, 2.6 * radius))
+    rotation = board.pen_rotation() if rotation_in_world is None else rotation_in_world
+    return CirclePath(
+        t_s=t,
+        position_in_world=position,
+        velocity_in_world=velocity,
+        acceleration_in_world=acceleration,
+        rotation_in_world=np.asarray(rotation, dtype=np.float64),
+        pen_down=np.ones(len(t), dtype=bool),
+        stroke=np.zeros(len(t), dtype=np.int64),
+        board=board,
+        spec=spec,
+        start_in_world=start,
+        center_in_world=center,
+        theta_rad=theta,
+    )
 
 
 def time_law(

@@ -27,11 +27,18 @@ import numpy as np
 from pandapen._checks import FloatArray, nonnegative_float, positive_float
 from pandapen.errors import InvalidParameterError, TrackingError
 from pandapen.model import JOINT_NAMES, PenModel
-from pandapen.path import CircleSpec, circle_path
-from pandapen.trace_checks import check_reach, check_tracking
-from pandapen.tracking import DEFAULT_MAX_CONDITION_NUMBER, DEFAULT_MAX_POSITION_ERROR_M, Trace
+from pandapen.path import CircleSpec, PenPath, circle_path
+from pandapen.trace_checks import check_path_start, check_reach, check_tracking
+from pandapen.tracking import (
+    CORRECTED_ERROR,
+    CORRECTION_ITERATIONS,
+    CORRECTION_TOLERANCE,
+    DEFAULT_MAX_CONDITION_NUMBER,
+    DEFAULT_MAX_POSITION_ERROR_M,
+    Trace,
+)
 
-__all__ = ["DEFAULT_NULL_SPACE_GAIN", "trace_circle_redundant"]
+__all__ = ["DEFAULT_NULL_SPACE_GAIN", "trace_circle_redundant", "trace_path_redundant"]
 
 DEFAULT_NULL_SPACE_GAIN = 1.0
 """Gain of the pull towards mid-range [1/s]: a joint at its limit is pulled back at
@@ -50,7 +57,7 @@ def trace_circle_redundant(
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
 ) -> Trace:
-    """Draw the circle with all seven joints, within their position and velocity limits.
+    """Draw the circle from ``q_start`` with all seven joints (see ``trace_path_redundant``).
 
     Args:
         model: The model with no locked joint (``load_model(locked_joints={})``).
@@ -58,6 +65,43 @@ def trace_circle_redundant(
         q_start: Full start configuration [rad]; defaults to the seed's start pose.
         null_space_gain: Gain of the joint-limit term [1/s]; 0 gives pure least norm.
         max_position_error_m: Largest position error accepted at any sample [m].
+        max_condition_number: Largest condition number of the 6 x 7 Jacobian accepted.
+    """
+    spec = CircleSpec() if spec is None else spec
+    q = model.check_configuration(model.seed_start() if q_start is None else q_start)
+    position, rotation = model.pen_tip_pose(q)
+    return trace_path_redundant(
+        model,
+        circle_path(position, spec, rotation),
+        q_start=q,
+        null_space_gain=null_space_gain,
+        max_position_error_m=max_position_error_m,
+        max_condition_number=max_condition_number,
+    )
+
+
+def trace_path_redundant(
+    model: PenModel,
+    path: PenPath,
+    *,
+    q_start: Sequence[float] | FloatArray | None = None,
+    null_space_gain: float = DEFAULT_NULL_SPACE_GAIN,
+    max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
+    max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+) -> Trace:
+    """Follow a pen path with all seven joints, within their position and velocity limits.
+
+    Each step is the least-norm joint motion for the pen's (closed-loop) pose step plus a
+    pull towards mid-range in the null space, every joint boxed by its velocity limit and
+    its distance to its position limits (saturation in the null space). Each sample is
+    then corrected onto the path by least-norm Newton steps, as in ``trace_path``.
+
+    Args:
+        model: The model with no locked joint (``load_model(locked_joints={})``).
+        path: The pen path; its first pose must be the pen's pose at ``q_start``.
+        q_start: Full start configuration [rad]; defaults to the seed's start pose.
+        null_space_gain: Gain of the joint-limit term [1/s]; 0 gives pure least norm.
+        max_position_error_m: Largest position error accepted before the correction [m].
         max_condition_number: Largest condition number of the 6 x 7 Jacobian accepted.
 
     Returns:
@@ -70,7 +114,6 @@ def trace_circle_redundant(
     """
     import pinocchio as pin
 
-    spec = CircleSpec() if spec is None else spec
     gain = nonnegative_float("null_space_gain", null_space_gain)
     tolerance = positive_float("max_position_error_m", max_position_error_m)
     max_condition = positive_float("max_condition_number", max_condition_number)
@@ -80,20 +123,19 @@ def trace_circle_redundant(
             "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
         )
     q = model.check_configuration(model.seed_start() if q_start is None else q_start).copy()
+    check_path_start(model, path, q)
+    check_reach(model, path)
     data = reduced.createData()
     frame, world_aligned = model.pen_frame_id, pin.LOCAL_WORLD_ALIGNED
-    pin.framesForwardKinematics(reduced, data, q)
-    rotation_start = data.oMf[frame].rotation.copy()
-    path = circle_path(data.oMf[frame].translation, spec)
-    check_reach(model, path)
+    rotation_des = np.asarray(path.rotation_in_world, dtype=np.float64)
 
-    n, dt = spec.steps, spec.dt_s
+    n, dt = path.samples - 1, path.dt_s
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
     speed = model.velocity_limits_rad_s
     # The pull follows the time law, so that with smooth timing it also starts from rest.
     pen_speed = np.linalg.norm(path.velocity_in_world, axis=1)
-    pace = pen_speed / pen_speed.max()
+    pace = pen_speed / max(float(pen_speed.max()), 1e-300)
     x_des = path.position_in_world
     step_des = np.zeros((n + 1, 6))
     step_des[:-1, :3] = np.diff(x_des, axis=0)
@@ -106,15 +148,27 @@ def trace_circle_redundant(
     compensation = np.zeros(6)
     blocked: tuple[int, tuple[str, ...]] | None = None
     q_out[:] = np.nan
+
+    def pose_error(e: FloatArray) -> None:
+        placement = pin.updateFramePlacement(reduced, data, frame)
+        e[:3] = x_des[k] - placement.translation
+        e[3:] = pin.log3(rotation_des @ placement.rotation.T)
+
     with np.errstate(all="ignore"):
         for k in range(n + 1):
             jac = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
-            placement = pin.updateFramePlacement(reduced, data, frame)
-            jacobian[k], q_out[k] = jac, q
-            tip[k] = placement.translation
             e = error[k]
-            e[:3] = x_des[k] - placement.translation
-            e[3:] = pin.log3(rotation_start @ placement.rotation.T)
+            pose_error(e)
+            if not np.abs(e).max() > tolerance:  # on the path: correct to 1e-10
+                pseudo = np.linalg.pinv(jac)
+                for _ in range(CORRECTION_ITERATIONS):
+                    if not np.abs(e).max() > CORRECTION_TOLERANCE:
+                        break
+                    q = np.clip(q + pseudo @ e, lower, upper)
+                    pin.forwardKinematics(reduced, data, q)
+                    pose_error(e)
+            jacobian[k], q_out[k] = jac, q
+            tip[k] = x_des[k] - e[:3]
             if k < n:
                 compensation += e
                 task = step_des[k] + e + compensation
@@ -136,18 +190,20 @@ def trace_circle_redundant(
 
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    off = np.flatnonzero(~(position_error <= tolerance))
+    off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= CORRECTED_ERROR))
     if blocked is not None and off.size and off[0] >= blocked[0]:
         k = int(off[0])
         raise TrackingError(
             float(path.t_s[k]),
             k,
             float(position_error[k]),
-            f"the pen is {position_error[k]:.3g} m off the circle: from "
+            f"the pen is {position_error[k]:.3g} m off the path: from "
             f"t = {path.t_s[blocked[0]]:.3f} s the task cannot be met within the joint limits "
             f"({', '.join(blocked[1])} held at a position or velocity bound)",
         )
-    check_tracking(path, True, jacobian, position_error, tolerance, max_condition)
+    check_tracking(path, True, jacobian, position_error, CORRECTED_ERROR, max_condition)
+    check_tracking(path, True, jacobian, orientation_error, CORRECTED_ERROR, max_condition)
+    dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
     return Trace(
         path=path,
         closed_loop=True,

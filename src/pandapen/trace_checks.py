@@ -10,9 +10,13 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.errors import SingularityError, TrackingError
 from pandapen.model import PenModel
-from pandapen.path import CirclePath
+from pandapen.errors import InvalidParameterError
+from pandapen.path import PenPath
 
-__all__ = ["check_reach", "check_tracking", "jacobian_singular_values"]
+__all__ = ["check_path_start", "check_reach", "check_tracking", "jacobian_singular_values"]
+
+START_POSE_TOLERANCE = 1e-6
+"""How far the path's first pose may be from the pen's pose at the start [m, rad]."""
 
 
 def jacobian_singular_values(jacobian: FloatArray) -> FloatArray:
@@ -31,7 +35,26 @@ def jacobian_singular_values(jacobian: FloatArray) -> FloatArray:
     return np.asarray(sigma, dtype=np.float64)
 
 
-def check_reach(model: PenModel, path: CirclePath) -> None:
+def check_path_start(model: PenModel, path: PenPath, q_start: FloatArray) -> None:
+    """Raise unless the path starts where the pen is at ``q_start``.
+
+    Raises:
+        InvalidParameterError: If the pen tip is more than 1e-6 m or rad from the path's
+            first pose.
+    """
+    position, rotation = model.pen_tip_pose(q_start)
+    distance = float(np.linalg.norm(position - path.position_in_world[0]))
+    cosine = (np.trace(np.asarray(path.rotation_in_world).T @ rotation) - 1.0) / 2.0
+    angle = float(np.arccos(np.clip(cosine, -1.0, 1.0)))
+    if not (distance <= START_POSE_TOLERANCE and angle <= START_POSE_TOLERANCE):
+        raise InvalidParameterError(
+            "q_start",
+            f"{distance:.3g} m and {angle:.3g} rad from the path's start",
+            "a configuration with the pen at the path's first pose",
+        )
+
+
+def check_reach(model: PenModel, path: PenPath) -> None:
     """Raise if a desired point lies beyond an upper bound of the arm's reach.
 
     The bound is the sum of the distances between consecutive joint origins from joint 2
@@ -51,13 +74,13 @@ def check_reach(model: PenModel, path: CirclePath) -> None:
             float(path.t_s[k]),
             k,
             float("nan"),
-            f"the circle passes {distance[k]:.3f} m from the shoulder, beyond the arm's "
+            f"the path passes {distance[k]:.3f} m from the shoulder, beyond the arm's "
             f"reach of {reach:.3f} m",
         )
 
 
 def check_tracking(
-    path: CirclePath,
+    path: PenPath,
     closed_loop: bool,
     jacobian: FloatArray,
     position_error: FloatArray,
@@ -102,13 +125,13 @@ def check_tracking(
         condition = float(sigma[0] / sigma[-1])
     if closed_loop:
         reason = (
-            f"the pen is {error:.3g} m off the circle (more than {tolerance:.3g} m) where the "
-            f"Jacobian's condition number is {condition:.3g}: the circle runs into a "
+            f"the pen is {error:.3g} (m or rad) off the path (more than {tolerance:.3g}) where "
+            f"the Jacobian's condition number is {condition:.3g}: the path runs into a "
             "singular configuration (too large, or out of reach from this start)"
         )
     else:
         reason = (
-            f"the open-loop pen drifted {error:.3g} m off the circle (more than "
+            f"the open-loop pen drifted {error:.3g} m off the path (more than "
             f"{tolerance:.3g} m); use the closed-loop tracker or more steps"
         )
     raise TrackingError(time_s, k, error, reason)

@@ -11,26 +11,41 @@ import numpy as np
 from pandapen._checks import FloatArray, positive_float
 from pandapen.errors import InvalidParameterError
 from pandapen.model import JOINT_NAMES, PenModel
-from pandapen.path import CirclePath, CircleSpec, circle_path
-from pandapen.trace_checks import check_reach, check_tracking, jacobian_singular_values
+from pandapen.path import CircleSpec, PenPath, circle_path
+from pandapen.trace_checks import (
+    check_path_start,
+    check_reach,
+    check_tracking,
+    jacobian_singular_values,
+)
 
 __all__ = [
     "DEFAULT_MAX_CONDITION_NUMBER",
     "DEFAULT_MAX_POSITION_ERROR_M",
     "Trace",
     "trace_circle",
+    "trace_path",
 ]
 
 DEFAULT_MAX_CONDITION_NUMBER = 1.0e3
 """Largest condition number of the pen-tip Jacobian accepted along a path."""
 
 DEFAULT_MAX_POSITION_ERROR_M = 1.0e-3
-"""Largest pen-tip position error accepted along a path [m]."""
+"""Largest pen-tip position error accepted along an open-loop path [m]."""
+
+CORRECTION_TOLERANCE = 1e-10
+"""Newton corrections stop once every pose-error component is below this [m, rad]."""
+
+CORRECTED_ERROR = 1e-9
+"""Largest pose error a closed-loop sample may keep after its corrections [m, rad]."""
+
+CORRECTION_ITERATIONS = 4
+"""Newton corrections at most per sample."""
 
 
 @dataclass(frozen=True)
 class Trace:
-    """A traced circle: the joint trajectory and how well the pen followed the path.
+    """A traced path: the joint trajectory and how well the pen followed the path.
 
     Arrays have one row per sample, N + 1 in all, from t = 0 to t = T.
 
@@ -48,7 +63,7 @@ class Trace:
             (``LOCAL_WORLD_ALIGNED``; rows vx, vy, vz, wx, wy, wz), (N + 1, 6, 6).
     """
 
-    path: CirclePath
+    path: PenPath
     closed_loop: bool
     joint_names: tuple[str, ...]
     free_indices: tuple[int, ...]
@@ -89,6 +104,22 @@ class Trace:
         """Position error at t = T: the drift of an open-loop trace [m]."""
         return float(self.position_error_m[-1])
 
+    @property
+    def qdd_rad_s2(self) -> FloatArray:
+        """Joint accelerations by central differences of the samples [rad/s^2]."""
+        if len(self.t_s) < 3:
+            return np.zeros_like(self.q_rad)
+        dt = self.path.dt_s
+        velocity = np.gradient(self.q_rad, dt, axis=0, edge_order=2)
+        return np.asarray(np.gradient(velocity, dt, axis=0, edge_order=2), dtype=np.float64)
+
+    def __repr__(self) -> str:
+        loop = "closed loop" if self.closed_loop else "open loop"
+        return (
+            f"Trace({self.path!r}, {loop}, {len(self.free_indices)} joints moving, "
+            f"max error {self.max_position_error_m:.2g} m)"
+        )
+
 
 def trace_circle(
     model: PenModel,
@@ -99,18 +130,11 @@ def trace_circle(
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
 ) -> Trace:
-    """Draw a circle by resolved-rate control, q_{k+1} = q_k + J^-1 dx_k.
+    """Draw a circle from ``q_start`` by resolved-rate control (see ``trace_path``).
 
-    J is the pen tip's 6x6 frame Jacobian in world axes at the tip
-    (``LOCAL_WORLD_ALIGNED``), dx_k the pen-tip motion asked of step k: position and
-    orientation, the orientation held at its start value (omega = 0).
-
-    Open loop (the seed), dx_k = v_des(t_k) dt. Closed loop (default), each step aims at
-    the next desired pose, dx_k = x_des(t_{k+1}) - x_des(t_k) + e_k + c_k, where e_k is
-    the pose error (position difference and ``log3`` of the rotation error) and
-    c_k = sum_{j<=k} e_j cancels the one-step linearisation residual. That is
-    proportional and integral feedback with gains 1/dt and 1/dt^2; it holds every sample
-    on the circle to about 1e-8 m with the default 1000 steps.
+    The circle lies in the vertical plane x = S_x through the pen tip's start point S
+    (its top), with the pen held at its start orientation: any ``q_start`` defines its
+    own board this way (the command line accepts only starts at the seed's S).
 
     Args:
         model: The Panda-with-pen model; exactly one joint locked (square Jacobian).
@@ -121,17 +145,71 @@ def trace_circle(
         max_condition_number: Largest Jacobian condition number accepted at any sample.
 
     Returns:
-        The trace, every sample checked against the two bounds.
+        The trace, every sample checked.
 
     Raises:
         InvalidParameterError: If a parameter is out of range.
         SingularityError: If the Jacobian becomes near-singular along the path.
-        TrackingError: If the pen leaves the path by more than ``max_position_error_m``.
+        TrackingError: If the pen leaves the path.
+    """
+    spec = CircleSpec() if spec is None else spec
+    q_full = model.check_configuration(model.seed_start() if q_start is None else q_start)
+    position, rotation = model.pen_tip_pose(q_full)
+    path = circle_path(position, spec, rotation)
+    return trace_path(
+        model,
+        path,
+        q_start=q_full,
+        closed_loop=closed_loop,
+        max_position_error_m=max_position_error_m,
+        max_condition_number=max_condition_number,
+    )
+
+
+def trace_path(
+    model: PenModel,
+    path: PenPath,
+    *,
+    q_start: Sequence[float] | FloatArray | None = None,
+    closed_loop: bool = True,
+    max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
+    max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+) -> Trace:
+    """Follow a pen path by resolved-rate control, q_{k+1} = q_k + J^-1 dx_k.
+
+    J is the pen tip's 6x6 frame Jacobian in world axes at the tip
+    (``LOCAL_WORLD_ALIGNED``), dx_k the pen-tip motion asked of step k: position and
+    orientation (the path's, held).
+
+    Open loop (the seed), dx_k = v_des(t_k) dt. Closed loop (default), each step aims at
+    the next desired pose, dx_k = x_des(t_{k+1}) - x_des(t_k) + e_k + c_k, where e_k is
+    the pose error (position difference and ``log3`` of the rotation error) and
+    c_k = sum_{j<=k} e_j cancels the one-step linearisation residual (proportional and
+    integral feedback, gains 1/dt and 1/dt^2). Then each sample is corrected onto the
+    path by Newton steps q += J^-1 e (CLIK) until its error is below 1e-10 m and rad;
+    the trace stops with an error at a sample where they do not converge to 1e-9.
+
+    Args:
+        model: The Panda-with-pen model; exactly one joint locked (square Jacobian).
+        path: The pen path; its first pose must be the pen's pose at ``q_start``.
+        q_start: Full start configuration [rad]; defaults to the seed's start pose.
+        closed_loop: Use pose feedback and correction (True) or pure integration (False).
+        max_position_error_m: Largest position error accepted at any sample in open
+            loop [m] (closed loop holds 1e-9 m).
+        max_condition_number: Largest Jacobian condition number accepted at any sample.
+
+    Returns:
+        The trace, every sample checked against the bounds.
+
+    Raises:
+        InvalidParameterError: If a parameter is out of range, or the path does not
+            start at the pen's pose at ``q_start``.
+        SingularityError: If the Jacobian becomes near-singular along the path.
+        TrackingError: If the pen leaves the path.
     """
     import eigenpy
     import pinocchio as pin
 
-    spec = CircleSpec() if spec is None else spec
     tolerance = positive_float("max_position_error_m", max_position_error_m)
     max_condition = positive_float("max_condition_number", max_condition_number)
     reduced = model.reduced
@@ -140,22 +218,21 @@ def trace_circle(
             "locked_joints", dict(model.locked_joints), "exactly one locked joint (6x6 Jacobian)"
         )
     q_full = model.check_configuration(model.seed_start() if q_start is None else q_start)
+    check_path_start(model, path, q_full)
+    check_reach(model, path)
     q = model.free(q_full).copy()
 
     data = reduced.createData()
     frame = model.pen_frame_id
     world_aligned = pin.LOCAL_WORLD_ALIGNED
     pin.framesForwardKinematics(reduced, data, q)
-    start = data.oMf[frame]
-    rotation_start = start.rotation.copy()
-    path = circle_path(start.translation, spec)
-    check_reach(model, path)
+    rotation_des = np.asarray(path.rotation_in_world, dtype=np.float64)
 
-    n, dt = spec.steps, spec.dt_s
+    n, dt = path.samples - 1, path.dt_s
     x_des, v_des = path.position_in_world, path.velocity_in_world
     step_des = np.zeros((n + 1, 6))
     step_des[:-1, :3] = np.diff(x_des, axis=0) if closed_loop else v_des[:-1] * dt
-    step_des[-1, :3] = v_des[-1] * dt  # the rate at t = T, as a step (not taken)
+    step_des[-1, :3] = v_des[-1] * dt  # the rate at the end, as a step (not taken)
     q_out = np.empty((n + 1, 6))
     dq_out = np.empty((n + 1, 6))
     tip = np.empty((n + 1, 3))
@@ -166,40 +243,57 @@ def trace_circle(
     lu = eigenpy.PartialPivLU(6)
 
     compensation = np.zeros(6)
-    if closed_loop:
-        # Warm start: the residual of a trial first step, so sample 1 is on the path too.
+    if closed_loop and n > 0:
+        # Warm start: the residual of a trial first step, so sample 1 is near the path too.
         lu.compute(pin.computeFrameJacobian(reduced, data, q, frame, world_aligned))
         pin.framesForwardKinematics(reduced, data, q + lu.solve(step_des[0]))
         reached = data.oMf[frame]
         compensation[:3] = x_des[1] - reached.translation
-        compensation[3:] = pin.log3(rotation_start @ reached.rotation.T)
+        compensation[3:] = pin.log3(rotation_des @ reached.rotation.T)
 
     log3, jacobian_of, placement_of = pin.log3, pin.computeFrameJacobian, pin.updateFramePlacement
     factor, solve = lu.compute, lu.solve
-    for k in range(n + 1):
-        # Measure sample k: the Jacobian, the pen-tip pose and its error.
-        jac = jacobian_of(reduced, data, q, frame, world_aligned)
-        placement = placement_of(reduced, data, frame)
-        jacobian[k] = jac
-        q_out[k] = q
-        position = placement.translation
-        tip[k] = position
-        e = error[k]
-        e[:3] = x_des[k] - position
-        e[3:] = log3(rotation_start.dot(placement.rotation.T))
-        # Step k -> k + 1 (at k = N, the rate at t = T as a step, not taken).
-        factor(jac)
-        if closed_loop and k < n:
-            compensation += e
-            dq = solve(step_des[k] + e + compensation)
-        else:
-            dq = solve(step_des[k])
-        dq_out[k] = dq
-        q = q + dq
+    converged = CORRECTION_TOLERANCE
+    with np.errstate(all="ignore"):
+        for k in range(n + 1):
+            # Measure sample k: the Jacobian, the pen-tip pose and its error.
+            jac = jacobian_of(reduced, data, q, frame, world_aligned)
+            placement = placement_of(reduced, data, frame)
+            e = error[k]
+            e[:3] = x_des[k] - placement.translation
+            e[3:] = log3(rotation_des.dot(placement.rotation.T))
+            missed = e.copy()  # what the predictor step missed: the integral's input
+            if closed_loop:
+                # Newton corrections onto the path.
+                for _ in range(CORRECTION_ITERATIONS):
+                    if not np.abs(e).max() > converged:
+                        break
+                    factor(jac)
+                    q = q + solve(e)
+                    jac = jacobian_of(reduced, data, q, frame, world_aligned)
+                    placement = placement_of(reduced, data, frame)
+                    e[:3] = x_des[k] - placement.translation
+                    e[3:] = log3(rotation_des.dot(placement.rotation.T))
+            factor(jac)
+            jacobian[k] = jac
+            q_out[k] = q
+            tip[k] = placement.translation
+            # Step k -> k + 1 (at k = N, the rate at the end as a step, not taken).
+            if closed_loop and k < n:
+                compensation += missed
+                dq = solve(step_des[k] + e + compensation)
+            else:
+                dq = solve(step_des[k])
+            dq_out[k] = dq
+            q = q + dq
 
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    check_tracking(path, closed_loop, jacobian, position_error, tolerance, max_condition)
+    accepted = min(tolerance, CORRECTED_ERROR) if closed_loop else tolerance
+    check_tracking(path, closed_loop, jacobian, position_error, accepted, max_condition)
+    if closed_loop:
+        check_tracking(path, True, jacobian, orientation_error, CORRECTED_ERROR, max_condition)
+        dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
 
     q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
     q_rad[:, list(model.free_indices)] = q_out
