@@ -15,7 +15,15 @@ from typing import Any
 import click
 
 from pandapen_cli.options import circle_options, wrench_options
-from pandapen_cli.params import POSITIVE_FLOAT
+from pandapen_cli.params import (
+    FINITE_FLOAT,
+    NONNEGATIVE_FLOAT,
+    PAIR,
+    POINTS,
+    POSITIVE_FLOAT,
+    START,
+    VECTOR3,
+)
 
 __all__ = ["cli", "main"]
 
@@ -183,6 +191,110 @@ def compare(**options: Any) -> None:
     from pandapen_cli.output import emit
 
     emit(run_compare(options), options["as_json"])
+
+
+@cli.command()
+@click.argument("svg", required=False, type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--text", help="Write this text in a single-stroke Hershey font instead.")
+@click.option("--font", default="futural", show_default=True, help="Hershey font (vpype's).")
+@click.option("--width", type=POSITIVE_FLOAT, help="Width of the drawing on the board [m].")
+@click.option("--height", type=POSITIVE_FLOAT, help="Height of the drawing on the board [m].")
+@click.option(
+    "--rotate", type=FINITE_FLOAT, default=0.0, show_default=True,
+    help="Rotation on the board, counter-clockwise seen from the robot [deg].",
+)  # fmt: skip
+@click.option(
+    "--board-origin", type=VECTOR3,
+    help="Board origin X,Y,Z [m, world]; default 0.6735,0,0.7195 (the seed's circle centre).",
+)  # fmt: skip
+@click.option(
+    "--board-normal", type=VECTOR3,
+    help="Board normal, from the board towards the robot; default -1,0,0.",
+)  # fmt: skip
+@click.option("--board-up", type=VECTOR3, help="The drawing's up on the board; default 0,0,1.")
+@click.option(
+    "--board-points", type=POINTS,
+    help="Points touched with the pen on the board [m]: the origin, a point along board-right, "
+    "then points above that line; more than three are fitted by least squares.",
+)  # fmt: skip
+@click.option(
+    "--board-size", type=PAIR, default="0.6,0.4", show_default=True,
+    help="Board width and height around its origin [m].",
+)  # fmt: skip
+@click.option(
+    "--lift", type=POSITIVE_FLOAT, default=0.01, show_default=True,
+    help="Pen-up height above the board between strokes [m].",
+)  # fmt: skip
+@click.option(
+    "--pen-speed", type=POSITIVE_FLOAT, default=0.05, show_default=True,
+    help="Pen speed along the strokes [m/s] (it stops at sharp corners).",
+)  # fmt: skip
+@click.option(
+    "--travel-speed", type=POSITIVE_FLOAT, default=0.1, show_default=True,
+    help="Pen speed of the pen-up moves [m/s].",
+)  # fmt: skip
+@click.option(
+    "--pen-force", type=NONNEGATIVE_FLOAT, default=5.0, show_default=True,
+    help="How hard the pen presses on the board while down [N].",
+)  # fmt: skip
+@click.option(
+    "--rate", type=POSITIVE_FLOAT, default=200.0, show_default=True,
+    help="Samples per second of the trajectory [Hz].",
+)  # fmt: skip
+@click.option(
+    "--start", type=START, default="auto", show_default=True,
+    help="auto: a search for a start (joint 3 lock, inverse-kinematics branch, pen roll) "
+    "from which the drawing stays inside the limits; or seven joint angles q1,...,q7 [rad] "
+    "with the pen above the first stroke.",
+)  # fmt: skip
+@click.option("--free-joint3", is_flag=True, help="Track with all seven joints.")
+@click.option(
+    "--pen-length", type=POSITIVE_FLOAT, default=0.1, show_default=True,
+    help="Pen length beyond the flange [m].",
+)  # fmt: skip
+@click.option(
+    "--pen-mass", type=NONNEGATIVE_FLOAT, default=0.0, show_default=True,
+    help="Pen mass [kg].",
+)  # fmt: skip
+@click.option(
+    "--model", "geometry", type=click.Choice(["urdf", "seed-dh"]), default="urdf",
+    show_default=True, help="Arm geometry.",
+)  # fmt: skip
+@click.option(
+    "--allow-infeasible", is_flag=True,
+    help="Write the files even when a limit is broken (the JSON says it is infeasible).",
+)  # fmt: skip
+@click.option(
+    "--out", type=click.Path(path_type=Path), default=Path("out"), show_default=True,
+    help="Folder for drawing.csv, drawing.png and feasibility.png.",
+)  # fmt: skip
+@click.option("--no-plot", is_flag=True, help="Write drawing.csv only, no PNG.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+@click.option(
+    "--animate", type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a self-contained HTML page of the arm drawing (the viz extra).",
+)  # fmt: skip
+@click.option(
+    "--snapshot", type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a PNG of the arm at a few instants with the ink.",
+)  # fmt: skip
+def draw(**options: Any) -> int:
+    """Draw an SVG file or a line of text on a board placed anywhere.
+
+    The drawing's content is centred on the board origin and scaled to --width and/or
+    --height (15 cm wide by default); strokes that touch are merged and ordered for short
+    pen-up travel. The pen points into the board along its normal, lifts --lift between
+    strokes, and presses with --pen-force while down; the start is searched so that the
+    whole drawing stays inside the joint limits. Writes drawing.csv, drawing.png and
+    feasibility.png; exit 3, with nothing written, when a limit is broken (unless
+    --allow-infeasible). Needs the draw extra (vpype): pip install 'pandapen[draw]'.
+    """
+    from pandapen_cli.draw import run_draw
+    from pandapen_cli.output import emit
+
+    job, feasible = run_draw(options)
+    emit(job, options["as_json"])
+    return 0 if feasible else EXIT_INFEASIBLE
 
 
 def main() -> None:

@@ -8,7 +8,10 @@ from typing import Any
 import click
 
 __all__ = [
+    "FINITE_FLOAT",
     "NONNEGATIVE_FLOAT",
+    "PAIR",
+    "POINTS",
     "POSITIVE_FLOAT",
     "POSITIVE_INT",
     "START",
@@ -21,13 +24,16 @@ __all__ = [
 
 
 class FiniteFloat(click.ParamType[float]):
-    """A finite number > 0, or >= 0 (click's FLOAT accepts nan and inf)."""
+    """A finite number > 0, or >= 0, or any (click's FLOAT accepts nan and inf)."""
 
     name = "number"
 
-    def __init__(self, allow_zero: bool = False) -> None:
-        self.allow_zero = allow_zero
+    def __init__(self, allow_zero: bool = False, allow_negative: bool = False) -> None:
+        self.allow_zero = allow_zero or allow_negative
+        self.allow_negative = allow_negative
         self.valid = "a finite number >= 0" if allow_zero else "a finite number > 0"
+        if allow_negative:
+            self.valid = "a finite number"
 
     def convert(
         self, value: Any, param: click.Parameter | None, ctx: click.Context | None
@@ -37,7 +43,8 @@ class FiniteFloat(click.ParamType[float]):
             number = float(value)
         except (TypeError, ValueError):
             self.fail(f"{value!r} is not a number", param, ctx)
-        if not math.isfinite(number) or number < 0.0 or (number == 0.0 and not self.allow_zero):
+        negative = number < 0.0 and not self.allow_negative
+        if not math.isfinite(number) or negative or (number == 0.0 and not self.allow_zero):
             self.fail(f"{value!r} is not {self.valid}", param, ctx)
         return number
 
@@ -114,7 +121,58 @@ class Start(click.ParamType[str | tuple[float, ...]]):
         return tuple(_numbers(self, value, 7, "1.2,0.89,-2,-1.44,1.86,2.47,-0.86", param, ctx))
 
 
+class Points(click.ParamType[tuple[tuple[float, float, float], ...]]):
+    """Three or more points ``X,Y,Z;X,Y,Z;X,Y,Z`` [m]."""
+
+    name = "X,Y,Z;X,Y,Z;X,Y,Z[;...]"
+
+    def get_metavar(self, param: click.Parameter, ctx: click.Context) -> str:
+        """Show the form as written."""
+        return self.name
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> tuple[tuple[float, float, float], ...]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if isinstance(value, tuple):
+            return value
+        parts = [part for part in str(value).split(";") if part.strip()]
+        if len(parts) < 3:
+            self.fail(f"{_cut(value)!r} has {len(parts)} points; give at least 3", param, ctx)
+        points = []
+        for part in parts:
+            x, y, z = _numbers(self, part, 3, "0.6,0,0.7", param, ctx)
+            points.append((x, y, z))
+        return tuple(points)
+
+
+class Pair(click.ParamType[tuple[float, float]]):
+    """Two finite numbers > 0, ``W,H``."""
+
+    name = "W,H"
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> tuple[float, float]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if isinstance(value, tuple):
+            return value
+        width, height = _numbers(self, value, 2, "0.6,0.4", param, ctx)
+        if not (width > 0.0 and height > 0.0):
+            self.fail(f"{_cut(value)!r} is not two sizes > 0", param, ctx)
+        return width, height
+
+
+def _cut(value: Any, length: int = 80) -> str:
+    """An argument cut for a message."""
+    text = str(value)
+    return text if len(text) <= length else text[:length] + "..."
+
+
 POSITIVE_FLOAT = FiniteFloat()
+FINITE_FLOAT = FiniteFloat(allow_negative=True)
+POINTS = Points()
+PAIR = Pair()
 NONNEGATIVE_FLOAT = FiniteFloat(allow_zero=True)
 POSITIVE_INT = PositiveInt()
 VECTOR3 = Vector3()

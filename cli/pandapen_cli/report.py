@@ -14,35 +14,23 @@ __all__ = ["build_trace", "run_torques", "run_trace"]
 
 
 def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | None]:
-    """Load the model for the ``--start`` asked for and trace the circle from it.
+    """The circle from the ``--start`` and tracker asked for (``pandapen.plan_circle``).
 
     Returns:
-        The model (joint 3 locked where the start has it), the trace, and a sentence on
-        how ``--start auto`` chose its configuration (None otherwise).
+        The model traced with, the trace, and a sentence on how ``--start auto`` chose
+        its configuration (None otherwise).
     """
-    if options.get("free_joint3") and options["open_loop"]:
-        raise pp.InvalidParameterError(
-            "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
-        )
     spec = pp.CircleSpec(options["radius"], options["period"], options["steps"], options["timing"])
-    start = options.get("start", "seed")
-    lengths = {"pen_length_m": options["pen_length"], "pen_mass_kg": options["pen_mass"]}
-    note = None
-    q_start = None
-    if start == "seed":
-        model = pp.load_model(**lengths, geometry=options["geometry"])
-    elif start == "auto":
-        model, choice = pp.find_start(spec, **lengths, geometry=options["geometry"])
-        q_start, note = choice.q_rad, choice.reason
-    else:
-        model, q_start = pp.given_start(start, **lengths, geometry=options["geometry"])
-    if options.get("free_joint3"):
-        start_q = model.seed_start() if q_start is None else q_start
-        model = pp.load_model(**lengths, locked_joints={}, geometry=options["geometry"])
-        trace = pp.trace_circle_redundant(model, spec, q_start=start_q)
-        return model, trace, note
-    trace = pp.trace_circle(model, spec, q_start=q_start, closed_loop=not options["open_loop"])
-    return model, trace, note
+    plan = pp.plan_circle(
+        spec,
+        start=options.get("start", "seed"),
+        free_joint3=bool(options.get("free_joint3")),
+        closed_loop=not options["open_loop"],
+        pen_length_m=options["pen_length"],
+        pen_mass_kg=options["pen_mass"],
+        geometry=options["geometry"],
+    )
+    return plan.model, plan.trace, None if plan.start is None else plan.start.reason
 
 
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:

@@ -13,7 +13,10 @@ Importing pandapen does not import Pinocchio or matplotlib; they load on first u
 """
 
 from pandapen.animation import animate_trace, require_viewer
+from pandapen.board import Board, BoardFit, board_from_points
 from pandapen.compare import GeometryComparison, compare_geometries
+from pandapen.drawing import Drawing, drawing_from_polylines, fit_drawing
+from pandapen.drawing_path import StrokeTiming, drawing_path
 from pandapen.dynamics import dynamic_torques, trajectory_rates
 from pandapen.errors import (
     InfeasibleError,
@@ -24,7 +27,13 @@ from pandapen.errors import (
     SingularityError,
     TrackingError,
 )
-from pandapen.export import prepare_output_dir, torque_table, trace_table, write_csv
+from pandapen.export import (
+    drawing_table,
+    prepare_output_dir,
+    torque_table,
+    trace_table,
+    write_csv,
+)
 from pandapen.feasibility import (
     DEFAULT_HALT_CONDITION,
     DEFAULT_SLOWDOWN_CONDITION,
@@ -38,19 +47,23 @@ from pandapen.feasibility import (
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
-from pandapen.path import TIMINGS, CirclePath, CircleSpec, circle_path, time_law
+from pandapen.path import TIMINGS, CirclePath, CircleSpec, PenPath, circle_path, time_law
+from pandapen.plan import Plan, plan_circle, plan_drawing
 from pandapen.plots import (
     plot_comparison,
+    plot_drawing,
     plot_feasibility,
     plot_snapshot,
     plot_torques,
     plot_trace,
 )
-from pandapen.redundant import trace_circle_redundant
+from pandapen.redundant import trace_circle_redundant, trace_path_redundant
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
-from pandapen.start import StartChoice, find_start, given_start, pen_pose_target, solve_start
+from pandapen.sources import circle_drawing, font_names, svg_drawing, text_drawing
+from pandapen.start import given_start, pen_pose_target, solve_start
+from pandapen.start_search import StartChoice, find_path_start, find_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
-from pandapen.tracking import Trace, trace_circle
+from pandapen.tracking import Trace, trace_circle, trace_path
 
 __version__ = "0.1.0"
 
@@ -65,9 +78,12 @@ __all__ = [
     "SEED_START",
     "TIMINGS",
     "URDF_TO_SEED_SIGNS",
+    "Board",
+    "BoardFit",
     "CirclePath",
     "CircleSpec",
     "Conditioning",
+    "Drawing",
     "FeasibilityReport",
     "GeometryComparison",
     "InfeasibleError",
@@ -80,29 +96,43 @@ __all__ = [
     "OutputError",
     "PandapenError",
     "PenModel",
+    "PenPath",
+    "Plan",
     "PublishedLimits",
     "SingularityError",
     "StartChoice",
+    "StrokeTiming",
     "TorqueProfile",
     "Trace",
     "TrackingError",
     "Wrench",
     "__version__",
     "animate_trace",
+    "board_from_points",
     "check_effort_limits",
     "check_feasibility",
     "check_motion_limits",
+    "circle_drawing",
     "circle_path",
     "compare_geometries",
     "condition_band",
+    "drawing_from_polylines",
+    "drawing_path",
+    "drawing_table",
     "dynamic_torques",
+    "find_path_start",
     "find_start",
+    "fit_drawing",
+    "font_names",
     "given_start",
     "joint_motion",
     "load_model",
     "motion_limit_violations",
     "pen_pose_target",
+    "plan_circle",
+    "plan_drawing",
     "plot_comparison",
+    "plot_drawing",
     "plot_feasibility",
     "plot_snapshot",
     "plot_torques",
@@ -112,11 +142,15 @@ __all__ = [
     "quasi_static_torques",
     "require_viewer",
     "solve_start",
+    "svg_drawing",
+    "text_drawing",
     "time_law",
     "torque_profile",
     "torque_table",
     "trace_circle",
     "trace_circle_redundant",
+    "trace_path",
+    "trace_path_redundant",
     "trace_table",
     "trajectory_rates",
     "write_csv",

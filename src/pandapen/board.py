@@ -159,11 +159,13 @@ class BoardFit:
         board: The fitted board (origin at the first point, right towards the second).
         residual_m: Largest distance of a point from the fitted plane [m].
         rms_residual_m: Root-mean-square distance of the points from the plane [m].
+        points: How many points were fitted.
     """
 
     board: Board
     residual_m: float
     rms_residual_m: float
+    points: int
 
 
 def board_from_points(
@@ -222,6 +224,7 @@ def board_from_points(
         Board(origin, normal, up, size_m),
         float(np.abs(distance).max()),
         float(np.sqrt(np.mean(distance**2))),
+        len(points),
     )
 
 

@@ -12,6 +12,7 @@ turn instantly.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -154,7 +155,7 @@ def _split_at_corners(stroke: FloatArray, corner_deg: float) -> list[FloatArray]
     cosine = np.einsum("ij,ij->i", heading[:-1], heading[1:])
     corners = np.flatnonzero(cosine < math.cos(math.radians(corner_deg))) + 1
     bounds = [0, *corners.tolist(), len(stroke) - 1]
-    return [stroke[a : b + 1] for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+    return [stroke[a : b + 1] for a, b in itertools.pairwise(bounds)]
 
 
 def _length(points: FloatArray) -> float:

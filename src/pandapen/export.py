@@ -17,6 +17,7 @@ from pandapen.tracking import Trace
 
 __all__ = [
     "atomic_path",
+    "drawing_table",
     "prepare_output_dir",
     "torque_table",
     "trace_table",
@@ -131,5 +132,31 @@ def torque_table(profile: TorqueProfile) -> tuple[list[str], FloatArray]:
     header += _numbered("tau_gravity", names) + _numbered("tau_contact", names)
     table = np.column_stack(
         [profile.t_s, profile.q_rad, profile.tau_Nm, profile.gravity_Nm, profile.contact_Nm]
+    )
+    return header, table
+
+
+def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], FloatArray]:
+    """A drawing's motion as a table: joints, pen tip, pen state, torques.
+
+    Columns: ``t`` [s]; ``q1..q7`` [rad]; ``qd1..qd7`` [rad/s]; ``x,y,z`` (pen tip
+    reached) and ``x_des,y_des,z_des`` [m]; ``pen_down`` (1 or 0); ``stroke`` (its index
+    from 0 while drawing, -1 while travelling); ``tau1..tau7`` [Nm] (tau = g - J^T F).
+    """
+    names = list(trace.joint_names)
+    header = ["t", *names, *_numbered("qd", names), "x", "y", "z", "x_des", "y_des", "z_des"]
+    header += ["pen_down", "stroke", *_numbered("tau", names)]
+    path = trace.path
+    table = np.column_stack(
+        [
+            trace.t_s,
+            trace.q_rad,
+            trace.qd_rad_s,
+            trace.pen_tip_in_world,
+            path.position_in_world,
+            path.pen_down.astype(np.float64),
+            path.stroke.astype(np.float64),
+            profile.tau_Nm,
+        ]
     )
     return header, table

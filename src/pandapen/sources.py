@@ -50,7 +50,7 @@ def font_names() -> tuple[str, ...]:
 
 
 def _flipped(lines: Any) -> list[FloatArray]:
-    """vpype's complex polylines (y down) as (n, 2) arrays with v up."""
+    """Vpype's complex polylines (y down) as (n, 2) arrays with v up."""
     return [np.column_stack([line.real, -line.imag]) for line in lines if len(line) > 1]
 
 
@@ -88,7 +88,7 @@ def svg_drawing(
     if not source.is_file():
         raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
     try:
-        lines, page_width, page_height = vpype.read_svg(str(source), 1.0, crop=False)
+        lines, _, _ = vpype.read_svg(str(source), 1.0, crop=False)
         raw = drawing_from_polylines(_flipped(lines), source.name)
         scale = fit_scale(raw, width_m, height_m)
         lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False)
@@ -139,7 +139,7 @@ def text_drawing(
     lines: list[FloatArray] = []
     for row, line in enumerate(text.splitlines()):
         collection = vpype.text_line(line, font, 1.0)
-        lines.extend(stroke + [0.0, -1.5 * row] for stroke in _flipped(collection))
+        lines.extend(stroke + np.array([0.0, -1.5 * row]) for stroke in _flipped(collection))
     if not lines:
         raise InvalidParameterError("text", text, "text with at least one visible character")
     placed = fit_drawing(

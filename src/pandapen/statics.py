@@ -56,7 +56,8 @@ class Wrench:
 class TorqueProfile:
     """Quasi-static joint torques along a trajectory, one row per sample.
 
-    ``tau_Nm = gravity_Nm + contact_Nm`` where ``contact_Nm = -J^T F``. Columns are the
+    ``tau_Nm = gravity_Nm + contact_Nm`` where ``contact_Nm = -J^T F``, F the board's
+    wrench while the pen is down and zero while it is up. Columns are the
     seven joints ``q1 ... q7``; a locked joint's column is the torque its brake or motor
     must hold. ``dynamic_Nm`` is what the quasi-static assumption leaves out, so the full
     inverse dynamics is ``tau_Nm + dynamic_Nm``.
@@ -64,7 +65,9 @@ class TorqueProfile:
     Attributes:
         t_s: Sample times [s].
         q_rad: Full arm configuration at each sample [rad].
-        wrench: The wrench the board applies to the pen.
+        wrench: The wrench the board applies to the pen while it is down.
+        wrench_in_world: The wrench at each sample, (N + 1, 6) [N, Nm]: ``wrench`` where
+            the pen is down, zero where it is up.
         joint_names: ``q1`` ... ``q7``.
         tau_Nm: Joint torques the motors apply [Nm].
         gravity_Nm: Gravity part g(q) [Nm].
@@ -75,6 +78,7 @@ class TorqueProfile:
     t_s: FloatArray
     q_rad: FloatArray
     wrench: Wrench
+    wrench_in_world: FloatArray
     joint_names: tuple[str, ...]
     tau_Nm: FloatArray
     gravity_Nm: FloatArray
@@ -110,17 +114,21 @@ def quasi_static_torques(
         ``(tau, gravity, contact)`` [Nm], each of shape (7,).
     """
     q = finite_vector("q", q_rad, len(JOINT_NAMES))
-    profile = _torques(model, q[None, :], wrench or Wrench())
+    profile = _torques(model, q[None, :], (wrench or Wrench()).vector[None, :])
     return profile[0][0], profile[1][0], profile[2][0]
 
 
 def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) -> TorqueProfile:
     """Quasi-static torques at every sample of a trace, and the inertial part they omit.
 
+    The board's wrench acts where the path has the pen down (everywhere on the circle)
+    and is zero where the pen is up.
+
     Args:
         model: The model the trace was made with.
         trace: The traced trajectory.
-        wrench: Wrench on the pen; defaults to the seed's F = [-5, 0, 0, 0, 0, 0].
+        wrench: Wrench on the pen while it is down; defaults to the seed's
+            F = [-5, 0, 0, 0, 0, 0].
 
     Returns:
         The torque profile, one row per trace sample.
@@ -129,11 +137,15 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
         InvalidParameterError: If the model has no masses (``seed-dh``).
     """
     wrench = wrench or Wrench()
-    tau, gravity, contact = _torques(model, trace.q_rad, wrench)
+    if not isinstance(wrench, Wrench):
+        raise InvalidParameterError("wrench", type(wrench).__name__, "a pandapen.Wrench")
+    rows = np.where(trace.path.pen_down[:, None], wrench.vector[None, :], 0.0)
+    tau, gravity, contact = _torques(model, trace.q_rad, rows)
     return TorqueProfile(
         t_s=trace.t_s,
         q_rad=trace.q_rad,
         wrench=wrench,
+        wrench_in_world=rows,
         joint_names=JOINT_NAMES,
         tau_Nm=tau,
         gravity_Nm=gravity,
@@ -143,9 +155,12 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
 
 
 def _torques(
-    model: PenModel, q_rad: FloatArray, wrench: Wrench
+    model: PenModel, q_rad: FloatArray, wrench_rows: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Gravity and contact torques of the full model at each row of ``q_rad``."""
+    """Gravity and contact torques of the full model at each row of ``q_rad``.
+
+    ``wrench_rows`` holds the wrench [fx, fy, fz, mx, my, mz] at each row.
+    """
     import pinocchio as pin
 
     if not model.has_inertia:
@@ -155,10 +170,9 @@ def _torques(
 
     full, frame = model.full, model.full_pen_frame_id
     data = full.createData()
-    f = wrench.vector
     gravity = np.empty_like(q_rad)
     contact = np.empty_like(q_rad)
-    for k, q in enumerate(q_rad):
+    for k, (q, f) in enumerate(zip(q_rad, wrench_rows, strict=True)):
         gravity[k] = pin.computeGeneralizedGravity(full, data, q)
         contact[k] = -(
             pin.computeFrameJacobian(full, data, q, frame, pin.LOCAL_WORLD_ALIGNED).T @ f

@@ -8,9 +8,8 @@ from __future__ import annotations
 import numpy as np
 
 from pandapen._checks import FloatArray
-from pandapen.errors import SingularityError, TrackingError
+from pandapen.errors import InvalidParameterError, SingularityError, TrackingError
 from pandapen.model import PenModel
-from pandapen.errors import InvalidParameterError
 from pandapen.path import PenPath
 
 __all__ = ["check_path_start", "check_reach", "check_tracking", "jacobian_singular_values"]

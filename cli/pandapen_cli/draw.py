@@ -1,0 +1,160 @@
+"""``pandapen draw``: an SVG file or a line of text on a board, planned, checked, written."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pandapen as pp
+from pandapen_cli.check import feasibility_payload, feasibility_summary
+from pandapen_cli.output import Job, fmt, listed
+
+__all__ = ["board_from_options", "run_draw"]
+
+
+def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit | None]:
+    """The board of ``--board-points``, or of ``--board-origin/normal/up``."""
+    size = options["board_size"]
+    if options["board_points"] is not None:
+        given = [name for name in ("board_origin", "board_normal", "board_up") if options[name]]
+        if given:
+            raise pp.InvalidParameterError(
+                "--board-points", "with --" + given[0].replace("_", "-"), "one or the other"
+            )
+        fit = pp.board_from_points(options["board_points"], size)
+        return fit.board, fit
+    defaults = pp.Board()
+    board = pp.Board(
+        options["board_origin"] or defaults.origin_in_world,
+        options["board_normal"] or defaults.normal_in_world,
+        options["board_up"] or defaults.up_in_world,
+        size,
+    )
+    return board, None
+
+
+def _drawing(options: dict[str, Any]) -> pp.Drawing:
+    place = {
+        "width_m": options["width"],
+        "height_m": options["height"],
+        "rotate_deg": options["rotate"],
+    }
+    if (options["svg"] is None) == (options["text"] is None):
+        raise pp.InvalidParameterError(
+            "drawing", "both or neither", "an SVG file or --text TEXT, one of them"
+        )
+    if options["text"] is not None:
+        return pp.text_drawing(options["text"], font=options["font"], **place)
+    return pp.svg_drawing(options["svg"], **place)
+
+
+def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
+    """Plan the drawing, check it, write its files unless it is unsafe.
+
+    Returns:
+        The job and whether the motion is feasible.
+    """
+    if options.get("animate") is not None:
+        pp.require_viewer()
+    for extra in ("animate", "snapshot"):
+        if options.get(extra) is not None:
+            pp.prepare_output_dir(options[extra].parent)
+    board, fit = board_from_options(options)
+    drawing = _drawing(options)
+    timing = pp.StrokeTiming(
+        lift_m=options["lift"],
+        pen_speed_m_s=options["pen_speed"],
+        travel_speed_m_s=options["travel_speed"],
+        rate_hz=options["rate"],
+    )
+    plan = pp.plan_drawing(
+        drawing,
+        board,
+        timing,
+        pen_force_N=options["pen_force"],
+        start=options["start"],
+        free_joint3=options["free_joint3"],
+        pen_length_m=options["pen_length"],
+        pen_mass_kg=options["pen_mass"],
+        geometry=options["geometry"],
+    )
+    trace, report = plan.trace, plan.feasibility
+    torques = report.torques if report.torques is not None else plan.torques
+    header, table = pp.drawing_table(trace, torques)
+    path = plan.path
+    ink = drawing.ink_length_m()
+    payload: dict[str, Any] = {
+        "source": drawing.source,
+        "strokes": [s.tolist() for s in drawing.strokes],
+        "stroke_count": len(drawing.strokes),
+        "duration_s": path.duration_s,
+        "rate_hz": timing.rate_hz,
+        "ink_length_m": ink,
+        "travel_length_m": drawing.travel_length_m(),
+        "max_position_error_m": trace.max_position_error_m,
+        "max_orientation_error_rad": trace.max_orientation_error_rad,
+        "board": {
+            "origin": listed(board.origin_in_world),
+            "normal": listed(board.normal_in_world),
+            "up": listed(board.up_in_world),
+            "right": listed(board.right_in_world),
+            "size": list(board.size_m),
+            "fit_residual_m": None if fit is None else fit.residual_m,
+        },
+        "pen_force_N": options["pen_force"],
+        "q_start": listed(trace.q_rad[0]),
+        "start_choice": None if plan.start is None else plan.start.reason,
+        "within_joint_limits": not any(v.quantity == "position" for v in report.violations),
+        "joint_limit_violations": sorted(
+            {v.joint for v in report.violations if v.quantity == "position"}
+        ),
+        "feasibility": feasibility_payload(report),
+        "sample_columns": header,
+        "samples": table.tolist(),
+    }
+    width, height = drawing.size_m
+    summary = [
+        f"drawing {drawing.source}: {len(drawing.strokes)} strokes, "
+        f"{width * 1e3:.1f} x {height * 1e3:.1f} mm, ink {ink:.3f} m, "
+        f"pen-up travel {drawing.travel_length_m():.3f} m"
+        + (" (SVG fills are not drawn, only outlines)" if options["svg"] is not None else ""),
+        f"  board: origin {fmt(board.origin_in_world)} m, normal {fmt(board.normal_in_world, 3)},"
+        f" up {fmt(board.up_in_world, 3)}, right {fmt(board.right_in_world, 3)}",
+        *_fit_lines(fit),
+        f"  {path.samples} samples at {timing.rate_hz:g} Hz, {path.duration_s:.2f} s "
+        f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
+        f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
+        *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
+        f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
+        f"  max error: position {trace.max_position_error_m:.3g} m, "
+        f"orientation {trace.max_orientation_error_rad:.3g} rad",
+        *feasibility_summary(report),
+    ]
+    feasible = report.feasible
+    if not feasible and not options["allow_infeasible"]:
+        summary.append(
+            "  nothing written: a trajectory for a robot must hold every limit "
+            "(--allow-infeasible writes it anyway)"
+        )
+        payload["files"] = []
+        return Job(payload, summary), False
+    out = pp.prepare_output_dir(options["out"])
+    files = [pp.write_csv(out / "drawing.csv", header, table)]
+    if not options["no_plot"]:
+        files.append(pp.plot_drawing(plan.model, trace, out / "drawing.png"))
+        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
+    if options.get("snapshot") is not None:
+        files.append(pp.plot_snapshot(plan.model, trace, options["snapshot"]))
+    if options.get("animate") is not None:
+        files.append(pp.animate_trace(plan.model, trace, options["animate"]))
+    payload["files"] = [str(f) for f in files]
+    summary.append("  wrote " + ", ".join(str(f) for f in files))
+    return Job(payload, summary), feasible
+
+
+def _fit_lines(fit: pp.BoardFit | None) -> list[str]:
+    if fit is None:
+        return []
+    return [
+        f"  board fitted to {fit.points} points: residual up to {fit.residual_m:.3g} m "
+        f"(rms {fit.rms_residual_m:.3g} m)"
+    ]

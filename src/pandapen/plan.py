@@ -1,0 +1,265 @@
+"""One call from a task to a checked motion: which model, which start, which tracker.
+
+``plan_drawing`` turns a drawing on a board into a traced, checked motion;
+``plan_circle`` does the same for the seed's circle. Both make the choices a command
+makes (the start configuration, joint 3 locked or free, the tracker) and return one
+``Plan``: the model it was traced with, the trace, how the start was chosen, the pen's
+wrench, and, on demand, the torques and the feasibility report.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from pandapen._checks import FloatArray, finite_vector, nonnegative_float
+from pandapen.board import Board
+from pandapen.drawing import Drawing
+from pandapen.drawing_path import StrokeTiming, drawing_path
+from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
+from pandapen.feasibility import FeasibilityReport, check_feasibility
+from pandapen.model import JOINT_NAMES, PenModel, load_model
+from pandapen.path import CircleSpec, PenPath
+from pandapen.start import START_TOLERANCE_M, START_TOLERANCE_RAD, given_start, solve_start
+from pandapen.start_search import StartChoice, find_path_start, find_start
+from pandapen.statics import TorqueProfile, Wrench, torque_profile
+from pandapen.trace_checks import check_reach
+from pandapen.tracking import Trace, trace_circle, trace_path
+
+__all__ = ["DEFAULT_ROLLS_RAD", "Plan", "plan_circle", "plan_drawing"]
+
+DEFAULT_ROLLS_RAD = (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)
+"""Pen rolls about its own axis the start search tries for a drawing [rad]."""
+
+SCREENING_RATE_HZ = 25.0
+"""Sample rate of the coarse drawing paths the start search traces [Hz]."""
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A traced, checkable motion: what a command computes, as one value.
+
+    Attributes:
+        model: The model the trace was made with (joint 3 locked where the start has it,
+            or free with ``free_joint3``).
+        trace: The traced path.
+        start: How ``start="auto"`` chose the start (None for a given start).
+        wrench: The board's wrench on the pen while it is down.
+        drawing: The drawing (None for the circle).
+        timing: The drawing's lift, speeds and sampling (None for the circle).
+    """
+
+    model: PenModel
+    trace: Trace
+    start: StartChoice | None
+    wrench: Wrench
+    drawing: Drawing | None = None
+    timing: StrokeTiming | None = None
+
+    @property
+    def path(self) -> PenPath:
+        """The pen path traced."""
+        return self.trace.path
+
+    @property
+    def board(self) -> Board:
+        """The board drawn on."""
+        return self.trace.path.board
+
+    @cached_property
+    def torques(self) -> TorqueProfile:
+        """Quasi-static torques tau = g - J^T F along the trace, F following the pen."""
+        return torque_profile(self.model, self.trace, self.wrench)
+
+    @cached_property
+    def feasibility(self) -> FeasibilityReport:
+        """Every joint limit and the conditioning along the motion (``check_feasibility``)."""
+        return check_feasibility(self.model, self.trace, self.wrench)
+
+    def __repr__(self) -> str:
+        what = "circle" if self.drawing is None else repr(self.drawing)
+        return f"Plan({what}, {self.trace!r})"
+
+
+def plan_circle(
+    spec: CircleSpec | None = None,
+    *,
+    start: str | Sequence[float] = "seed",
+    free_joint3: bool = False,
+    closed_loop: bool = True,
+    pen_length_m: float = 0.1,
+    pen_mass_kg: float = 0.0,
+    geometry: str = "urdf",
+    wrench: Wrench | None = None,
+) -> Plan:
+    """The seed's circle, from the start asked for, with the tracker asked for.
+
+    Args:
+        spec: Radius, period, steps and timing; ``CircleSpec()`` by default.
+        start: ``"seed"`` (the seed's pose), ``"auto"`` (``find_start``) or a full
+            configuration that puts the pen at S pointing along +x [rad].
+        free_joint3: Track with all seven joints (from the same start).
+        closed_loop: The closed-loop tracker (False: the seed's pure integration).
+        pen_length_m: Pen length [m].
+        pen_mass_kg: Pen mass [kg].
+        geometry: ``"urdf"`` or ``"seed-dh"``.
+        wrench: The board's wrench on the pen; the seed's F = (-5, 0, 0) N by default.
+
+    Raises:
+        InvalidParameterError: On a bad option or combination.
+        InfeasibleError: If ``start="auto"`` finds no feasible start.
+        TrackingError: If the circle cannot be followed.
+    """
+    from pandapen.redundant import trace_circle_redundant
+
+    if free_joint3 and not closed_loop:
+        raise InvalidParameterError(
+            "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
+        )
+    spec = CircleSpec() if spec is None else spec
+    lengths = {"pen_length_m": pen_length_m, "pen_mass_kg": pen_mass_kg, "geometry": geometry}
+    choice = None
+    q_start = None
+    if isinstance(start, str) and start == "seed":
+        model = load_model(**lengths)
+    elif isinstance(start, str) and start == "auto":
+        model, choice = find_start(spec, **lengths)
+        q_start = choice.q_rad
+    elif isinstance(start, str):
+        raise InvalidParameterError("start", start, "seed, auto or seven joint angles [rad]")
+    else:
+        model, q_start = given_start(start, **lengths)
+    if free_joint3:
+        start_q = model.seed_start() if q_start is None else q_start
+        model = load_model(locked_joints={}, **lengths)
+        trace = trace_circle_redundant(model, spec, q_start=start_q)
+    else:
+        trace = trace_circle(model, spec, q_start=q_start, closed_loop=closed_loop)
+    return Plan(model, trace, choice, wrench or Wrench())
+
+
+def plan_drawing(
+    drawing: Drawing,
+    board: Board | None = None,
+    timing: StrokeTiming | None = None,
+    *,
+    pen_force_N: float = 5.0,
+    start: str | Sequence[float] = "auto",
+    free_joint3: bool = False,
+    pen_length_m: float = 0.1,
+    pen_mass_kg: float = 0.0,
+    geometry: str = "urdf",
+    rolls_rad: Sequence[float] = DEFAULT_ROLLS_RAD,
+) -> Plan:
+    """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
+
+    The pen points into the board along its normal; its roll about its own axis is free
+    and chosen by the start search among ``rolls_rad`` (or taken from a given start).
+
+    Args:
+        drawing: Strokes in board coordinates [m], in drawing order.
+        board: The board; the seed's by default.
+        timing: Lift, speeds and sampling; ``StrokeTiming()`` by default.
+        pen_force_N: How hard the pen presses while down [N]: the board pushes back with
+            this force along its normal.
+        start: ``"auto"`` (search) or a full start configuration [rad] within 5 mm and
+            0.05 rad of the pen pose above the first stroke (it is refined onto it).
+        free_joint3: Track with all seven joints from the start found with joint 3 locked.
+        pen_length_m: Pen length [m].
+        pen_mass_kg: Pen mass [kg].
+        geometry: ``"urdf"`` or ``"seed-dh"``.
+        rolls_rad: Pen rolls the start search tries [rad].
+
+    Returns:
+        The plan.
+
+    Raises:
+        InvalidParameterError: On a bad option.
+        InfeasibleError: If the drawing is out of reach (naming the first point, in board
+            coordinates) or no start keeps it inside the limits.
+        TrackingError: If the path cannot be followed from the start.
+    """
+    from pandapen.redundant import trace_path_redundant
+
+    board = Board() if board is None else board
+    timing = StrokeTiming() if timing is None else timing
+    force = nonnegative_float("pen_force", pen_force_N)
+    wrench = Wrench(force * board.normal_in_world)
+    lengths = {"pen_length_m": pen_length_m, "pen_mass_kg": pen_mass_kg, "geometry": geometry}
+    reference = load_model(**lengths)
+    _check_reach(reference, drawing_path(board, drawing, timing))
+    choice = None
+    if isinstance(start, str):
+        if start != "auto":
+            raise InvalidParameterError("start", start, "auto or seven joint angles [rad]")
+        rolls = [float(r) for r in rolls_rad]
+        screening = dataclasses.replace(timing, rate_hz=SCREENING_RATE_HZ)
+        model, choice = find_path_start(
+            [drawing_path(board, drawing, timing, roll) for roll in rolls],
+            [drawing_path(board, drawing, screening, roll) for roll in rolls],
+            what="the drawing",
+            pose="above the first stroke pointing into the board",
+            guesses_per_lock=4,
+            lock_values_rad=np.linspace(-2.7, 2.7, 9),
+            **lengths,
+        )
+        q_start, path = choice.q_rad, drawing_path(board, drawing, timing, rolls[choice.path_index])
+    else:
+        model, q_start, path = _given_drawing_start(start, board, drawing, timing, lengths)
+    if free_joint3:
+        model = load_model(locked_joints={}, **lengths)
+        trace = trace_path_redundant(model, path, q_start=q_start)
+    else:
+        trace = trace_path(model, path, q_start=q_start)
+    return Plan(model, trace, choice, wrench, drawing, timing)
+
+
+def _check_reach(model: PenModel, path: PenPath) -> None:
+    """Refuse a drawing whose path leaves the arm's reach, naming the first point."""
+    try:
+        check_reach(model, path)
+    except TrackingError as exc:
+        uv, height = path.board.to_board(path.position_in_world[exc.sample])
+        raise InfeasibleError(
+            f"the drawing is out of reach: the point (u, v) = ({uv[0] * 1e3:.1f}, "
+            f"{uv[1] * 1e3:.1f}) mm on the board ({height * 1e3:.1f} mm above it): {exc.reason}"
+        ) from None
+
+
+def _given_drawing_start(
+    start: Sequence[float],
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    lengths: dict[str, object],
+) -> tuple[PenModel, FloatArray, PenPath]:
+    """A user's start: the pen above the first stroke pointing into the board, any roll."""
+    q = finite_vector("start", start, len(JOINT_NAMES))
+    q3 = float(q[JOINT_NAMES.index("q3")])
+    model = load_model(locked_joints={"q3": q3}, **lengths)  # type: ignore[arg-type]
+    position, rotation = model.pen_tip_pose(q)
+    start_point = board.to_world(drawing.strokes[0][0], timing.lift_m)
+    # The pen's roll is whatever q gives: the angle of its x axis from the board's up.
+    roll = math.atan2(
+        float(rotation[:, 0] @ board.right_in_world), float(rotation[:, 0] @ board.up_in_world)
+    )
+    path = drawing_path(board, drawing, timing, roll)
+    distance = float(np.linalg.norm(position - start_point))
+    tilt = float(np.arccos(np.clip(-rotation[:, 2] @ board.normal_in_world, -1.0, 1.0)))
+    refined = None
+    if distance <= START_TOLERANCE_M and tilt <= START_TOLERANCE_RAD:
+        refined = solve_start(model, q, start_point, path.rotation_in_world)
+    if refined is None:
+        raise InvalidParameterError(
+            "--start",
+            ",".join(f"{v:g}" for v in q),
+            f"a configuration with the pen tip {timing.lift_m * 1e3:g} mm above the first "
+            f"stroke at ({', '.join(f'{v:.4f}' for v in start_point)}) m, pointing into the "
+            f"board; this one puts it {distance:.3g} m away, {tilt:.3g} rad off the normal",
+        )
+    return model, refined, path
