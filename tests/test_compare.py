@@ -37,7 +37,7 @@ def test_both_models_draw_their_own_circle(comparison: pp.GeometryComparison) ->
     for trace in (comparison.urdf, comparison.seed_dh):
         assert trace.max_position_error_m < 1e-6
         np.testing.assert_allclose(
-            trace.path.start_in_world - trace.path.center_in_world, [0, 0, 0.1], atol=1e-12
+            trace.circle.start_in_world - trace.circle.center_in_world, [0, 0, 0.1], atol=1e-12
         )
 
 

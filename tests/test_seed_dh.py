@@ -81,7 +81,7 @@ def test_seed_dh_reproduces_the_homework_start_and_circle(seed_model: pp.PenMode
     np.testing.assert_allclose(-rotation[:, 2], [1.0, 0.0, 0.0], atol=1e-12)  # pen along +x
     np.testing.assert_allclose(seed_model.seed_start(), [0, 0, 0, math.pi / 2, 0, math.pi, 0])
     trace = pp.trace_circle(seed_model)
-    np.testing.assert_allclose(trace.path.center_in_world, [0.679, 0.0, 0.725], atol=1e-12)
+    np.testing.assert_allclose(trace.circle.center_in_world, [0.679, 0.0, 0.725], atol=1e-12)
     assert trace.max_position_error_m < 1e-6
     for k in (0, 300, 700, 1000):
         np.testing.assert_allclose(

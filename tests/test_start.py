@@ -45,7 +45,7 @@ def test_auto_start_reaches_s_and_keeps_every_limit(
 ) -> None:
     locked, choice, trace = auto
     np.testing.assert_allclose(
-        trace.path.start_in_world, model.pen_tip_pose(model.seed_start())[0], atol=1e-9
+        trace.circle.start_in_world, model.pen_tip_pose(model.seed_start())[0], atol=1e-9
     )
     assert trace.max_position_error_m < 1e-6
     assert choice.q_rad[2] != 0.0  # joint 3 locked elsewhere than the seed's 0

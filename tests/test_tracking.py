@@ -106,7 +106,7 @@ def test_start_can_be_given_and_is_checked(model: pp.PenModel) -> None:
     q = model.seed_start()
     q[0] = 0.2
     trace = pp.trace_circle(model, pp.CircleSpec(steps=200), q_start=q)
-    np.testing.assert_allclose(trace.path.start_in_world, model.pen_tip_pose(q)[0])
+    np.testing.assert_allclose(trace.circle.start_in_world, model.pen_tip_pose(q)[0])
     with pytest.raises(pp.InvalidParameterError):
         pp.trace_circle(model, q_start=[0.0] * 6)
 

@@ -118,14 +118,14 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     if options["out"] is not None:
         out = pp.prepare_output_dir(options["out"])
         files.append(pp.plot_feasibility(report, out / "feasibility.png"))
-    spec = trace.path.spec
+    spec = trace.circle.spec
     payload = {
         "model": model.geometry,
         "radius": spec.radius_m,
         "period": spec.period_s,
         "steps": spec.steps,
         "timing": spec.timing,
-        "start": listed(trace.path.start_in_world),
+        "start": listed(trace.circle.start_in_world),
         "q_start": listed(trace.q_rad[0]),
         "force": listed(wrench.force_in_world_N),
         "moment": listed(wrench.moment_in_world_Nm),

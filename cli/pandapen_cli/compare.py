@@ -32,11 +32,11 @@ def run_compare(options: dict[str, Any]) -> Job:
         "timing": spec.timing,
         "joint_convention": "seed (q_seed = signs * q_urdf)",
         "urdf_to_seed_signs": listed(pp.URDF_TO_SEED_SIGNS),
-        "start_urdf": listed(c.urdf.path.start_in_world),
-        "start_seed_dh": listed(c.seed_dh.path.start_in_world),
+        "start_urdf": listed(c.urdf.circle.start_in_world),
+        "start_seed_dh": listed(c.seed_dh.circle.start_in_world),
         "start_offset_m": listed(c.start_offset_m),
-        "center_urdf": listed(c.urdf.path.center_in_world),
-        "center_seed_dh": listed(c.seed_dh.path.center_in_world),
+        "center_urdf": listed(c.urdf.circle.center_in_world),
+        "center_seed_dh": listed(c.seed_dh.circle.center_in_world),
         "max_position_error_urdf_m": c.urdf.max_position_error_m,
         "max_position_error_seed_dh_m": c.seed_dh.max_position_error_m,
         "max_joint_difference_rad": listed(c.max_joint_difference_rad),
@@ -52,8 +52,8 @@ def run_compare(options: dict[str, Any]) -> Job:
     }
     mm = 1e3
     rows = [
-        ("start S [m]", c.urdf.path.start_in_world, c.seed_dh.path.start_in_world),
-        ("centre [m]", c.urdf.path.center_in_world, c.seed_dh.path.center_in_world),
+        ("start S [m]", c.urdf.circle.start_in_world, c.seed_dh.circle.start_in_world),
+        ("centre [m]", c.urdf.circle.center_in_world, c.seed_dh.circle.center_in_world),
     ]
     summary = [
         "seed D-H table (a3 = -a4 = 0.088 m) vs the Panda's URDF (0.0825 m), "

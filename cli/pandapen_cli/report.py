@@ -36,9 +36,9 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
 def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitReport, Job]:
     """Load the model, trace the circle, check motion limits; the common part of both jobs."""
     model, trace, note = build_trace(options)
-    spec = trace.path.spec
+    spec = trace.circle.spec
     motion = pp.check_motion_limits(model, trace)
-    path = trace.path
+    path = trace.circle
     all_joints = len(trace.free_indices) == len(trace.joint_names)
     payload: dict[str, Any] = {
         "model": model.geometry,
@@ -156,9 +156,9 @@ def run_torques(options: dict[str, Any]) -> Job:
         "joint_names": list(profile.joint_names),
         "force": listed(wrench.force_in_world_N),
         "moment": listed(wrench.moment_in_world_Nm),
-        "radius": trace.path.spec.radius_m,
-        "period": trace.path.spec.period_s,
-        "steps": trace.path.spec.steps,
+        "radius": trace.circle.spec.radius_m,
+        "period": trace.circle.spec.period_s,
+        "steps": trace.circle.spec.steps,
         "tau_start_Nm": listed(tau[0]),
         "tau_min_Nm": listed(tau.min(axis=0)),
         "tau_max_Nm": listed(tau.max(axis=0)),
@@ -172,7 +172,7 @@ def run_torques(options: dict[str, Any]) -> Job:
     }
     summary = [
         f"quasi-static torques tau = g(q) - J^T F along the circle "
-        f"(r = {trace.path.spec.radius_m:g} m, T = {trace.path.spec.period_s:g} s)",
+        f"(r = {trace.circle.spec.radius_m:g} m, T = {trace.circle.spec.period_s:g} s)",
         f"  F = {fmt(wrench.force_in_world_N, 3)} N, M = {fmt(wrench.moment_in_world_Nm, 3)} Nm"
         " (on the pen, world axes, at the tip)",
         "  joint   tau(0)    min       max       limit  [Nm]",

@@ -37,7 +37,7 @@ BACKGROUND_RGB = (0.80, 0.84, 0.90)
 _PEN_RADIUS_M = 0.006
 _TRAIL_RADIUS_M = 0.003
 _ROD_RADIUS_M = 0.02
-_TRAIL_SEGMENTS = 120
+_TRAIL_SEGMENTS = 240
 
 
 def require_viewer() -> None:
@@ -96,12 +96,12 @@ def animate_trace(
         visualizer.initViewer(viewer=viewer, open=False)
         visualizer.loadViewerModel(rootNodeName="panda")
         _stage(viewer, geometry, trace)
-        trail = _trail(viewer, geometry, trace.pen_tip_in_world)
+        trail, drawn_at = _trail(viewer, geometry, trace)
 
         # One keyframe per frame number, so that keyframe times are distinct.
         count = min(frame_budget, len(trace.q_rad))
         samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
-        framerate = (count - 1) / trace.path.spec.period_s  # plays in real time
+        framerate = (count - 1) / trace.path.duration_s  # plays in real time
         animation = meshcat.animation.Animation(default_framerate=framerate)
         data, geometry_data = full.createData(), visual.createData()
         names = [
@@ -116,9 +116,8 @@ def animate_trace(
                     frame[name].set_transform(placement.homogeneous)
                 # Every segment's visibility at every frame: meshcat's tracks do not
                 # hold a boolean between sparse keyframes (seen in the browser).
-                drawn = round(_TRAIL_SEGMENTS * k / (len(trace.q_rad) - 1))
-                for segment, node in enumerate(trail):
-                    frame[node].set_property("visible", "boolean", segment < drawn)
+                for node, sample in zip(trail, drawn_at, strict=True):
+                    frame[node].set_property("visible", "boolean", bool(k >= sample))
         viewer.set_animation(animation, play=True, repetitions=1000)
         html = _in_order(viewer.static_html())
     finally:
@@ -249,15 +248,18 @@ def _stage(viewer: Any, geometry: Any, trace: Trace) -> None:
     viewer["/Axes"].set_property("visible", False)
     viewer["/Background"].set_property("top_color", list(BACKGROUND_RGB))
     viewer["/Background"].set_property("bottom_color", list(BACKGROUND_RGB))
-    path = trace.path
-    side = 2.6 * path.spec.radius_m
-    board = geometry.Box([0.004, side, side])
-    viewer["board"].set_object(board, geometry.MeshLambertMaterial(color=0xC8B99A, opacity=0.6))
-    centre = path.center_in_world + np.array([0.004, 0.0, 0.0])  # just behind the ink
-    viewer["board"].set_transform(_translation(centre))
+    board = trace.path.board
+    width, height = board.size_m
+    plate = geometry.Box([width, height, 0.004])
+    viewer["board"].set_object(plate, geometry.MeshLambertMaterial(color=0xC8B99A, opacity=0.6))
+    placement = np.eye(4)
+    placement[:3, :3] = board.rotation_in_world  # box axes: right, up, normal
+    placement[:3, 3] = board.origin_in_world - 0.004 * board.normal_in_world  # behind the ink
+    viewer["board"].set_transform(placement)
     # The camera looks at the world origin: shift the scene so that the point looked at,
     # between the arm's base and the board, is there.
-    target = np.array([0.5 * path.center_in_world[0], 0.0, 0.6 * path.center_in_world[2]])
+    origin = board.origin_in_world
+    target = np.array([0.5 * origin[0], 0.5 * origin[1], 0.6 * origin[2]])
     viewer.set_transform(_translation(-target))
     # The camera's node is y-up: (x, y, z) there is (x, z, -y) in the world.
     offset = np.array([0.6, -0.85, 0.25])
@@ -266,20 +268,31 @@ def _stage(viewer: Any, geometry: Any, trace: Trace) -> None:
     )
 
 
-def _trail(viewer: Any, geometry: Any, tip: FloatArray) -> list[str]:
-    """The ink: one short rod per arc of the traced path, hidden until the pen passes."""
-    nodes = []
-    points = tip[np.linspace(0, len(tip) - 1, _TRAIL_SEGMENTS + 1).round().astype(int)]
+def _trail(viewer: Any, geometry: Any, trace: Trace) -> tuple[list[str], list[int]]:
+    """The ink: short rods along the pen tip's path while it is down, hidden until drawn.
+
+    Returns:
+        The rods' node names, and for each the sample from which it is shown.
+    """
+    tip, down, stroke = trace.pen_tip_in_world, trace.path.pen_down, trace.path.stroke
+    ends = np.unique(np.linspace(0, len(tip) - 1, _TRAIL_SEGMENTS + 1).round().astype(int))
+    nodes: list[str] = []
+    shown_from: list[int] = []
     material = geometry.MeshLambertMaterial(color=0x1F3FBF)
-    for i, (a, b) in enumerate(pairwise(points)):
-        axis = b - a
+    for a, b in pairwise(ends.tolist()):
+        inked = np.flatnonzero(down[a : b + 1]) + a  # the samples of this arc on the board
+        if inked.size < 2 or stroke[inked[0]] != stroke[inked[-1]]:
+            continue
+        start, end = tip[inked[0]], tip[inked[-1]]
+        axis = end - start
         length = float(np.linalg.norm(axis))
-        node = f"trail/{i:03d}"
+        node = f"trail/{len(nodes):03d}"
         nodes.append(node)
+        shown_from.append(int(inked[-1]))
         viewer[node].set_object(geometry.Cylinder(max(length, 1e-4), _TRAIL_RADIUS_M), material)
-        viewer[node].set_transform(_along(axis, 0.5 * (a + b)))
+        viewer[node].set_transform(_along(axis, 0.5 * (start + end)))
         viewer[node].set_property("visible", False)
-    return nodes
+    return nodes, shown_from
 
 
 def _along(axis: FloatArray, centre: FloatArray) -> FloatArray:

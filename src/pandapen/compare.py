@@ -55,7 +55,7 @@ class GeometryComparison:
     @property
     def start_offset_m(self) -> FloatArray:
         """Seed start point S minus the arm's, (3,) [m]."""
-        return self.seed_dh.path.start_in_world - self.urdf.path.start_in_world
+        return self.seed_dh.circle.start_in_world - self.urdf.circle.start_in_world
 
     @property
     def joint_difference_rad(self) -> FloatArray:

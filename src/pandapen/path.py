@@ -118,7 +118,8 @@ class CirclePath(PenPath):
     The board is the plane x = start_x, normal -x, up +z, its origin at the centre.
     The circle's centre is ``radius_m`` below the start point, so the pen starts at the
     circle's top and draws counter-clockwise seen from +x: theta(t) = pi/2 + 2 pi s(t),
-    y = c_y + r cos(theta), z = c_z + r sin(theta), with s(t) from ``time_law`` (s = t / T for the seed's constant speed).
+    y = c_y + r cos(theta), z = c_z + r sin(theta), with s(t) from ``time_law``
+    (s = t / T for the seed's constant speed).
 
     Attributes (besides ``PenPath``'s):
         spec: The circle drawn.

@@ -122,21 +122,26 @@ def plan_circle(
             "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
         )
     spec = CircleSpec() if spec is None else spec
-    lengths = {"pen_length_m": pen_length_m, "pen_mass_kg": pen_mass_kg, "geometry": geometry}
     choice = None
     q_start = None
     if isinstance(start, str) and start == "seed":
-        model = load_model(**lengths)
+        model = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
     elif isinstance(start, str) and start == "auto":
-        model, choice = find_start(spec, **lengths)
+        model, choice = find_start(
+            spec, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
+        )
         q_start = choice.q_rad
     elif isinstance(start, str):
         raise InvalidParameterError("start", start, "seed, auto or seven joint angles [rad]")
     else:
-        model, q_start = given_start(start, **lengths)
+        model, q_start = given_start(
+            start, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
+        )
     if free_joint3:
         start_q = model.seed_start() if q_start is None else q_start
-        model = load_model(locked_joints={}, **lengths)
+        model = load_model(
+            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
+        )
         trace = trace_circle_redundant(model, spec, q_start=start_q)
     else:
         trace = trace_circle(model, spec, q_start=q_start, closed_loop=closed_loop)
@@ -190,8 +195,7 @@ def plan_drawing(
     timing = StrokeTiming() if timing is None else timing
     force = nonnegative_float("pen_force", pen_force_N)
     wrench = Wrench(force * board.normal_in_world)
-    lengths = {"pen_length_m": pen_length_m, "pen_mass_kg": pen_mass_kg, "geometry": geometry}
-    reference = load_model(**lengths)
+    reference = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
     _check_reach(reference, drawing_path(board, drawing, timing))
     choice = None
     if isinstance(start, str):
@@ -205,14 +209,20 @@ def plan_drawing(
             what="the drawing",
             pose="above the first stroke pointing into the board",
             guesses_per_lock=4,
-            lock_values_rad=np.linspace(-2.7, 2.7, 9),
-            **lengths,
+            lock_values_rad=[float(v) for v in np.linspace(-2.7, 2.7, 9)],
+            pen_length_m=pen_length_m,
+            pen_mass_kg=pen_mass_kg,
+            geometry=geometry,
         )
         q_start, path = choice.q_rad, drawing_path(board, drawing, timing, rolls[choice.path_index])
     else:
-        model, q_start, path = _given_drawing_start(start, board, drawing, timing, lengths)
+        model, q_start, path = _given_drawing_start(
+            start, board, drawing, timing, (pen_length_m, pen_mass_kg), geometry
+        )
     if free_joint3:
-        model = load_model(locked_joints={}, **lengths)
+        model = load_model(
+            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
+        )
         trace = trace_path_redundant(model, path, q_start=q_start)
     else:
         trace = trace_path(model, path, q_start=q_start)
@@ -236,12 +246,13 @@ def _given_drawing_start(
     board: Board,
     drawing: Drawing,
     timing: StrokeTiming,
-    lengths: dict[str, object],
+    pen: tuple[float, float],
+    geometry: str,
 ) -> tuple[PenModel, FloatArray, PenPath]:
     """A user's start: the pen above the first stroke pointing into the board, any roll."""
     q = finite_vector("start", start, len(JOINT_NAMES))
     q3 = float(q[JOINT_NAMES.index("q3")])
-    model = load_model(locked_joints={"q3": q3}, **lengths)  # type: ignore[arg-type]
+    model = load_model(pen[0], pen[1], {"q3": q3}, geometry)
     position, rotation = model.pen_tip_pose(q)
     start_point = board.to_world(drawing.strokes[0][0], timing.lift_m)
     # The pen's roll is whatever q gives: the angle of its x axis from the board's up.

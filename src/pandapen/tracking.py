@@ -11,7 +11,7 @@ import numpy as np
 from pandapen._checks import FloatArray, positive_float
 from pandapen.errors import InvalidParameterError
 from pandapen.model import JOINT_NAMES, PenModel
-from pandapen.path import CircleSpec, PenPath, circle_path
+from pandapen.path import CirclePath, CircleSpec, PenPath, circle_path
 from pandapen.trace_checks import (
     check_path_start,
     check_reach,
@@ -78,6 +78,17 @@ class Trace:
     def singular_values(self) -> FloatArray:
         """Singular values of the Jacobian at each sample, largest first, (N + 1, 6)."""
         return jacobian_singular_values(self.jacobian)
+
+    @property
+    def circle(self) -> CirclePath:
+        """The path as the circle it is, for a trace of ``trace_circle``.
+
+        Raises:
+            InvalidParameterError: If the path is not a circle (a drawing's).
+        """
+        if not isinstance(self.path, CirclePath):
+            raise InvalidParameterError("trace", repr(self.path), "a trace of a circle")
+        return self.path
 
     @property
     def t_s(self) -> FloatArray:

@@ -8,6 +8,7 @@ import numpy as np
 
 from pandapen._checks import FloatArray, positive_int
 from pandapen.model import PenModel
+from pandapen.path import CirclePath
 from pandapen.plots._common import equal_3d, new_figure, save, styled
 from pandapen.tracking import Trace
 
@@ -44,11 +45,13 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
     count = positive_int("instants", instants)
     figure = new_figure(8.0, 7.0)
     ax = figure.add_subplot(projection="3d")
-    spec = trace.path.spec
-    figure.suptitle(
-        f"The arm drawing the circle (r = {spec.radius_m:g} m, {spec.period_s:g} s), "
-        f"{model.geometry} model"
+    pen_path = trace.path
+    what = (
+        f"the circle (r = {trace.circle.spec.radius_m:g} m, {pen_path.duration_s:g} s)"
+        if isinstance(pen_path, CirclePath)
+        else f"{pen_path.stroke_count} strokes in {pen_path.duration_s:.1f} s"
     )
+    figure.suptitle(f"The arm drawing {what}, {model.geometry} model")
     samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
     colors = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:red", "tab:brown"]
     everything = [trace.pen_tip_in_world]
@@ -65,12 +68,14 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
             label=f"t = {trace.t_s[k]:.2f} s",
             alpha=0.35 + 0.65 * (i + 1) / count,
         )
-    ax.plot(*trace.pen_tip_in_world.T, color="k", linewidth=1.5, label="ink trail")
-    centre, radius = trace.path.center_in_world, spec.radius_m
-    side = 1.3 * radius
-    y = centre[1] + side * np.array([-1, 1, 1, -1, -1])
-    z = centre[2] + side * np.array([-1, -1, 1, 1, -1])
-    ax.plot(np.full(5, centre[0]), y, z, color="0.5", linewidth=1.0, label="board")
+    ink = np.where(pen_path.pen_down[:, None], trace.pen_tip_in_world, np.nan)
+    ax.plot(*ink.T, color="k", linewidth=1.5, label="ink")
+    board = pen_path.board
+    half_width, half_height = 0.5 * board.size_m[0], 0.5 * board.size_m[1]
+    corners = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]) * [half_width, half_height]
+    outline = board.to_world(corners)
+    ax.plot(*outline.T, color="0.5", linewidth=1.0, label="board")
+    everything.append(outline)
     ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
     ax.set_box_aspect((1.0, 1.0, 1.0))
     equal_3d(ax, np.vstack(everything))

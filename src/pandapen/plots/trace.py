@@ -38,7 +38,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     grid = figure.add_gridspec(3, 4, height_ratios=[1.5, 1.0, 1.0], **SPACING)
     tip, desired = trace.pen_tip_in_world, trace.path.position_in_world
     mode = "closed loop" if trace.closed_loop else "open loop (seed)"
-    spec = trace.path.spec
+    spec = trace.circle.spec
     figure.suptitle(
         f"Pen-tip circle r = {spec.radius_m:g} m in {spec.period_s:g} s, {spec.steps} steps, {mode}"
     )
@@ -46,7 +46,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     ax3d = figure.add_subplot(grid[0, 0], projection="3d")
     ax3d.plot(*desired.T, **DESIRED)
     ax3d.plot(*tip.T, color="tab:blue", linewidth=1.5)
-    ax3d.scatter(*trace.path.start_in_world, color="k", s=12)
+    ax3d.scatter(*trace.circle.start_in_world, color="k", s=12)
     ax3d.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="3-D (world frame)")
     ax3d.set_box_aspect((1.0, 1.0, 1.0))
     equal_3d(ax3d, np.vstack([desired, tip]))
@@ -54,13 +54,13 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     board = figure.add_subplot(grid[0, 1])
     board.plot(desired[:, 1], desired[:, 2], label="desired", **DESIRED)
     board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=1.5, label="pen tip")
-    board.plot(*trace.path.center_in_world[1:], "k+", label="centre")
-    board.plot(*trace.path.start_in_world[1:], "k.", label="start S")
+    board.plot(*trace.circle.center_in_world[1:], "k+", label="centre")
+    board.plot(*trace.circle.start_in_world[1:], "k.", label="start S")
     board.set(
         xlabel="y [m]",
         ylabel="z [m]",
         aspect="equal",
-        title=f"Board plane x = {trace.path.start_in_world[0]:.4f} m",
+        title=f"Board plane x = {trace.circle.start_in_world[0]:.4f} m",
     )
     board.legend(fontsize="small")
 
