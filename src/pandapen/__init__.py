@@ -59,7 +59,13 @@ from pandapen.plots import (
 )
 from pandapen.redundant import trace_circle_redundant, trace_path_redundant
 from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
-from pandapen.sources import circle_drawing, font_names, svg_drawing, text_drawing
+from pandapen.sources import (
+    circle_drawing,
+    font_names,
+    order_strokes,
+    svg_drawing,
+    text_drawing,
+)
 from pandapen.start import given_start, pen_pose_target, solve_start
 from pandapen.start_search import StartChoice, find_path_start, find_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
@@ -128,6 +134,7 @@ __all__ = [
     "joint_motion",
     "load_model",
     "motion_limit_violations",
+    "order_strokes",
     "pen_pose_target",
     "plan_circle",
     "plan_drawing",

@@ -1,0 +1,88 @@
+"""Planning a drawing: forward kinematics of every sample against the board and the strokes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+
+TILTED = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
+DRAWING = pp.drawing_from_polylines(
+    [
+        [(-0.02, -0.02), (0.02, -0.02), (0.02, 0.02), (-0.02, 0.02), (-0.02, -0.02)],
+        [(0.03, 0.0), (0.05, 0.01)],
+    ]
+)
+
+
+@pytest.fixture(scope="module")
+def plan() -> pp.Plan:
+    return pp.plan_drawing(DRAWING, TILTED, pp.StrokeTiming(rate_hz=100.0))
+
+
+def test_the_pen_tip_is_on_the_board_along_its_normal_while_down(plan: pp.Plan) -> None:
+    trace, path = plan.trace, plan.path
+    for k in range(0, path.samples, 7):
+        position, rotation = plan.model.pen_tip_pose(trace.q_rad[k])
+        np.testing.assert_allclose(position, path.position_in_world[k], atol=1e-9)
+        np.testing.assert_allclose(rotation[:, 2], -TILTED.normal_in_world, atol=1e-9)
+        _, height = TILTED.to_board(position)
+        if path.pen_down[k]:
+            assert abs(height) < 1e-9
+        else:
+            assert -1e-9 < height < 0.01 + 1e-9
+    assert trace.max_position_error_m < 1e-9 and trace.max_orientation_error_rad < 1e-9
+
+
+def test_the_ink_is_the_drawing_in_board_coordinates(plan: pp.Plan) -> None:
+    uv, _ = TILTED.to_board(plan.trace.pen_tip_in_world)
+    for index, stroke in enumerate(DRAWING.strokes):
+        ink = uv[plan.path.stroke == index]
+        # The first and last samples fall within 10 ms of the stroke's ends, where the pen
+        # ramps from rest (s ~ t^4): within a micrometre of them.
+        np.testing.assert_allclose(ink[[0, -1]], stroke[[0, -1]], atol=1e-6)
+        # The ink's extent is the stroke's.
+        np.testing.assert_allclose(ink.min(axis=0), stroke.min(axis=0), atol=1e-6)
+        np.testing.assert_allclose(ink.max(axis=0), stroke.max(axis=0), atol=1e-6)
+
+
+def test_torques_follow_the_pen_state(plan: pp.Plan) -> None:
+    import pinocchio as pin
+
+    full = plan.model.full
+    data = full.createData()
+    frame = plan.model.full_pen_frame_id
+    force = 5.0 * TILTED.normal_in_world
+    down = int(np.flatnonzero(plan.path.pen_down)[10])
+    up = int(np.flatnonzero(~plan.path.pen_down)[3])
+    for k, pushed in ((down, True), (up, False)):
+        q = plan.trace.q_rad[k]
+        gravity = pin.computeGeneralizedGravity(full, data, q)
+        jacobian = pin.computeFrameJacobian(full, data, q, frame, pin.LOCAL_WORLD_ALIGNED)
+        wrench = np.concatenate([force if pushed else np.zeros(3), np.zeros(3)])
+        np.testing.assert_allclose(plan.torques.tau_Nm[k], gravity - jacobian.T @ wrench, atol=1e-9)
+        np.testing.assert_allclose(plan.torques.wrench_in_world[k], wrench)
+
+
+def test_a_given_start_is_refined_and_keeps_its_roll(plan: pp.Plan) -> None:
+    rounded = np.round(plan.trace.q_rad[0], 3)
+    again = pp.plan_drawing(DRAWING, TILTED, pp.StrokeTiming(rate_hz=100.0), start=rounded)
+    np.testing.assert_allclose(again.trace.q_rad[0], plan.trace.q_rad[0], atol=5e-3)
+    # The roll is the given configuration's: the rounding's, within 1e-3 rad.
+    np.testing.assert_allclose(again.path.rotation_in_world, plan.path.rotation_in_world, atol=1e-3)
+    with pytest.raises(pp.InvalidParameterError, match="above the first stroke"):
+        pp.plan_drawing(DRAWING, TILTED, start=pp.SEED_START)
+
+
+def test_a_drawing_out_of_reach_names_its_first_point() -> None:
+    far = pp.Board((1.5, 0.0, 0.5), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    with pytest.raises(pp.InfeasibleError, match=r"out of reach: the point \(u, v\) = \(-20.0, -20.0\) mm"):
+        pp.plan_drawing(DRAWING, far)
+
+
+def test_the_seed_circle_plan_is_the_seed_trace(seed_trace: pp.Trace) -> None:
+    plan = pp.plan_circle(pp.CircleSpec(radius_m=0.1, period_s=5.0, steps=1000))
+    np.testing.assert_array_equal(plan.trace.q_rad, seed_trace.q_rad)
+    np.testing.assert_allclose(plan.wrench.force_in_world_N, [-5.0, 0.0, 0.0])
+    assert plan.start is None and plan.drawing is None

@@ -1,0 +1,90 @@
+"""Drawings from SVG and text (vpype): placement, orientation, merging, bad input."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+
+SHAPES = Path(__file__).parent / "data" / "shapes.svg"
+# The SVG's content: an L (20,10)-(20,60)-(60,60) and a square 150..170 x 70..90 (y down).
+CONTENT = (20.0, 10.0, 170.0, 90.0)
+
+
+def board_of_svg(x: float, y: float, width_m: float = 0.15) -> np.ndarray:
+    """Where SVG point (x, y) lands on the board, computed from the content box alone."""
+    x0, y0, x1, y1 = CONTENT
+    scale = width_m / (x1 - x0)
+    return np.array([(x - 0.5 * (x0 + x1)) * scale, -(y - 0.5 * (y0 + y1)) * scale])
+
+
+def test_svg_strokes_land_scaled_centred_and_not_mirrored() -> None:
+    drawing = pp.svg_drawing(SHAPES, width_m=0.15)
+    assert len(drawing.strokes) == 2
+    np.testing.assert_allclose(drawing.size_m, [0.15, 0.15 * 80 / 150], atol=1e-12)
+    ell = next(s for s in drawing.strokes if len(s) == 3)
+    expected = [board_of_svg(20, 10), board_of_svg(20, 60), board_of_svg(60, 60)]
+    if np.allclose(ell[0], expected[2]):  # the order may draw it from either end
+        ell = ell[::-1]
+    np.testing.assert_allclose(ell, expected, atol=1e-12)
+    # Upright: the L's top is above its foot, its foot runs to the right.
+    assert ell[0][1] > ell[1][1] and ell[2][0] > ell[1][0]
+    square = next(s for s in drawing.strokes if len(s) != 3)  # the fill is not drawn, the outline is
+    np.testing.assert_allclose(square.min(axis=0), board_of_svg(150, 90), atol=1e-12)
+    np.testing.assert_allclose(square.max(axis=0), board_of_svg(170, 70), atol=1e-12)
+
+
+def test_rotation_turns_the_drawing_counter_clockwise() -> None:
+    straight = pp.svg_drawing(SHAPES, width_m=0.15)
+    turned = pp.svg_drawing(SHAPES, width_m=0.15, rotate_deg=90.0)
+    for a in straight.strokes:
+        rotated = a @ np.array([[0.0, 1.0], [-1.0, 0.0]])  # (u, v) -> (-v, u)
+        assert any(
+            b.shape == a.shape and (np.allclose(b, rotated) or np.allclose(b[::-1], rotated))
+            for b in turned.strokes
+        )
+
+
+def test_text_is_as_tall_as_asked_and_fits_inside_both_sizes() -> None:
+    text = pp.text_drawing("pandapen", height_m=0.04)
+    assert text.size_m[1] == pytest.approx(0.04, abs=1e-12)
+    both = pp.text_drawing("pandapen", height_m=0.04, width_m=0.1)
+    assert both.size_m[0] == pytest.approx(0.1, abs=1e-12) and both.size_m[1] < 0.04
+    # Upright: the ascender of "d" reaches higher than the bowl of "a".
+    u0, v0, u1, v1 = text.bounds()
+    assert u0 == pytest.approx(-u1) and v0 == pytest.approx(-v1)
+
+
+def test_touching_strokes_are_merged_and_the_order_shortens_travel() -> None:
+    pieces = pp.drawing_from_polylines(
+        [[(0.0, 0.0), (0.01, 0.0)], [(0.05, 0.0), (0.06, 0.0)], [(0.01, 0.0), (0.02, 0.01)]]
+    )
+    ordered = pp.order_strokes(pieces)
+    assert len(ordered.strokes) == 2
+    assert ordered.ink_length_m() == pytest.approx(pieces.ink_length_m())
+    assert ordered.travel_length_m() <= pieces.travel_length_m()
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: pp.svg_drawing("no-such-file.svg"), "existing"),
+        (lambda: pp.svg_drawing(Path(__file__)), "readable SVG"),
+        (lambda: pp.text_drawing(""), "non-empty"),
+        (lambda: pp.text_drawing("   "), "non-empty"),
+        (lambda: pp.text_drawing("abc", font="nosuchfont"), "futural"),
+    ],
+)
+def test_bad_sources_raise_one_clear_error(call: object, message: str) -> None:
+    with pytest.raises(pp.InvalidParameterError, match=message):
+        call()  # type: ignore[operator]
+
+
+def test_an_svg_with_nothing_to_draw_is_refused(tmp_path: Path) -> None:
+    empty = tmp_path / "empty.svg"
+    empty.write_text('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"></svg>')
+    with pytest.raises(pp.InvalidParameterError, match="nothing to draw"):
+        pp.svg_drawing(empty)
