@@ -4,13 +4,14 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 OUT := out
+TILTED_BOARD := --board-origin 0.5,0.1,0.45 --board-normal -1,0,1 --board-up 1,0,1
 
 .PHONY: demo test lint typecheck pytest bench docs-figures clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[dev,viz]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,viz,draw]"
 	touch $(STAMP)
 
 demo: $(STAMP)
@@ -44,6 +45,9 @@ docs-figures: $(STAMP)
 		--enable-unsafe-swiftshader --use-angle=swiftshader --window-size=900,600 \
 		--virtual-time-budget=3000 --screenshot=docs/figures/animation.png \
 		file://$(CURDIR)/$(OUT)/animation.html
+	$(BIN)/pandapen draw --text pandapen --height 0.04 $(TILTED_BOARD) --out $(OUT) \
+		--snapshot docs/figures/drawing-snapshot.png
+	cp $(OUT)/drawing.png docs/figures/drawing.png
 	rm -f docs/figures/*.csv
 
 clean:

@@ -87,6 +87,29 @@ def main() -> None:
     print(f"pandapen trace (with plots)    {trace_s * 1e3:7.1f} ms")
     print(f"import pinocchio, pyplot       {imports_s * 1e3:7.1f} ms")
     print(f"  ratio                        {trace_s / imports_s:5.2f}")
+    plan_drawing_benchmark()
+
+
+def plan_drawing_benchmark(repeats: int = 3) -> None:
+    """Planning the text "pandapen" (futural, 40 mm high): samples, seconds, samples/s."""
+    times, plan = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        drawing = pp.text_drawing("pandapen", height_m=0.04)
+        plan = pp.plan_drawing(drawing)
+        plan.feasibility  # noqa: B018 (the checks are part of planning)
+        times.append(time.perf_counter() - start)
+    assert plan is not None
+    seconds = statistics.median(times)
+    samples = plan.path.samples
+    print(
+        f"plan 'pandapen' 40 mm          {seconds:7.2f} s  ({samples} samples, "
+        f"{samples / seconds:.0f} samples/s, median of {repeats})"
+    )
+    print(
+        f"  drawing takes                {plan.path.duration_s:7.2f} s  "
+        f"(planning / drawing {seconds / plan.path.duration_s:.3f})"
+    )
 
 
 if __name__ == "__main__":

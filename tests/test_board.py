@@ -31,7 +31,9 @@ def test_up_is_made_perpendicular_to_the_normal_and_rolls_turn_about_the_pen() -
         assert np.linalg.det(rotation) == pytest.approx(1.0)
         np.testing.assert_allclose(rotation[:, 2], -board.normal_in_world, atol=1e-15)
     turned = board.pen_rotation(0.0).T @ board.pen_rotation(0.7)
-    np.testing.assert_allclose(turned[:2, :2], [[np.cos(0.7), -np.sin(0.7)], [np.sin(0.7), np.cos(0.7)]])
+    np.testing.assert_allclose(
+        turned[:2, :2], [[np.cos(0.7), -np.sin(0.7)], [np.sin(0.7), np.cos(0.7)]]
+    )
 
 
 def test_board_coordinates_round_trip(rng: np.random.Generator) -> None:
@@ -45,7 +47,10 @@ def test_board_coordinates_round_trip(rng: np.random.Generator) -> None:
 
 @pytest.mark.parametrize(
     ("normal", "up", "name"),
-    [((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), "board_normal"), ((0.0, 0.0, 2.0), (0.0, 0.0, 1.0), "board_up")],
+    [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), "board_normal"),
+        ((0.0, 0.0, 2.0), (0.0, 0.0, 1.0), "board_up"),
+    ],
 )
 def test_a_zero_normal_or_up_along_the_normal_is_refused(
     normal: tuple[float, ...], up: tuple[float, ...], name: str

@@ -1,4 +1,4 @@
-"""The pen path of a drawing: on the board while down, lifts along the normal, at rest at the ends."""
+"""A drawing's pen path: on the board while down, lifts along the normal, rest at the ends."""
 
 from __future__ import annotations
 
@@ -27,7 +27,8 @@ def test_pen_down_samples_lie_on_the_strokes_and_the_board(path: pp.PenPath) -> 
     np.testing.assert_allclose(height[down], 0.0, atol=1e-15)
     for index, stroke in enumerate(SQUARE_AND_LINE.strokes):
         rows = path.stroke == index
-        assert rows.any() and down[rows].all()
+        assert rows.any()
+        assert down[rows].all()
         # Every sample is on one of the stroke's segments; the first and last are its ends.
         a, b = stroke[:-1], stroke[1:]
         for point in uv[rows]:

@@ -32,7 +32,8 @@ def test_the_pen_tip_is_on_the_board_along_its_normal_while_down(plan: pp.Plan) 
             assert abs(height) < 1e-9
         else:
             assert -1e-9 < height < 0.01 + 1e-9
-    assert trace.max_position_error_m < 1e-9 and trace.max_orientation_error_rad < 1e-9
+    assert trace.max_position_error_m < 1e-9
+    assert trace.max_orientation_error_rad < 1e-9
 
 
 def test_the_ink_is_the_drawing_in_board_coordinates(plan: pp.Plan) -> None:
@@ -77,7 +78,9 @@ def test_a_given_start_is_refined_and_keeps_its_roll(plan: pp.Plan) -> None:
 
 def test_a_drawing_out_of_reach_names_its_first_point() -> None:
     far = pp.Board((1.5, 0.0, 0.5), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
-    with pytest.raises(pp.InfeasibleError, match=r"out of reach: the point \(u, v\) = \(-20.0, -20.0\) mm"):
+    with pytest.raises(
+        pp.InfeasibleError, match=r"out of reach: the point \(u, v\) = \(-20.0, -20.0\) mm"
+    ):
         pp.plan_drawing(DRAWING, far)
 
 
@@ -85,4 +88,5 @@ def test_the_seed_circle_plan_is_the_seed_trace(seed_trace: pp.Trace) -> None:
     plan = pp.plan_circle(pp.CircleSpec(radius_m=0.1, period_s=5.0, steps=1000))
     np.testing.assert_array_equal(plan.trace.q_rad, seed_trace.q_rad)
     np.testing.assert_allclose(plan.wrench.force_in_world_N, [-5.0, 0.0, 0.0])
-    assert plan.start is None and plan.drawing is None
+    assert plan.start is None
+    assert plan.drawing is None

@@ -31,8 +31,11 @@ def test_svg_strokes_land_scaled_centred_and_not_mirrored() -> None:
         ell = ell[::-1]
     np.testing.assert_allclose(ell, expected, atol=1e-12)
     # Upright: the L's top is above its foot, its foot runs to the right.
-    assert ell[0][1] > ell[1][1] and ell[2][0] > ell[1][0]
-    square = next(s for s in drawing.strokes if len(s) != 3)  # the fill is not drawn, the outline is
+    assert ell[0][1] > ell[1][1]
+    assert ell[2][0] > ell[1][0]
+    square = next(
+        s for s in drawing.strokes if len(s) != 3
+    )  # the fill is not drawn, the outline is
     np.testing.assert_allclose(square.min(axis=0), board_of_svg(150, 90), atol=1e-12)
     np.testing.assert_allclose(square.max(axis=0), board_of_svg(170, 70), atol=1e-12)
 
@@ -52,10 +55,12 @@ def test_text_is_as_tall_as_asked_and_fits_inside_both_sizes() -> None:
     text = pp.text_drawing("pandapen", height_m=0.04)
     assert text.size_m[1] == pytest.approx(0.04, abs=1e-12)
     both = pp.text_drawing("pandapen", height_m=0.04, width_m=0.1)
-    assert both.size_m[0] == pytest.approx(0.1, abs=1e-12) and both.size_m[1] < 0.04
+    assert both.size_m[0] == pytest.approx(0.1, abs=1e-12)
+    assert both.size_m[1] < 0.04
     # Upright: the ascender of "d" reaches higher than the bowl of "a".
     u0, v0, u1, v1 = text.bounds()
-    assert u0 == pytest.approx(-u1) and v0 == pytest.approx(-v1)
+    assert u0 == pytest.approx(-u1)
+    assert v0 == pytest.approx(-v1)
 
 
 def test_touching_strokes_are_merged_and_the_order_shortens_travel() -> None:

@@ -1,0 +1,130 @@
+"""``pandapen draw``: files, JSON, the refusal to write an unsafe trajectory, bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen_cli.main import cli
+
+SHAPES = Path(__file__).parent / "data" / "shapes.svg"
+TILTED = ("--board-origin", "0.5,0.1,0.45", "--board-normal", "-1,0,1", "--board-up", "1,0,1")
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+@pytest.fixture(scope="module")
+def drawn(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, object]]:
+    out = tmp_path_factory.mktemp("draw")
+    code, stdout, stderr = run(
+        "draw", "--text", "Hi", "--height", "0.03", *TILTED, "--rate", "100", "--json",
+        "--out", str(out),
+    )  # fmt: skip
+    assert code == 0, stderr
+    return out, json.loads(stdout)
+
+
+def test_draw_writes_the_drawing_table_its_figures_and_json(
+    drawn: tuple[Path, dict[str, object]],
+) -> None:
+    out, report = drawn
+    assert sorted(p.name for p in out.iterdir()) == [
+        "drawing.csv",
+        "drawing.png",
+        "feasibility.png",
+    ]
+    header = (out / "drawing.csv").read_text().splitlines()[0].split(",")
+    names = [f"q{j}" for j in range(1, 8)]
+    assert header == [
+        "t", *names, *[f"qd{j}" for j in range(1, 8)], "x", "y", "z", "x_des", "y_des", "z_des",
+        "pen_down", "stroke", *[f"tau{j}" for j in range(1, 8)],
+    ]  # fmt: skip
+    table = np.loadtxt(out / "drawing.csv", delimiter=",", skiprows=1)
+    assert report["sample_columns"] == header
+    np.testing.assert_allclose(np.array(report["samples"]), table, rtol=1e-11, atol=1e-12)
+    down, stroke = table[:, header.index("pen_down")], table[:, header.index("stroke")]
+    assert set(down) == {0.0, 1.0}
+    assert ((stroke >= 0) == (down == 1)).all()
+    assert report["stroke_count"] == len(report["strokes"]) == int(stroke.max()) + 1
+    board = pp.Board(report["board"]["origin"], report["board"]["normal"], report["board"]["up"])
+    _, height = board.to_board(table[:, header.index("x") : header.index("x") + 3])
+    assert np.abs(height[down == 1]).max() < 1e-9
+    assert report["feasibility"]["feasible"] is True
+    assert report["max_position_error_m"] < 1e-9
+    assert report["duration_s"] == pytest.approx(table[-1, 0])
+
+
+def test_board_points_fit_the_board_and_report_the_residual(tmp_path: Path) -> None:
+    truth = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
+    points = truth.to_world(np.array([[0.0, 0.0], [0.2, 0.0], [0.05, 0.1], [-0.1, 0.05]]))
+    text = ";".join(",".join(f"{v:.9f}" for v in p) for p in points)
+    code, stdout, stderr = run(
+        "draw", "--text", "o", "--height", "0.02", "--board-points", text, "--rate", "50",
+        "--no-plot", "--out", str(tmp_path),
+    )  # fmt: skip
+    assert code == 0, stderr
+    assert "board fitted to 4 points: residual up to" in stdout
+
+
+def test_an_infeasible_drawing_exits_3_and_writes_nothing(tmp_path: Path) -> None:
+    # Out of reach: the board 1.5 m away.
+    code, _stdout, stderr = run(
+        "draw", "--text", "Hi", "--board-origin", "1.5,0,0.5", "--out", str(tmp_path / "out")
+    )
+    assert code == 3
+    assert stderr.count("\n") == 1
+    assert "out of reach" in stderr
+    assert "mm on the board" in stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_limit_broken_refuses_the_file_unless_allowed(tmp_path: Path) -> None:
+    # A board tilted 27 degrees, low and close: the best start found nears a singularity
+    # (the condition number passes the halt band of 30).
+    common = (
+        "draw", "--text", "Hi", "--height", "0.05", "--board-origin", "0.55,0,0.35",
+        "--board-normal", "-1,0,0.5", "--board-up", "1,0,1", "--rate", "100", "--no-plot",
+    )  # fmt: skip
+    code, stdout, _ = run(*common, "--out", str(tmp_path / "refused"))
+    assert code == 3
+    assert "nothing written" in stdout
+    assert not (tmp_path / "refused").exists()
+    code, stdout, _ = run(*common, "--allow-infeasible", "--json", "--out", str(tmp_path / "kept"))
+    assert code == 3
+    assert json.loads(stdout)["feasibility"]["feasible"] is False
+    assert (tmp_path / "kept" / "drawing.csv").is_file()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("no-such.svg",), "existing"),
+        ((str(SHAPES), "--text", "a"), "one of them"),
+        ((), "one of them"),
+        (("--text", ""), "non-empty"),
+        (("--text", "a", "--font", "nope"), "futural"),
+        (("--text", "a", "--board-normal", "0,0,0"), "non-zero"),
+        (("--text", "a", "--board-up", "-2,0,0"), "not parallel"),
+        (("--text", "a", "--board-points", "0.5,0,0.4;0.5,0.1,0.4;0.5,0.2,0.4"), "collinear"),
+        (("--text", "a", "--board-points", "0.5,0,0.4;0.5,0.1,0.4"), "at least 3"),
+        (("--text", "a", "--width", "-1"), "> 0"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2_and_nothing_written(
+    tmp_path: Path, args: tuple[str, ...], message: str
+) -> None:
+    code, stdout, stderr = run("draw", *args, "--out", str(tmp_path / "out"))
+    assert code == 2, stderr
+    assert stderr.count("\n") == 1
+    assert message in stderr
+    assert "Traceback" not in stderr
+    assert stdout == ""
+    assert not (tmp_path / "out").exists()
