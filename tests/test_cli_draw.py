@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -22,7 +23,7 @@ def run(*args: str) -> tuple[int, str, str]:
 
 
 @pytest.fixture(scope="module")
-def drawn(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, object]]:
+def drawn(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, Any]]:
     out = tmp_path_factory.mktemp("draw")
     code, stdout, stderr = run(
         "draw", "--text", "Hi", "--height", "0.03", *TILTED, "--rate", "100", "--json",
@@ -33,7 +34,7 @@ def drawn(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, obj
 
 
 def test_draw_writes_the_drawing_table_its_figures_and_json(
-    drawn: tuple[Path, dict[str, object]],
+    drawn: tuple[Path, dict[str, Any]],
 ) -> None:
     out, report = drawn
     assert sorted(p.name for p in out.iterdir()) == [
