@@ -129,3 +129,14 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(
     assert "Traceback" not in stderr
     assert stdout == ""
     assert not (tmp_path / "out").exists()
+
+
+def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None:
+    snapshot = tmp_path / "arm.png"
+    code, stdout, stderr = run(
+        "draw", str(SHAPES), "--width", "0.05", *TILTED, "--rate", "50", "--no-plot",
+        "--snapshot", str(snapshot), "--out", str(tmp_path / "out"),
+    )  # fmt: skip
+    assert code == 0, stderr
+    assert "SVG fills are not drawn" in stdout
+    assert snapshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -90,3 +90,23 @@ def test_the_seed_circle_plan_is_the_seed_trace(seed_trace: pp.Trace) -> None:
     np.testing.assert_allclose(plan.wrench.force_in_world_N, [-5.0, 0.0, 0.0])
     assert plan.start is None
     assert plan.drawing is None
+
+
+def test_the_ink_of_an_svg_on_a_tilted_board_is_the_svgs_own_geometry() -> None:
+    from pathlib import Path
+
+    svg = Path(__file__).parent / "data" / "shapes.svg"
+    drawing = pp.svg_drawing(svg, width_m=0.06)
+    plan = pp.plan_drawing(drawing, TILTED, pp.StrokeTiming(rate_hz=100.0))
+    # SVG content box 20..170 x 10..90 (y down): the L's corner (20, 60) lands at
+    # ((20 - 95) s, -(60 - 50) s) with s = 0.06 / 150, its top (20, 10) above it.
+    scale = 0.06 / 150.0
+    corner = np.array([(20.0 - 95.0) * scale, -(60.0 - 50.0) * scale])
+    top = np.array([(20.0 - 95.0) * scale, -(10.0 - 50.0) * scale])
+    uv, _ = TILTED.to_board(plan.trace.pen_tip_in_world[plan.path.pen_down])
+    for point in (corner, top):
+        assert np.linalg.norm(uv - point, axis=1).min() < 1e-6
+    # Reached in the world by forward kinematics: on the tilted plane, not mirrored.
+    k = int(np.flatnonzero(plan.path.pen_down)[0])
+    position, _ = plan.model.pen_tip_pose(plan.trace.q_rad[k])
+    np.testing.assert_allclose(TILTED.to_board(position)[1], 0.0, atol=1e-9)

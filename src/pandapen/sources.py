@@ -91,7 +91,7 @@ def svg_drawing(
         lines, _, _ = vpype.read_svg(str(source), 1.0, crop=False)
         raw = drawing_from_polylines(_flipped(lines), source.name)
         scale = fit_scale(raw, width_m, height_m)
-        lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False)
+        lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False, simplify=True)
     except InvalidParameterError:
         raise
     except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
