@@ -77,7 +77,10 @@ def _fail(message: str, code: int) -> None:
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="pandapen")
 def cli() -> None:
-    """Kinematics and statics of a Franka Emika Panda drawing a circle with a pen.
+    """Kinematics and statics of a Franka Emika Panda drawing with a pen.
+
+    draw: an SVG file or a line of text on a board placed anywhere. trace, torques,
+    check, compare: the seed's circle.
 
     The Panda has joint 3 locked at 0 and a pen on its flange; it starts at the seed's
     pose q(0) = [0, 0, 0, pi/2, 0, pi, 0] (D-H convention), which is

@@ -1,7 +1,14 @@
 """pandapen: kinematics and statics of a Franka Emika Panda drawing with a pen.
 
-Load the Panda-with-pen model, trace a circle on a vertical board by resolved-rate
-control, and compute the quasi-static joint torques while the board pushes on the pen::
+Plan a drawing (an SVG file, Hershey text, polylines) on a board placed anywhere::
+
+    board = pandapen.Board((0.5, 0.1, 0.45), normal_in_world=(-1, 0, 1), up_in_world=(1, 0, 1))
+    plan = pandapen.plan_drawing(pandapen.text_drawing("pandapen", height_m=0.04), board)
+    plan.trace, plan.torques, plan.feasibility
+
+or load the Panda-with-pen model, trace the seed's circle on a vertical board by
+resolved-rate control, and compute the quasi-static joint torques while the board pushes
+on the pen::
 
     import pandapen
 

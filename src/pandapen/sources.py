@@ -1,9 +1,9 @@
 """Drawings from SVG files, Hershey text and a circle, read and prepared with vpype.
 
 vpype (the optional ``draw`` extra) reads the SVG's paths, lines, polylines, rects,
-circles and ellipses, flattening curves to a tolerance; fills are not drawn, only
-outlines. It lays out single-stroke Hershey text, merges strokes whose ends touch and
-finds a stroke order with short pen-up travel. SVG and vpype's text have their y axis
+circles and ellipses, flattening curves to a tolerance and simplifying the result within
+it (Shapely); fills are not drawn, only outlines. It lays out single-stroke Hershey text,
+merges strokes whose ends touch and finds a stroke order with short pen-up travel. SVG and vpype's text have their y axis
 pointing down, the board's v axis points up: y is flipped, so nothing comes out mirrored.
 """
 
