@@ -4,7 +4,8 @@ vpype (the optional ``draw`` extra) reads the SVG's paths, lines, polylines, rec
 circles and ellipses, flattening curves to a tolerance and simplifying the result within
 it (Shapely); fills are not drawn, only outlines. It lays out single-stroke Hershey text,
 merges strokes whose ends touch and finds a stroke order with short pen-up travel. SVG
-and vpype's text have their y axis pointing down, the board's v axis points up: y is flipped, so nothing comes out mirrored.
+and vpype's text have their y axis pointing down, the board's v axis points up: y is
+flipped, so nothing comes out mirrored.
 """
 
 from __future__ import annotations
