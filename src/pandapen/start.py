@@ -22,6 +22,9 @@ START_TOLERANCE_M = 5e-3
 """A given start may miss S by this much; it is then refined onto S [m]."""
 START_TOLERANCE_RAD = 0.05
 """... and the pen's orientation by this much [rad]."""
+STALL_ITERATIONS = 25
+STALL_RATIO = 0.5
+"""The inverse kinematics gives up when 25 iterations do not halve the pose error."""
 
 
 def pen_pose_target(model: PenModel) -> tuple[FloatArray, FloatArray]:
@@ -129,11 +132,17 @@ def solve_start(
     target = pin.SE3(rotation, position)
     lower, upper = reduced.lowerPositionLimit, reduced.upperPositionLimit
     q = np.clip(model.free(model.check_configuration(guess_rad, "guess")), lower, upper)
-    for _ in range(iterations):
+    best = np.inf
+    for iteration in range(iterations):
         pin.framesForwardKinematics(reduced, data, q)
         offset = data.oMf[frame].actInv(target)
         error = pin.log6(offset).vector
-        if np.linalg.norm(error) < tolerance:
+        norm = float(np.linalg.norm(error))
+        if iteration % STALL_ITERATIONS == 0:  # stalled (pinned at a limit): give up early
+            if norm > STALL_RATIO * best:
+                return None
+            best = norm
+        if norm < tolerance:
             full = model.seed_start()
             for name, value in model.locked_joints:
                 full[JOINT_NAMES.index(name)] = value

@@ -185,7 +185,7 @@ def find_path_start(
                 solutions.append(q)
             for q in solutions:
                 tried += 1
-                screened = _screen(model, path, q)
+                screened = _screen(model, path, q, correct=False)
                 if screened is None:
                     continue
                 if screened.violations:
@@ -237,13 +237,18 @@ class _Screened:
     condition_max: float
 
 
-def _screen(model: PenModel, path: PenPath, q: FloatArray) -> _Screened | None:
+def _screen(
+    model: PenModel, path: PenPath, q: FloatArray, *, correct: bool = True
+) -> _Screened | None:
     """Trace ``path`` from ``q``; its position and velocity violations, margin, speed.
 
-    Returns None when the path cannot be traced from ``q`` at all.
+    Screening traces skip the per-sample correction (``correct=False``): the feedback
+    alone holds a coarse path within a millimetre, enough to rank candidates, and the
+    chosen one is confirmed with it. Returns None when the path cannot be traced from
+    ``q`` at all.
     """
     try:
-        trace = trace_path(model, path, q_start=q)
+        trace = trace_path(model, path, q_start=q, correct=correct)
     except PandapenError:
         return None
     motion = joint_motion(trace)

@@ -183,6 +183,7 @@ def trace_path(
     *,
     q_start: Sequence[float] | FloatArray | None = None,
     closed_loop: bool = True,
+    correct: bool = True,
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
 ) -> Trace:
@@ -205,8 +206,10 @@ def trace_path(
         path: The pen path; its first pose must be the pen's pose at ``q_start``.
         q_start: Full start configuration [rad]; defaults to the seed's start pose.
         closed_loop: Use pose feedback and correction (True) or pure integration (False).
-        max_position_error_m: Largest position error accepted at any sample in open
-            loop [m] (closed loop holds 1e-9 m).
+        correct: With ``closed_loop``, correct each sample onto the path (False: the
+            feedback alone, a quick coarse trace within ``max_position_error_m``).
+        max_position_error_m: Largest position error accepted at any sample without the
+            correction [m] (with it, 1e-9 m).
         max_condition_number: Largest Jacobian condition number accepted at any sample.
 
     Returns:
@@ -274,7 +277,7 @@ def trace_path(
             e[:3] = x_des[k] - placement.translation
             e[3:] = log3(rotation_des.dot(placement.rotation.T))
             missed = e.copy()  # what the predictor step missed: the integral's input
-            if closed_loop:
+            if closed_loop and correct:
                 # Newton corrections onto the path.
                 for _ in range(CORRECTION_ITERATIONS):
                     if not np.abs(e).max() > converged:
@@ -300,9 +303,10 @@ def trace_path(
 
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    accepted = min(tolerance, CORRECTED_ERROR) if closed_loop else tolerance
+    corrected = closed_loop and correct
+    accepted = min(tolerance, CORRECTED_ERROR) if corrected else tolerance
     check_tracking(path, closed_loop, jacobian, position_error, accepted, max_condition)
-    if closed_loop:
+    if corrected:
         check_tracking(path, True, jacobian, orientation_error, CORRECTED_ERROR, max_condition)
         dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
 
