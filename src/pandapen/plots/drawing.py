@@ -63,16 +63,20 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
     ax.plot([], [], color="tab:orange", linestyle=":", label="pen-up travel")
     ax.plot([], [], " ", label="0, 1, ...: stroke order")
     content = desired_uv * 1e3
-    pad = 0.08 * float(np.ptp(content, axis=0).max() or 10.0)
+    span = float(np.ptp(content, axis=0).max() or 10.0)
+    pad = 0.08 * span
     ax.set_xlim(content[:, 0].min() - pad, content[:, 0].max() + pad)
-    ax.set_ylim(content[:, 1].min() - pad, content[:, 1].max() + 3.0 * pad)
+    # Room above the drawing for the legend.
+    ax.set_ylim(content[:, 1].min() - pad, content[:, 1].max() + pad + 0.4 * span)
     ax.set(
         xlabel="board right u [mm]",
         ylabel="board up v [mm]",
         aspect="equal",
         title="The board seen from the robot",
     )
-    ax.legend(fontsize="small", loc="upper left", ncols=4, frameon=False)
+    aspect = float(np.ptp(content[:, 0])) / max(float(np.ptp(content[:, 1])), 1e-9)
+    columns = 4 if aspect > 2.5 else 2 if aspect > 1.6 else 1  # fit the panel's width
+    ax.legend(fontsize="small", loc="upper left", ncols=columns, frameon=False)
 
     lift = figure.add_subplot(grid[0, 2])
     lift.plot(trace.t_s, height * 1e3, color="tab:orange", linewidth=1.0)
