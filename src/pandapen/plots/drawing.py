@@ -65,17 +65,18 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
     content = desired_uv * 1e3
     span = float(np.ptp(content, axis=0).max() or 10.0)
     pad = 0.08 * span
+    aspect = float(np.ptp(content[:, 0])) / max(float(np.ptp(content[:, 1])), 1e-9)
+    columns = 2 if aspect > 1.6 else 1  # fit the panel's width
     ax.set_xlim(content[:, 0].min() - pad, content[:, 0].max() + pad)
-    # Room above the drawing for the legend.
-    ax.set_ylim(content[:, 1].min() - pad, content[:, 1].max() + pad + 0.4 * span)
+    # Room above the drawing for the legend: two rows on a wide drawing, four on a tall one.
+    room = (0.18 if columns == 2 else 0.4) * span
+    ax.set_ylim(content[:, 1].min() - pad, content[:, 1].max() + pad + room)
     ax.set(
         xlabel="board right u [mm]",
         ylabel="board up v [mm]",
         aspect="equal",
         title="The board seen from the robot",
     )
-    aspect = float(np.ptp(content[:, 0])) / max(float(np.ptp(content[:, 1])), 1e-9)
-    columns = 4 if aspect > 2.5 else 2 if aspect > 1.6 else 1  # fit the panel's width
     ax.legend(fontsize="small", loc="upper left", ncols=columns, frameon=False)
 
     lift = figure.add_subplot(grid[0, 2])
