@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import pandapen as pp
@@ -65,6 +66,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         pen_speed_m_s=options["pen_speed"],
         travel_speed_m_s=options["travel_speed"],
         rate_hz=options["rate"],
+        law=options["timing"],
+        speed_factor=options["speed_factor"],
     )
     plan = pp.plan_drawing(
         drawing,
@@ -88,6 +91,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         "stroke_count": len(drawing.strokes),
         "duration_s": path.duration_s,
         "rate_hz": timing.rate_hz,
+        "timing": timing.law,
+        **_durations(plan, board, drawing, timing),
         "ink_length_m": ink,
         "travel_length_m": drawing.travel_length_m(),
         "max_position_error_m": trace.max_position_error_m,
@@ -123,6 +128,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"  {path.samples} samples at {timing.rate_hz:g} Hz, {path.duration_s:.2f} s "
         f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
+        *_duration_lines(plan, board, drawing, timing),
         *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
         f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
         f"  max error: position {trace.max_position_error_m:.3g} m, "
@@ -157,4 +163,39 @@ def _fit_lines(fit: pp.BoardFit | None) -> list[str]:
     return [
         f"  board fitted to {fit.points} points: residual up to {fit.residual_m:.3g} m "
         f"(rms {fit.rms_residual_m:.3g} m)"
+    ]
+
+
+def _durations(
+    plan: pp.Plan, board: pp.Board, drawing: pp.Drawing, timing: pp.StrokeTiming
+) -> dict[str, Any]:
+    """How long the robot takes: this plan, and the constant-speed plan for comparison."""
+    constant = pp.drawing_path(board, drawing, dataclasses.replace(timing, law="constant"))
+    optimal = plan.optimal
+    used = plan.timing if plan.timing is not None else timing
+    return {
+        "constant_duration_s": constant.duration_s,
+        "speed_factor": used.speed_factor if optimal is not None else None,
+        "speed_factor_requested": timing.speed_factor if optimal is not None else None,
+        "stroke_duration_s": None if optimal is None else optimal.stroke_duration_s,
+        "toppra_stroke_duration_s": None if optimal is None else optimal.toppra_duration_s,
+        "travel_duration_s": None if optimal is None else optimal.travel_duration_s,
+    }
+
+
+def _duration_lines(
+    plan: pp.Plan, board: pp.Board, drawing: pp.Drawing, timing: pp.StrokeTiming
+) -> list[str]:
+    durations = _durations(plan, board, drawing, timing)
+    if plan.optimal is None:
+        return []
+    factor = durations["speed_factor"]
+    slowed = "" if factor == timing.speed_factor else f" (slowed from {timing.speed_factor:g})"
+    return [
+        f"  time-optimal: {plan.path.duration_s:.2f} s against "
+        f"{durations['constant_duration_s']:.2f} s at constant pen speed; strokes "
+        f"{durations['stroke_duration_s']:.2f} s (TOPP-RA alone "
+        f"{durations['toppra_stroke_duration_s']:.2f} s, then smoothed for the jerk), "
+        f"pen-up moves {durations['travel_duration_s']:.2f} s (ruckig), speed factor "
+        f"{factor:g}{slowed}"
     ]

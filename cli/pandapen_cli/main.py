@@ -242,7 +242,19 @@ def compare(**options: Any) -> None:
 )  # fmt: skip
 @click.option(
     "--rate", type=POSITIVE_FLOAT, default=200.0, show_default=True,
-    help="Samples per second of the trajectory [Hz].",
+    help="Samples per second of the trajectory [Hz]; 1000 for a Franka arm.",
+)  # fmt: skip
+@click.option(
+    "--timing", type=click.Choice(["constant", "optimal"]), default="constant",
+    show_default=True,
+    help="constant: the pen at --pen-speed with smooth ramps. optimal: the fastest time "
+    "law within the joint velocity, acceleration and torque limits (TOPP-RA, jerk bounded "
+    "by smoothing) and the pen-speed cap; pen-up moves jerk-limited (ruckig).",
+)  # fmt: skip
+@click.option(
+    "--speed-factor", type=POSITIVE_FLOAT, default=0.5, show_default=True,
+    help="Scale of every joint velocity, acceleration and jerk limit for --timing optimal, "
+    "0 < k <= 1; below 1 for a first run on a real arm.",
 )  # fmt: skip
 @click.option(
     "--start", type=START, default="auto", show_default=True,

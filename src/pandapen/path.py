@@ -36,6 +36,9 @@ class PenPath:
         pen_down: Whether the pen is on the board at each sample, (N + 1,).
         stroke: Index of the stroke being drawn, -1 while the pen travels, (N + 1,).
         board: The board drawn on.
+        contact: Share of the pen's force on the board at each sample, (N + 1,): 1 while
+            drawing, 0 in the air, ramping while the pen rests on the board at each
+            stroke's start and end (the force builds up before the pen moves).
     """
 
     t_s: FloatArray
@@ -46,6 +49,7 @@ class PenPath:
     pen_down: npt.NDArray[np.bool_]
     stroke: npt.NDArray[np.int64]
     board: Board
+    contact: FloatArray
 
     @property
     def dt_s(self) -> float:
@@ -184,6 +188,7 @@ def circle_path(
         pen_down=np.ones(len(t), dtype=bool),
         stroke=np.zeros(len(t), dtype=np.int64),
         board=board,
+        contact=np.ones(len(t)),
         spec=spec,
         start_in_world=start,
         center_in_world=center,

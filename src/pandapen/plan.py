@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -24,6 +24,7 @@ from pandapen.drawing_path import StrokeTiming, drawing_path
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
 from pandapen.feasibility import FeasibilityReport, check_feasibility
 from pandapen.model import JOINT_NAMES, PenModel, load_model
+from pandapen.optimal import OptimalTiming
 from pandapen.path import CircleSpec, PenPath
 from pandapen.start import START_TOLERANCE_M, START_TOLERANCE_RAD, given_start, solve_start
 from pandapen.start_search import StartChoice, find_path_start, find_start
@@ -35,6 +36,10 @@ __all__ = ["DEFAULT_ROLLS_RAD", "Plan", "plan_circle", "plan_drawing"]
 
 DEFAULT_ROLLS_RAD = (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)
 """Pen rolls about its own axis the start search tries for a drawing [rad]."""
+
+MAX_SLOWDOWNS = 4
+SLOWDOWN = 0.75
+"""The optimal law is slowed down at most 4 times, by this factor of its speed factor."""
 
 SCREENING_RATE_HZ = 25.0
 """Sample rate of the coarse drawing paths the start search traces [Hz]."""
@@ -51,7 +56,10 @@ class Plan:
         start: How ``start="auto"`` chose the start (None for a given start).
         wrench: The board's wrench on the pen while it is down.
         drawing: The drawing (None for the circle).
-        timing: The drawing's lift, speeds and sampling (None for the circle).
+        timing: The drawing's lift, speeds and sampling as used (None for the circle).
+        optimal: The time-optimal law's durations (None for the constant law).
+        requested: The timing asked for, when the optimal law had to slow down below its
+            speed factor to keep every joint rate limit (``timing`` has the one used).
     """
 
     model: PenModel
@@ -60,6 +68,8 @@ class Plan:
     wrench: Wrench
     drawing: Drawing | None = None
     timing: StrokeTiming | None = None
+    optimal: OptimalTiming | None = None
+    requested: StrokeTiming | None = None
 
     @property
     def path(self) -> PenPath:
@@ -198,13 +208,15 @@ def plan_drawing(
     reference = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
     _check_reach(reference, drawing_path(board, drawing, timing))
     choice = None
+    # The start is searched on the constant-speed law (positions and speeds decide it).
+    search = dataclasses.replace(timing, law="constant", rate_hz=min(timing.rate_hz, 200.0))
     if isinstance(start, str):
         if start != "auto":
             raise InvalidParameterError("start", start, "auto or seven joint angles [rad]")
         rolls = [float(r) for r in rolls_rad]
-        screening = dataclasses.replace(timing, rate_hz=SCREENING_RATE_HZ)
+        screening = dataclasses.replace(search, rate_hz=SCREENING_RATE_HZ)
         model, choice = find_path_start(
-            [drawing_path(board, drawing, timing, roll) for roll in rolls],
+            [drawing_path(board, drawing, search, roll) for roll in rolls],
             [drawing_path(board, drawing, screening, roll) for roll in rolls],
             what="the drawing",
             pose="above the first stroke pointing into the board",
@@ -214,19 +226,56 @@ def plan_drawing(
             pen_mass_kg=pen_mass_kg,
             geometry=geometry,
         )
-        q_start, path = choice.q_rad, drawing_path(board, drawing, timing, rolls[choice.path_index])
+        q_start, roll = choice.q_rad, rolls[choice.path_index]
     else:
-        model, q_start, path = _given_drawing_start(
-            start, board, drawing, timing, (pen_length_m, pen_mass_kg), geometry
+        model, q_start, roll = _given_drawing_start(
+            start, board, drawing, search, (pen_length_m, pen_mass_kg), geometry
         )
     if free_joint3:
         model = load_model(
             pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
         )
-        trace = trace_path_redundant(model, path, q_start=q_start)
-    else:
-        trace = trace_path(model, path, q_start=q_start)
-    return Plan(model, trace, choice, wrench, drawing, timing)
+
+    def track(path: PenPath) -> Trace:
+        if free_joint3:
+            return trace_path_redundant(model, path, q_start=q_start)
+        return trace_path(model, path, q_start=q_start)
+
+    if timing.law == "constant":
+        trace = track(drawing_path(board, drawing, timing, roll))
+        return Plan(model, trace, choice, wrench, drawing, timing)
+    return _optimal_plan(model, q_start, roll, board, drawing, timing, wrench, choice, track)
+
+
+def _optimal_plan(
+    model: PenModel,
+    q_start: FloatArray,
+    roll: float,
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    wrench: Wrench,
+    choice: StartChoice | None,
+    track: Callable[[PenPath], Trace],
+) -> Plan:
+    """The time-optimal law, slowed down while a joint rate limit is broken at the rate."""
+    from pandapen.optimal import optimal_laws
+
+    force = float(wrench.force_in_world_N @ board.normal_in_world)
+    effective = timing
+    slowdowns = 0
+    while True:
+        optimal = optimal_laws(
+            model, q_start, board, drawing, effective, roll, force, lambda p: track(p).q_rad
+        )
+        trace = track(drawing_path(board, drawing, effective, roll, optimal.laws))
+        plan = Plan(model, trace, choice, wrench, drawing, effective, optimal, timing)
+        rates = {"velocity", "acceleration", "jerk", "effort rate"}
+        broken = [v for v in plan.feasibility.violations if v.quantity in rates]
+        if not broken or slowdowns == MAX_SLOWDOWNS:
+            return plan
+        slowdowns += 1
+        effective = dataclasses.replace(effective, speed_factor=SLOWDOWN * effective.speed_factor)
 
 
 def _check_reach(model: PenModel, path: PenPath) -> None:
@@ -248,7 +297,7 @@ def _given_drawing_start(
     timing: StrokeTiming,
     pen: tuple[float, float],
     geometry: str,
-) -> tuple[PenModel, FloatArray, PenPath]:
+) -> tuple[PenModel, FloatArray, float]:
     """A user's start: the pen above the first stroke pointing into the board, any roll."""
     q = finite_vector("start", start, len(JOINT_NAMES))
     q3 = float(q[JOINT_NAMES.index("q3")])
@@ -259,12 +308,11 @@ def _given_drawing_start(
     roll = math.atan2(
         float(rotation[:, 0] @ board.right_in_world), float(rotation[:, 0] @ board.up_in_world)
     )
-    path = drawing_path(board, drawing, timing, roll)
     distance = float(np.linalg.norm(position - start_point))
     tilt = float(np.arccos(np.clip(-rotation[:, 2] @ board.normal_in_world, -1.0, 1.0)))
     refined = None
     if distance <= START_TOLERANCE_M and tilt <= START_TOLERANCE_RAD:
-        refined = solve_start(model, q, start_point, path.rotation_in_world)
+        refined = solve_start(model, q, start_point, board.pen_rotation(roll))
     if refined is None:
         raise InvalidParameterError(
             "--start",
@@ -273,4 +321,4 @@ def _given_drawing_start(
             f"stroke at ({', '.join(f'{v:.4f}' for v in start_point)}) m, pointing into the "
             f"board; this one puts it {distance:.3g} m away, {tilt:.3g} rad off the normal",
         )
-    return model, refined, path
+    return model, refined, roll

@@ -66,8 +66,8 @@ class TorqueProfile:
         t_s: Sample times [s].
         q_rad: Full arm configuration at each sample [rad].
         wrench: The wrench the board applies to the pen while it is down.
-        wrench_in_world: The wrench at each sample, (N + 1, 6) [N, Nm]: ``wrench`` where
-            the pen is down, zero where it is up.
+        wrench_in_world: The wrench at each sample, (N + 1, 6) [N, Nm]: ``wrench``
+            times the path's ``contact`` (1 while drawing, 0 where the pen is up).
         joint_names: ``q1`` ... ``q7``.
         tau_Nm: Joint torques the motors apply [Nm].
         gravity_Nm: Gravity part g(q) [Nm].
@@ -121,8 +121,9 @@ def quasi_static_torques(
 def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) -> TorqueProfile:
     """Quasi-static torques at every sample of a trace, and the inertial part they omit.
 
-    The board's wrench acts where the path has the pen down (everywhere on the circle)
-    and is zero where the pen is up.
+    The board's wrench acts in proportion to the path's ``contact``: fully while the pen
+    draws (everywhere on the circle), ramping while it rests on the board at a stroke's
+    start and end, zero where the pen is up.
 
     Args:
         model: The model the trace was made with.
@@ -139,7 +140,7 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
     wrench = wrench or Wrench()
     if not isinstance(wrench, Wrench):
         raise InvalidParameterError("wrench", type(wrench).__name__, "a pandapen.Wrench")
-    rows = np.where(trace.path.pen_down[:, None], wrench.vector[None, :], 0.0)
+    rows = trace.path.contact[:, None] * wrench.vector[None, :]
     tau, gravity, contact = _torques(model, trace.q_rad, rows)
     return TorqueProfile(
         t_s=trace.t_s,

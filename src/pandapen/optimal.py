@@ -1,0 +1,259 @@
+"""The time-optimal drawing: TOPP-RA on the strokes, jerk-limited ruckig moves off them.
+
+Each pen-down piece is a geometric path q(s) in joint space (the pen-tip curve tracked at
+every millimetre of arc length, through a cubic spline) to which the ``toppra`` package
+gives the fastest time law within the joint velocity, acceleration and torque limits
+(the torque with the pen's force, ``rnea - J^T F``) and the pen speed cap, from rest to
+rest. TOPP-RA's acceleration is piecewise constant, so its jerk is unbounded: the time
+law s(t) is then smoothed by a moving average as long as the acceleration's largest jump
+needs to keep the jerk within Franka's limits (which also makes both ends rest with zero
+acceleration), and the acceleration limits given to TOPP-RA keep a margin for it.
+Pen-up moves (down, up, travel at the lift height) are straight lines timed by the
+``ruckig`` package, jerk-limited from rest to rest. Pieces whose samples still break a
+limit at the final rate are slowed down and timed again.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._checks import FloatArray
+from pandapen.board import Board
+from pandapen.drawing import Drawing
+from pandapen.drawing_path import SegmentLaw, StrokeTiming, drawing_path, segments
+from pandapen.errors import InfeasibleError, MissingDependencyError
+from pandapen.model import PenModel
+from pandapen.motion import published_limits
+from pandapen.path import PenPath
+from pandapen.segments import Segment
+
+__all__ = ["OptimalTiming", "optimal_laws"]
+
+GRID_STEP_M = 1e-3
+"""Arc length between the gridpoints TOPP-RA works on [m]."""
+ACCELERATION_MARGIN = 0.8
+"""Share of the (scaled) acceleration limits TOPP-RA may use; the rest absorbs smoothing."""
+JERK_MARGIN = 1.0
+"""Share of the (scaled) jerk limits the smoothing is sized for."""
+TRAVEL_LIMITS = (0.5, 2.0, 40.0)
+"""Pen-up moves at k = 1: speed [m/s], acceleration [m/s^2], jerk [m/s^3] along the line."""
+
+
+@dataclass(frozen=True)
+class OptimalTiming:
+    """How long each part of the time-optimal drawing takes.
+
+    Attributes:
+        laws: One time law per segment.
+        stroke_duration_s: Time on the strokes after smoothing [s].
+        toppra_duration_s: TOPP-RA's own time on the strokes, before smoothing [s].
+        travel_duration_s: Time of the pen-up moves [s].
+        slowdowns: How many times a segment was slowed down after a limit check.
+    """
+
+    laws: tuple[SegmentLaw, ...]
+    stroke_duration_s: float
+    toppra_duration_s: float
+    travel_duration_s: float
+    slowdowns: int
+
+
+def optimal_laws(
+    model: PenModel,
+    q_start: FloatArray,
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    roll_rad: float,
+    pen_force_N: float,
+    track: Callable[[PenPath], FloatArray],
+) -> OptimalTiming:
+    """The time-optimal law of every segment of a drawing.
+
+    Args:
+        model: The model the drawing is tracked with.
+        q_start: Its start configuration [rad].
+        board: The board.
+        drawing: The drawing.
+        timing: Lift, pen speed cap, rate and speed factor.
+        roll_rad: The pen's roll [rad].
+        pen_force_N: The pen's push on the board while down [N].
+        track: Joint positions (N + 1, 7) [rad] of a pen path tracked from ``q_start``.
+
+    Returns:
+        The laws and their durations.
+
+    Raises:
+        MissingDependencyError: If toppra or ruckig is not installed.
+        InfeasibleError: If TOPP-RA finds no time law within the limits for a stroke.
+    """
+    pieces = segments(board, drawing, timing)
+    geometric = _geometric_path(board, drawing, timing, roll_rad, pieces)
+    q = track(geometric)
+    published = published_limits()
+    k = timing.speed_factor
+    velocity = k * np.asarray(model.velocity_limits_rad_s)
+    acceleration = k * np.asarray(published.qdd_max_rad_s2)
+    jerk = k * np.asarray(published.jerk_max_rad_s3)
+    wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
+    laws: list[SegmentLaw] = []
+    toppra_s = 0.0
+    row = 0
+    for piece in pieces:
+        count = _grid_count(piece)
+        q_piece = q[row : row + count]
+        row += count - 1
+        if piece.pen_down:
+            law, raw = _stroke_law(
+                model, piece, q_piece, velocity, acceleration, jerk, wrench, timing
+            )
+            toppra_s += raw
+        else:
+            law = _travel_law(piece, k, timing.rate_hz)
+        laws.append(law)
+    rate = timing.rate_hz
+    strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
+    travel = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if not p.pen_down)
+    return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate, 0)
+
+
+def _grid_count(piece: Segment) -> int:
+    return max(math.ceil(piece.length_m / GRID_STEP_M), 4) + 1
+
+
+def _geometric_path(
+    board: Board, drawing: Drawing, timing: StrokeTiming, roll: float, pieces: Sequence[Segment]
+) -> PenPath:
+    """The whole drawing sampled every millimetre of arc length (time is a mere index)."""
+    laws = []
+    for piece in pieces:
+        s = np.linspace(0.0, piece.length_m, _grid_count(piece))
+        laws.append(SegmentLaw(s, np.zeros_like(s), np.zeros_like(s)))
+    return drawing_path(board, drawing, timing, roll, laws, force_ramp_s=0.0)
+
+
+def _stroke_law(
+    model: PenModel,
+    piece: Segment,
+    q: FloatArray,
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    jerk: FloatArray,
+    wrench: FloatArray,
+    timing: StrokeTiming,
+) -> tuple[SegmentLaw, float]:
+    """TOPP-RA on a pen-down piece, then the smoothing; and TOPP-RA's own duration."""
+    import pinocchio as pin
+
+    try:
+        import toppra
+        import toppra.algorithm
+        import toppra.constraint as constraint
+    except ImportError:
+        raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
+    toppra.setup_logging("CRITICAL")
+    s_grid = np.linspace(0.0, piece.length_m, len(q))
+    # The path's last coordinate is s itself: its velocity limit is the pen speed cap.
+    path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
+    full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
+    effort = np.asarray(model.effort_limits_Nm)
+
+    def inverse_dynamics(qs: FloatArray, qds: FloatArray, qdds: FloatArray) -> FloatArray:
+        joints = qs[:7]
+        tau = pin.rnea(full, data, joints, qds[:7], qdds[:7])
+        jac = pin.computeFrameJacobian(full, data, joints, frame, pin.LOCAL_WORLD_ALIGNED)
+        return np.concatenate([tau - jac.T @ wrench, [0.0]])
+
+    big = 1e9
+    limits = [
+        constraint.JointVelocityConstraint(np.r_[velocity, timing.pen_speed_m_s]),
+        constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
+        constraint.JointTorqueConstraint(
+            inverse_dynamics,
+            np.column_stack([np.r_[-effort, -big], np.r_[effort, big]]),
+            np.zeros(8),
+        ),
+    ]
+    instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
+    _, sd, _ = instance.compute_parameterization(0.0, 0.0)  # (sdd, sd, v)
+    if sd is None or not np.all(np.isfinite(sd)):
+        raise InfeasibleError(
+            f"TOPP-RA finds no time law within the limits for stroke {piece.stroke}"
+        )
+    sd = np.maximum(sd, 0.0)
+    ds = np.diff(s_grid)
+    steps = 2.0 * ds / np.maximum(sd[:-1] + sd[1:], 1e-12)
+    times = np.concatenate([[0.0], np.cumsum(steps)])
+    sdd = (sd[1:] ** 2 - sd[:-1] ** 2) / (2.0 * ds)
+    rate = timing.rate_hz
+    t = np.arange(math.ceil(times[-1] * rate) + 1) / rate
+    i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(ds) - 1)
+    tau = np.minimum(t - times[i], steps[i])
+    s = np.minimum(s_grid[i] + sd[i] * tau + 0.5 * sdd[i] * tau**2, piece.length_m)
+    s_rate = np.maximum(sd[i] + sdd[i] * tau, 0.0)
+    s_accel = sdd[i]
+    # The largest jumps of the joint accelerations and of the inertial torques decide how
+    # long the moving average must be for the jerk and the torque rate to stay bounded.
+    q_s, q_ss = path(s_grid, 1)[:, :7], path(s_grid, 2)[:, :7]
+    qdd = np.abs(q_s[:-1] * sdd[:, None]) + np.abs(q_ss[:-1] * sd[:-1, None] ** 2)
+    inertial = np.array(
+        [
+            pin.rnea(full, data, q[j], q_s[j] * sd[j], q_s[j] * sdd[j] + q_ss[j] * sd[j] ** 2)
+            - pin.computeGeneralizedGravity(full, data, q[j])
+            for j in range(len(sdd))
+        ]
+    )
+    torque_rate = np.asarray(published_limits().tau_rate_max_Nm_s)
+    width_s = max(
+        float((2.0 * qdd.max(axis=0) / (JERK_MARGIN * jerk)).max()),
+        float((2.0 * np.abs(inertial).max(axis=0) / (JERK_MARGIN * torque_rate)).max()),
+    )
+    width = max(math.ceil(width_s * rate), 3)
+    return _smoothed(s, s_rate, s_accel, width, piece.length_m), float(times[-1])
+
+
+def _smoothed(
+    s: FloatArray, rate: FloatArray, accel: FloatArray, width: int, length: float
+) -> SegmentLaw:
+    """A moving average of ``width`` samples of the law, held at rest before and after.
+
+    The averaged law's acceleration is a difference of rates over the window and its
+    jerk a difference of accelerations: both bounded, and zero at both ends.
+    """
+    kernel = np.full(width, 1.0 / width)
+
+    def average(values: FloatArray, before: float, after: float) -> FloatArray:
+        padded = np.concatenate([np.full(width - 1, before), values, np.full(width - 1, after)])
+        return np.convolve(padded, kernel, mode="valid")
+
+    smooth = average(s, 0.0, length)
+    smooth[0], smooth[-1] = 0.0, length
+    return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
+
+
+def _travel_law(piece: Segment, k: float, rate: float) -> SegmentLaw:
+    """A jerk-limited rest-to-rest move along a pen-up line (ruckig), sampled at ``rate``."""
+    try:
+        from ruckig import InputParameter, Result, Ruckig, Trajectory
+    except ImportError:
+        raise MissingDependencyError("ruckig", "timing", "the time-optimal law") from None
+    speed, acceleration, jerk = (k * limit for limit in TRAVEL_LIMITS)
+    request = InputParameter(1)
+    request.current_position, request.target_position = [0.0], [piece.length_m]
+    request.max_velocity, request.max_acceleration, request.max_jerk = (
+        [speed],
+        [acceleration],
+        [jerk],
+    )
+    trajectory = Trajectory(1)
+    result = Ruckig(1).calculate(request, trajectory)
+    if result not in (Result.Working, Result.Finished):
+        raise InfeasibleError(f"ruckig finds no pen-up move of {piece.length_m:.4f} m ({result})")
+    t = np.minimum(np.arange(math.ceil(trajectory.duration * rate) + 1) / rate, trajectory.duration)
+    states = np.array([np.ravel(trajectory.at_time(float(time))) for time in t])
+    states[-1] = [piece.length_m, 0.0, 0.0]
+    return SegmentLaw(np.clip(states[:, 0], 0.0, piece.length_m), states[:, 1], states[:, 2])
