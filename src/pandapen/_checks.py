@@ -13,6 +13,21 @@ from pandapen.errors import InvalidParameterError
 FloatArray = NDArray[np.float64]
 
 
+def finite_float(name: str, value: float) -> float:
+    """Return ``value`` as a float if it is finite, else raise.
+
+    Raises:
+        InvalidParameterError: If ``value`` is not a finite number.
+    """
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(name, value, "a finite number") from None
+    if not math.isfinite(number):
+        raise InvalidParameterError(name, value, "a finite number")
+    return number
+
+
 def positive_float(name: str, value: float) -> float:
     """Return ``value`` as a float if it is finite and > 0, else raise.
 

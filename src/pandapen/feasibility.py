@@ -17,6 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._checks import FloatArray, positive_float
+from pandapen.collisions import DEFAULT_FLOOR_Z_M, CollisionReport, check_collisions
 from pandapen.errors import InvalidParameterError
 from pandapen.limits import LimitViolation, find_violations
 from pandapen.model import JOINT_NAMES, PenModel
@@ -120,6 +121,8 @@ class FeasibilityReport:
         conditioning: The Jacobian's conditioning along the path.
         motion: The motion checked, from rest to rest.
         torques: The torques checked, or None for a model without masses.
+        collisions: The floor, self-collision and board clearances, or None when not
+            checked (a model without collision geometry, or not asked for).
     """
 
     joints: tuple[JointUsage, ...]
@@ -127,11 +130,13 @@ class FeasibilityReport:
     conditioning: Conditioning
     motion: JointMotion
     torques: TorqueProfile | None
+    collisions: CollisionReport | None = None
 
     @property
     def feasible(self) -> bool:
-        """True when no limit is broken and the conditioning never reaches the halt band."""
-        return not self.violations and self.conditioning.first_halt_time_s is None
+        """True when no limit is broken, nothing collides, and no halt-band conditioning."""
+        collides = self.collisions is not None and not self.collisions.ok
+        return not self.violations and not collides and self.conditioning.first_halt_time_s is None
 
     @property
     def first_failure(self) -> str | None:
@@ -148,6 +153,9 @@ class FeasibilityReport:
                     f" (halt) at t = {halt:.3f} s",
                 )
             )
+        if self.collisions is not None and self.collisions.first_collision is not None:
+            hit = self.collisions.first_collision
+            events.append((hit.time_s, len(order) + 1, f"{hit.kind} collision: {hit.describe()}"))
         return min(events)[2] if events else None
 
 
@@ -158,6 +166,8 @@ def check_feasibility(
     *,
     slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION,
     halt_condition: float = DEFAULT_HALT_CONDITION,
+    collisions: bool = True,
+    floor_z_m: float = DEFAULT_FLOOR_Z_M,
 ) -> FeasibilityReport:
     """Check a trace against every joint limit and the Jacobian's conditioning.
 
@@ -167,6 +177,9 @@ def check_feasibility(
         wrench: The board's wrench on the pen, for the torques; the seed's by default.
         slowdown_condition: Condition number where the slow-down band starts.
         halt_condition: Condition number where a controller halts.
+        collisions: Check the floor, self-collisions and the board (``check_collisions``;
+            skipped for a model without collision geometry).
+        floor_z_m: Height of the floor [m].
 
     Returns:
         The report. Torques are left out (NaN, no effort check) for a model without masses.
@@ -224,8 +237,11 @@ def check_feasibility(
     )
     order = {name: j for j, name in enumerate(JOINT_NAMES)}
     violations = tuple(sorted(violations, key=lambda v: (order[v.joint], v.first_time_s)))
+    clearances = None
+    if collisions and model.geometry == "urdf":
+        clearances = check_collisions(model, trace, floor_z_m=floor_z_m)
     return FeasibilityReport(
-        usage, violations, _conditioning(trace, slowdown, halt), motion, torques
+        usage, violations, _conditioning(trace, slowdown, halt), motion, torques, clearances
     )
 
 
