@@ -8,7 +8,13 @@ from typing import Any
 import pandapen as pp
 from pandapen_cli.output import Job, listed
 
-__all__ = ["feasibility_payload", "feasibility_summary", "run_check"]
+__all__ = [
+    "collision_lines",
+    "collision_payload",
+    "feasibility_payload",
+    "feasibility_summary",
+    "run_check",
+]
 
 
 def _time(value: float | None) -> str:
@@ -37,7 +43,37 @@ def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
         if report.torques is None
         else report.torques.max_dynamic_torque_Nm,
         "violations": [asdict(v) for v in report.violations],
+        "collisions": collision_payload(report.collisions),
     }
+
+
+def collision_payload(report: pp.CollisionReport | None) -> dict[str, Any] | None:
+    """The clearances as JSON (None when collisions were not checked)."""
+    if report is None:
+        return None
+    return {
+        "ok": report.ok,
+        "checked_samples": report.checked_samples,
+        "clearances": [asdict(c) for c in report.clearances],
+        "first_collision": None
+        if report.first_collision is None
+        else asdict(report.first_collision),
+    }
+
+
+def collision_lines(report: pp.CollisionReport | None) -> list[str]:
+    """The clearances for a human: the closest approach of each kind, the first hit."""
+    if report is None:
+        return []
+    parts = [
+        f"{c.kind} {c.distance_m * 1e3:.1f} mm ({c.pair[0]} / {c.pair[1]}, t = {c.time_s:.3f} s)"
+        for c in report.clearances
+    ]
+    lines = [f"  clearances ({report.checked_samples} samples checked): " + "; ".join(parts)]
+    if report.first_collision is not None:
+        hit = report.first_collision
+        lines.append(f"  COLLISION ({hit.kind}): {hit.describe()}")
+    return lines
 
 
 def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
@@ -96,6 +132,7 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
             "  inertial torques M q'' + C q' (left out by the quasi-static model): up to "
             f"{report.torques.max_dynamic_torque_Nm:.3g} Nm"
         )
+    lines += collision_lines(report.collisions)
     lines.append(
         "  FEASIBLE on a real Panda: every limit holds"
         if report.feasible
@@ -113,6 +150,7 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
         wrench,
         slowdown_condition=options["slowdown_condition"],
         halt_condition=options["halt_condition"],
+        floor_z_m=options["floor_z"],
     )
     files = []
     if options["out"] is not None:

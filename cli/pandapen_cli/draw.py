@@ -79,6 +79,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         pen_length_m=options["pen_length"],
         pen_mass_kg=options["pen_mass"],
         geometry=options["geometry"],
+        floor_z_m=options["floor_z"],
     )
     trace, report = plan.trace, plan.feasibility
     torques = report.torques if report.torques is not None else plan.torques

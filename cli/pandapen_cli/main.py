@@ -276,6 +276,10 @@ def compare(**options: Any) -> None:
     show_default=True, help="Arm geometry.",
 )  # fmt: skip
 @click.option(
+    "--floor-z", type=FINITE_FLOAT, default=0.0, show_default=True,
+    help="Height of the floor the robot stands on [m].",
+)  # fmt: skip
+@click.option(
     "--allow-infeasible", is_flag=True,
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",
 )  # fmt: skip

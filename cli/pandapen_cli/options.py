@@ -8,7 +8,14 @@ from typing import Any, TypeVar
 
 import click
 
-from pandapen_cli.params import NONNEGATIVE_FLOAT, POSITIVE_FLOAT, POSITIVE_INT, START, VECTOR3
+from pandapen_cli.params import (
+    FINITE_FLOAT,
+    NONNEGATIVE_FLOAT,
+    POSITIVE_FLOAT,
+    POSITIVE_INT,
+    START,
+    VECTOR3,
+)
 
 __all__ = ["circle_options", "wrench_options"]
 
@@ -108,6 +115,14 @@ def circle_options(
                 default=0.0,
                 show_default=True,
                 help="Pen mass [kg], a uniform rod on the flange axis.",
+            ),
+            click.option(
+                "--floor-z",
+                type=FINITE_FLOAT,
+                default=0.0,
+                show_default=True,
+                help="Height of the floor the robot stands on [m]: no link but the base and "
+                "no part of the pen may go below it.",
             ),
             click.option(
                 "--out",

@@ -120,8 +120,11 @@ def run_trace(options: dict[str, Any]) -> Job:
         if options.get(extra) is not None:
             pp.prepare_output_dir(options[extra].parent)
     model, trace, _, job = _trace(options)
-    report = pp.check_feasibility(model, trace)
+    report = pp.check_feasibility(model, trace, floor_z_m=options["floor_z"])
     job.payload["feasibility"] = feasibility_payload(report)
+    if report.collisions is not None and report.collisions.first_collision is not None:
+        hit = report.collisions.first_collision
+        job.warnings.append(f"{hit.kind} collision: {hit.describe()}")
     job.summary.append(
         "  feasible on a real Panda: every limit holds (pandapen check has the report)"
         if report.feasible
@@ -147,6 +150,11 @@ def run_torques(options: dict[str, Any]) -> Job:
     wrench = pp.Wrench(options["force"], options["moment"])
     profile = pp.torque_profile(model, trace, wrench)
     effort = pp.check_effort_limits(model, profile)
+    collisions = (
+        pp.check_collisions(model, trace, floor_z_m=options["floor_z"])
+        if model.geometry == "urdf"
+        else None
+    )
     out = pp.prepare_output_dir(options["out"])
     files = [pp.write_csv(out / "torques.csv", *pp.torque_table(profile))]
     if not options["no_plot"]:
@@ -194,4 +202,8 @@ def run_torques(options: dict[str, Any]) -> Job:
         else "  effort limits exceeded by " + ", ".join(effort.joints()),
         "  wrote " + ", ".join(str(f) for f in files),
     ]
-    return Job(payload, summary, job.warnings + [v.describe() for v in effort.violations])
+    warnings = job.warnings + [v.describe() for v in effort.violations]
+    if collisions is not None and collisions.first_collision is not None:
+        hit = collisions.first_collision
+        warnings.append(f"{hit.kind} collision: {hit.describe()}")
+    return Job(payload, summary, warnings)

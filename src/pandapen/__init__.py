@@ -21,9 +21,10 @@ Importing pandapen does not import Pinocchio or matplotlib; they load on first u
 
 from pandapen.animation import animate_trace, require_viewer
 from pandapen.board import Board, BoardFit, board_from_points
+from pandapen.collisions import Clearance, CollisionReport, check_collisions
 from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.drawing import Drawing, drawing_from_polylines, fit_drawing
-from pandapen.drawing_path import StrokeTiming, drawing_path
+from pandapen.drawing_path import TIME_LAWS, SegmentLaw, StrokeTiming, drawing_path
 from pandapen.dynamics import dynamic_torques, trajectory_rates
 from pandapen.errors import (
     InfeasibleError,
@@ -89,12 +90,15 @@ __all__ = [
     "PEN_FRAME",
     "SEED_DH_OFFSET_M",
     "SEED_START",
+    "TIME_LAWS",
     "TIMINGS",
     "URDF_TO_SEED_SIGNS",
     "Board",
     "BoardFit",
     "CirclePath",
     "CircleSpec",
+    "Clearance",
+    "CollisionReport",
     "Conditioning",
     "Drawing",
     "FeasibilityReport",
@@ -112,6 +116,7 @@ __all__ = [
     "PenPath",
     "Plan",
     "PublishedLimits",
+    "SegmentLaw",
     "SingularityError",
     "StartChoice",
     "StrokeTiming",
@@ -122,6 +127,7 @@ __all__ = [
     "__version__",
     "animate_trace",
     "board_from_points",
+    "check_collisions",
     "check_effort_limits",
     "check_feasibility",
     "check_motion_limits",

@@ -40,7 +40,7 @@ ACCELERATION_MARGIN = 0.8
 JERK_MARGIN = 1.0
 """Share of the (scaled) jerk limits the smoothing is sized for."""
 TRAVEL_LIMITS = (0.5, 2.0, 40.0)
-"""Pen-up moves at k = 1: speed [m/s], acceleration [m/s^2], jerk [m/s^3] along the line."""
+"""Pen-up moves at most: speed [m/s], acceleration [m/s^2], jerk [m/s^3] along the line."""
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,7 @@ def optimal_laws(
             )
             toppra_s += raw
         else:
-            law = _travel_law(piece, k, timing.rate_hz)
+            law = _travel_law(piece, q_piece, velocity, acceleration, jerk, timing.rate_hz)
         laws.append(law)
     rate = timing.rate_hz
     strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
@@ -235,20 +235,46 @@ def _smoothed(
     return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
 
 
-def _travel_law(piece: Segment, k: float, rate: float) -> SegmentLaw:
-    """A jerk-limited rest-to-rest move along a pen-up line (ruckig), sampled at ``rate``."""
+def _travel_law(
+    piece: Segment,
+    q: FloatArray,
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    jerk: FloatArray,
+    rate: float,
+) -> SegmentLaw:
+    """A jerk-limited rest-to-rest move along a pen-up line (ruckig), sampled at ``rate``.
+
+    The line's speed, acceleration and jerk limits are the largest that keep every joint
+    within its (scaled) limits wherever it is on the line, from the joint path's
+    derivatives along the line (first, second, third): qd = q1 v, qdd = q1 a + q2 v^2
+    and the jerk q1 j + 3 q2 v a + q3 v^3, each term given a share of the joint's limit.
+    """
     try:
         from ruckig import InputParameter, Result, Ruckig, Trajectory
     except ImportError:
         raise MissingDependencyError("ruckig", "timing", "the time-optimal law") from None
-    speed, acceleration, jerk = (k * limit for limit in TRAVEL_LIMITS)
+    s_grid = np.linspace(0.0, piece.length_m, len(q))
+    d1 = np.gradient(q, s_grid, axis=0)
+    d2 = np.gradient(d1, s_grid, axis=0)
+    d3 = np.gradient(d2, s_grid, axis=0)
+    first = np.abs(d1).max(axis=0) + 1e-9
+    second = np.abs(d2).max(axis=0) + 1e-12
+    third = np.abs(d3).max(axis=0) + 1e-12
+    top_speed, top_acceleration, top_jerk = TRAVEL_LIMITS
+    speed = min(
+        top_speed,
+        float(np.min(velocity / first)),
+        float(np.min(np.sqrt(0.5 * acceleration / second))),
+        float(np.min(np.cbrt(0.25 * jerk / third))),
+    )
+    accel = min(top_acceleration, float(np.min((acceleration - second * speed**2) / first)))
+    jolt = min(
+        top_jerk, float(np.min((jerk - 3.0 * second * speed * accel - third * speed**3) / first))
+    )
     request = InputParameter(1)
     request.current_position, request.target_position = [0.0], [piece.length_m]
-    request.max_velocity, request.max_acceleration, request.max_jerk = (
-        [speed],
-        [acceleration],
-        [jerk],
-    )
+    request.max_velocity, request.max_acceleration, request.max_jerk = [speed], [accel], [jolt]
     trajectory = Trajectory(1)
     result = Ruckig(1).calculate(request, trajectory)
     if result not in (Result.Working, Result.Finished):

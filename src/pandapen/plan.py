@@ -17,8 +17,9 @@ from functools import cached_property
 
 import numpy as np
 
-from pandapen._checks import FloatArray, finite_vector, nonnegative_float
+from pandapen._checks import FloatArray, finite_float, finite_vector, nonnegative_float
 from pandapen.board import Board
+from pandapen.collisions import DEFAULT_FLOOR_Z_M
 from pandapen.drawing import Drawing
 from pandapen.drawing_path import StrokeTiming, drawing_path
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
@@ -60,6 +61,7 @@ class Plan:
         optimal: The time-optimal law's durations (None for the constant law).
         requested: The timing asked for, when the optimal law had to slow down below its
             speed factor to keep every joint rate limit (``timing`` has the one used).
+        floor_z_m: Height of the floor for the collision checks [m].
     """
 
     model: PenModel
@@ -70,6 +72,7 @@ class Plan:
     timing: StrokeTiming | None = None
     optimal: OptimalTiming | None = None
     requested: StrokeTiming | None = None
+    floor_z_m: float = DEFAULT_FLOOR_Z_M
 
     @property
     def path(self) -> PenPath:
@@ -89,7 +92,7 @@ class Plan:
     @cached_property
     def feasibility(self) -> FeasibilityReport:
         """Every joint limit and the conditioning along the motion (``check_feasibility``)."""
-        return check_feasibility(self.model, self.trace, self.wrench)
+        return check_feasibility(self.model, self.trace, self.wrench, floor_z_m=self.floor_z_m)
 
     def __repr__(self) -> str:
         what = "circle" if self.drawing is None else repr(self.drawing)
@@ -170,6 +173,7 @@ def plan_drawing(
     pen_mass_kg: float = 0.0,
     geometry: str = "urdf",
     rolls_rad: Sequence[float] = DEFAULT_ROLLS_RAD,
+    floor_z_m: float = DEFAULT_FLOOR_Z_M,
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -189,6 +193,7 @@ def plan_drawing(
         pen_mass_kg: Pen mass [kg].
         geometry: ``"urdf"`` or ``"seed-dh"``.
         rolls_rad: Pen rolls the start search tries [rad].
+        floor_z_m: Height of the floor for the collision checks [m].
 
     Returns:
         The plan.
@@ -204,6 +209,7 @@ def plan_drawing(
     board = Board() if board is None else board
     timing = StrokeTiming() if timing is None else timing
     force = nonnegative_float("pen_force", pen_force_N)
+    floor = finite_float("floor_z", floor_z_m)
     wrench = Wrench(force * board.normal_in_world)
     reference = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
     _check_reach(reference, drawing_path(board, drawing, timing))
@@ -243,8 +249,9 @@ def plan_drawing(
 
     if timing.law == "constant":
         trace = track(drawing_path(board, drawing, timing, roll))
-        return Plan(model, trace, choice, wrench, drawing, timing)
-    return _optimal_plan(model, q_start, roll, board, drawing, timing, wrench, choice, track)
+        return Plan(model, trace, choice, wrench, drawing, timing, floor_z_m=floor)
+    plan = _optimal_plan(model, q_start, roll, board, drawing, timing, wrench, choice, track)
+    return dataclasses.replace(plan, floor_z_m=floor)
 
 
 def _optimal_plan(

@@ -20,6 +20,7 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.board import Board
 from pandapen.drawing import Drawing
+from pandapen.errors import MissingDependencyError
 
 __all__ = ["Segment", "drawing_segments"]
 
@@ -53,7 +54,10 @@ class Segment:
             if len(points) == 2:
                 self._curve.update(spline=None, u=u, s=u)
             else:
-                from scipy.interpolate import CubicSpline
+                try:
+                    from scipy.interpolate import CubicSpline
+                except ImportError:
+                    raise MissingDependencyError("scipy", "draw", "drawing curves") from None
 
                 spline = CubicSpline(u, points, bc_type="natural")
                 dense = np.concatenate(

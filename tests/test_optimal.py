@@ -1,0 +1,79 @@
+"""The time-optimal law: 1 kHz finite differences within Franka's limits, against TOPP-RA."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+
+BOARD = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))  # tilted 45 degrees
+# A square (four corners) and a second stroke: travel between them.
+DRAWING = pp.drawing_from_polylines(
+    [
+        [(-0.02, -0.02), (0.02, -0.02), (0.02, 0.02), (-0.02, 0.02), (-0.02, -0.02)],
+        [(0.03, -0.02), (0.05, 0.02)],
+    ]
+)
+
+
+def plan(speed_factor: float = 0.5, pen_speed: float = 0.05) -> pp.Plan:
+    timing = pp.StrokeTiming(
+        law="optimal", rate_hz=1000.0, speed_factor=speed_factor, pen_speed_m_s=pen_speed
+    )
+    return pp.plan_drawing(DRAWING, BOARD, timing)
+
+
+@pytest.fixture(scope="module")
+def optimal() -> pp.Plan:
+    return plan()
+
+
+def test_finite_differences_at_1khz_stay_within_every_limit(optimal: pp.Plan) -> None:
+    limits = pp.published_limits()
+    q = optimal.trace.q_rad
+    # What libfranka sees: rest, the samples 1 ms apart, rest.
+    held = np.vstack([q[:1], q, q[-1:]])
+    dt = 1e-3
+    velocity = np.diff(held, axis=0) / dt
+    acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
+    jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
+    assert (np.abs(velocity) <= limits.qd_max_rad_s).all()
+    assert (np.abs(acceleration) <= limits.qdd_max_rad_s2).all()
+    assert (np.abs(jerk) <= limits.jerk_max_rad_s3).all()
+    torque = optimal.feasibility.torques
+    assert torque is not None
+    rate = np.abs(np.diff(torque.full_dynamics_Nm, axis=0)) / dt
+    assert rate.max() <= 1000.0
+    assert optimal.feasibility.feasible, optimal.feasibility.first_failure
+    assert optimal.path.pen_down[np.linalg.norm(optimal.path.velocity_in_world, axis=1) > 0].any()
+
+
+def test_the_pen_stops_at_the_corners_and_keeps_its_speed_cap(optimal: pp.Plan) -> None:
+    path = optimal.path
+    speed = np.linalg.norm(np.diff(optimal.trace.pen_tip_in_world, axis=0), axis=1) / 1e-3
+    assert speed[path.pen_down[1:]].max() <= 0.05 * 1.001
+    uv, _ = BOARD.to_board(optimal.trace.pen_tip_in_world)
+    for corner in [(0.02, -0.02), (0.02, 0.02), (-0.02, 0.02)]:
+        nearest = np.linalg.norm(uv - corner, axis=1).argmin()
+        assert speed[min(nearest, len(speed) - 1)] < 1e-3
+
+
+def test_the_duration_is_toppras_within_a_few_percent_and_beats_constant_speed(
+    optimal: pp.Plan,
+) -> None:
+    timing = optimal.optimal
+    assert timing is not None
+    assert timing.toppra_duration_s <= timing.stroke_duration_s <= 1.08 * timing.toppra_duration_s
+    constant = pp.drawing_path(BOARD, DRAWING, pp.StrokeTiming(rate_hz=1000.0))
+    assert optimal.path.duration_s < 0.9 * constant.duration_s
+
+
+def test_the_speed_factor_scales_the_duration() -> None:
+    # A high pen-speed cap: the joint limits decide the time law.
+    fast, slow = plan(1.0, 1.0), plan(0.25, 1.0)
+    assert fast.timing is not None and slow.timing is not None
+    ratio = slow.path.duration_s / fast.path.duration_s
+    # Velocity-bound motion scales as 1/k, acceleration-bound as 1/sqrt(k) (dwells excepted).
+    assert 1.5 < ratio < 4.2
+    assert slow.feasibility.feasible
