@@ -72,7 +72,8 @@ def test_the_duration_is_toppras_within_a_few_percent_and_beats_constant_speed(
 def test_the_speed_factor_scales_the_duration() -> None:
     # A high pen-speed cap: the joint limits decide the time law.
     fast, slow = plan(1.0, 1.0), plan(0.25, 1.0)
-    assert fast.timing is not None and slow.timing is not None
+    assert fast.timing is not None
+    assert slow.timing is not None
     ratio = slow.path.duration_s / fast.path.duration_s
     # Velocity-bound motion scales as 1/k, acceleration-bound as 1/sqrt(k) (dwells excepted).
     assert 1.5 < ratio < 4.2

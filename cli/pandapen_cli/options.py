@@ -71,12 +71,22 @@ def circle_options(
             ),
             click.option(
                 "--timing",
-                type=click.Choice(["constant", "smooth"]),
+                type=click.Choice(["constant", "smooth", "optimal"]),
                 default="constant",
                 show_default=True,
                 help="Time law of the angle on the circle: the seed's constant speed (the pen "
-                "starts and stops abruptly), or a rest-to-rest quintic (zero velocity and "
-                "acceleration at both ends).",
+                "starts and stops abruptly), a rest-to-rest quintic (zero velocity and "
+                "acceleration at both ends), or the fastest within the joint velocity, "
+                "acceleration and torque limits times --speed-factor (TOPP-RA, jerk bounded; "
+                "--period and --steps are then the law's: sampled at 1 kHz).",
+            ),
+            click.option(
+                "--speed-factor",
+                type=POSITIVE_FLOAT,
+                default=0.5,
+                show_default=True,
+                help="With --timing optimal: scale of every joint velocity, acceleration and "
+                "jerk limit, 0 < k <= 1; below 1 for a first run on a real arm.",
             ),
             start
             and click.option(

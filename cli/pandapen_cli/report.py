@@ -29,6 +29,8 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
         pen_length_m=options["pen_length"],
         pen_mass_kg=options["pen_mass"],
         geometry=options["geometry"],
+        wrench=pp.Wrench(options["force"], options["moment"]) if "force" in options else None,
+        speed_factor=options["speed_factor"],
     )
     return plan.model, plan.trace, None if plan.start is None else plan.start.reason
 

@@ -31,7 +31,7 @@ from pandapen.motion import published_limits
 from pandapen.path import PenPath
 from pandapen.segments import Segment
 
-__all__ = ["OptimalTiming", "optimal_laws"]
+__all__ = ["OptimalTiming", "optimal_laws", "scaled_limits", "toppra_law"]
 
 GRID_STEP_M = 1e-3
 """Arc length between the gridpoints TOPP-RA works on [m]."""
@@ -94,11 +94,7 @@ def optimal_laws(
     pieces = segments(board, drawing, timing)
     geometric = _geometric_path(board, drawing, timing, roll_rad, pieces)
     q = track(geometric)
-    published = published_limits()
-    k = timing.speed_factor
-    velocity = k * np.asarray(model.velocity_limits_rad_s)
-    acceleration = k * np.asarray(published.qdd_max_rad_s2)
-    jerk = k * np.asarray(published.jerk_max_rad_s3)
+    velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
     wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
     laws: list[SegmentLaw] = []
     toppra_s = 0.0
@@ -108,8 +104,15 @@ def optimal_laws(
         q_piece = q[row : row + count]
         row += count - 1
         if piece.pen_down:
-            law, raw = _stroke_law(
-                model, piece, q_piece, velocity, acceleration, jerk, wrench, timing
+            law, raw = toppra_law(
+                model,
+                piece.length_m,
+                f"stroke {piece.stroke}",
+                q_piece,
+                (velocity, acceleration, jerk),
+                wrench,
+                timing.pen_speed_m_s,
+                timing.rate_hz,
             )
             toppra_s += raw
         else:
@@ -119,6 +122,18 @@ def optimal_laws(
     strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
     travel = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if not p.pen_down)
     return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate, 0)
+
+
+def scaled_limits(
+    model: PenModel, speed_factor: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Joint velocity (the model's), acceleration and jerk limits (Franka's), times k."""
+    published = published_limits()
+    return (
+        speed_factor * np.asarray(model.velocity_limits_rad_s),
+        speed_factor * np.asarray(published.qdd_max_rad_s2),
+        speed_factor * np.asarray(published.jerk_max_rad_s3),
+    )
 
 
 def _grid_count(piece: Segment) -> int:
@@ -136,19 +151,34 @@ def _geometric_path(
     return drawing_path(board, drawing, timing, roll, laws, force_ramp_s=0.0)
 
 
-def _stroke_law(
+def toppra_law(
     model: PenModel,
-    piece: Segment,
+    length_m: float,
+    what: str,
     q: FloatArray,
-    velocity: FloatArray,
-    acceleration: FloatArray,
-    jerk: FloatArray,
+    limits_k: tuple[FloatArray, FloatArray, FloatArray],
     wrench: FloatArray,
-    timing: StrokeTiming,
+    speed_cap_m_s: float,
+    rate_hz: float,
 ) -> tuple[SegmentLaw, float]:
-    """TOPP-RA on a pen-down piece, then the smoothing; and TOPP-RA's own duration."""
+    """TOPP-RA on a pen-down curve from rest to rest, then the smoothing.
+
+    Args:
+        model: The model.
+        length_m: The curve's arc length [m].
+        what: Its name, for the messages.
+        q: Full joint configurations at uniform arc-length steps along it, (n, 7) [rad].
+        limits_k: Joint velocity, acceleration and jerk limits, already scaled.
+        wrench: The board's wrench on the pen, (6,) [N, Nm].
+        speed_cap_m_s: Largest pen speed [m/s].
+        rate_hz: Sample rate of the law [Hz].
+
+    Returns:
+        The smoothed law, and TOPP-RA's own duration [s].
+    """
     import pinocchio as pin
 
+    velocity, acceleration, jerk = limits_k
     try:
         import toppra
         import toppra.algorithm
@@ -156,7 +186,7 @@ def _stroke_law(
     except ImportError:
         raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
     toppra.setup_logging("CRITICAL")
-    s_grid = np.linspace(0.0, piece.length_m, len(q))
+    s_grid = np.linspace(0.0, length_m, len(q))
     # The path's last coordinate is s itself: its velocity limit is the pen speed cap.
     path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
     full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
@@ -170,7 +200,7 @@ def _stroke_law(
 
     big = 1e9
     limits = [
-        constraint.JointVelocityConstraint(np.r_[velocity, timing.pen_speed_m_s]),
+        constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s]),
         constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
         constraint.JointTorqueConstraint(
             inverse_dynamics,
@@ -181,19 +211,17 @@ def _stroke_law(
     instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
     _, sd, _ = instance.compute_parameterization(0.0, 0.0)  # (sdd, sd, v)
     if sd is None or not np.all(np.isfinite(sd)):
-        raise InfeasibleError(
-            f"TOPP-RA finds no time law within the limits for stroke {piece.stroke}"
-        )
+        raise InfeasibleError(f"TOPP-RA finds no time law within the limits for {what}")
     sd = np.maximum(sd, 0.0)
     ds = np.diff(s_grid)
     steps = 2.0 * ds / np.maximum(sd[:-1] + sd[1:], 1e-12)
     times = np.concatenate([[0.0], np.cumsum(steps)])
     sdd = (sd[1:] ** 2 - sd[:-1] ** 2) / (2.0 * ds)
-    rate = timing.rate_hz
+    rate = rate_hz
     t = np.arange(math.ceil(times[-1] * rate) + 1) / rate
     i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(ds) - 1)
     tau = np.minimum(t - times[i], steps[i])
-    s = np.minimum(s_grid[i] + sd[i] * tau + 0.5 * sdd[i] * tau**2, piece.length_m)
+    s = np.minimum(s_grid[i] + sd[i] * tau + 0.5 * sdd[i] * tau**2, length_m)
     s_rate = np.maximum(sd[i] + sdd[i] * tau, 0.0)
     s_accel = sdd[i]
     # The largest jumps of the joint accelerations and of the inertial torques decide how
@@ -213,7 +241,7 @@ def _stroke_law(
         float((2.0 * np.abs(inertial).max(axis=0) / (JERK_MARGIN * torque_rate)).max()),
     )
     width = max(math.ceil(width_s * rate), 3)
-    return _smoothed(s, s_rate, s_accel, width, piece.length_m), float(times[-1])
+    return _smoothed(s, s_rate, s_accel, width, length_m), float(times[-1])
 
 
 def _smoothed(

@@ -78,8 +78,9 @@ class PenPath:
         )
 
 
-TIMINGS: tuple[str, ...] = ("constant", "smooth")
-"""Time laws: the seed's constant angular speed, or a rest-to-rest quintic."""
+TIMINGS: tuple[str, ...] = ("constant", "smooth", "optimal")
+"""Time laws: the seed's constant angular speed, a rest-to-rest quintic, or time-optimal
+within the joint limits (``plan_circle``: TOPP-RA; its period is a result)."""
 
 
 @dataclass(frozen=True)
@@ -142,6 +143,7 @@ def circle_path(
     start_in_world: Sequence[float] | FloatArray,
     spec: CircleSpec,
     rotation_in_world: FloatArray | None = None,
+    law: tuple[FloatArray, FloatArray, FloatArray] | None = None,
 ) -> CirclePath:
     """Sample the circle that starts at ``start_in_world`` at its top.
 
@@ -150,18 +152,27 @@ def circle_path(
         spec: Radius, period and number of steps.
         rotation_in_world: Pen orientation held along the circle; by default the pen
             along +x, as at the seed's start pose.
+        law: The fraction of the circle drawn s, ds/dt and d2s/dt2 at the N + 1 samples,
+            for a law that is not one of the closed forms (``"optimal"``, which
+            ``plan_circle`` computes); by default ``time_law`` of the spec's timing.
 
     Returns:
         The sampled path, N + 1 samples from t = 0 to t = T.
 
     Raises:
-        InvalidParameterError: If the start point is not three finite numbers.
+        InvalidParameterError: If the start point is not three finite numbers, or an
+            ``"optimal"`` spec comes without its law.
     """
     start = finite_vector("start_in_world", start_in_world, 3)
     radius = spec.radius_m
     center = start - np.array([0.0, 0.0, radius])
     t = np.linspace(0.0, spec.period_s, spec.steps + 1)
-    s, s_rate, s_acceleration = time_law(t, spec.period_s, spec.timing)
+    if law is None:
+        s, s_rate, s_acceleration = time_law(t, spec.period_s, spec.timing)
+    else:
+        s, s_rate, s_acceleration = (np.asarray(part, dtype=np.float64) for part in law)
+        if not s.shape == s_rate.shape == s_acceleration.shape == t.shape:
+            raise InvalidParameterError("law", s.shape, f"three arrays of {len(t)} samples")
     theta = math.pi / 2 + 2.0 * math.pi * s
     theta_rate, theta_acceleration = 2.0 * math.pi * s_rate, 2.0 * math.pi * s_acceleration
     cos, sin = np.cos(theta), np.sin(theta)
@@ -223,4 +234,8 @@ def time_law(
         rate = 30.0 * u**2 * (1.0 - u) ** 2 / period_s
         acceleration = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / period_s**2
         return s, rate, acceleration
+    if timing == "optimal":
+        raise InvalidParameterError(
+            "timing", timing, "constant or smooth here (plan_circle computes the optimal law)"
+        )
     raise InvalidParameterError("timing", timing, " or ".join(TIMINGS))

@@ -109,6 +109,8 @@ def plan_circle(
     pen_mass_kg: float = 0.0,
     geometry: str = "urdf",
     wrench: Wrench | None = None,
+    speed_factor: float = 0.5,
+    rate_hz: float = 1000.0,
 ) -> Plan:
     """The seed's circle, from the start asked for, with the tracker asked for.
 
@@ -122,6 +124,10 @@ def plan_circle(
         pen_mass_kg: Pen mass [kg].
         geometry: ``"urdf"`` or ``"seed-dh"``.
         wrench: The board's wrench on the pen; the seed's F = (-5, 0, 0) N by default.
+        speed_factor: With ``spec.timing == "optimal"``: the scale of every joint rate
+            limit, 0 < k <= 1. The period is then the law's, sampled at ``rate_hz``
+            (``spec.period_s`` and ``spec.steps`` are not used).
+        rate_hz: Sample rate of the optimal law [Hz].
 
     Raises:
         InvalidParameterError: On a bad option or combination.
@@ -140,8 +146,10 @@ def plan_circle(
     if isinstance(start, str) and start == "seed":
         model = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
     elif isinstance(start, str) and start == "auto":
+        # The optimal law is found from the start: the start is searched on the smooth one.
+        searched = dataclasses.replace(spec, timing="smooth") if spec.timing == "optimal" else spec
         model, choice = find_start(
-            spec, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
+            searched, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
         )
         q_start = choice.q_rad
     elif isinstance(start, str):
@@ -150,15 +158,21 @@ def plan_circle(
         model, q_start = given_start(
             start, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
         )
+    wrench = wrench or Wrench()
     if free_joint3:
-        start_q = model.seed_start() if q_start is None else q_start
+        q_start = model.seed_start() if q_start is None else q_start
         model = load_model(
             pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
         )
-        trace = trace_circle_redundant(model, spec, q_start=start_q)
+    if spec.timing == "optimal":
+        from pandapen.circle_timing import optimal_circle
+
+        trace = optimal_circle(model, spec, q_start, wrench, speed_factor, rate_hz)
+    elif free_joint3:
+        trace = trace_circle_redundant(model, spec, q_start=q_start)
     else:
         trace = trace_circle(model, spec, q_start=q_start, closed_loop=closed_loop)
-    return Plan(model, trace, choice, wrench or Wrench())
+    return Plan(model, trace, choice, wrench)
 
 
 def plan_drawing(
