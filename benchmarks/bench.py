@@ -110,6 +110,37 @@ def plan_drawing_benchmark(repeats: int = 3) -> None:
         f"  drawing takes                {plan.path.duration_s:7.2f} s  "
         f"(planning / drawing {seconds / plan.path.duration_s:.3f})"
     )
+    optimal_benchmark()
+
+
+def optimal_benchmark(repeats: int = 3) -> None:
+    """The text "pandapen" at 1 kHz: constant pen speed against the time-optimal law."""
+    drawing = pp.text_drawing("pandapen", height_m=0.04)
+    constant = pp.drawing_path(pp.Board(), drawing, pp.StrokeTiming(rate_hz=1000.0))
+    times, plan = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        plan = pp.plan_drawing(drawing, timing=pp.StrokeTiming(law="optimal", rate_hz=1000.0))
+        plan.feasibility  # noqa: B018
+        times.append(time.perf_counter() - start)
+    assert plan is not None
+    assert plan.optimal is not None
+    assert plan.timing is not None
+    optimal, total = plan.optimal, plan.path.duration_s
+    print(f"'pandapen' at constant 0.05 m/s {constant.duration_s:7.2f} s")
+    print(
+        f"'pandapen' time-optimal, k={plan.timing.speed_factor:g} {total:7.2f} s  "
+        f"(ratio {total / constant.duration_s:.2f}; feasible {plan.feasibility.feasible})"
+    )
+    excess = optimal.stroke_duration_s / optimal.toppra_duration_s - 1.0
+    print(
+        f"  strokes {optimal.stroke_duration_s:.2f} s against TOPP-RA's own "
+        f"{optimal.toppra_duration_s:.2f} s ({excess:+.1%}); pen-up moves "
+        f"{optimal.travel_duration_s:.2f} s"
+    )
+    print(
+        f"  planning at 1 kHz            {statistics.median(times):7.2f} s  (median of {repeats})"
+    )
 
 
 if __name__ == "__main__":

@@ -78,3 +78,18 @@ def test_the_speed_factor_scales_the_duration() -> None:
     # Velocity-bound motion scales as 1/k, acceleration-bound as 1/sqrt(k) (dwells excepted).
     assert 1.5 < ratio < 4.2
     assert slow.feasibility.feasible
+
+
+def test_the_optimal_circle_is_faster_than_smooth_and_within_the_limits_at_1khz() -> None:
+    optimal = pp.plan_circle(pp.CircleSpec(timing="optimal"), start="auto")
+    trace = optimal.trace
+    assert trace.path.dt_s == pytest.approx(1e-3)
+    assert trace.circle.spec.period_s == pytest.approx(trace.path.duration_s)
+    assert trace.max_position_error_m < 1e-9
+    report = optimal.feasibility
+    assert report.feasible, report.first_failure
+    # At k = 0.5 the law uses at most half of each velocity limit, and reaches it somewhere.
+    use = max(u.qd_peak_rad_s / u.qd_limit_rad_s for u in report.joints)
+    assert 0.4 < use <= 0.5 + 1e-3
+    # The same start with the smooth 5 s law is slower (and its peak speed far lower).
+    assert trace.path.duration_s < 5.0

@@ -207,7 +207,8 @@ def check_feasibility(
     torque_rate = published.tau_rate_max_Nm_s
     if torques is not None:
         full = torques.full_dynamics_Nm
-        rate = np.gradient(full, trace.path.dt_s, axis=0) if len(t) > 1 else 0.0 * full
+        # Forward differences over one sample, as the robot's controller sees them.
+        rate = np.diff(full, axis=0, append=full[-1:]) / trace.path.dt_s
         tau_peak, tau_rate_peak = np.abs(full).max(axis=0), np.abs(rate).max(axis=0)
         violations += find_violations(t, full, -effort, effort, "effort", "Nm")
         violations += find_violations(t, rate, -torque_rate, torque_rate, "effort rate", "Nm/s")
