@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict
+from pathlib import Path
 from typing import Any
 
 import pandapen as pp
@@ -152,10 +153,13 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
         halt_condition=options["halt_condition"],
         floor_z_m=options["floor_z"],
     )
-    files = []
+    files: list[Path] = []
     if options["out"] is not None:
         out = pp.prepare_output_dir(options["out"])
-        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
+        with pp.OutputSet() as outputs:
+            if not options["no_plot"]:
+                pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
+            files = outputs.commit()
     spec = trace.circle.spec
     payload = {
         "model": model.geometry,

@@ -18,10 +18,11 @@ def run_compare(options: dict[str, Any]) -> Job:
     c = pp.compare_geometries(
         spec, pen_length_m=options["pen_length"], closed_loop=not options["open_loop"]
     )
-    files = []
-    if not options["no_plot"]:
-        out = pp.prepare_output_dir(options["out"])
-        files.append(pp.plot_comparison(c, out / "compare.png"))
+    out = pp.prepare_output_dir(options["out"])
+    with pp.OutputSet() as outputs:
+        if not options["no_plot"]:
+            pp.plot_comparison(c, outputs.stage(out / "compare.png"))
+        files = outputs.commit()
 
     worst = c.max_rounding_sample
     linear, angular = c.jacobian_start_difference[:3], c.jacobian_start_difference[3:]

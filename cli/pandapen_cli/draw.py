@@ -145,14 +145,16 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         payload["files"] = []
         return Job(payload, summary), False
     out = pp.prepare_output_dir(options["out"])
-    files = [pp.write_csv(out / "drawing.csv", header, table)]
-    if not options["no_plot"]:
-        files.append(pp.plot_drawing(plan.model, trace, out / "drawing.png"))
-        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
-    if options.get("snapshot") is not None:
-        files.append(pp.plot_snapshot(plan.model, trace, options["snapshot"]))
-    if options.get("animate") is not None:
-        files.append(pp.animate_trace(plan.model, trace, options["animate"]))
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(out / "drawing.csv"), header, table)
+        if not options["no_plot"]:
+            pp.plot_drawing(plan.model, trace, outputs.stage(out / "drawing.png"))
+            pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
+        if options.get("snapshot") is not None:
+            pp.plot_snapshot(plan.model, trace, outputs.stage(options["snapshot"]))
+        if options.get("animate") is not None:
+            pp.animate_trace(plan.model, trace, outputs.stage(options["animate"]))
+        files = outputs.commit()
     payload["files"] = [str(f) for f in files]
     summary.append("  wrote " + ", ".join(str(f) for f in files))
     return Job(payload, summary), feasible

@@ -23,6 +23,7 @@ from pandapen_cli.params import (
     POSITIVE_FLOAT,
     START,
     VECTOR3,
+    OutputPath,
 )
 
 __all__ = ["cli", "main"]
@@ -52,7 +53,9 @@ class _Group(click.Group):
         except click.ClickException as exc:
             _fail(f"pandapen: {exc.format_message()}", exc.exit_code)
         except click.Abort:
-            _fail("pandapen: aborted", EXIT_FAILED)
+            _fail("pandapen: interrupted; no output of this run was left behind", EXIT_FAILED)
+        except _Terminated:
+            _fail("pandapen: terminated (SIGTERM); no output of this run was left behind", 143)
         except Exception as exc:
             from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
 
@@ -67,6 +70,14 @@ class _Group(click.Group):
         if standalone_mode:
             sys.exit(result if isinstance(result, int) else 0)
         return result
+
+
+class _Terminated(BaseException):
+    """SIGTERM, raised where the program is so that every cleanup runs (as for Ctrl-C)."""
+
+
+def _terminate(signum: int, frame: object) -> None:
+    raise _Terminated
 
 
 def _fail(message: str, code: int) -> None:
@@ -95,13 +106,13 @@ def cli() -> None:
 @circle_options(default_period_s=5.0)
 @click.option(
     "--animate",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=OutputPath(path_type=Path, dir_okay=False),
     help="Also write a self-contained HTML page that plays the arm drawing (needs the viz "
     "extra: pip install 'pandapen[viz]').",
 )
 @click.option(
     "--snapshot",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=OutputPath(path_type=Path, dir_okay=False),
     help="Also write a PNG of the arm at a few instants with the ink trail.",
 )
 def trace(**options: Any) -> None:
@@ -284,17 +295,17 @@ def compare(**options: Any) -> None:
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",
 )  # fmt: skip
 @click.option(
-    "--out", type=click.Path(path_type=Path), default=Path("out"), show_default=True,
+    "--out", type=OutputPath(path_type=Path), default=Path("out"), show_default=True,
     help="Folder for drawing.csv, drawing.png and feasibility.png.",
 )  # fmt: skip
 @click.option("--no-plot", is_flag=True, help="Write drawing.csv only, no PNG.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 @click.option(
-    "--animate", type=click.Path(path_type=Path, dir_okay=False),
+    "--animate", type=OutputPath(path_type=Path, dir_okay=False),
     help="Also write a self-contained HTML page of the arm drawing (the viz extra).",
 )  # fmt: skip
 @click.option(
-    "--snapshot", type=click.Path(path_type=Path, dir_okay=False),
+    "--snapshot", type=OutputPath(path_type=Path, dir_okay=False),
     help="Also write a PNG of the arm at a few instants with the ink.",
 )  # fmt: skip
 def draw(**options: Any) -> int:
@@ -317,5 +328,10 @@ def draw(**options: Any) -> int:
 
 
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point: SIGTERM cleans up like Ctrl-C; numpy stays quiet."""
+    import signal
+    import warnings
+
+    signal.signal(signal.SIGTERM, _terminate)
+    warnings.simplefilter("ignore", RuntimeWarning)  # non-finite results are refused instead
     cli(prog_name="pandapen")

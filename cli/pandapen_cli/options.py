@@ -15,6 +15,7 @@ from pandapen_cli.params import (
     POSITIVE_INT,
     START,
     VECTOR3,
+    OutputPath,
 )
 
 __all__ = ["circle_options", "wrench_options"]
@@ -136,7 +137,7 @@ def circle_options(
             ),
             click.option(
                 "--out",
-                type=click.Path(path_type=Path),
+                type=OutputPath(path_type=Path),
                 default=out,
                 show_default=out is not None,
                 help="Folder for the CSV and PNG files."

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -22,13 +23,40 @@ class Job:
 
 
 def emit(job: Job, as_json: bool) -> None:
-    """Print warnings on stderr and the JSON object or the summary on stdout."""
+    """Print warnings on stderr and the JSON object or the summary on stdout.
+
+    Raises:
+        click.ClickException: If the payload holds a number that is not finite (the run
+            is refused rather than printing invalid JSON).
+    """
+    bad = _non_finite(job.payload)
+    if bad is not None:
+        raise click.ClickException(
+            f"the result {bad} is not finite: the inputs are outside what can be computed"
+        )
     for warning in job.warnings:
         click.echo(f"warning: {warning}", err=True)
     if as_json:
         click.echo(json.dumps(job.payload, indent=2))
     else:
         click.echo("\n".join(job.summary))
+
+
+def _non_finite(value: Any, where: str = "") -> str | None:
+    """The key path of the first non-finite number in ``value``, or None."""
+    if isinstance(value, float):
+        return None if math.isfinite(value) else (where or "value")
+    if isinstance(value, dict):
+        for key, item in value.items():
+            found = _non_finite(item, f"{where}.{key}" if where else str(key))
+            if found is not None:
+                return found
+    if isinstance(value, (list, tuple)):
+        for item in value:
+            found = _non_finite(item, where)
+            if found is not None:
+                return found
+    return None
 
 
 def listed(values: Any) -> list[float]:

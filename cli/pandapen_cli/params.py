@@ -17,6 +17,7 @@ __all__ = [
     "START",
     "VECTOR3",
     "FiniteFloat",
+    "OutputPath",
     "PositiveInt",
     "Start",
     "Vector3",
@@ -161,6 +162,16 @@ class Pair(click.ParamType[tuple[float, float]]):
         if not (width > 0.0 and height > 0.0):
             self.fail(f"{_cut(value)!r} is not two sizes > 0", param, ctx)
         return width, height
+
+
+class OutputPath(click.Path):
+    """A file or folder path that is not empty (an empty one would mean the current folder)."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        """Refuse an empty path, then convert as click.Path does."""
+        if isinstance(value, str) and not value.strip():
+            self.fail("an empty folder name is not accepted (give '.' for this folder)", param, ctx)
+        return super().convert(value, param, ctx)
 
 
 def _cut(value: Any, length: int = 80) -> str:

@@ -133,14 +133,16 @@ def run_trace(options: dict[str, Any]) -> Job:
         else f"  first limit broken: {report.first_failure} (pandapen check has the report)"
     )
     out = pp.prepare_output_dir(options["out"])
-    files = [pp.write_csv(out / "trace.csv", *pp.trace_table(trace))]
-    if not options["no_plot"]:
-        files.append(pp.plot_trace(model, trace, out / "trace.png"))
-        files.append(pp.plot_feasibility(report, out / "feasibility.png"))
-    if options.get("snapshot") is not None:
-        files.append(pp.plot_snapshot(model, trace, options["snapshot"]))
-    if options.get("animate") is not None:
-        files.append(pp.animate_trace(model, trace, options["animate"]))
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(out / "trace.csv"), *pp.trace_table(trace))
+        if not options["no_plot"]:
+            pp.plot_trace(model, trace, outputs.stage(out / "trace.png"))
+            pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
+        if options.get("snapshot") is not None:
+            pp.plot_snapshot(model, trace, outputs.stage(options["snapshot"]))
+        if options.get("animate") is not None:
+            pp.animate_trace(model, trace, outputs.stage(options["animate"]))
+        files = outputs.commit()
     job.payload["files"] = [str(f) for f in files]
     job.summary.append("  wrote " + ", ".join(str(f) for f in files))
     return job
@@ -158,9 +160,11 @@ def run_torques(options: dict[str, Any]) -> Job:
         else None
     )
     out = pp.prepare_output_dir(options["out"])
-    files = [pp.write_csv(out / "torques.csv", *pp.torque_table(profile))]
-    if not options["no_plot"]:
-        files.append(pp.plot_torques(model, profile, out / "torques.png"))
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(out / "torques.csv"), *pp.torque_table(profile))
+        if not options["no_plot"]:
+            pp.plot_torques(model, profile, outputs.stage(out / "torques.png"))
+        files = outputs.commit()
     tau = profile.tau_Nm
     payload = {
         "joint_names": list(profile.joint_names),

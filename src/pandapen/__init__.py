@@ -55,6 +55,7 @@ from pandapen.feasibility import (
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
+from pandapen.outputs import OutputSet
 from pandapen.path import TIMINGS, CirclePath, CircleSpec, PenPath, circle_path, time_law
 from pandapen.plan import Plan, plan_circle, plan_drawing
 from pandapen.plots import (
@@ -111,6 +112,7 @@ __all__ = [
     "LimitViolation",
     "MissingDependencyError",
     "OutputError",
+    "OutputSet",
     "PandapenError",
     "PenModel",
     "PenPath",

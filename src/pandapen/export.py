@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 
 from pandapen._checks import FloatArray
-from pandapen.errors import OutputError
+from pandapen.errors import InvalidParameterError, OutputError
+from pandapen.outputs import check_replaceable
 from pandapen.statics import TorqueProfile
 from pandapen.tracking import Trace
 
@@ -32,7 +33,13 @@ def prepare_output_dir(path: Path | str) -> Path:
         OutputError: If ``path`` is a file, cannot be created or is not writable.
     """
     folder = Path(path)
-    if folder.exists() and not folder.is_dir():
+    if not str(path):
+        raise OutputError(folder, "an empty folder name")
+    try:
+        exists = folder.exists()
+    except OSError as exc:
+        raise OutputError(folder, exc.strerror or str(exc)) from None
+    if exists and not folder.is_dir():
         raise OutputError(folder, "it exists and is not a folder")
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -53,7 +60,7 @@ def atomic_path(path: Path | str) -> Iterator[Path]:
     Raises:
         OutputError: If the temporary file cannot be created or renamed.
     """
-    target = Path(path)
+    target = check_replaceable(path)
     try:
         handle, name = tempfile.mkstemp(
             prefix=f".{target.stem}.", suffix=target.suffix, dir=target.parent
@@ -84,6 +91,13 @@ def write_csv(path: Path | str, header: Sequence[str], table: FloatArray) -> Pat
         The path written.
     """
     target = Path(path)
+    values = np.asarray(table, dtype=np.float64)
+    if values.ndim != 2 or values.shape[1] != len(header):
+        raise InvalidParameterError(
+            "table", values.shape, f"(rows, {len(header)}) values for {len(header)} columns"
+        )
+    if not np.isfinite(values).all():
+        raise OutputError(target, "the table holds values that are not finite: not written")
     with atomic_path(target) as temporary:
         np.savetxt(
             temporary, table, delimiter=",", header=",".join(header), comments="", fmt="%.12g"

@@ -38,6 +38,12 @@ FLANGE_FRAME = "panda_link8"
 DEFAULT_PEN_LENGTH_M = 0.1
 
 
+MAX_PEN_LENGTH_M = 1.0
+"""Longest pen accepted [m]: beyond it the arm's reach and the kinematics are meaningless."""
+MAX_PEN_MASS_KG = 3.0
+"""Heaviest pen accepted [kg]: the Panda's payload."""
+
+
 @dataclass(frozen=True, eq=False)
 class PenModel:
     """The Panda with a pen on its flange, as two Pinocchio models.
@@ -206,7 +212,17 @@ def load_model(
     if geometry not in GEOMETRIES:
         raise InvalidParameterError("geometry", geometry, " or ".join(GEOMETRIES))
     length = positive_float("pen_length_m", pen_length_m)
+    if length > MAX_PEN_LENGTH_M:
+        raise InvalidParameterError("pen_length_m", length, f"0 < L <= {MAX_PEN_LENGTH_M} [m]")
     mass = nonnegative_float("pen_mass_kg", pen_mass_kg)
+    if mass > MAX_PEN_MASS_KG:
+        raise InvalidParameterError(
+            "pen_mass_kg", mass, f"0 to {MAX_PEN_MASS_KG} kg (the Panda's payload)"
+        )
+    if locked_joints is not None and not isinstance(locked_joints, Mapping):
+        raise InvalidParameterError(
+            "locked_joints", type(locked_joints).__name__, "a mapping like {'q3': 0.0} [rad]"
+        )
     locks = dict({"q3": 0.0} if locked_joints is None else locked_joints)
 
     if geometry == "urdf" and dh_offset_m is not None:
@@ -230,7 +246,10 @@ def load_model(
             raise InvalidParameterError("locked joint", name, f"one of {', '.join(JOINT_NAMES)}")
         index = JOINT_NAMES.index(name)
         lower, upper = full.lowerPositionLimit[index], full.upperPositionLimit[index]
-        number = float(value)
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise InvalidParameterError(f"{name} lock value", value, "a number [rad]") from None
         if not (math.isfinite(number) and lower <= number <= upper):
             raise InvalidParameterError(f"{name} lock value", value, f"[{lower}, {upper}] rad")
         reference[index] = number

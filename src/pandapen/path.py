@@ -15,6 +15,12 @@ from pandapen.errors import InvalidParameterError
 
 __all__ = ["TIMINGS", "CirclePath", "CircleSpec", "PenPath", "circle_path", "time_law"]
 
+MIN_STEPS = 20
+"""Fewest steps of a circle: each step may turn the pen by at most 18 degrees."""
+MIN_PERIOD_S = 1e-3
+MAX_PERIOD_S = 1e6
+"""A circle takes from 1 ms to about 11 days [s]."""
+
 MAX_SAMPLES = 2_000_000
 """Most samples a path may have (about 0.5 GB of tracker arrays): a bound on memory."""
 
@@ -103,10 +109,17 @@ class CircleSpec:
 
     def __post_init__(self) -> None:
         positive_float("radius_m", self.radius_m)
-        positive_float("period_s", self.period_s)
-        positive_int("steps", self.steps)
-        if self.steps + 1 > MAX_SAMPLES:
-            raise InvalidParameterError("steps", self.steps, f"at most {MAX_SAMPLES - 1}")
+        if not MIN_PERIOD_S <= positive_float("period_s", self.period_s) <= MAX_PERIOD_S:
+            raise InvalidParameterError(
+                "period_s", self.period_s, f"{MIN_PERIOD_S:g} to {MAX_PERIOD_S:g} [s]"
+            )
+        if not MIN_STEPS <= positive_int("steps", self.steps) <= MAX_SAMPLES - 1:
+            raise InvalidParameterError(
+                "steps",
+                self.steps,
+                f"{MIN_STEPS} to {MAX_SAMPLES - 1} (fewer cannot follow the circle: each step "
+                "must be a small part of it; more exhaust memory)",
+            )
         if self.timing not in TIMINGS:
             raise InvalidParameterError("timing", self.timing, " or ".join(TIMINGS))
 
@@ -226,7 +239,7 @@ def time_law(
     Raises:
         InvalidParameterError: If ``timing`` is unknown.
     """
-    u = np.asarray(t_s, dtype=np.float64) / period_s
+    u = np.asarray(t_s, dtype=np.float64) / positive_float("period_s", period_s)
     if timing == "constant":
         return u, np.full_like(u, 1.0 / period_s), np.zeros_like(u)
     if timing == "smooth":

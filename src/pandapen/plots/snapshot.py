@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from pandapen._checks import FloatArray, positive_int
+from pandapen.errors import InvalidParameterError
 from pandapen.model import PenModel
 from pandapen.path import CirclePath
 from pandapen.plots._common import equal_3d, new_figure, save, styled
@@ -43,6 +44,8 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
         The path written.
     """
     count = positive_int("instants", instants)
+    if count > 50:
+        raise InvalidParameterError("instants", instants, "1 to 50 poses")
     figure = new_figure(8.0, 7.0)
     ax = figure.add_subplot(projection="3d")
     pen_path = trace.path

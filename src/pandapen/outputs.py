@@ -1,0 +1,131 @@
+"""A run's output files appear together or not at all, and never replace what is not a file.
+
+``OutputSet`` hands out a staging name beside each output; whatever writes there (the
+tables, the figures, the animation, each atomically) leaves a complete file under that
+name. ``commit`` renames them all to their final names while it holds a lock on each
+folder (``flock`` on the folder itself), so that two runs into one folder do not interleave their files; if the block fails
+or is interrupted, every staged file is removed and the outputs are left as they were.
+An existing output that is not a regular file (a device, a folder, a symbolic link) is
+refused, never replaced.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import os
+import secrets
+from collections.abc import Iterator
+from pathlib import Path
+from types import TracebackType
+
+from pandapen.errors import OutputError
+
+__all__ = ["OutputSet", "check_replaceable"]
+
+
+def check_replaceable(path: Path | str) -> Path:
+    """Raise unless ``path`` is absent or a regular file (which may then be replaced).
+
+    Raises:
+        OutputError: If it exists and is a symbolic link, a device, a folder or anything
+            but a regular file.
+    """
+    target = Path(path)
+    try:
+        mode = os.lstat(target).st_mode
+    except FileNotFoundError:
+        return target
+    except OSError as exc:
+        raise OutputError(target, exc.strerror or str(exc)) from None
+    import stat
+
+    if stat.S_ISLNK(mode):
+        raise OutputError(target, "it is a symbolic link: give the path of the file itself")
+    if not stat.S_ISREG(mode):
+        raise OutputError(target, "it exists and is not a regular file: it is not replaced")
+    return target
+
+
+class OutputSet:
+    """Files staged under temporary names and renamed together by ``commit``.
+
+    Use it as a context manager: leaving the block without ``commit`` (an error, an
+    interrupt) removes every staged file.
+    """
+
+    def __init__(self) -> None:
+        self._staged: list[tuple[Path, Path]] = []
+        self.files: list[Path] = []
+
+    def stage(self, path: Path | str) -> Path:
+        """The staging name for ``path``; the final name is checked first.
+
+        Raises:
+            OutputError: If ``path`` exists and is not a regular file, or is too long.
+        """
+        target = check_replaceable(path)
+        token = secrets.token_hex(4)
+        staging = target.with_name(f".{target.stem}.{token}.staged{target.suffix}")
+        if len(staging.name) > 255:
+            raise OutputError(target, "the file name is too long")
+        self._staged.append((staging, target))
+        return staging
+
+    def commit(self) -> list[Path]:
+        """Rename every staged file to its final name, under each folder's lock.
+
+        Returns:
+            The final paths, in the order they were staged.
+
+        Raises:
+            OutputError: If a staged file is missing or a rename fails (none is then left).
+        """
+        folders = sorted({target.parent.resolve() for _, target in self._staged})
+        with contextlib.ExitStack() as locks:
+            for folder in folders:
+                locks.enter_context(_locked(folder))
+            for staging, target in self._staged:
+                check_replaceable(target)
+                if not staging.is_file():
+                    raise OutputError(target, "its staged file was not written")
+            for staging, target in self._staged:
+                try:
+                    os.replace(staging, target)
+                except OSError as exc:
+                    raise OutputError(target, exc.strerror or str(exc)) from None
+                self.files.append(target)
+        self._staged = []
+        return self.files
+
+    def discard(self) -> None:
+        """Remove every staged file."""
+        for staging, _ in self._staged:
+            with contextlib.suppress(OSError):
+                staging.unlink()
+        self._staged = []
+
+    def __enter__(self) -> OutputSet:
+        return self
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        value: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.discard()
+
+
+@contextlib.contextmanager
+def _locked(folder: Path) -> Iterator[None]:
+    """An exclusive lock on ``folder`` itself while the block runs (no lock file left)."""
+    try:
+        handle = os.open(folder, os.O_RDONLY | os.O_DIRECTORY)
+    except OSError as exc:
+        raise OutputError(folder, exc.strerror or str(exc)) from None
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(handle)

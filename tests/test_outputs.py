@@ -1,0 +1,134 @@
+"""Outputs: all of a run's files or none, never over what is not a regular file, no debris."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen_cli.main import cli
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_a_device_or_a_link_is_refused_never_replaced(tmp_path: Path) -> None:
+    fifo = tmp_path / "pipe.png"
+    os.mkfifo(fifo)
+    link = tmp_path / "link.png"
+    link.symlink_to(tmp_path / "target.png")
+    for target, reason in ((fifo, "not a regular file"), (link, "symbolic link")):
+        code, _, stderr = run(
+            "trace", "--steps", "50", "--out", str(tmp_path), "--snapshot", str(target)
+        )
+        assert code == 1
+        assert reason in stderr
+        assert stderr.count("\n") == 1
+    assert fifo.is_fifo()
+    assert link.is_symlink()
+    assert not (tmp_path / "target.png").exists()
+    # Nothing of the refused runs is left: no trace.csv, no temporaries.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.png", "pipe.png"]
+
+
+def test_dev_null_stays_a_device() -> None:
+    before = os.stat("/dev/null").st_mode
+    code, _, stderr = run(
+        "trace", "--steps", "50", "--no-plot", "--out", "/tmp", "--snapshot", "/dev/null"
+    )
+    assert code == 1
+    assert "not a regular file" in stderr
+    assert os.stat("/dev/null").st_mode == before
+
+
+def test_a_failing_output_leaves_none_of_the_runs_files(tmp_path: Path) -> None:
+    long_name = tmp_path / ("x" * 250 + ".png")
+    code, _, stderr = run(
+        "trace", "--steps", "50", "--out", str(tmp_path / "out"), "--snapshot", str(long_name)
+    )
+    assert code == 1
+    assert "too long" in stderr
+    out = tmp_path / "out"
+    assert not out.exists() or list(out.iterdir()) == []
+
+
+def test_output_set_commits_all_or_discards_all(tmp_path: Path) -> None:
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
+        staged = outputs.stage(tmp_path / "b.csv")
+    assert not staged.exists()
+    assert [p.name for p in tmp_path.iterdir()] == []
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
+        outputs.stage(tmp_path / "b.csv")  # staged, never written
+        with pytest.raises(pp.OutputError, match="not written"):
+            outputs.commit()
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_sigterm_cleans_up_and_says_so_in_one_line(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    command = [
+        sys.executable, "-m", "pandapen", "draw", "--text", "pandapen", "--timing", "optimal",
+        "--rate", "1000", "--out", str(out),
+    ]  # fmt: skip
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(4.0)  # planning: past the imports, before the files
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 143, stderr
+    assert stderr.strip().splitlines()[-1].startswith("error: pandapen: terminated")
+    assert not out.exists() or list(out.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--period", "1e-300"), "0.001 to"),
+        (("--pen-mass", "1e308"), "payload"),
+        (("--pen-length", "1e308"), "0 < L <= 1"),
+        (("--steps", "1000000000"), "exhaust memory"),
+        (("--steps", "99999999999999999999999"), "exhaust memory"),
+        (("--steps", "3"), "fewer cannot follow"),
+        (("--steps", "1"), "fewer cannot follow"),
+        (("--out", ""), "empty folder name is not accepted"),
+    ],
+)
+def test_numbers_that_cannot_be_computed_are_refused_in_one_line(
+    args: tuple[str, ...], message: str
+) -> None:
+    code, stdout, stderr = run("trace", "--no-plot", *args)
+    assert code in (1, 2), stderr
+    assert message in stderr
+    assert stderr.count("\n") == 1
+    assert "Traceback" not in stderr
+    assert stdout == ""
+
+
+def test_library_calls_raise_pandapen_errors(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+    with pytest.raises(pp.InvalidParameterError, match="Wrench"):
+        pp.torque_profile(model, seed_trace, [-5, 0, 0])  # type: ignore[arg-type]
+    with pytest.raises(pp.InvalidParameterError, match="a number"):
+        pp.load_model(locked_joints={"q3": "abc"})  # type: ignore[dict-item]
+    with pytest.raises(pp.InvalidParameterError, match="mapping"):
+        pp.load_model(locked_joints=["q3"])  # type: ignore[arg-type]
+    with pytest.raises(pp.InvalidParameterError, match="period_s"):
+        pp.time_law(np.zeros(3), 0.0)
+    with pytest.raises(pp.InvalidParameterError, match="3x3"):
+        pp.solve_start(model, model.seed_start(), np.zeros(3), np.eye(2))
+    with pytest.raises(pp.InvalidParameterError, match="finite"):
+        pp.solve_start(model, model.seed_start(), np.array([np.nan, 0, 0]), np.eye(3))
+    with pytest.raises(pp.InvalidParameterError, match="columns"):
+        pp.write_csv("unused.csv", ["a", "b"], np.zeros((3, 5)))
+    with pytest.raises(pp.InvalidParameterError, match="1 to 50"):
+        pp.plot_snapshot(model, seed_trace, "unused.png", instants=10**6)
