@@ -3,8 +3,9 @@
 ``OutputSet`` hands out a staging name beside each output; whatever writes there (the
 tables, the figures, the animation, each atomically) leaves a complete file under that
 name. ``commit`` renames them all to their final names while it holds a lock on each
-folder (``flock`` on the folder itself), so that two runs into one folder do not interleave their files; if the block fails
-or is interrupted, every staged file is removed and the outputs are left as they were.
+folder (``flock`` on the folder itself), so that two runs into one folder do not
+interleave their files; if the block fails or is interrupted, every staged file is
+removed and the outputs are left as they were.
 An existing output that is not a regular file (a device, a folder, a symbolic link) is
 refused, never replaced.
 """
