@@ -92,6 +92,26 @@ def screenshot(page: Path, proxy: _Recorder, folder: Path, time_ms: int) -> np.n
         pytest.skip("chromium is not installed: the browser tests run in CI (.ci/run installs it)")
     shot = folder / f"shot_{time_ms}.png"
     port = proxy.server_address[1]
+    # Without a session bus chromium's D-Bus calls fail at once instead of waiting; a run
+    # that still hangs (seen once in several full test runs, at start-up) is killed and
+    # run once more with a fresh profile.
+    environment = {**os.environ, "DBUS_SESSION_BUS_ADDRESS": "disabled:"}
+    for attempt in range(2):
+        try:
+            _chromium(
+                page, shot, folder / f"profile_{time_ms}_{attempt}", port, time_ms, environment
+            )
+            break
+        except subprocess.TimeoutExpired:
+            if attempt == 1:
+                raise
+    return np.asarray(Image.open(shot).convert("RGB"), dtype=np.int64)
+
+
+def _chromium(
+    page: Path, shot: Path, profile: Path, port: int, time_ms: int, environment: dict[str, str]
+) -> None:
+    assert CHROMIUM is not None
     subprocess.run(
         [
             CHROMIUM,
@@ -104,7 +124,7 @@ def screenshot(page: Path, proxy: _Recorder, folder: Path, time_ms: int) -> np.n
             "--disable-sync",
             "--disable-domain-reliability",
             "--disable-features=NetworkTimeServiceQuerying,OptimizationHints,MediaRouter",
-            f"--user-data-dir={folder / f'profile_{time_ms}'}",
+            f"--user-data-dir={profile}",
             "--enable-unsafe-swiftshader",
             "--use-angle=swiftshader",
             # Every request, loopback included, goes to the recorder.
@@ -117,9 +137,9 @@ def screenshot(page: Path, proxy: _Recorder, folder: Path, time_ms: int) -> np.n
         ],
         check=True,
         capture_output=True,
-        timeout=120,
+        timeout=90,
+        env=environment,
     )
-    return np.asarray(Image.open(shot).convert("RGB"), dtype=np.int64)
 
 
 def test_the_page_is_one_self_contained_file(page: Path) -> None:

@@ -44,7 +44,12 @@ class _Group(click.Group):
         standalone_mode: bool = True,
         **extra: Any,
     ) -> Any:
-        """Run the command line; exit with pandapen's exit codes."""
+        """Run the command line; exit with pandapen's exit codes (a bare call shows help)."""
+        if args is None:
+            args = sys.argv[1:]
+        if not args:
+            click.echo(self.get_help(click.Context(self, info_name=prog_name or "pandapen")))
+            sys.exit(0)
         try:
             result = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
         except click.UsageError as exc:
@@ -80,8 +85,15 @@ def _terminate(signum: int, frame: object) -> None:
     raise _Terminated
 
 
+MAX_MESSAGE = 600
+"""Longest error line printed: a huge argument is cut, not echoed whole."""
+
+
 def _fail(message: str, code: int) -> None:
-    click.echo(f"error: {message}", err=True)
+    line = " ".join(message.split())
+    if len(line) > MAX_MESSAGE:
+        line = line[: MAX_MESSAGE - 20] + " ... (cut)"
+    click.echo(f"error: {line}", err=True)
     sys.exit(code)
 
 

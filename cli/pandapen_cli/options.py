@@ -140,11 +140,11 @@ def circle_options(
                 type=OutputPath(path_type=Path),
                 default=out,
                 show_default=out is not None,
-                help="Folder for the CSV and PNG files."
+                help="Folder for the output files (tables and figures)."
                 if out is not None
                 else "Folder for feasibility.png (no files without it).",
             ),
-            click.option("--no-plot", is_flag=True, help="Write the CSV only, no PNG."),
+            click.option("--no-plot", is_flag=True, help="Write no figures (PNG)."),
             click.option(
                 "--json",
                 "as_json",
