@@ -39,6 +39,7 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
     out, report = drawn
     assert sorted(p.name for p in out.iterdir()) == [
         "drawing.csv",
+        "drawing.json",
         "drawing.png",
         "feasibility.png",
     ]
@@ -46,7 +47,7 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
     names = [f"q{j}" for j in range(1, 8)]
     assert header == [
         "t", *names, *[f"qd{j}" for j in range(1, 8)], "x", "y", "z", "x_des", "y_des", "z_des",
-        "pen_down", "stroke", *[f"tau{j}" for j in range(1, 8)],
+        "pen_down", "stroke", "contact", *[f"tau{j}" for j in range(1, 8)],
     ]  # fmt: skip
     table = np.loadtxt(out / "drawing.csv", delimiter=",", skiprows=1)
     assert report["sample_columns"] == header

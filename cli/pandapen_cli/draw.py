@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 from typing import Any
 
 import pandapen as pp
@@ -147,6 +148,14 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     out = pp.prepare_output_dir(options["out"])
     with pp.OutputSet() as outputs:
         pp.write_csv(outputs.stage(out / "drawing.csv"), header, table)
+        metadata = {key: value for key, value in payload.items() if key not in ("samples",)}
+        metadata |= {
+            "pen_length_m": options["pen_length"],
+            "pen_mass_kg": options["pen_mass"],
+            "model": options["geometry"],
+            "floor_z_m": options["floor_z"],
+        }
+        outputs.stage(out / "drawing.json").write_text(json.dumps(metadata, indent=2) + "\n")
         if not options["no_plot"]:
             pp.plot_drawing(plan.model, trace, outputs.stage(out / "drawing.png"))
             pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))

@@ -339,6 +339,31 @@ def draw(**options: Any) -> int:
     return 0 if feasible else EXIT_INFEASIBLE
 
 
+@cli.command()
+@click.argument("out_dir", type=click.Path(path_type=Path, file_okay=False, exists=True))
+@click.option("--friction", is_flag=True, help="Give the pen-board contact friction (mu 0.1).")
+@click.option(
+    "--normal-feedback", is_flag=True,
+    help="Let the joint feedback also act along the board's normal while the pen is down.",
+)  # fmt: skip
+@click.option("--no-plot", is_flag=True, help="Write simulated.csv only, no simulated.png.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def simulate(**options: Any) -> None:
+    """Replay OUT_DIR's drawing in MuJoCo and measure the pen's force on the board.
+
+    OUT_DIR holds drawing.csv and drawing.json from 'pandapen draw' (use --rate 1000).
+    The arm (pandapen's URDF, collision meshes), the pen (a capsule with its mass), the
+    board and the floor are built in MuJoCo; position actuators track the planned joints
+    while the plan's inverse dynamics with the pen's force is the feed-forward torque.
+    Writes simulated.csv (t, q1..q7, x, y, z, contact_force_N) and simulated.png. Needs
+    the sim extra: pip install 'pandapen[sim]'.
+    """
+    from pandapen_cli.output import emit
+    from pandapen_cli.simulate import run_simulate
+
+    emit(run_simulate(options), options["as_json"])
+
+
 def main() -> None:
     """Console-script entry point: SIGTERM cleans up like Ctrl-C; numpy stays quiet."""
     import signal

@@ -155,11 +155,13 @@ def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], Floa
 
     Columns: ``t`` [s]; ``q1..q7`` [rad]; ``qd1..qd7`` [rad/s]; ``x,y,z`` (pen tip
     reached) and ``x_des,y_des,z_des`` [m]; ``pen_down`` (1 or 0); ``stroke`` (its index
-    from 0 while drawing, -1 while travelling); ``tau1..tau7`` [Nm] (tau = g - J^T F).
+    from 0 while drawing, -1 while travelling); ``contact``, the share of the pen's force
+    on the board (1 while drawing, ramping at each stroke's ends, 0 in the air);
+    ``tau1..tau7`` [Nm] (tau = g - J^T F).
     """
     names = list(trace.joint_names)
     header = ["t", *names, *_numbered("qd", names), "x", "y", "z", "x_des", "y_des", "z_des"]
-    header += ["pen_down", "stroke", *_numbered("tau", names)]
+    header += ["pen_down", "stroke", "contact", *_numbered("tau", names)]
     path = trace.path
     table = np.column_stack(
         [
@@ -170,6 +172,7 @@ def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], Floa
             path.position_in_world,
             path.pen_down.astype(np.float64),
             path.stroke.astype(np.float64),
+            path.contact,
             profile.tau_Nm,
         ]
     )

@@ -1,0 +1,108 @@
+"""``pandapen simulate``: replay a drawing in MuJoCo and measure the pen's force."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import pandapen as pp
+from pandapen_cli.output import Job
+
+__all__ = ["run_simulate"]
+
+
+def _read(folder: Path) -> tuple[dict[str, Any], list[str], np.ndarray]:
+    """The drawing's metadata (drawing.json) and table (drawing.csv) in ``folder``."""
+    meta_path, table_path = folder / "drawing.json", folder / "drawing.csv"
+    for needed in (meta_path, table_path):
+        if not needed.is_file():
+            raise pp.InvalidParameterError(
+                "OUT_DIR",
+                str(folder),
+                f"a folder written by 'pandapen draw' ({needed.name} missing)",
+            )
+    try:
+        metadata = json.loads(meta_path.read_text())
+        header = table_path.read_text().split("\n", 1)[0].strip().split(",")
+        table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise pp.InvalidParameterError(
+            "OUT_DIR", str(folder), f"readable drawing.json and drawing.csv ({exc})"
+        ) from None
+    if table.shape[1] != len(header) or "contact" not in header:
+        raise pp.InvalidParameterError("drawing.csv", table.shape, "the columns of pandapen draw")
+    return metadata, header, table
+
+
+def run_simulate(options: dict[str, Any]) -> Job:
+    """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
+    from pandapen.plots.simulation import plot_simulation
+    from pandapen.simulation import SimulationSettings, contact_summary, simulate
+
+    folder = options["out_dir"]
+    metadata, header, table = _read(folder)
+    board_data = metadata["board"]
+    board = pp.Board(
+        board_data["origin"], board_data["normal"], board_data["up"], board_data["size"]
+    )
+    model = pp.load_model(metadata["pen_length_m"], metadata["pen_mass_kg"], {}, metadata["model"])
+    column = {name: i for i, name in enumerate(header)}
+    q = table[:, [column[f"q{j}"] for j in range(1, 8)]]
+    t = table[:, column["t"]]
+    dt = float((t[-1] - t[0]) / max(len(t) - 1, 1))
+    contact = table[:, column["contact"]]
+    force = float(metadata["pen_force_N"])
+    wrench = np.zeros((len(q), 6))
+    wrench[:, :3] = (contact * force)[:, None] * board.normal_in_world
+    settings = SimulationSettings(
+        friction=options["friction"], normal_feedback=options["normal_feedback"]
+    )
+    result = simulate(
+        model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings
+    )
+    planned_tip = table[:, [column["x"], column["y"], column["z"]]]
+    summary_data = contact_summary(result, q, planned_tip, contact, force)
+    simulated = np.column_stack(
+        [result.t_s, result.q_rad, result.pen_tip_in_world, result.contact_force_N]
+    )
+    columns = ["t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "contact_force_N"]
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(folder / "simulated.csv"), columns, simulated)
+        if not options["no_plot"]:
+            plot_simulation(
+                result, contact * force, planned_tip, outputs.stage(folder / "simulated.png")
+            )
+        files = outputs.commit()
+    s = summary_data
+    why = [
+        "the contact is stiff (solref 2 ms) and frictionless, stepped at "
+        f"{settings.timestep_s * 1e3:g} ms: the pen sinks in by micrometres",
+        "the joint feedback holds the pen's place on the board but "
+        + ("also pushes along the normal" if settings.normal_feedback else "not its depth")
+        + ": the push is the feed-forward's",
+        "the feed-forward's inertial part comes from finite differences of the plan: where the "
+        "pen brakes or turns fast its error shows as force",
+    ]
+    payload = {
+        **asdict(s),
+        "settings": asdict(settings),
+        "why_the_force_differs": why,
+        "files": [str(f) for f in files],
+    }
+    lines = [
+        f"MuJoCo replay of {folder / 'drawing.csv'}: {len(q)} samples at {1 / dt:g} Hz",
+        f"  pen force while drawing: median {s.force_median_N:.3f} N, min {s.force_min_N:.3f} N, "
+        f"max {s.force_max_N:.3f} N (planned {s.planned_force_N:g} N)",
+        f"  in contact {s.drawing_contact_share:.1%} of the drawing time; off the board "
+        f"{s.travel_free_share:.1%} of the travel time",
+        f"  pen tip at most {s.max_tip_deviation_m * 1e3:.3f} mm from the plan; joints at most "
+        f"{s.max_joint_deviation_rad:.2g} rad",
+        "  why the force differs from the plan's:",
+        *(f"    - {reason}" for reason in why),
+        "  wrote " + ", ".join(str(f) for f in files),
+    ]
+    return Job(payload, lines)
