@@ -71,3 +71,17 @@ def test_effort_limits_against_the_urdf(model: pp.PenModel, seed_profile: pp.Tor
     for violation in report.violations:
         limit = model.effort_limits_Nm[pp.JOINT_NAMES.index(violation.joint)]
         assert abs(violation.worst_value) > limit
+
+
+def test_the_fr3_carries_its_published_limits_and_the_pandas_kinematics() -> None:
+    fr3, panda = pp.load_model(robot="fr3", locked_joints={}), pp.load_model(locked_joints={})
+    limits = pp.published_limits("fr3")
+    np.testing.assert_allclose(fr3.lower_limits_rad, limits.q_min_rad)
+    np.testing.assert_allclose(
+        fr3.upper_limits_rad, [2.7437, 1.7837, 2.9007, -0.1518, 2.8065, 4.5169, 3.0159]
+    )
+    np.testing.assert_allclose(fr3.velocity_limits_rad_s, limits.qd_max_rad_s)
+    q = panda.seed_start() + 0.1
+    np.testing.assert_allclose(fr3.pen_tip_pose(q)[0], panda.pen_tip_pose(q)[0], atol=1e-15)
+    with pytest.raises(pp.InvalidParameterError, match="panda or fr3"):
+        pp.published_limits("ur5")

@@ -135,9 +135,9 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
         )
     lines += collision_lines(report.collisions)
     lines.append(
-        "  FEASIBLE on a real Panda: every limit holds"
+        f"  FEASIBLE on a real {report.robot}: every limit holds"
         if report.feasible
-        else f"  NOT feasible on a real Panda; first: {report.first_failure}"
+        else f"  NOT feasible on a real {report.robot}; first: {report.first_failure}"
     )
     return lines
 
@@ -163,6 +163,7 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     spec = trace.circle.spec
     payload = {
         "model": model.geometry,
+        "robot": model.robot,
         "radius": spec.radius_m,
         "period": spec.period_s,
         "steps": spec.steps,

@@ -81,6 +81,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         pen_mass_kg=options["pen_mass"],
         geometry=options["geometry"],
         floor_z_m=options["floor_z"],
+        robot=options["robot"],
     )
     trace, report = plan.trace, plan.feasibility
     torques = report.torques if report.torques is not None else plan.torques
@@ -154,6 +155,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
             "pen_mass_kg": options["pen_mass"],
             "model": options["geometry"],
             "floor_z_m": options["floor_z"],
+            "robot": options["robot"],
         }
         outputs.stage(out / "drawing.json").write_text(json.dumps(metadata, indent=2) + "\n")
         if not options["no_plot"]:

@@ -303,6 +303,10 @@ def compare(**options: Any) -> None:
     help="Height of the floor the robot stands on [m].",
 )  # fmt: skip
 @click.option(
+    "--robot", type=click.Choice(["panda", "fr3"]), default="panda", show_default=True,
+    help="The arm: the Panda, or the Franka Research 3 (its own published limits).",
+)  # fmt: skip
+@click.option(
     "--allow-infeasible", is_flag=True,
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",
 )  # fmt: skip

@@ -128,6 +128,14 @@ def circle_options(
                 help="Pen mass [kg], a uniform rod on the flange axis.",
             ),
             click.option(
+                "--robot",
+                type=click.Choice(["panda", "fr3"]),
+                default="panda",
+                show_default=True,
+                help="The arm: the Panda, or the Franka Research 3 (the Panda's kinematics, "
+                "its own published limits).",
+            ),
+            click.option(
                 "--floor-z",
                 type=FINITE_FLOAT,
                 default=0.0,

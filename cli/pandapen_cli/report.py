@@ -31,6 +31,7 @@ def build_trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, str | N
         geometry=options["geometry"],
         wrench=pp.Wrench(options["force"], options["moment"]) if "force" in options else None,
         speed_factor=options["speed_factor"],
+        robot=options["robot"],
     )
     return plan.model, plan.trace, None if plan.start is None else plan.start.reason
 
@@ -44,6 +45,7 @@ def _trace(options: dict[str, Any]) -> tuple[pp.PenModel, pp.Trace, pp.LimitRepo
     all_joints = len(trace.free_indices) == len(trace.joint_names)
     payload: dict[str, Any] = {
         "model": model.geometry,
+        "robot": model.robot,
         "start": listed(path.start_in_world),
         "center": listed(path.center_in_world),
         "radius": spec.radius_m,

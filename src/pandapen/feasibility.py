@@ -123,6 +123,7 @@ class FeasibilityReport:
         torques: The torques checked, or None for a model without masses.
         collisions: The floor, self-collision and board clearances, or None when not
             checked (a model without collision geometry, or not asked for).
+        robot: The arm whose limits were checked, as it is called (``"Panda"``, ``"FR3"``).
     """
 
     joints: tuple[JointUsage, ...]
@@ -131,6 +132,7 @@ class FeasibilityReport:
     motion: JointMotion
     torques: TorqueProfile | None
     collisions: CollisionReport | None = None
+    robot: str = "Panda"
 
     @property
     def feasible(self) -> bool:
@@ -189,7 +191,7 @@ def check_feasibility(
     """
     slowdown, halt = condition_band(slowdown_condition, halt_condition)
     motion = joint_motion(trace)
-    published = published_limits()
+    published = published_limits(model.robot)
     t = motion.t_s
     velocity, effort = model.velocity_limits_rad_s, model.effort_limits_Nm
     acceleration, jerk = published.qdd_max_rad_s2, published.jerk_max_rad_s3
@@ -242,7 +244,13 @@ def check_feasibility(
     if collisions and model.geometry == "urdf":
         clearances = check_collisions(model, trace, floor_z_m=floor_z_m)
     return FeasibilityReport(
-        usage, violations, _conditioning(trace, slowdown, halt), motion, torques, clearances
+        usage,
+        violations,
+        _conditioning(trace, slowdown, halt),
+        motion,
+        torques,
+        clearances,
+        {"panda": "Panda", "fr3": "FR3"}.get(model.robot, model.robot),
     )
 
 

@@ -67,6 +67,7 @@ class PenModel:
         free_indices: Index in the full seven-vector of each free joint.
         pen_frame_id: Id of the ``pen_tip`` frame in ``reduced``.
         full_pen_frame_id: Id of the ``pen_tip`` frame in ``full``.
+        robot: ``"panda"`` or ``"fr3"``: whose published limits the model carries.
     """
 
     geometry: str
@@ -81,6 +82,7 @@ class PenModel:
     free_indices: tuple[int, ...]
     pen_frame_id: int
     full_pen_frame_id: int
+    robot: str = "panda"
 
     @property
     def lower_limits_rad(self) -> FloatArray:
@@ -178,8 +180,9 @@ def load_model(
     locked_joints: Mapping[str, float] | None = None,
     geometry: str = "urdf",
     dh_offset_m: float | None = None,
+    robot: str = "panda",
 ) -> PenModel:
-    """Load the Panda with its pen into Pinocchio.
+    """Load the Panda (or the FR3) with its pen into Pinocchio.
 
     Args:
         pen_length_m: Pen length from the flange (``panda_link8``) to the tip [m]; the
@@ -192,6 +195,9 @@ def load_model(
             ``"seed-dh"``: the seed's D-H table, massless, in the seed's joint convention.
         dh_offset_m: For ``"seed-dh"`` only, the table's a3 [m]: the seed's rounded
             0.088 m by default; the Panda's 0.0825 m reproduces the URDF's geometry.
+        robot: ``"panda"`` (default) or ``"fr3"``: the Franka Research 3 has the Panda's
+            kinematic chain (and here its inertias) with its own published position,
+            velocity and torque limits (``published_limits("fr3")``).
 
     Returns:
         The loaded model.
@@ -230,6 +236,16 @@ def load_model(
     offset = positive_float("dh_offset_m", SEED_DH_OFFSET_M if dh_offset_m is None else dh_offset_m)
 
     full = pin.buildModelFromUrdf(str(urdf_path()))
+    if robot != "panda":
+        from pandapen.motion import published_limits
+
+        limits = published_limits(robot)
+        if geometry != "urdf":
+            raise InvalidParameterError("robot", robot, "panda for the seed's D-H table")
+        full.lowerPositionLimit[:] = limits.q_min_rad
+        full.upperPositionLimit[:] = limits.q_max_rad
+        full.velocityLimit[:] = limits.qd_max_rad_s
+        full.effortLimit[:] = limits.tau_max_Nm
     if geometry == "urdf":
         _set_pen(pin, full, length, mass)
         start, joint_names = SEED_START, URDF_JOINT_NAMES
@@ -270,6 +286,7 @@ def load_model(
         free_indices=free,
         pen_frame_id=reduced.getFrameId(PEN_FRAME),
         full_pen_frame_id=full.getFrameId(PEN_FRAME),
+        robot=robot,
     )
 
 

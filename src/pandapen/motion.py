@@ -17,9 +17,10 @@ from importlib import resources
 import numpy as np
 
 from pandapen._checks import FloatArray
+from pandapen.errors import InvalidParameterError
 from pandapen.tracking import Trace
 
-__all__ = ["JointMotion", "PublishedLimits", "joint_motion", "published_limits"]
+__all__ = ["ROBOTS", "JointMotion", "PublishedLimits", "joint_motion", "published_limits"]
 
 
 @dataclass(frozen=True)
@@ -84,14 +85,26 @@ class PublishedLimits:
     tau_rate_max_Nm_s: FloatArray
 
 
-@cache
-def published_limits() -> PublishedLimits:
-    """Read the limits shipped with pandapen (``pandapen/data/panda_joint_limits.csv``).
+ROBOTS = ("panda", "fr3")
+"""The arms pandapen knows: the Panda, and the Franka Research 3 (the Panda's kinematics)."""
 
-    The URDF carries the position, velocity and torque limits; acceleration, jerk and
-    torque-rate limits come only from this table.
+
+@cache
+def published_limits(robot: str = "panda") -> PublishedLimits:
+    """Read the limits shipped with pandapen (``pandapen/data/<robot>_joint_limits.csv``).
+
+    For the Panda the URDF carries the position, velocity and torque limits; acceleration,
+    jerk and torque-rate limits come only from this table. For the FR3 every limit does.
+
+    Args:
+        robot: ``"panda"`` or ``"fr3"``.
+
+    Raises:
+        InvalidParameterError: If the robot is unknown.
     """
-    text = resources.files("pandapen").joinpath("data/panda_joint_limits.csv").read_text()
+    if robot not in ROBOTS:
+        raise InvalidParameterError("robot", robot, " or ".join(ROBOTS))
+    text = resources.files("pandapen").joinpath(f"data/{robot}_joint_limits.csv").read_text()
     rows = list(csv.DictReader(text.splitlines()))
 
     def column(name: str) -> FloatArray:

@@ -128,7 +128,7 @@ def scaled_limits(
     model: PenModel, speed_factor: float
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Joint velocity (the model's), acceleration and jerk limits (Franka's), times k."""
-    published = published_limits()
+    published = published_limits(model.robot)
     return (
         speed_factor * np.asarray(model.velocity_limits_rad_s),
         speed_factor * np.asarray(published.qdd_max_rad_s2),
@@ -235,7 +235,7 @@ def toppra_law(
             for j in range(len(sdd))
         ]
     )
-    torque_rate = np.asarray(published_limits().tau_rate_max_Nm_s)
+    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
     width_s = max(
         float((2.0 * qdd.max(axis=0) / (JERK_MARGIN * jerk)).max()),
         float((2.0 * np.abs(inertial).max(axis=0) / (JERK_MARGIN * torque_rate)).max()),

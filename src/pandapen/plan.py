@@ -111,6 +111,7 @@ def plan_circle(
     wrench: Wrench | None = None,
     speed_factor: float = 0.5,
     rate_hz: float = 1000.0,
+    robot: str = "panda",
 ) -> Plan:
     """The seed's circle, from the start asked for, with the tracker asked for.
 
@@ -128,6 +129,7 @@ def plan_circle(
             limit, 0 < k <= 1. The period is then the law's, sampled at ``rate_hz``
             (``spec.period_s`` and ``spec.steps`` are not used).
         rate_hz: Sample rate of the optimal law [Hz].
+        robot: ``"panda"`` or ``"fr3"``: whose limits the plan keeps.
 
     Raises:
         InvalidParameterError: On a bad option or combination.
@@ -144,25 +146,39 @@ def plan_circle(
     choice = None
     q_start = None
     if isinstance(start, str) and start == "seed":
-        model = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
+        model = load_model(
+            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry, robot=robot
+        )
     elif isinstance(start, str) and start == "auto":
         # The optimal law is found from the start: the start is searched on the smooth one.
         searched = dataclasses.replace(spec, timing="smooth") if spec.timing == "optimal" else spec
         model, choice = find_start(
-            searched, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
+            searched,
+            pen_length_m=pen_length_m,
+            pen_mass_kg=pen_mass_kg,
+            geometry=geometry,
+            robot=robot,
         )
         q_start = choice.q_rad
     elif isinstance(start, str):
         raise InvalidParameterError("start", start, "seed, auto or seven joint angles [rad]")
     else:
         model, q_start = given_start(
-            start, pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry
+            start,
+            pen_length_m=pen_length_m,
+            pen_mass_kg=pen_mass_kg,
+            geometry=geometry,
+            robot=robot,
         )
     wrench = wrench or Wrench()
     if free_joint3:
         q_start = model.seed_start() if q_start is None else q_start
         model = load_model(
-            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
+            pen_length_m=pen_length_m,
+            pen_mass_kg=pen_mass_kg,
+            locked_joints={},
+            geometry=geometry,
+            robot=robot,
         )
     if spec.timing == "optimal":
         from pandapen.circle_timing import optimal_circle
@@ -188,6 +204,7 @@ def plan_drawing(
     geometry: str = "urdf",
     rolls_rad: Sequence[float] = DEFAULT_ROLLS_RAD,
     floor_z_m: float = DEFAULT_FLOOR_Z_M,
+    robot: str = "panda",
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -208,6 +225,7 @@ def plan_drawing(
         geometry: ``"urdf"`` or ``"seed-dh"``.
         rolls_rad: Pen rolls the start search tries [rad].
         floor_z_m: Height of the floor for the collision checks [m].
+        robot: ``"panda"`` or ``"fr3"``: whose limits the plan keeps.
 
     Returns:
         The plan.
@@ -225,7 +243,9 @@ def plan_drawing(
     force = nonnegative_float("pen_force", pen_force_N)
     floor = finite_float("floor_z", floor_z_m)
     wrench = Wrench(force * board.normal_in_world)
-    reference = load_model(pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry)
+    reference = load_model(
+        pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry, robot=robot
+    )
     _check_reach(reference, drawing_path(board, drawing, timing))
     choice = None
     # The start is searched on the constant-speed law (positions and speeds decide it).
@@ -245,15 +265,20 @@ def plan_drawing(
             pen_length_m=pen_length_m,
             pen_mass_kg=pen_mass_kg,
             geometry=geometry,
+            robot=robot,
         )
         q_start, roll = choice.q_rad, rolls[choice.path_index]
     else:
         model, q_start, roll = _given_drawing_start(
-            start, board, drawing, search, (pen_length_m, pen_mass_kg), geometry
+            start, board, drawing, search, (pen_length_m, pen_mass_kg), geometry, robot
         )
     if free_joint3:
         model = load_model(
-            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, locked_joints={}, geometry=geometry
+            pen_length_m=pen_length_m,
+            pen_mass_kg=pen_mass_kg,
+            locked_joints={},
+            geometry=geometry,
+            robot=robot,
         )
 
     def track(path: PenPath) -> Trace:
@@ -318,11 +343,12 @@ def _given_drawing_start(
     timing: StrokeTiming,
     pen: tuple[float, float],
     geometry: str,
+    robot: str,
 ) -> tuple[PenModel, FloatArray, float]:
     """A user's start: the pen above the first stroke pointing into the board, any roll."""
     q = finite_vector("start", start, len(JOINT_NAMES))
     q3 = float(q[JOINT_NAMES.index("q3")])
-    model = load_model(pen[0], pen[1], {"q3": q3}, geometry)
+    model = load_model(pen[0], pen[1], {"q3": q3}, geometry, robot=robot)
     position, rotation = model.pen_tip_pose(q)
     start_point = board.to_world(drawing.strokes[0][0], timing.lift_m)
     # The pen's roll is whatever q gives: the angle of its x axis from the board's up.

@@ -50,6 +50,7 @@ def given_start(
     pen_length_m: float = 0.1,
     pen_mass_kg: float = 0.0,
     geometry: str = "urdf",
+    robot: str = "panda",
 ) -> tuple[PenModel, FloatArray]:
     """Accept a user's start configuration if it puts the pen at the seed's pen pose.
 
@@ -61,6 +62,7 @@ def given_start(
         pen_length_m: Pen length [m].
         pen_mass_kg: Pen mass [kg].
         geometry: ``"urdf"`` or ``"seed-dh"``.
+        robot: ``"panda"`` or ``"fr3"``.
 
     Returns:
         The model with joint 3 locked at ``q_rad[2]``, and the refined configuration.
@@ -70,7 +72,7 @@ def given_start(
             pen is not at the pose (the message says how far off it is).
     """
     q = finite_vector("start", q_rad, len(JOINT_NAMES))
-    model = load_model(pen_length_m, pen_mass_kg, {"q3": float(q[_Q3])}, geometry)
+    model = load_model(pen_length_m, pen_mass_kg, {"q3": float(q[_Q3])}, geometry, robot=robot)
     position, rotation = pen_pose_target(model)
     reached, orientation = model.pen_tip_pose(q)
     distance = float(np.linalg.norm(reached - position))

@@ -64,6 +64,7 @@ def find_start(
     pen_length_m: float = 0.1,
     pen_mass_kg: float = 0.0,
     geometry: str = "urdf",
+    robot: str = "panda",
     lock_values_rad: Sequence[float] | None = None,
     guesses_per_lock: int = 8,
     halt_condition: float = DEFAULT_HALT_CONDITION,
@@ -76,6 +77,7 @@ def find_start(
         pen_length_m: Pen length [m].
         pen_mass_kg: Pen mass [kg].
         geometry: ``"urdf"`` or ``"seed-dh"``.
+        robot: ``"panda"`` or ``"fr3"`` (whose limits).
         lock_values_rad: Joint-3 lock values to try [rad]; by default 15 across its range.
         guesses_per_lock: Random initial guesses per lock value, besides the seed's pose.
         halt_condition: Condition numbers below this are preferred.
@@ -89,7 +91,7 @@ def find_start(
         InfeasibleError: If no start keeps the circle inside the limits.
     """
     spec = CircleSpec() if spec is None else spec
-    reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry)
+    reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry, robot=robot)
     position, rotation = pen_pose_target(reference)
     screening = CircleSpec(spec.radius_m, spec.period_s, min(spec.steps, 250), spec.timing)
     model, choice = find_path_start(
@@ -98,6 +100,7 @@ def find_start(
         pen_length_m=pen_length_m,
         pen_mass_kg=pen_mass_kg,
         geometry=geometry,
+        robot=robot,
         lock_values_rad=lock_values_rad,
         guesses_per_lock=guesses_per_lock,
         halt_condition=halt_condition,
@@ -115,6 +118,7 @@ def find_path_start(
     pen_length_m: float = 0.1,
     pen_mass_kg: float = 0.0,
     geometry: str = "urdf",
+    robot: str = "panda",
     lock_values_rad: Sequence[float] | None = None,
     guesses_per_lock: int = 8,
     halt_condition: float = DEFAULT_HALT_CONDITION,
@@ -132,6 +136,7 @@ def find_path_start(
         pen_length_m: Pen length [m].
         pen_mass_kg: Pen mass [kg].
         geometry: ``"urdf"`` or ``"seed-dh"``.
+        robot: ``"panda"`` or ``"fr3"`` (whose limits).
         lock_values_rad: Joint-3 lock values to try [rad]; by default 15 values across
             its range.
         guesses_per_lock: Random initial guesses per lock value and path, besides the
@@ -154,7 +159,7 @@ def find_path_start(
         raise InvalidParameterError(
             "screening_paths", len(screening), f"one per path ({len(paths)}), at least one"
         )
-    reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry)
+    reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry, robot=robot)
     q3_lower = reference.full.lowerPositionLimit[_Q3]
     q3_upper = reference.full.upperPositionLimit[_Q3]
     values = (
@@ -168,7 +173,9 @@ def find_path_start(
     tried = 0
     for value in values:
         try:
-            model = load_model(pen_length_m, pen_mass_kg, {"q3": float(value)}, geometry)
+            model = load_model(
+                pen_length_m, pen_mass_kg, {"q3": float(value)}, geometry, robot=robot
+            )
         except InvalidParameterError:
             continue
         guesses = [model.seed_start()] + [

@@ -32,7 +32,7 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
     """
     figure = new_figure(15.0, 8.0)
     grid = figure.add_gridspec(2, 3, **SPACING)
-    verdict = "feasible" if report.feasible else "NOT feasible on a real Panda"
+    verdict = "feasible" if report.feasible else f"NOT feasible on a real {report.robot}"
     figure.suptitle(f"Joint limits and conditioning along the circle: {verdict}")
     motion, joints = report.motion, report.joints
     t = motion.t_s
