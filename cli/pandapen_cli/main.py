@@ -368,6 +368,36 @@ def simulate(**options: Any) -> None:
     emit(run_simulate(options), options["as_json"])
 
 
+@cli.command()
+@click.argument("out_dir", type=click.Path(path_type=Path, file_okay=False, exists=True))
+@click.option("--host", required=True, help="The robot's address (FCI), or a franky-sim server.")
+@click.option(
+    "--robot", type=click.Choice(["panda", "fr3"]), default=None,
+    help="The connected arm; by default the one the drawing was planned for.",
+)  # fmt: skip
+@click.option(
+    "--speed-factor", type=POSITIVE_FLOAT, default=0.5, show_default=True,
+    help="franky's relative dynamics factor for the move to the start and the playback.",
+)  # fmt: skip
+@click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def execute(**options: Any) -> None:
+    """Run OUT_DIR's drawing (draw --rate 1000) on a Franka arm through franky.
+
+    Connects, reads the robot's state, refuses a drawing planned for the other arm,
+    outside its limits or not sampled at 1 kHz, and asks before moving (unless --yes).
+    Moves to the start with a jerk-limited joint motion, plays the trajectory as
+    waypoints with their velocities, and records OUT_DIR/executed.csv (t, q1..q7
+    measured, q1_cmd..q7_cmd commanded, tau1..tau7 measured). A reflex, a lost
+    connection or Ctrl-C stops the arm; the recording so far is kept. Needs the robot
+    extra: pip install 'pandapen[robot]'.
+    """
+    from pandapen_cli.execute import run_execute
+    from pandapen_cli.output import emit
+
+    emit(run_execute(options), options["as_json"])
+
+
 def main() -> None:
     """Console-script entry point: SIGTERM cleans up like Ctrl-C; numpy stays quiet."""
     import signal

@@ -1,0 +1,118 @@
+"""``pandapen execute``: run OUT_DIR's drawing on a Franka arm, record and compare."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import click
+import numpy as np
+
+import pandapen as pp
+from pandapen_cli.output import Job
+
+__all__ = ["run_execute"]
+
+SETTLE_S = 1.0
+"""How long the arm is left to settle after the last command before its end is read [s]."""
+
+
+def _lag(measured: np.ndarray, commanded: np.ndarray, dt: float) -> tuple[float, float]:
+    """The delay that best aligns measured with commanded joints, and the error left."""
+    best = (0.0, float(np.abs(measured - commanded).max()))
+    for shift in range(1, min(400, len(measured) // 2)):
+        error = float(np.abs(measured[shift:] - commanded[:-shift]).max())
+        if error < best[1]:
+            best = (shift * dt, error)
+    return best
+
+
+def _path_deviation(commanded: np.ndarray, planned: np.ndarray, window: int = 500) -> float:
+    """The largest distance of a commanded sample from the planned path [rad].
+
+    Each commanded sample is compared with its nearest planned sample within ``window``
+    samples, whatever the timing along the path.
+    """
+    worst = 0.0
+    for i in range(0, len(commanded), 5):
+        near = planned[max(0, i - window) : i + window]
+        worst = max(worst, float(np.abs(near - commanded[i]).max(axis=1).min()))
+    return worst
+
+
+def run_execute(options: dict[str, Any]) -> Job:
+    """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
+    from pandapen.execution import check_for_robot, connect, play, read_planned
+
+    folder = options["out_dir"]
+    plan = read_planned(folder)
+    robot_name = options["robot"] or plan.robot
+    check_for_robot(plan, robot_name, None)
+    factor = options["speed_factor"]
+    if plan.speed_factor is not None and plan.speed_factor > factor + 1e-12:
+        raise pp.InfeasibleError(
+            f"the drawing was timed with speed factor {plan.speed_factor:g}, above this run's "
+            f"--speed-factor {factor:g}: plan it again with --speed-factor {factor:g}"
+        )
+    robot = connect(options["host"], factor)
+    q_now = np.asarray(robot.state.q, dtype=np.float64)
+    check_for_robot(plan, robot_name, q_now)
+    distance = float(np.abs(plan.q_rad[0] - q_now).max())
+    duration = float(plan.t_s[-1] - plan.t_s[0])
+    question = (
+        f"move the {robot_name} at {options['host']} to the drawing's start (up to "
+        f"{distance:.2f} rad per joint) and draw for {duration:.1f} s?"
+    )
+    if not options["yes"] and not click.confirm(question, default=False, err=True):
+        raise click.Abort
+    record = play(robot, plan)
+    time.sleep(SETTLE_S)
+    final = np.asarray(robot.state.q, dtype=np.float64)
+    dt = 1.0 / 1000.0
+    count = min(len(record.t_s), len(plan.q_rad))
+    commanded_error = float(np.abs(record.q_commanded_rad[:count] - plan.q_rad[:count]).max())
+    path_error = _path_deviation(record.q_commanded_rad, plan.q_rad)
+    measured_error = float(np.abs(record.q_rad[:count] - plan.q_rad[:count]).max())
+    lag_s, aligned_error = _lag(record.q_rad[:count], record.q_commanded_rad[:count], dt)
+    end_error = float(np.abs(final - plan.q_rad[-1]).max())
+    table = np.column_stack([record.t_s, record.q_rad, record.q_commanded_rad, record.tau_Nm])
+    header = ["t", *[f"q{j}" for j in range(1, 8)], *[f"q{j}_cmd" for j in range(1, 8)]]
+    header += [f"tau{j}" for j in range(1, 8)]
+    with pp.OutputSet() as outputs:
+        pp.write_csv(outputs.stage(folder / "executed.csv"), header, table)
+        files = outputs.commit()
+    payload = {
+        "host": options["host"],
+        "robot": robot_name,
+        "cycles": len(record.t_s),
+        "planned_samples": len(plan.q_rad),
+        "stopped": record.stopped,
+        "max_commanded_deviation_rad": commanded_error,
+        "max_commanded_path_deviation_rad": path_error,
+        "max_measured_deviation_rad": measured_error,
+        "lag_s": lag_s,
+        "max_deviation_after_lag_rad": aligned_error,
+        "final_deviation_rad": end_error,
+        "files": [str(f) for f in files],
+    }
+    lines = [
+        f"executed {folder / 'drawing.csv'} on the {robot_name} at {options['host']}: "
+        f"{len(record.t_s)} control cycles for {len(plan.q_rad)} planned samples",
+        f"  commanded against the plan: within {path_error:.2g} rad of its path; at the same "
+        f"instant at most {commanded_error:.2g} rad apart (franky's waypoint motion times "
+        f"the moves between waypoints itself: {len(record.t_s) / 1000:.2f} s for "
+        f"{(len(plan.q_rad) - 1) / 1000:.2f} s planned)",
+        f"  measured against the command: {lag_s * 1e3:.0f} ms behind, at most "
+        f"{aligned_error:.2g} rad off once aligned ({measured_error:.2g} rad without)",
+        f"  settled {SETTLE_S:g} s after the end: {end_error:.2g} rad from the plan's end",
+        "  wrote " + ", ".join(str(f) for f in files),
+    ]
+    if record.stopped is not None:
+        raise pp.TrackingError(
+            float(record.t_s[-1]) if len(record.t_s) else 0.0,
+            len(record.t_s),
+            float("nan"),
+            f"the robot stopped the drawing ({record.stopped}); the recording so far is in "
+            f"{folder / 'executed.csv'}",
+        )
+    return Job(payload, lines)

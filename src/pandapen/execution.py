@@ -1,0 +1,272 @@
+"""Run a planned drawing on a Franka arm through franky, and record what the robot did.
+
+The plan (drawing.csv at 1 kHz with drawing.json, from ``pandapen draw --rate 1000``) is
+checked against the connected robot first: the arm it was planned for, its sample rate,
+the robot's position limits and Franka's rate limits (the finite differences over 1 ms).
+The arm then moves to the drawing's start with franky's jerk-limited ``JointMotion`` and
+plays the trajectory as a ``JointWaypointMotion``: a waypoint every ``stride_ms`` with the
+plan's joint velocities, each reached no sooner than the plan reaches it, with collision
+thresholds that allow the pen's push. Every control cycle's measured and commanded joints
+and measured torques are recorded; a reflex, a lost connection or an interrupt stops the
+arm, and the recording so far is kept.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._checks import FloatArray
+from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
+from pandapen.motion import published_limits
+
+__all__ = [
+    "ExecutionRecord",
+    "PlannedTrajectory",
+    "check_for_robot",
+    "connect",
+    "play",
+    "read_planned",
+]
+
+ROBOT_RATE_HZ = 1000.0
+"""The Franka control loop's rate: a trajectory for the robot is sampled at it [Hz]."""
+DEFAULT_STRIDE_MS = 10
+"""Waypoints are this far apart along the plan [ms]."""
+START_TOLERANCE_RAD = 5e-4
+SETTLE_TIMEOUT_S = 5.0
+"""Before drawing, the arm waits (5 s at most) until every joint is within 5e-4 rad of the
+drawing's start."""
+
+
+@dataclass(frozen=True)
+class PlannedTrajectory:
+    """A drawing's joint trajectory as planned, read from its folder.
+
+    Attributes:
+        t_s: Sample times [s].
+        q_rad: Joint positions, (N + 1, 7) [rad].
+        robot: The arm it was planned for (``"panda"`` or ``"fr3"``).
+        speed_factor: The speed factor it was planned with (None for a constant law).
+        pen_force_N: The pen's planned push [N].
+    """
+
+    t_s: FloatArray
+    q_rad: FloatArray
+    robot: str
+    speed_factor: float | None
+    pen_force_N: float
+
+    @property
+    def rate_hz(self) -> float:
+        """Sample rate [Hz]."""
+        return float((len(self.t_s) - 1) / (self.t_s[-1] - self.t_s[0]))
+
+
+@dataclass(frozen=True)
+class ExecutionRecord:
+    """What the robot reported, one row per control cycle.
+
+    Attributes:
+        t_s: Time since the drawing began [s].
+        q_rad: Measured joints, (M, 7) [rad].
+        q_commanded_rad: Commanded joints, (M, 7) [rad].
+        tau_Nm: Measured joint torques, (M, 7) [Nm].
+        stopped: Why the motion stopped early, in words (None when it finished).
+    """
+
+    t_s: FloatArray
+    q_rad: FloatArray
+    q_commanded_rad: FloatArray
+    tau_Nm: FloatArray
+    stopped: str | None
+
+
+def read_planned(folder: Path | str) -> PlannedTrajectory:
+    """Read drawing.csv and drawing.json from a folder written by ``pandapen draw``.
+
+    Raises:
+        InvalidParameterError: If they are missing, unreadable or malformed.
+    """
+    where = Path(folder)
+    meta_path, table_path = where / "drawing.json", where / "drawing.csv"
+    for needed in (meta_path, table_path):
+        if not needed.is_file():
+            raise InvalidParameterError(
+                "OUT_DIR",
+                str(where),
+                f"a folder written by 'pandapen draw' ({needed.name} missing)",
+            )
+    try:
+        metadata = json.loads(meta_path.read_text())
+        header = table_path.read_text().split("\n", 1)[0].strip().split(",")
+        table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
+        columns = [header.index(f"q{j}") for j in range(1, 8)]
+        t = table[:, header.index("t")]
+    except (OSError, ValueError, KeyError) as exc:
+        raise InvalidParameterError(
+            "OUT_DIR", str(where), f"readable drawing.json and drawing.csv ({exc})"
+        ) from None
+    if len(t) < 2 or not np.isfinite(table).all():
+        raise InvalidParameterError("drawing.csv", len(t), "two or more finite samples")
+    factor = metadata.get("speed_factor")
+    return PlannedTrajectory(
+        t_s=t,
+        q_rad=table[:, columns],
+        robot=str(metadata.get("robot", "panda")),
+        speed_factor=None if factor is None else float(factor),
+        pen_force_N=float(metadata.get("pen_force_N", 0.0)),
+    )
+
+
+def check_for_robot(plan: PlannedTrajectory, robot: str, q_now_rad: FloatArray | None) -> None:
+    """Refuse a plan that the connected robot must not run.
+
+    Args:
+        plan: The planned trajectory.
+        robot: The connected arm, ``"panda"`` or ``"fr3"``.
+        q_now_rad: Its joints now [rad], to check they are finite (None to skip).
+
+    Raises:
+        InfeasibleError: If it was planned for the other arm, is not sampled at 1 kHz, or
+            leaves the arm's position or rate limits (the first problem is named).
+    """
+    if plan.robot != robot:
+        raise InfeasibleError(f"the drawing was planned for the {plan.robot}, not the {robot}")
+    if abs(plan.rate_hz - ROBOT_RATE_HZ) > 1e-6 * ROBOT_RATE_HZ:
+        raise InfeasibleError(
+            f"the drawing is sampled at {plan.rate_hz:g} Hz; the robot needs {ROBOT_RATE_HZ:g} Hz "
+            "(pandapen draw --rate 1000)"
+        )
+    if q_now_rad is not None and not np.isfinite(q_now_rad).all():
+        raise InfeasibleError("the robot reports joint positions that are not finite")
+    limits = published_limits(robot)
+    q = plan.q_rad
+    outside = (q < limits.q_min_rad) | (q > limits.q_max_rad)
+    if outside.any():
+        k, j = np.argwhere(outside)[0]
+        raise InfeasibleError(
+            f"q{j + 1} leaves the {robot}'s position limits at t = {plan.t_s[k]:.3f} s"
+        )
+    dt = 1.0 / ROBOT_RATE_HZ
+    held = np.vstack([q[:1], q, q[-1:]])
+    velocity = np.diff(held, axis=0) / dt
+    acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
+    jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
+    for name, values, limit in (
+        ("velocity", velocity, limits.qd_max_rad_s),
+        ("acceleration", acceleration, limits.qdd_max_rad_s2),
+        ("jerk", jerk, limits.jerk_max_rad_s3),
+    ):
+        over = np.abs(values) > limit
+        if over.any():
+            k, j = np.argwhere(over)[0]
+            raise InfeasibleError(
+                f"q{j + 1} {name} leaves the {robot}'s limit at t = {max(k - 1, 0) * dt:.3f} s"
+            )
+
+
+def _franky() -> Any:
+    try:
+        import franky
+    except ImportError:
+        raise MissingDependencyError("franky-control", "robot", "running on a robot") from None
+    return franky
+
+
+def connect(host: str, speed_factor: float) -> Any:
+    """Connect to the robot at ``host`` (franky), at ``speed_factor`` of its dynamics.
+
+    Raises:
+        InfeasibleError: If the connection fails (the message says why).
+    """
+    franky = _franky()
+    try:
+        robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+        robot.relative_dynamics_factor = speed_factor
+        robot.recover_from_errors()
+    except Exception as exc:  # franky raises its own exception types for network faults
+        raise InfeasibleError(f"cannot connect to the robot at {host}: {exc}") from None
+    return robot
+
+
+def play(
+    robot: Any,
+    plan: PlannedTrajectory,
+    *,
+    stride_ms: int = DEFAULT_STRIDE_MS,
+    contact_allowance_N: float = 10.0,
+) -> ExecutionRecord:
+    """Move to the drawing's start, then play it; record every control cycle.
+
+    Args:
+        robot: A connected ``franky.Robot``.
+        plan: The planned trajectory (checked with ``check_for_robot``).
+        stride_ms: Distance between waypoints along the plan [ms].
+        contact_allowance_N: How much above the default the force thresholds are raised
+            for the pen's push [N].
+
+    Returns:
+        The record; ``stopped`` says why when a reflex, a lost connection or an
+        interrupt ended the motion early (the arm is then stopped).
+    """
+    franky = _franky()
+    force = 30.0 + contact_allowance_N + plan.pen_force_N
+    robot.set_collision_behavior([40.0] * 7, [force] * 6)
+    robot.move(franky.JointMotion(plan.q_rad[0].tolist()))
+    # The playback starts from where the arm is: let it settle on the start first.
+    deadline = time.monotonic() + SETTLE_TIMEOUT_S
+    while time.monotonic() < deadline:
+        if np.abs(np.asarray(robot.state.q) - plan.q_rad[0]).max() < START_TOLERANCE_RAD:
+            break
+        time.sleep(0.01)
+    dt = 1.0 / ROBOT_RATE_HZ
+    velocity = np.gradient(plan.q_rad, dt, axis=0)
+    velocity[[0, -1]] = 0.0
+    stride = max(int(stride_ms), 1)
+    picks = list(range(stride, len(plan.q_rad), stride))
+    if not picks or picks[-1] != len(plan.q_rad) - 1:
+        picks.append(len(plan.q_rad) - 1)
+    waypoints = []
+    previous = 0
+    for k in picks:
+        state = franky.JointState(plan.q_rad[k].tolist(), velocity[k].tolist())
+        duration = franky.Duration(round((k - previous) * dt * 1000))
+        waypoints.append(franky.JointWaypoint(state, minimum_time=duration))
+        previous = k
+    motion = franky.JointWaypointMotion(waypoints)
+    rows: list[tuple[float, list[float], list[float], list[float]]] = []
+
+    def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
+        rows.append((absolute.to_sec(), list(state.q), list(command.q), list(state.tau_J)))
+
+    motion.register_callback(record)
+    stopped = None
+    try:
+        robot.move(motion)
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+    except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
+        stopped = f"{type(exc).__name__}: {exc}"
+    if stopped is not None:
+        try:
+            robot.stop()
+            robot.recover_from_errors()
+        except Exception:  # the connection may be gone; the record is what matters now
+            pass
+    if not rows:
+        empty = np.zeros((0, 7))
+        return ExecutionRecord(np.zeros(0), empty, empty, empty, stopped or "no cycle ran")
+    t = np.array([row[0] for row in rows])
+    return ExecutionRecord(
+        t - t[0],
+        np.array([row[1] for row in rows]),
+        np.array([row[2] for row in rows]),
+        np.array([row[3] for row in rows]),
+        stopped,
+    )
