@@ -1,0 +1,80 @@
+"""Running a drawing on a robot: the checks before moving, and a run against franky-sim.
+
+The run needs a simulated Franka server (franky-sim, which ``.ci/run`` installs and starts
+on 127.0.0.2, naming it in ``PANDAPEN_TEST_ROBOT``): outside CI the test skips without it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen.execution import PlannedTrajectory, check_for_robot, read_planned
+from pandapen_cli.main import cli
+
+TILTED = ("--board-origin", "0.5,0.1,0.45", "--board-normal", "-1,0,1", "--board-up", "1,0,1")
+
+
+@pytest.fixture(scope="module")
+def fr3_drawing(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("fr3")
+    result = CliRunner().invoke(
+        cli,
+        ["draw", "--robot", "fr3", "--text", "Hi", "--height", "0.03", *TILTED,
+         "--timing", "optimal", "--rate", "1000", "--no-plot", "--out", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    return out
+
+
+def test_a_drawing_for_the_other_arm_or_rate_is_refused(fr3_drawing: Path) -> None:
+    plan = read_planned(fr3_drawing)
+    assert plan.robot == "fr3"
+    assert plan.rate_hz == pytest.approx(1000.0)
+    check_for_robot(plan, "fr3", plan.q_rad[0])
+    with pytest.raises(pp.InfeasibleError, match="planned for the fr3, not the panda"):
+        check_for_robot(plan, "panda", None)
+    slow = PlannedTrajectory(plan.t_s * 5, plan.q_rad, "fr3", 0.5, 5.0)
+    with pytest.raises(pp.InfeasibleError, match="200 Hz; the robot needs 1000 Hz"):
+        check_for_robot(slow, "fr3", None)
+    jumpy = plan.q_rad.copy()
+    jumpy[100:, 0] += 0.01  # a 10 mrad step in one millisecond
+    with pytest.raises(pp.InfeasibleError, match="q1 velocity"):
+        check_for_robot(PlannedTrajectory(plan.t_s, jumpy, "fr3", 0.5, 5.0), "fr3", None)
+
+
+def test_execute_without_a_robot_says_so_in_one_line(fr3_drawing: Path) -> None:
+    result = CliRunner().invoke(
+        cli, ["execute", str(fr3_drawing), "--host", "127.0.0.250", "--yes"]
+    )
+    assert result.exit_code != 0
+    assert result.stderr.count("\n") == 1
+    assert not (fr3_drawing / "executed.csv").exists()
+
+
+def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None:
+    host = os.environ.get("PANDAPEN_TEST_ROBOT")
+    if not host:
+        if os.environ.get("CI") == "true":
+            pytest.fail("no franky-sim server: .ci/run starts one and sets PANDAPEN_TEST_ROBOT")
+        pytest.skip("no simulated robot (franky-sim): CI starts one, PANDAPEN_TEST_ROBOT names it")
+    result = CliRunner().invoke(
+        cli, ["execute", str(fr3_drawing), "--host", host, "--yes", "--json"]
+    )
+    assert result.exit_code == 0, result.stderr
+    report = json.loads(result.stdout)
+    assert report["stopped"] is None
+    # franky's waypoint motion plans each move between waypoints itself (it reaches every
+    # waypoint with its velocity and zero acceleration): measured 0.5 to 1.8 mrad off the
+    # planned path here, short of the 1e-3 rad that cycle-by-cycle playback would keep.
+    assert report["max_commanded_path_deviation_rad"] < 5e-3
+    assert report["final_deviation_rad"] < 0.01
+    executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
+    assert executed.shape[1] == 22
+    assert abs(len(executed) - report["planned_samples"]) < 0.1 * report["planned_samples"]
