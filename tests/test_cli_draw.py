@@ -141,3 +141,46 @@ def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None
     assert code == 0, stderr
     assert "SVG fills are not drawn" in stdout
     assert snapshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_ros2_export_reads_back_as_a_joint_trajectory_message(tmp_path: Path) -> None:
+    from rosbags.typesys import Stores, get_typestore
+    from ruamel.yaml import YAML
+
+    code, _, stderr = run(
+        "draw", "--robot", "fr3", "--text", "i", "--height", "0.02", *TILTED, "--rate", "1000",
+        "--no-plot", "--export", "ros2", "--out", str(tmp_path),
+    )  # fmt: skip
+    assert code == 0, stderr
+    data = YAML(typ="safe").load((tmp_path / "drawing.ros2.yaml").read_text())
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    types = store.types
+    points = [
+        types["trajectory_msgs/msg/JointTrajectoryPoint"](
+            positions=np.array(p["positions"]),
+            velocities=np.array(p["velocities"]),
+            accelerations=np.array(p["accelerations"]),
+            effort=np.array(p["effort"], dtype=np.float64),
+            time_from_start=types["builtin_interfaces/msg/Duration"](**p["time_from_start"]),
+        )
+        for p in data["points"]
+    ]
+    header = types["std_msgs/msg/Header"](
+        stamp=types["builtin_interfaces/msg/Time"](**data["header"]["stamp"]),
+        frame_id=data["header"]["frame_id"],
+    )
+    message = types["trajectory_msgs/msg/JointTrajectory"](
+        header=header, joint_names=data["joint_names"], points=points
+    )
+    name = "trajectory_msgs/msg/JointTrajectory"
+    back: Any = store.deserialize_cdr(store.serialize_cdr(message, name), name)
+    assert back.joint_names == [f"fr3_joint{j}" for j in range(1, 8)]
+    table = np.loadtxt(tmp_path / "drawing.csv", delimiter=",", skiprows=1)
+    positions = np.array([p.positions for p in back.points])
+    np.testing.assert_allclose(positions, table[:, 1:8], atol=1e-11)
+    times = np.array(
+        [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in back.points]
+    )
+    np.testing.assert_allclose(times, table[:, 0], atol=1e-9)
+    velocities = np.array([p.velocities for p in back.points])
+    np.testing.assert_allclose(velocities[:-1], np.diff(table[:, 1:8], axis=0) / 1e-3, atol=1e-6)

@@ -161,6 +161,11 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         if not options["no_plot"]:
             pp.plot_drawing(plan.model, trace, outputs.stage(out / "drawing.png"))
             pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
+        if options.get("export") == "ros2":
+            from pandapen.ros2 import joint_trajectory_yaml
+
+            text = joint_trajectory_yaml(trace, options["robot"])
+            outputs.stage(out / "drawing.ros2.yaml").write_text(text)
         if options.get("snapshot") is not None:
             pp.plot_snapshot(plan.model, trace, outputs.stage(options["snapshot"]))
         if options.get("animate") is not None:

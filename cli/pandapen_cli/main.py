@@ -315,6 +315,11 @@ def compare(**options: Any) -> None:
     help="Folder for drawing.csv, drawing.png and feasibility.png.",
 )  # fmt: skip
 @click.option("--no-plot", is_flag=True, help="Write drawing.csv only, no PNG.")
+@click.option(
+    "--export", type=click.Choice(["ros2"]),
+    help="Also write the trajectory for another stack: ros2, drawing.ros2.yaml, a "
+    "trajectory_msgs/JointTrajectory with the robot's joint names.",
+)  # fmt: skip
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 @click.option(
     "--animate", type=OutputPath(path_type=Path, dir_okay=False),

@@ -1,0 +1,58 @@
+"""Exports for other stacks: the trajectory as a ROS 2 ``trajectory_msgs/JointTrajectory``.
+
+The message is written as YAML in the layout ``ros2 topic pub`` and the ROS 2 message
+libraries read: a header, the robot's joint names (``panda_joint1..7`` or
+``fr3_joint1..7``) and one point per sample with positions [rad], velocities [rad/s],
+accelerations [rad/s^2] and ``time_from_start`` (``sec``, ``nanosec``). Velocities and
+accelerations are the samples' finite differences, from rest to rest, as the limit checks
+see them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pandapen.motion import joint_motion
+from pandapen.tracking import Trace
+
+__all__ = ["joint_names", "joint_trajectory_yaml"]
+
+
+def joint_names(robot: str) -> list[str]:
+    """The robot's joint names in ROS: ``panda_joint1..7`` or ``fr3_joint1..7``."""
+    return [f"{robot}_joint{j}" for j in range(1, 8)]
+
+
+def joint_trajectory_yaml(trace: Trace, robot: str = "panda") -> str:
+    """The trace as a ``trajectory_msgs/msg/JointTrajectory`` in YAML.
+
+    Args:
+        trace: The traced drawing (at the robot's rate, for a robot).
+        robot: ``"panda"`` or ``"fr3"``, for the joint names.
+
+    Returns:
+        The YAML text.
+    """
+    motion = joint_motion(trace)
+    lines = [
+        "header:",
+        "  stamp: {sec: 0, nanosec: 0}",
+        "  frame_id: ''",
+        "joint_names: [" + ", ".join(joint_names(robot)) + "]",
+        "points:",
+    ]
+
+    def listed(values: np.ndarray) -> str:
+        return "[" + ", ".join(f"{float(v):.12g}" for v in values) + "]"
+
+    for k, time_s in enumerate(trace.t_s):
+        nanoseconds = round(float(time_s) * 1e9)
+        sec, nanosec = divmod(nanoseconds, 1_000_000_000)
+        lines += [
+            f"- positions: {listed(motion.q_rad[k])}",
+            f"  velocities: {listed(motion.qd_rad_s[k])}",
+            f"  accelerations: {listed(motion.qdd_rad_s2[k])}",
+            "  effort: []",
+            f"  time_from_start: {{sec: {sec}, nanosec: {nanosec}}}",
+        ]
+    return "\n".join(lines) + "\n"
