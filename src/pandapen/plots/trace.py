@@ -39,21 +39,23 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     tip, desired = trace.pen_tip_in_world, trace.path.position_in_world
     mode = "closed loop" if trace.closed_loop else "open loop (seed)"
     spec = trace.circle.spec
+    start = ", ".join(f"{v:+.2f}" for v in trace.q_rad[0])
     figure.suptitle(
-        f"Pen-tip circle r = {spec.radius_m:g} m in {spec.period_s:g} s, {spec.steps} steps, {mode}"
+        f"Pen-tip circle r = {spec.radius_m:g} m in {spec.period_s:g} s, {spec.steps} steps, "
+        f"{spec.timing} timing, {mode}, {model.geometry} model, from q = ({start}) rad"
     )
 
     ax3d = figure.add_subplot(grid[0, 0], projection="3d")
-    ax3d.plot(*desired.T, **DESIRED)
     ax3d.plot(*tip.T, color="tab:blue", linewidth=1.5)
+    ax3d.plot(*desired.T, **{**DESIRED, "color": "0.25", "linewidth": 1.0})
     ax3d.scatter(*trace.circle.start_in_world, color="k", s=12)
     ax3d.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="3-D (world frame)")
     ax3d.set_box_aspect((1.0, 1.0, 1.0))
     equal_3d(ax3d, np.vstack([desired, tip]))
 
     board = figure.add_subplot(grid[0, 1])
-    board.plot(desired[:, 1], desired[:, 2], label="desired", **DESIRED)
-    board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=1.5, label="pen tip")
+    board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=2.5, label="pen tip")
+    board.plot(desired[:, 1], desired[:, 2], label="desired", **{**DESIRED, "color": "0.25"})
     board.plot(*trace.circle.center_in_world[1:], "k+", label="centre")
     board.plot(*trace.circle.start_in_world[1:], "k.", label="start S")
     board.set(
@@ -62,7 +64,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
         aspect="equal",
         title=f"Board plane x = {trace.circle.start_in_world[0]:.4f} m",
     )
-    board.legend(fontsize="small")
+    board.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.18), ncols=4)
 
     errors = figure.add_subplot(grid[0, 2])
     floor = 1e-16
