@@ -131,3 +131,12 @@ def test_torque_rate_is_the_rate_of_the_full_dynamics_torque(
     )
     broken = pp.check_feasibility(model, fast, pp.Wrench([0.0, 0.0, 0.0]))
     assert "q2" in {v.joint for v in broken.violations if v.quantity == "effort rate"}
+
+
+def test_joint_usage_by_name_and_short_reprs(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+    report = pp.check_feasibility(model, seed_trace, collisions=False)
+    assert report.joint("q5") is report.joints[4]
+    with pytest.raises(pp.InvalidParameterError, match="q1, q2"):
+        report.joint("q9")
+    assert len(repr(model)) < 120
+    assert len(repr(seed_trace)) < 200

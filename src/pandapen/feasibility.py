@@ -134,6 +134,17 @@ class FeasibilityReport:
     collisions: CollisionReport | None = None
     robot: str = "Panda"
 
+    def joint(self, name: str) -> JointUsage:
+        """The usage of joint ``name`` (``"q5"``).
+
+        Raises:
+            InvalidParameterError: If there is no such joint.
+        """
+        for usage in self.joints:
+            if usage.joint == name:
+                return usage
+        raise InvalidParameterError("joint", name, ", ".join(u.joint for u in self.joints))
+
     @property
     def feasible(self) -> bool:
         """True when no limit is broken, nothing collides, and no halt-band conditioning."""

@@ -84,6 +84,13 @@ class PenModel:
     full_pen_frame_id: int
     robot: str = "panda"
 
+    def __repr__(self) -> str:
+        locks = ", ".join(f"{name} = {value:+.3f} rad" for name, value in self.locked_joints)
+        return (
+            f"PenModel({self.robot}, {self.geometry} geometry, pen {self.pen_length_m:g} m / "
+            f"{self.pen_mass_kg:g} kg, locked: {locks or 'none'})"
+        )
+
     @property
     def lower_limits_rad(self) -> FloatArray:
         """Lower position limits of the seven joints [rad]."""
