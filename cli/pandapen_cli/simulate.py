@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -15,36 +13,14 @@ from pandapen_cli.output import Job
 __all__ = ["run_simulate"]
 
 
-def _read(folder: Path) -> tuple[dict[str, Any], list[str], np.ndarray]:
-    """The drawing's metadata (drawing.json) and table (drawing.csv) in ``folder``."""
-    meta_path, table_path = folder / "drawing.json", folder / "drawing.csv"
-    for needed in (meta_path, table_path):
-        if not needed.is_file():
-            raise pp.InvalidParameterError(
-                "OUT_DIR",
-                str(folder),
-                f"a folder written by 'pandapen draw' ({needed.name} missing)",
-            )
-    try:
-        metadata = json.loads(meta_path.read_text())
-        header = table_path.read_text().split("\n", 1)[0].strip().split(",")
-        table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
-    except (OSError, ValueError) as exc:
-        raise pp.InvalidParameterError(
-            "OUT_DIR", str(folder), f"readable drawing.json and drawing.csv ({exc})"
-        ) from None
-    if table.shape[1] != len(header) or "contact" not in header:
-        raise pp.InvalidParameterError("drawing.csv", table.shape, "the columns of pandapen draw")
-    return metadata, header, table
-
-
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
+    from pandapen.execution import read_drawing_folder
     from pandapen.plots.simulation import plot_simulation
     from pandapen.simulation import SimulationSettings, contact_summary, simulate
 
     folder = options["out_dir"]
-    metadata, header, table = _read(folder)
+    metadata, header, table = read_drawing_folder(folder)
     board_data = metadata["board"]
     board = pp.Board(
         board_data["origin"], board_data["normal"], board_data["up"], board_data["size"]

@@ -31,6 +31,7 @@ __all__ = [
     "check_for_robot",
     "connect",
     "play",
+    "read_drawing_folder",
     "read_planned",
 ]
 
@@ -87,11 +88,12 @@ class ExecutionRecord:
     stopped: str | None
 
 
-def read_planned(folder: Path | str) -> PlannedTrajectory:
-    """Read drawing.csv and drawing.json from a folder written by ``pandapen draw``.
+def read_drawing_folder(folder: Path | str) -> tuple[dict[str, Any], list[str], FloatArray]:
+    """The metadata (drawing.json), column names and table (drawing.csv) of a drawing.
 
     Raises:
-        InvalidParameterError: If they are missing, unreadable or malformed.
+        InvalidParameterError: If they are missing, unreadable, or not a finite table of
+            two or more samples with the columns of ``pandapen draw``.
     """
     where = Path(folder)
     meta_path, table_path = where / "drawing.json", where / "drawing.csv"
@@ -106,18 +108,34 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         metadata = json.loads(meta_path.read_text())
         header = table_path.read_text().split("\n", 1)[0].strip().split(",")
         table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
-        columns = [header.index(f"q{j}") for j in range(1, 8)]
-        t = table[:, header.index("t")]
-    except (OSError, ValueError, KeyError) as exc:
+    except (OSError, ValueError) as exc:
         raise InvalidParameterError(
             "OUT_DIR", str(where), f"readable drawing.json and drawing.csv ({exc})"
         ) from None
-    if len(t) < 2 or not np.isfinite(table).all():
-        raise InvalidParameterError("drawing.csv", len(t), "two or more finite samples")
+    needed_columns = ["t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "contact"]
+    if (
+        table.shape[1] != len(header)
+        or any(name not in header for name in needed_columns)
+        or len(table) < 2
+        or not np.isfinite(table).all()
+    ):
+        raise InvalidParameterError(
+            "drawing.csv", table.shape, "two or more finite rows with the columns of pandapen draw"
+        )
+    return metadata, header, np.asarray(table, dtype=np.float64)
+
+
+def read_planned(folder: Path | str) -> PlannedTrajectory:
+    """The planned joint trajectory of a folder written by ``pandapen draw``.
+
+    Raises:
+        InvalidParameterError: If its files are missing, unreadable or malformed.
+    """
+    metadata, header, table = read_drawing_folder(folder)
     factor = metadata.get("speed_factor")
     return PlannedTrajectory(
-        t_s=t,
-        q_rad=table[:, columns],
+        t_s=table[:, header.index("t")],
+        q_rad=table[:, [header.index(f"q{j}") for j in range(1, 8)]],
         robot=str(metadata.get("robot", "panda")),
         speed_factor=None if factor is None else float(factor),
         pen_force_N=float(metadata.get("pen_force_N", 0.0)),

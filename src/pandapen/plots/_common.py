@@ -11,8 +11,20 @@ import numpy as np
 
 from pandapen._checks import FloatArray
 from pandapen.export import atomic_path
+from pandapen.model import PenModel
+from pandapen.tracking import Trace
 
-__all__ = ["DESIRED", "LIMIT", "SPACING", "equal_3d", "new_figure", "save", "styled", "with_limits"]
+__all__ = [
+    "DESIRED",
+    "LIMIT",
+    "SPACING",
+    "equal_3d",
+    "joint_panels",
+    "new_figure",
+    "save",
+    "styled",
+    "with_limits",
+]
 
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
@@ -77,3 +89,21 @@ def save(figure: Any, path: Path | str) -> Path:
     with atomic_path(target) as temporary:
         figure.savefig(temporary, format="png", dpi=110)
     return target
+
+
+def joint_panels(figure: Any, grid: Any, model: PenModel, trace: Trace) -> None:
+    """Rows 2 and 3 of a 3 x 4 grid: each joint against its position limits, and a key."""
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    for j, name in enumerate(trace.joint_names):
+        ax = figure.add_subplot(grid[1 + j // 4, j % 4])
+        with_limits(ax, trace.t_s, trace.q_rad[:, j], lower[j], upper[j], "tab:blue")
+        locked = j not in trace.free_indices
+        ax.set_title(f"{name} [rad]" + (" (locked)" if locked else ""), fontsize="medium")
+        if j // 4 == 1 or j == 3:
+            ax.set_xlabel("t [s]")
+    legend = figure.add_subplot(grid[2, 3])
+    legend.axis("off")
+    legend.plot([], [], color="tab:blue", label="joint angle")
+    legend.plot([], [], label="position limits", **LIMIT)
+    legend.fill_between([], [], [], color="tab:red", alpha=0.12, label="outside the limits")
+    legend.legend(loc="center")

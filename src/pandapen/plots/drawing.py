@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from pandapen.model import PenModel
-from pandapen.plots._common import DESIRED, LIMIT, SPACING, new_figure, save, styled, with_limits
+from pandapen.plots._common import DESIRED, LIMIT, SPACING, joint_panels, new_figure, save, styled
 from pandapen.tracking import Trace
 
 __all__ = ["plot_drawing"]
@@ -103,20 +103,7 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
     errors.legend(fontsize="small", markerscale=6, loc="lower right")
     errors.grid(True, which="major", alpha=0.3)
 
-    lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    for j, name in enumerate(trace.joint_names):
-        joint = figure.add_subplot(grid[1 + j // 4, j % 4])
-        with_limits(joint, trace.t_s, trace.q_rad[:, j], lower[j], upper[j], "tab:blue")
-        locked = j not in trace.free_indices
-        joint.set_title(f"{name} [rad]" + (" (locked)" if locked else ""), fontsize="medium")
-        if j // 4 == 1 or j == 3:
-            joint.set_xlabel("t [s]")
-    legend = figure.add_subplot(grid[2, 3])
-    legend.axis("off")
-    legend.plot([], [], color="tab:blue", label="joint angle")
-    legend.plot([], [], label="position limits", **LIMIT)
-    legend.fill_between([], [], [], color="tab:red", alpha=0.12, label="outside the limits")
-    legend.legend(loc="center")
+    joint_panels(figure, grid, model, trace)
     return save(figure, path)
 
 

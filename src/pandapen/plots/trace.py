@@ -9,13 +9,12 @@ import numpy as np
 from pandapen.model import PenModel
 from pandapen.plots._common import (
     DESIRED,
-    LIMIT,
     SPACING,
     equal_3d,
+    joint_panels,
     new_figure,
     save,
     styled,
-    with_limits,
 )
 from pandapen.tracking import Trace
 
@@ -83,18 +82,5 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     condition.set(xlabel="t [s]", title="Jacobian condition number")
     condition.grid(True, alpha=0.3)
 
-    lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    for j, name in enumerate(trace.joint_names):
-        ax = figure.add_subplot(grid[1 + j // 4, j % 4])
-        with_limits(ax, trace.t_s, trace.q_rad[:, j], lower[j], upper[j], "tab:blue")
-        locked = j not in trace.free_indices
-        ax.set_title(f"{name} [rad]" + (" (locked)" if locked else ""), fontsize="medium")
-        if j // 4 == 1 or j == 3:
-            ax.set_xlabel("t [s]")
-    legend = figure.add_subplot(grid[2, 3])
-    legend.axis("off")
-    legend.plot([], [], color="tab:blue", label="joint angle")
-    legend.plot([], [], label="position limits", **LIMIT)
-    legend.fill_between([], [], [], color="tab:red", alpha=0.12, label="outside the limits")
-    legend.legend(loc="center")
+    joint_panels(figure, grid, model, trace)
     return save(figure, path)
