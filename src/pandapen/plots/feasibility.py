@@ -31,9 +31,9 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
         The path written.
     """
     figure = new_figure(15.0, 8.0)
-    grid = figure.add_gridspec(2, 3, **SPACING)
+    grid = figure.add_gridspec(2, 3, **{**SPACING, "top": 0.88})
     verdict = "feasible" if report.feasible else f"NOT feasible on a real {report.robot}"
-    figure.suptitle(f"Joint limits and conditioning along the circle: {verdict}")
+    figure.suptitle(f"Joint limits and conditioning along the path: {verdict}", y=0.985)
     motion, joints = report.motion, report.joints
     t = motion.t_s
     lower = np.array([u.q_lower_rad for u in joints])
@@ -52,21 +52,33 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
             else report.torques.full_dynamics_Nm / [u.tau_limit_Nm for u in joints],
         ),
     ]
+    # A little room before the start and after the end: a spike there (the seed's
+    # constant-speed start) is drawn away from the frame, not under it.
+    margin = 0.02 * float(t[-1] - t[0] or 1.0)
+    span = (float(t[0]) - margin, float(t[-1]) + margin)
+    handles: list[object] = []
     for i, (title, values) in enumerate(panels):
         ax = figure.add_subplot(grid[i // 3, i % 3])
         if values is None:
             ax.text(0.5, 0.5, "no masses in this model", ha="center", transform=ax.transAxes)
             ax.set_title(title, fontsize="medium")
             continue
+        shown = np.clip(values, -1.02 * _SHOWN, 1.02 * _SHOWN)
         for j, name in enumerate(JOINT_NAMES):
-            ax.plot(t, values[:, j], linewidth=1.2, label=name)
+            (line,) = ax.plot(t, shown[:, j], linewidth=1.2, label=name)
+            if i == 0:
+                handles.append(line)
         peak = float(np.abs(values).max())
+        if peak > 1.0:  # where the worst sample is, even when it lasts one sample
+            row, column = np.unravel_index(int(np.argmax(np.abs(values))), values.shape)
+            mark = float(np.clip(values[row, column], -0.97 * _SHOWN, 0.97 * _SHOWN))
+            ax.plot(t[row], mark, marker="v" if mark > 0 else "^", color="tab:red", markersize=9)
         ax.axhline(1.0, **LIMIT)
         ax.axhline(-1.0, **LIMIT)
         ax.axhspan(1.0, _SHOWN, color="tab:red", alpha=0.12)
         ax.axhspan(-_SHOWN, -1.0, color="tab:red", alpha=0.12)
         ax.set_ylim(-_SHOWN, _SHOWN)
-        ax.set_xlim(float(t[0]), float(t[-1]))
+        ax.set_xlim(*span)
         ax.grid(True, alpha=0.3)
         ax.set_title(
             f"{title}, peak {peak:.3g}",
@@ -75,8 +87,8 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
         )
         if i >= 3:
             ax.set_xlabel("t [s]")
-        if i == 0:
-            ax.legend(fontsize="small", ncols=4, loc="lower center")
+    figure.legend(handles, list(JOINT_NAMES), loc="upper center", ncols=7, fontsize="small",
+                  bbox_to_anchor=(0.5, 0.955), frameon=False)  # fmt: skip
 
     conditioning = report.conditioning
     ax = figure.add_subplot(grid[1, 2])
@@ -86,7 +98,7 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
     ax.axhspan(*band, color="tab:orange", alpha=0.15)
     ax.axhspan(conditioning.halt_condition, top, color="tab:red", alpha=0.12)
     ax.set_ylim(0.0, top)
-    ax.set_xlim(float(t[0]), float(t[-1]))
+    ax.set_xlim(*span)
     ax.grid(True, alpha=0.3)
     ax.set(xlabel="t [s]")
     ax.set_title(
