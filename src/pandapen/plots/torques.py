@@ -34,23 +34,26 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
         f"inertial part up to {profile.max_dynamic_torque_Nm:.2g} Nm"
     )
     effort = model.effort_limits_Nm
+    limits_shown = False
+    t = profile.t_s
     for j, name in enumerate(profile.joint_names):
         ax = figure.add_subplot(grid[j // 4, j % 4])
-        ax.plot(profile.t_s, profile.gravity_Nm[:, j], color="tab:green", linewidth=1.0)
-        ax.plot(profile.t_s, profile.contact_Nm[:, j], color="tab:orange", linewidth=1.0)
-        ax.plot(
-            profile.t_s, profile.full_dynamics_Nm[:, j], color="k", linewidth=0.8, linestyle=":"
-        )
         tau = profile.tau_Nm[:, j]
         used = float(np.abs(tau).max()) / effort[j]
+        # The total first and wide, its parts dashed over it: a part equal to the total
+        # (gravity alone, or contact alone) stays visible on it.
         if used >= 0.5:  # near the limits: show them; far below, they would flatten the curve
-            with_limits(ax, profile.t_s, tau, -effort[j], effort[j], "tab:blue")
+            with_limits(ax, t, tau, -effort[j], effort[j], "tab:blue")
+            limits_shown = True
         else:
-            ax.plot(profile.t_s, tau, color="tab:blue", linewidth=1.5)
-            ax.set_xlim(float(profile.t_s[0]), float(profile.t_s[-1]))
+            ax.set_xlim(float(t[0]), float(t[-1]))
             ax.grid(True, alpha=0.3)
+        ax.plot(t, tau, color="tab:blue", linewidth=3.5, alpha=0.45)
+        ax.plot(t, profile.gravity_Nm[:, j], color="tab:green", linewidth=1.3, linestyle="--")
+        ax.plot(t, profile.contact_Nm[:, j], color="tab:orange", linewidth=1.3, linestyle="-.")
+        ax.plot(t, profile.full_dynamics_Nm[:, j], color="k", linewidth=0.8, linestyle=":")
         ax.set_title(
-            f"tau{name[1:]} [Nm], peak {used:.0%} of the {effort[j]:g} Nm limit",
+            f"tau{name[1:]} [Nm], peak {100 * used:.2g}% of the {effort[j]:g} Nm limit",
             fontsize="medium",
             color="tab:red" if used > 1.0 else "black",
         )
@@ -58,10 +61,13 @@ def plot_torques(model: PenModel, profile: TorqueProfile, path: Path | str) -> P
             ax.set_xlabel("t [s]")
     legend = figure.add_subplot(grid[1, 3])
     legend.axis("off")
-    legend.plot([], [], color="tab:blue", label="tau, quasi-static (total)")
+    legend.plot(
+        [], [], color="tab:blue", linewidth=3.5, alpha=0.45, label="tau, quasi-static (total)"
+    )
     legend.plot([], [], color="k", linestyle=":", label="full dynamics (tau + M q'' + C q')")
-    legend.plot([], [], color="tab:green", label="gravity g(q)")
-    legend.plot([], [], color="tab:orange", label="contact -J^T F")
-    legend.plot([], [], label="effort limits (shown from 50% use)", **LIMIT)
+    legend.plot([], [], color="tab:green", linestyle="--", label="gravity g(q)")
+    legend.plot([], [], color="tab:orange", linestyle="-.", label="contact -J^T F")
+    if limits_shown:
+        legend.plot([], [], label="effort limits (panels from 50% use)", **LIMIT)
     legend.legend(loc="center")
     return save(figure, path)
