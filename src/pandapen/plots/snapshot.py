@@ -54,8 +54,14 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
         if isinstance(pen_path, CirclePath)
         else f"{pen_path.stroke_count} strokes in {pen_path.duration_s:.1f} s"
     )
-    figure.suptitle(f"The arm drawing {what}, {model.geometry} model")
+    geometry = "URDF geometry" if model.geometry == "urdf" else "the seed's D-H table"
+    arm = {"panda": "Panda", "fr3": "FR3"}.get(model.robot, model.robot)
+    figure.suptitle(f"The {arm} drawing {what} ({geometry})")
     samples = np.linspace(0, len(trace.q_rad) - 1, count).round().astype(int)
+    # A closed path ends where it starts: the last pose would hide the first one.
+    same_ends = bool(np.abs(trace.q_rad[-1] - trace.q_rad[0]).max() < 1e-6) and count > 1
+    if same_ends:
+        samples = samples[:-1]
     colors = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:red", "tab:brown"]
     everything = [trace.pen_tip_in_world]
     for i, k in enumerate(samples):
@@ -68,7 +74,7 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
             color=color,
             linewidth=2.5,
             markersize=3,
-            label=f"t = {trace.t_s[k]:.2f} s",
+            label=f"t = {trace.t_s[k]:.2f} s" + (" and T" if same_ends and k == 0 else ""),
             alpha=0.35 + 0.65 * (i + 1) / count,
         )
     ink = np.where(pen_path.pen_down[:, None], trace.pen_tip_in_world, np.nan)
@@ -79,6 +85,11 @@ def plot_snapshot(model: PenModel, trace: Trace, path: Path | str, instants: int
     outline = board.to_world(corners)
     ax.plot(*outline.T, color="0.5", linewidth=1.0, label="board")
     everything.append(outline)
+    # The floor around the base, the robot's own reference.
+    floor = 0.15 * np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0], [-1, -1, 0]])
+    ax.plot(*floor.T, color="0.6", linewidth=1.0, linestyle="--", label="floor z = 0 at the base")
+    everything.append(floor)
+    ax.scatter([0.0], [0.0], [0.0], color="k", marker="s", s=25)
     ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
     ax.set_box_aspect((1.0, 1.0, 1.0))
     equal_3d(ax, np.vstack(everything))
