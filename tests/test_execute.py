@@ -70,11 +70,13 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["stopped"] is None
-    # franky's waypoint motion plans each move between waypoints itself (it reaches every
-    # waypoint with its velocity and zero acceleration): measured 0.5 to 1.8 mrad off the
-    # planned path here, short of the 1e-3 rad that cycle-by-cycle playback would keep.
-    assert report["max_commanded_path_deviation_rad"] < 5e-3
+    # Commanded as planned: the reference is the plan's sample each cycle.
+    assert report["max_commanded_deviation_rad"] < 1e-3
+    assert report["max_commanded_path_deviation_rad"] < 1e-3
     assert report["final_deviation_rad"] < 0.01
     executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
     assert executed.shape[1] == 22
-    assert abs(len(executed) - report["planned_samples"]) < 0.1 * report["planned_samples"]
+    # Every planned sample was commanded, then 1 s of settling.
+    assert len(executed) >= report["planned_samples"]
+    # The measured joints follow the command within a fraction of a second.
+    assert 0.0 <= report["lag_s"] < 0.2

@@ -34,8 +34,10 @@ def _path_deviation(commanded: np.ndarray, planned: np.ndarray, window: int = 50
     samples, whatever the timing along the path.
     """
     worst = 0.0
+    last = len(planned) - 1
     for i in range(0, len(commanded), 5):
-        near = planned[max(0, i - window) : i + window]
+        centre = min(i, last)
+        near = planned[max(0, centre - window) : centre + window + 1]
         worst = max(worst, float(np.abs(near - commanded[i]).max(axis=1).min()))
     return worst
 
@@ -65,7 +67,7 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         raise click.Abort
-    record = play(robot, plan)
+    record = play(robot, plan, playback=options["playback"])
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
     dt = 1.0 / 1000.0
@@ -89,6 +91,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         "stopped": record.stopped,
         "max_commanded_deviation_rad": commanded_error,
         "max_commanded_path_deviation_rad": path_error,
+        "playback": options["playback"],
         "max_measured_deviation_rad": measured_error,
         "lag_s": lag_s,
         "max_deviation_after_lag_rad": aligned_error,
@@ -98,10 +101,8 @@ def run_execute(options: dict[str, Any]) -> Job:
     lines = [
         f"executed {folder / 'drawing.csv'} on the {robot_name} at {options['host']}: "
         f"{len(record.t_s)} control cycles for {len(plan.q_rad)} planned samples",
-        f"  commanded against the plan: within {path_error:.2g} rad of its path; at the same "
-        f"instant at most {commanded_error:.2g} rad apart (franky's waypoint motion times "
-        f"the moves between waypoints itself: {len(record.t_s) / 1000:.2f} s for "
-        f"{(len(plan.q_rad) - 1) / 1000:.2f} s planned)",
+        f"  commanded against the plan ({options['playback']}): at the same instant at most "
+        f"{commanded_error:.2g} rad apart, within {path_error:.2g} rad of its path",
         f"  measured against the command: {lag_s * 1e3:.0f} ms behind, at most "
         f"{aligned_error:.2g} rad off once aligned ({measured_error:.2g} rad without)",
         f"  settled {SETTLE_S:g} s after the end: {end_error:.2g} rad from the plan's end",

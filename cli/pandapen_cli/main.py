@@ -384,6 +384,13 @@ def simulate(**options: Any) -> None:
     "--speed-factor", type=POSITIVE_FLOAT, default=0.5, show_default=True,
     help="franky's relative dynamics factor for the move to the start and the playback.",
 )  # fmt: skip
+@click.option(
+    "--playback", type=click.Choice(["references", "waypoints"]), default="references",
+    show_default=True,
+    help="references: the plan streamed each 1 ms as the reference of franky's joint "
+    "impedance tracking controller; waypoints: a waypoint motion every 10 ms with the plan's "
+    "velocities (franky times the moves between them).",
+)  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:
@@ -391,8 +398,8 @@ def execute(**options: Any) -> None:
 
     Connects, reads the robot's state, refuses a drawing planned for the other arm,
     outside its limits or not sampled at 1 kHz, and asks before moving (unless --yes).
-    Moves to the start with a jerk-limited joint motion, plays the trajectory as
-    waypoints with their velocities, and records OUT_DIR/executed.csv (t, q1..q7
+    Moves to the start with a jerk-limited joint motion, plays the trajectory cycle by
+    cycle (or as waypoints), and records OUT_DIR/executed.csv (t, q1..q7
     measured, q1_cmd..q7_cmd commanded, tau1..tau7 measured). A reflex, a lost
     connection or Ctrl-C stops the arm; the recording so far is kept. Needs the robot
     extra: pip install 'pandapen[robot]'.

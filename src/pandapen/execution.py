@@ -4,15 +4,17 @@ The plan (drawing.csv at 1 kHz with drawing.json, from ``pandapen draw --rate 10
 checked against the connected robot first: the arm it was planned for, its sample rate,
 the robot's position limits and Franka's rate limits (the finite differences over 1 ms).
 The arm then moves to the drawing's start with franky's jerk-limited ``JointMotion`` and
-plays the trajectory as a ``JointWaypointMotion``: a waypoint every ``stride_ms`` with the
-plan's joint velocities, each reached no sooner than the plan reaches it, with collision
-thresholds that allow the pen's push. Every control cycle's measured and commanded joints
-and measured torques are recorded; a reflex, a lost connection or an interrupt stops the
-arm, and the recording so far is kept.
+plays the trajectory cycle by cycle: each 1 ms the reference (position and velocity) of
+franky's joint impedance tracking controller is the plan's sample, with collision
+thresholds that allow the pen's push (or, with ``playback="waypoints"``, as a
+``JointWaypointMotion`` through the plan every ``stride_ms``). Every control cycle's
+measured and commanded joints and measured torques are recorded; a reflex, a lost
+connection or an interrupt stops the arm, and the recording so far is kept.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from dataclasses import dataclass
@@ -39,6 +41,13 @@ ROBOT_RATE_HZ = 1000.0
 """The Franka control loop's rate: a trajectory for the robot is sampled at it [Hz]."""
 DEFAULT_STRIDE_MS = 10
 """Waypoints are this far apart along the plan [ms]."""
+PLAYBACKS = ("references", "waypoints")
+IMPEDANCE_STIFFNESS = (600.0, 600.0, 600.0, 600.0, 250.0, 150.0, 50.0)
+IMPEDANCE_DAMPING = (50.0, 50.0, 50.0, 50.0, 30.0, 25.0, 15.0)
+"""Joint impedance gains of the reference playback [Nm/rad], [Nm s/rad]: libfranka's
+joint impedance example's (franky's default is 50 Nm/rad on every joint)."""
+SETTLE_S = 1.0
+"""The last reference is held this long after the drawing's end while the arm settles [s]."""
 START_TOLERANCE_RAD = 5e-4
 SETTLE_TIMEOUT_S = 5.0
 """Before drawing, the arm waits (5 s at most) until every joint is within 5e-4 rad of the
@@ -217,6 +226,7 @@ def play(
     robot: Any,
     plan: PlannedTrajectory,
     *,
+    playback: str = "references",
     stride_ms: int = DEFAULT_STRIDE_MS,
     contact_allowance_N: float = 10.0,
 ) -> ExecutionRecord:
@@ -225,6 +235,11 @@ def play(
     Args:
         robot: A connected ``franky.Robot``.
         plan: The planned trajectory (checked with ``check_for_robot``).
+        playback: ``"references"`` (default): the plan streamed cycle by cycle as the
+            reference of franky's joint impedance tracking controller, so that the command
+            is the plan sample for sample; ``"waypoints"``: a waypoint motion through the
+            plan every ``stride_ms`` with its velocities (franky times the moves between
+            waypoints itself).
         stride_ms: Distance between waypoints along the plan [ms].
         contact_allowance_N: How much above the default the force thresholds are raised
             for the pen's push [N].
@@ -246,6 +261,78 @@ def play(
     dt = 1.0 / ROBOT_RATE_HZ
     velocity = np.gradient(plan.q_rad, dt, axis=0)
     velocity[[0, -1]] = 0.0
+    rows: list[tuple[float, list[float], list[float], list[float]]] = []
+    if playback not in PLAYBACKS:
+        raise InvalidParameterError("playback", playback, " or ".join(PLAYBACKS))
+    if playback == "references":
+        stopped = _play_references(franky, robot, plan, velocity, rows)
+    else:
+        stopped = _play_waypoints(franky, robot, plan, velocity, stride_ms, rows)
+    if stopped is not None:
+        # The connection may be gone; the record is what matters now.
+        with contextlib.suppress(Exception):
+            robot.recover_from_errors()
+    if not rows:
+        empty = np.zeros((0, 7))
+        return ExecutionRecord(np.zeros(0), empty, empty, empty, stopped or "no cycle ran")
+    t = np.array([row[0] for row in rows])
+    return ExecutionRecord(
+        t - t[0],
+        np.array([row[1] for row in rows]),
+        np.array([row[2] for row in rows]),
+        np.array([row[3] for row in rows]),
+        stopped,
+    )
+
+
+def _play_references(
+    franky: Any,
+    robot: Any,
+    plan: PlannedTrajectory,
+    velocity: FloatArray,
+    rows: list[tuple[float, list[float], list[float], list[float]]],
+) -> str | None:
+    """Stream the plan cycle by cycle as the joint impedance controller's reference.
+
+    Each 1 ms the reference is the plan's sample (position and velocity); after the end,
+    the last one while the arm settles, then a graceful torque stop.
+    """
+    motion = franky.JointImpedanceTrackingMotion(
+        stiffness=np.array(IMPEDANCE_STIFFNESS), damping=np.array(IMPEDANCE_DAMPING)
+    )
+    last = len(plan.q_rad) - 1
+
+    def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
+        k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
+        motion.set_reference(franky.JointReference(q=plan.q_rad[k], dq=velocity[k]))
+        rows.append((relative.to_sec(), list(state.q), list(plan.q_rad[k]), list(state.tau_J)))
+
+    motion.register_callback(next_reference)
+    # When the drawing and the settling time are over, a graceful torque stop ends it.
+    end_s = float(plan.t_s[-1] - plan.t_s[0]) + SETTLE_S
+    motion.add_reaction(
+        franky.TorqueReaction(end_s < franky.Measure.REL_TIME, franky.TorqueStopMotion())
+    )
+    try:
+        robot.move(motion)
+    except KeyboardInterrupt:
+        robot.stop()
+        return "interrupted"
+    except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
+        return f"{type(exc).__name__}: {exc}"
+    return None
+
+
+def _play_waypoints(
+    franky: Any,
+    robot: Any,
+    plan: PlannedTrajectory,
+    velocity: FloatArray,
+    stride_ms: int,
+    rows: list[tuple[float, list[float], list[float], list[float]]],
+) -> str | None:
+    """The plan as a waypoint motion: a waypoint every ``stride_ms`` with its velocity."""
+    dt = 1.0 / ROBOT_RATE_HZ
     stride = max(int(stride_ms), 1)
     picks = list(range(stride, len(plan.q_rad), stride))
     if not picks or picks[-1] != len(plan.q_rad) - 1:
@@ -258,33 +345,16 @@ def play(
         waypoints.append(franky.JointWaypoint(state, minimum_time=duration))
         previous = k
     motion = franky.JointWaypointMotion(waypoints)
-    rows: list[tuple[float, list[float], list[float], list[float]]] = []
 
     def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
         rows.append((absolute.to_sec(), list(state.q), list(command.q), list(state.tau_J)))
 
     motion.register_callback(record)
-    stopped = None
     try:
         robot.move(motion)
     except KeyboardInterrupt:
-        stopped = "interrupted"
+        robot.stop()
+        return "interrupted"
     except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
-        stopped = f"{type(exc).__name__}: {exc}"
-    if stopped is not None:
-        try:
-            robot.stop()
-            robot.recover_from_errors()
-        except Exception:  # the connection may be gone; the record is what matters now
-            pass
-    if not rows:
-        empty = np.zeros((0, 7))
-        return ExecutionRecord(np.zeros(0), empty, empty, empty, stopped or "no cycle ran")
-    t = np.array([row[0] for row in rows])
-    return ExecutionRecord(
-        t - t[0],
-        np.array([row[1] for row in rows]),
-        np.array([row[2] for row in rows]),
-        np.array([row[3] for row in rows]),
-        stopped,
-    )
+        return f"{type(exc).__name__}: {exc}"
+    return None
