@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -85,3 +86,17 @@ def test_the_fr3_carries_its_published_limits_and_the_pandas_kinematics() -> Non
     np.testing.assert_allclose(fr3.pen_tip_pose(q)[0], panda.pen_tip_pose(q)[0], atol=1e-15)
     with pytest.raises(pp.InvalidParameterError, match="panda or fr3"):
         pp.published_limits("ur5")
+
+
+def test_the_fr3_gravity_is_that_of_franky_sims_fr3_urdf(rng: np.random.Generator) -> None:
+    franky_sim = pytest.importorskip("franky_sim", reason="the robot extra (franky-sim)")
+    import pinocchio as pin
+
+    urdf = Path(franky_sim.__file__).parent / "assets" / "fr3_clean.urdf"
+    reference = pin.buildModelFromUrdf(str(urdf))
+    ours = pp.load_model(robot="fr3", locked_joints={})
+    for _ in range(5):
+        q = rng.uniform(ours.lower_limits_rad, ours.upper_limits_rad)
+        expected = pin.computeGeneralizedGravity(reference, reference.createData(), q)
+        got = pin.computeGeneralizedGravity(ours.full, ours.full.createData(), q)
+        np.testing.assert_allclose(got, expected, atol=1e-9)

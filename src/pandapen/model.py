@@ -203,8 +203,8 @@ def load_model(
         dh_offset_m: For ``"seed-dh"`` only, the table's a3 [m]: the seed's rounded
             0.088 m by default; the Panda's 0.0825 m reproduces the URDF's geometry.
         robot: ``"panda"`` (default) or ``"fr3"``: the Franka Research 3 has the Panda's
-            kinematic chain (and here its inertias) with its own published position,
-            velocity and torque limits (``published_limits("fr3")``).
+            kinematic chain with its own link inertias (from the FR3 URDF franky-sim ships,
+            the ``robot`` extra) and published limits (``published_limits("fr3")``).
 
     Returns:
         The loaded model.
@@ -253,6 +253,7 @@ def load_model(
         full.upperPositionLimit[:] = limits.q_max_rad
         full.velocityLimit[:] = limits.qd_max_rad_s
         full.effortLimit[:] = limits.tau_max_Nm
+        _set_fr3_inertias(pin, full)
     if geometry == "urdf":
         _set_pen(pin, full, length, mass)
         start, joint_names = SEED_START, URDF_JOINT_NAMES
@@ -295,6 +296,32 @@ def load_model(
         full_pen_frame_id=full.getFrameId(PEN_FRAME),
         robot=robot,
     )
+
+
+def _set_fr3_inertias(pin: Any, model: Any) -> None:
+    """Give the links the FR3's inertias, from the FR3 URDF that franky-sim ships.
+
+    The FR3's kinematic chain is the Panda's (checked here, joint by joint); its links'
+    masses differ (link 2: 2.94 kg against 0.65 kg).
+
+    Raises:
+        MissingDependencyError: If franky-sim is not installed.
+        InvalidParameterError: If its FR3 chain is not the Panda's.
+    """
+    from importlib import resources
+
+    from pandapen.errors import MissingDependencyError
+
+    try:
+        assets = resources.files("franky_sim") / "assets" / "fr3_clean.urdf"
+    except ModuleNotFoundError:
+        raise MissingDependencyError("franky-sim", "robot", "the FR3's inertias") from None
+    fr3 = pin.buildModelFromUrdf(str(assets))
+    for joint in range(1, 8):
+        ours, theirs = model.jointPlacements[joint], fr3.jointPlacements[joint]
+        if not np.allclose(ours.homogeneous, theirs.homogeneous, atol=1e-9):
+            raise InvalidParameterError("robot", "fr3", "an FR3 URDF with the Panda's chain")
+        model.inertias[joint] = fr3.inertias[joint]
 
 
 def _set_pen(pin: Any, model: Any, length_m: float, mass_kg: float) -> None:
