@@ -310,17 +310,9 @@ def _play_references(
     motion.register_callback(next_reference)
     # When the drawing and the settling time are over, a graceful torque stop ends it.
     end_s = float(plan.t_s[-1] - plan.t_s[0]) + SETTLE_S
-    motion.add_reaction(
-        franky.TorqueReaction(end_s < franky.Measure.REL_TIME, franky.TorqueStopMotion())
-    )
-    try:
-        robot.move(motion)
-    except KeyboardInterrupt:
-        robot.stop()
-        return "interrupted"
-    except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
-        return f"{type(exc).__name__}: {exc}"
-    return None
+    elapsed = franky.Measure.REL_TIME
+    motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
+    return _move(robot, motion)
 
 
 def _play_waypoints(
@@ -350,6 +342,11 @@ def _play_waypoints(
         rows.append((absolute.to_sec(), list(state.q), list(command.q), list(state.tau_J)))
 
     motion.register_callback(record)
+    return _move(robot, motion)
+
+
+def _move(robot: Any, motion: Any) -> str | None:
+    """Run ``motion`` to its end; why it stopped early, in words (None when it did not)."""
     try:
         robot.move(motion)
     except KeyboardInterrupt:
