@@ -87,6 +87,11 @@ def main() -> None:
     print(f"pandapen trace (with plots)    {trace_s * 1e3:7.1f} ms")
     print(f"import pinocchio, pyplot       {imports_s * 1e3:7.1f} ms")
     print(f"  ratio                        {trace_s / imports_s:5.2f}")
+    with tempfile.TemporaryDirectory() as out:
+        plain = str(Path(__file__).parent / "plain_seed.py")
+        script_s = wall_s([sys.executable, plain, out])
+    print(f"plain script of both seed jobs {script_s * 1e3:7.1f} ms  (benchmarks/plain_seed.py)")
+    print(f"  ratio pandapen trace / script {trace_s / script_s:5.2f}")
     plan_drawing_benchmark()
 
 

@@ -4,7 +4,8 @@ The arm's collision geometry is the URDF's (example-robot-data's Panda collision
 as their convex hulls) plus the pen, a capsule from just beyond the flange to short of its
 tip. Self-collision pairs are every pair of links except the SRDF's disabled ones (the
 Panda's adjacent and never-touching links) and the pen against the link it is mounted on.
-Distances come from Pinocchio's collision API (coal). The floor is the plane
+Distances come from Pinocchio's collision API (``computeDistances`` over the pairs, coal
+underneath). The floor is the plane
 z = ``floor_z_m`` (every link but the base, which stands on it, and the pen stay above
 it); the board is a plate of the board's size with a thickness behind its surface that
 no link and no part of the pen but its tip may touch.
@@ -111,29 +112,25 @@ def check_collisions(
     coal = pin.coal if hasattr(pin, "coal") else __import__("coal")
     extra = _add_environment(pin, coal, geometry, trace, floor, board)
     pairs = _pairs(geometry, names, extra)
+    for _, a, b in pairs:
+        geometry.addCollisionPair(pin.CollisionPair(a, b))
     data, geometry_data = model.full.createData(), geometry.createData()
     samples = _samples(trace.q_rad, step)
     found: dict[str, Clearance] = {}
     first: Clearance | None = None
-    request = coal.DistanceRequest()
+    labels = [obj.name for obj in geometry.geometryObjects]  # the floor and board included
     for k in samples:
-        pin.updateGeometryPlacements(model.full, data, geometry, geometry_data, trace.q_rad[k])
-        for kind, a, b in pairs:
-            result = coal.DistanceResult()
-            distance = coal.distance(
-                geometry.geometryObjects[a].geometry,
-                _transform(coal, geometry_data.oMg[a]),
-                geometry.geometryObjects[b].geometry,
-                _transform(coal, geometry_data.oMg[b]),
-                request,
-                result,
-            )
-            here = Clearance(
-                kind,
-                float(distance),
-                (geometry.geometryObjects[a].name, geometry.geometryObjects[b].name),
-                float(trace.t_s[k]),
-            )
+        # All pairs at once in Pinocchio's C++ loop (coal's distance per pair).
+        pin.computeDistances(model.full, data, geometry, geometry_data, trace.q_rad[k])
+        for (kind, a, b), result in zip(pairs, geometry_data.distanceResults, strict=True):
+            distance = float(result.min_distance)
+            if (
+                kind in found
+                and distance >= found[kind].distance_m
+                and (first is not None or distance > 0.0)
+            ):
+                continue
+            here = Clearance(kind, distance, (labels[a], labels[b]), float(trace.t_s[k]))
             if kind not in found or here.distance_m < found[kind].distance_m:
                 found[kind] = here
             if here.distance_m <= 0.0 and first is None:
@@ -141,10 +138,6 @@ def check_collisions(
     order = {"floor": 0, "self": 1, "board": 2}
     clearances = tuple(sorted(found.values(), key=lambda c: order[c.kind]))
     return CollisionReport(clearances, first, len(samples))
-
-
-def _transform(coal: Any, placement: Any) -> Any:
-    return coal.Transform3s(placement.rotation, placement.translation)
 
 
 def _samples(q: FloatArray, step: float) -> list[int]:
