@@ -88,6 +88,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     header, table = pp.drawing_table(trace, torques)
     path = plan.path
     ink = drawing.ink_length_m()
+    durations = _durations(plan, board, drawing, timing)
     payload: dict[str, Any] = {
         "source": drawing.source,
         "strokes": [s.tolist() for s in drawing.strokes],
@@ -95,7 +96,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         "duration_s": path.duration_s,
         "rate_hz": timing.rate_hz,
         "timing": timing.law,
-        **_durations(plan, board, drawing, timing),
+        **durations,
         "ink_length_m": ink,
         "travel_length_m": drawing.travel_length_m(),
         "max_position_error_m": trace.max_position_error_m,
@@ -131,7 +132,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"  {path.samples} samples at {timing.rate_hz:g} Hz, {path.duration_s:.2f} s "
         f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
-        *_duration_lines(plan, board, drawing, timing),
+        *_duration_lines(plan, timing, durations),
         *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
         f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
         f"  max error: position {trace.max_position_error_m:.3g} m, "
@@ -202,10 +203,7 @@ def _durations(
     }
 
 
-def _duration_lines(
-    plan: pp.Plan, board: pp.Board, drawing: pp.Drawing, timing: pp.StrokeTiming
-) -> list[str]:
-    durations = _durations(plan, board, drawing, timing)
+def _duration_lines(plan: pp.Plan, timing: pp.StrokeTiming, durations: dict[str, Any]) -> list[str]:
     if plan.optimal is None:
         return []
     factor = durations["speed_factor"]

@@ -52,14 +52,12 @@ class OptimalTiming:
         stroke_duration_s: Time on the strokes after smoothing [s].
         toppra_duration_s: TOPP-RA's own time on the strokes, before smoothing [s].
         travel_duration_s: Time of the pen-up moves [s].
-        slowdowns: How many times a segment was slowed down after a limit check.
     """
 
     laws: tuple[SegmentLaw, ...]
     stroke_duration_s: float
     toppra_duration_s: float
     travel_duration_s: float
-    slowdowns: int
 
 
 def optimal_laws(
@@ -121,7 +119,7 @@ def optimal_laws(
     rate = timing.rate_hz
     strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
     travel = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if not p.pen_down)
-    return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate, 0)
+    return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate)
 
 
 def scaled_limits(
