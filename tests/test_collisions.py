@@ -30,6 +30,18 @@ def test_the_seed_circle_collides_with_nothing(model: pp.PenModel, seed_trace: p
     np.testing.assert_allclose(clearance["board"], 0.012, atol=1e-6)
 
 
+def test_equal_clearances_report_the_earliest_sample(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    # The pen is on the board all along the seed's circle: its capsule is 12 mm from the
+    # plate at every sample, equal to well within 1 um, and the first sample is reported.
+    board = next(c for c in pp.check_collisions(model, seed_trace).clearances if c.kind == "board")
+    assert board.time_s == 0.0
+    # Held at one pose, every sample has the same distances: t = 0 for every kind.
+    report = pp.check_collisions(model, held(seed_trace, list(seed_trace.q_rad[400])))
+    assert {c.time_s for c in report.clearances} == {0.0}
+
+
 def test_a_self_collision_names_the_pair_and_the_time(
     model: pp.PenModel, seed_trace: pp.Trace
 ) -> None:

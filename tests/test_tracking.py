@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
+from pandapen.trace_checks import ANCHOR_STRIDE, condition_bounds
 
 
 def test_closed_loop_holds_every_sample_on_the_circle(
@@ -125,13 +126,28 @@ def test_stored_jacobians_and_singular_values_match_the_model(
 def test_a_bound_just_above_the_peak_condition_number_is_accepted(
     model: pp.PenModel, seed_trace: pp.Trace
 ) -> None:
-    # The cheap Frobenius screen exceeds 39 along this path: the exact check must decide.
+    # The cheap screen (anchors and Weyl's bound) exceeds the peak: the exact check decides.
     peak = float(seed_trace.condition_number.max())
-    frobenius = np.linalg.norm(seed_trace.jacobian, axis=(1, 2)) * np.linalg.norm(
-        np.linalg.inv(seed_trace.jacobian), axis=(1, 2)
-    )
-    assert frobenius.max() > peak * 1.01
+    assert condition_bounds(seed_trace.jacobian).max() > peak * (1.0 + 1e-6)
     trace = pp.trace_circle(model, pp.CircleSpec(), max_condition_number=peak * 1.0001)
     assert trace.condition_number.max() == pytest.approx(peak, rel=1e-9)
     with pytest.raises(pp.SingularityError):
         pp.trace_circle(model, pp.CircleSpec(), max_condition_number=peak * 0.9999)
+
+
+def test_condition_bounds_hold_and_are_exact_at_the_anchors(seed_trace: pp.Trace) -> None:
+    exact = np.array([np.linalg.cond(j) for j in seed_trace.jacobian])
+    bounds = condition_bounds(seed_trace.jacobian)
+    assert np.all(bounds >= exact * (1.0 - 1e-9))
+    np.testing.assert_allclose(bounds[::ANCHOR_STRIDE], exact[::ANCHOR_STRIDE], rtol=1e-9)
+    # Within a few 1000-step samples of an anchor the Jacobian changes little: a useful
+    # bound (at most 2.4 times the exact value here), far below the 1000 it screens for.
+    assert np.all(bounds <= exact * 3.0)
+
+
+def test_condition_bounds_flag_a_non_finite_jacobian(seed_trace: pp.Trace) -> None:
+    jacobian = seed_trace.jacobian.copy()
+    jacobian[ANCHOR_STRIDE + 3, 2, 2] = np.nan
+    bounds = condition_bounds(jacobian)
+    assert np.isnan(bounds[ANCHOR_STRIDE + 3])
+    assert np.isfinite(np.delete(bounds, ANCHOR_STRIDE + 3)).all()

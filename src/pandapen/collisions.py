@@ -38,6 +38,8 @@ PEN_TIP_FREE_M = 0.012
 """The pen's capsule starts this far beyond the flange and stops this far short of its
 tip (radius included), so that the tip may touch the board and the mount is not a hit."""
 DEFAULT_STEP_RAD = 0.01
+TIE_M = 1e-6
+"""Distances this close count as equal: the earliest of them is reported [m]."""
 
 
 @dataclass(frozen=True)
@@ -116,28 +118,36 @@ def check_collisions(
         geometry.addCollisionPair(pin.CollisionPair(a, b))
     data, geometry_data = model.full.createData(), geometry.createData()
     samples = _samples(trace.q_rad, step)
-    found: dict[str, Clearance] = {}
+    closest: dict[str, list[Clearance]] = {}  # per kind, the closest pair at each sample
     first: Clearance | None = None
     labels = [obj.name for obj in geometry.geometryObjects]  # the floor and board included
     for k in samples:
         # All pairs at once in Pinocchio's C++ loop (coal's distance per pair).
         pin.computeDistances(model.full, data, geometry, geometry_data, trace.q_rad[k])
+        here: dict[str, tuple[float, int, int]] = {}
         for (kind, a, b), result in zip(pairs, geometry_data.distanceResults, strict=True):
             distance = float(result.min_distance)
-            if (
-                kind in found
-                and distance >= found[kind].distance_m
-                and (first is not None or distance > 0.0)
-            ):
-                continue
-            here = Clearance(kind, distance, (labels[a], labels[b]), float(trace.t_s[k]))
-            if kind not in found or here.distance_m < found[kind].distance_m:
-                found[kind] = here
-            if here.distance_m <= 0.0 and first is None:
-                first = here
+            if kind not in here or distance < here[kind][0]:
+                here[kind] = (distance, a, b)
+        at_k = [
+            Clearance(kind, distance, (labels[a], labels[b]), float(trace.t_s[k]))
+            for kind, (distance, a, b) in here.items()
+        ]
+        for clearance in at_k:
+            closest.setdefault(clearance.kind, []).append(clearance)
+        touching = [c for c in at_k if c.distance_m <= 0.0]
+        if first is None and touching:
+            first = min(touching, key=lambda c: c.distance_m)  # the deepest, at the earliest
+    found = {kind: _earliest_smallest(values) for kind, values in closest.items()}
     order = {"floor": 0, "self": 1, "board": 2}
     clearances = tuple(sorted(found.values(), key=lambda c: order[c.kind]))
     return CollisionReport(clearances, first, len(samples))
+
+
+def _earliest_smallest(clearances: list[Clearance]) -> Clearance:
+    """The earliest clearance within ``TIE_M`` of the smallest (ties are common: a lift)."""
+    smallest = min(c.distance_m for c in clearances)
+    return next(c for c in clearances if c.distance_m <= smallest + TIE_M)
 
 
 def _samples(q: FloatArray, step: float) -> list[int]:

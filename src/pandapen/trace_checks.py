@@ -12,7 +12,16 @@ from pandapen.errors import InvalidParameterError, SingularityError, TrackingErr
 from pandapen.model import PenModel
 from pandapen.path import PenPath
 
-__all__ = ["check_path_start", "check_reach", "check_tracking", "jacobian_singular_values"]
+__all__ = [
+    "check_path_start",
+    "check_reach",
+    "check_tracking",
+    "condition_bounds",
+    "jacobian_singular_values",
+]
+
+ANCHOR_STRIDE = 8
+"""Every how many samples ``check_tracking`` computes singular values exactly."""
 
 START_POSE_TOLERANCE = 1e-6
 """How far the path's first pose may be from the pen's pose at the start [m, rad]."""
@@ -32,6 +41,30 @@ def jacobian_singular_values(jacobian: FloatArray) -> FloatArray:
     sigma = np.sqrt(np.clip(eigenvalues, 0.0, None))
     sigma[~finite] = np.nan  # a trace gone non-finite past a singularity
     return np.asarray(sigma, dtype=np.float64)
+
+
+def condition_bounds(jacobian: FloatArray) -> FloatArray:
+    """Upper bounds of the condition numbers of a stack of 6 x n Jacobians, (K,).
+
+    Exact at the anchors, every ``ANCHOR_STRIDE``-th sample and the last; elsewhere
+    from the nearest anchor a by Weyl's inequality, |sigma_i(J_k) - sigma_i(J_a)| <=
+    ||J_k - J_a||_2 <= ||J_k - J_a||_F. NaN where a Jacobian is not finite; inf where
+    the bound says nothing (the change reaches the smallest singular value).
+    """
+    count = len(jacobian)
+    anchors = np.union1d(np.arange(0, count, ANCHOR_STRIDE), [count - 1])
+    nearest = np.minimum(np.rint(np.arange(count) / ANCHOR_STRIDE) * ANCHOR_STRIDE, count - 1)
+    nearest = nearest.astype(np.intp)
+    sigma = np.empty((count, jacobian.shape[1]))
+    sigma[anchors] = jacobian_singular_values(jacobian[anchors])
+    sigma = sigma[nearest]
+    change = jacobian - jacobian[nearest]
+    with np.errstate(all="ignore"):
+        distance = np.sqrt(np.einsum("kij,kij->k", change, change))
+        low = sigma[:, -1] - distance
+        bound = np.where(low > 0.0, (sigma[:, 0] + distance) / low, np.inf)
+    bound[~np.isfinite(distance) | ~np.isfinite(sigma[:, 0])] = np.nan
+    return np.asarray(bound, dtype=np.float64)
 
 
 def check_path_start(model: PenModel, path: PenPath, q_start: FloatArray) -> None:
@@ -88,44 +121,41 @@ def check_tracking(
 ) -> None:
     """Raise at the first sample where the Jacobian is near-singular or the pen is off.
 
-    The condition number is bounded first by ||J||_F ||J^-1||_F (at least cond(J), at
-    most 6 cond(J)), from one batched inverse; only the samples that this bound does not
-    clear get an exact SVD.
+    The condition number is bounded first by ``condition_bounds``, from exact singular
+    values at every ``ANCHOR_STRIDE``-th sample: with d = ||J_k - J_a||_F from the
+    nearest such anchor a, cond(J_k) <= (sigma_max(J_a) + d) / (sigma_min(J_a) - d).
+    Only the samples that this bound does not clear get exact singular values.
     """
-    with np.errstate(all="ignore"):
-        if jacobian.shape[1] != jacobian.shape[2]:  # redundant: no inverse, exact values
-            sigma = jacobian_singular_values(jacobian)
-            bound = sigma[:, 0] / sigma[:, -1]
-        else:
-            try:
-                inverse = np.linalg.inv(jacobian)
-            except np.linalg.LinAlgError:  # an exactly singular sample: check each exactly
-                inverse = np.full_like(jacobian, np.inf)
-            bound = np.linalg.norm(jacobian, axis=(1, 2)) * np.linalg.norm(inverse, axis=(1, 2))
+    bound = condition_bounds(jacobian)
     off_path = np.flatnonzero(~(position_error <= tolerance))
     first_off = int(off_path[0]) if off_path.size else len(position_error)
-    for k in map(int, np.flatnonzero(~(bound <= max_condition))):
-        if k >= first_off:
-            break
-        sigma = jacobian_singular_values(jacobian[k : k + 1])[0]
+    unclear = np.flatnonzero(~(bound[:first_off] <= max_condition))
+    if unclear.size:  # exact values where the bound does not clear the sample
+        sigma = jacobian_singular_values(jacobian[unclear])
         with np.errstate(divide="ignore", invalid="ignore"):
-            condition = float(sigma[0] / sigma[-1])
-        if not condition <= max_condition:
-            error = float(position_error[k])
+            condition = sigma[:, 0] / sigma[:, -1]
+        broken = np.flatnonzero(~(condition <= max_condition))
+        if broken.size:
+            k, i = int(unclear[broken[0]]), int(broken[0])
             raise SingularityError(
-                float(path.t_s[k]), k, error, float(sigma[-1]), condition, max_condition
+                float(path.t_s[k]),
+                k,
+                float(position_error[k]),
+                float(sigma[i, -1]),
+                float(condition[i]),
+                max_condition,
             )
     if first_off == len(position_error):
         return
     k = first_off
     time_s, error = float(path.t_s[k]), float(position_error[k])
-    sigma = jacobian_singular_values(jacobian[k : k + 1])[0]
+    sigma_k = jacobian_singular_values(jacobian[k : k + 1])[0]
     with np.errstate(divide="ignore", invalid="ignore"):
-        condition = float(sigma[0] / sigma[-1])
+        condition_k = float(sigma_k[0] / sigma_k[-1])
     if closed_loop:
         reason = (
             f"the pen is {error:.3g} (m or rad) off the path (more than {tolerance:.3g}) where "
-            f"the Jacobian's condition number is {condition:.3g}: the path runs into a "
+            f"the Jacobian's condition number is {condition_k:.3g}: the path runs into a "
             "singular configuration (too large, or out of reach from this start)"
         )
     else:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -249,7 +250,6 @@ def trace_path(
     step_des[-1, :3] = v_des[-1] * dt  # the rate at the end, as a step (not taken)
     q_out = np.empty((n + 1, 6))
     dq_out = np.empty((n + 1, 6))
-    tip = np.empty((n + 1, 3))
     error = np.empty((n + 1, 6))
     jacobian = np.empty((n + 1, 6, 6))
     # Eigen's partial-pivoting LU (eigenpy, Pinocchio's own binding) solves a 6x6 system
@@ -265,50 +265,46 @@ def trace_path(
         compensation[:3] = x_des[1] - reached.translation
         compensation[3:] = pin.log3(rotation_des @ reached.rotation.T)
 
-    log3, jacobian_of, placement_of = pin.log3, pin.computeFrameJacobian, pin.updateFramePlacement
-    factor, solve = lu.compute, lu.solve
-    converged = CORRECTION_TOLERANCE
+    log3, jacobian_of = pin.log3, pin.computeFrameJacobian
+    # computeFrameJacobian updates the frame's placement: this reference follows it.
+    placement = data.oMf[frame]
+    factor, solve, rotation_error = lu.compute, lu.solve, rotation_des.dot
+    corrected = closed_loop and correct
+    converged = CORRECTION_TOLERANCE**2  # on |e|^2: every component below the tolerance
     with np.errstate(all="ignore"):
         for k in range(n + 1):
             # Measure sample k: the Jacobian, the pen-tip pose and its error.
             jac = jacobian_of(reduced, data, q, frame, world_aligned)
-            placement = placement_of(reduced, data, frame)
             e = error[k]
             e[:3] = x_des[k] - placement.translation
-            e[3:] = log3(rotation_des.dot(placement.rotation.T))
-            missed = e.copy()  # what the predictor step missed: the integral's input
-            if closed_loop and correct:
-                # Newton corrections onto the path.
-                for _ in range(CORRECTION_ITERATIONS):
-                    if not np.abs(e).max() > converged:
-                        break
-                    factor(jac)
-                    q = q + solve(e)
-                    jac = jacobian_of(reduced, data, q, frame, world_aligned)
-                    placement = placement_of(reduced, data, frame)
-                    e[:3] = x_des[k] - placement.translation
-                    e[3:] = log3(rotation_des.dot(placement.rotation.T))
+            e[3:] = log3(rotation_error(placement.rotation.T))
+            if closed_loop:
+                compensation += e  # what the predictor step missed: the integral's input
+                if corrected and e.dot(e) > converged:
+                    q, jac = _correct(model, data, lu, q, jac, e, x_des[k], rotation_des)
+                rhs = step_des[k] + e + compensation
+            else:
+                rhs = step_des[k]
             factor(jac)
             jacobian[k] = jac
             q_out[k] = q
-            tip[k] = placement.translation
-            # Step k -> k + 1 (at k = N, the rate at the end as a step, not taken).
-            if closed_loop and k < n:
-                compensation += missed
-                dq = solve(step_des[k] + e + compensation)
-            else:
-                dq = solve(step_des[k])
-            dq_out[k] = dq
+            dq = solve(rhs)
+            if not corrected:  # (corrected: the steps taken, from the samples below)
+                dq_out[k] = dq
             q = q + dq
+        dq_out[-1] = solve(step_des[-1])  # the rate at t = T as a step, not taken
+    # The pen tip reached, back from e = x_des - tip: exact (Sterbenz) while they are close.
+    tip = x_des - error[:, :3]
 
     position_error = np.linalg.norm(error[:, :3], axis=1)
     orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    corrected = closed_loop and correct
-    accepted = min(tolerance, CORRECTED_ERROR) if corrected else tolerance
-    check_tracking(path, closed_loop, jacobian, position_error, accepted, max_condition)
     if corrected:
-        check_tracking(path, True, jacobian, orientation_error, CORRECTED_ERROR, max_condition)
+        # Both within 1e-9 (m and rad), checked as one: the larger at each sample.
+        off = np.maximum(position_error, orientation_error)
+        check_tracking(path, True, jacobian, off, min(tolerance, CORRECTED_ERROR), max_condition)
         dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
+    else:
+        check_tracking(path, closed_loop, jacobian, position_error, tolerance, max_condition)
 
     q_rad = np.repeat(q_full[None, :], n + 1, axis=0)
     q_rad[:, list(model.free_indices)] = q_out
@@ -326,3 +322,36 @@ def trace_path(
         orientation_error_rad=orientation_error,
         jacobian=jacobian,
     )
+
+
+def _correct(
+    model: PenModel,
+    data: Any,
+    lu: Any,
+    q: FloatArray,
+    jac: FloatArray,
+    e: FloatArray,
+    position_des: FloatArray,
+    rotation_des: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """Newton steps q += J^-1 e onto the desired pose, ``e`` updated in place.
+
+    ``lu`` is the tracker's LU (refactored here), ``data`` its Pinocchio data.
+
+    Returns:
+        The corrected configuration [rad] and its Jacobian (``data`` holds its pose).
+    """
+    import pinocchio as pin
+
+    reduced, frame = model.reduced, model.pen_frame_id
+    converged = CORRECTION_TOLERANCE**2
+    for _ in range(CORRECTION_ITERATIONS):
+        lu.compute(jac)
+        q = q + lu.solve(e)
+        jac = pin.computeFrameJacobian(reduced, data, q, frame, pin.LOCAL_WORLD_ALIGNED)
+        placement = data.oMf[frame]
+        e[:3] = position_des - placement.translation
+        e[3:] = pin.log3(rotation_des.dot(placement.rotation.T))
+        if not e.dot(e) > converged:
+            break
+    return q, jac

@@ -9,10 +9,11 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.feasibility import FeasibilityReport
 from pandapen.model import JOINT_NAMES
-from pandapen.plots._common import LIMIT, SPACING, new_figure, save, styled
+from pandapen.plots._common import SPACING, limit_band, new_figure, save, styled
 
 __all__ = ["plot_feasibility"]
 
+_COLORS = [f"C{j}" for j in range(len(JOINT_NAMES))]
 _SHOWN = 2.0  # panels show -2 .. 2 times the limit; the title gives the true peak
 
 
@@ -56,7 +57,10 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
     # constant-speed start) is drawn away from the frame, not under it.
     margin = 0.02 * float(t[-1] - t[0] or 1.0)
     span = (float(t[0]) - margin, float(t[-1]) + margin)
-    handles: list[object] = []
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=color, linewidth=1.2) for color in _COLORS]
     for i, (title, values) in enumerate(panels):
         ax = figure.add_subplot(grid[i // 3, i % 3])
         if values is None:
@@ -64,20 +68,23 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
             ax.set_title(title, fontsize="medium")
             continue
         shown = np.clip(values, -1.02 * _SHOWN, 1.02 * _SHOWN)
-        for j, name in enumerate(JOINT_NAMES):
-            (line,) = ax.plot(t, shown[:, j], linewidth=1.2, label=name)
-            if i == 0:
-                handles.append(line)
+        # The seven joints as one collection (one artist, not seven: faster to draw).
+        ax.add_collection(
+            LineCollection(
+                [np.column_stack([t, shown[:, j]]) for j in range(len(JOINT_NAMES))],
+                colors=_COLORS,
+                linewidths=1.2,
+            ),
+            autolim=False,
+        )
         peak = float(np.abs(values).max())
         if peak > 1.0:  # where the worst sample is, even when it lasts one sample
             row, column = np.unravel_index(int(np.argmax(np.abs(values))), values.shape)
             mark = float(np.clip(values[row, column], -0.97 * _SHOWN, 0.97 * _SHOWN))
             ax.plot(t[row], mark, marker="v" if mark > 0 else "^", color="tab:red", markersize=9)
-        ax.axhline(1.0, **LIMIT)
-        ax.axhline(-1.0, **LIMIT)
-        ax.axhspan(1.0, _SHOWN, color="tab:red", alpha=0.12)
-        ax.axhspan(-_SHOWN, -1.0, color="tab:red", alpha=0.12)
+        limit_band(ax, -1.0, 1.0, -_SHOWN, _SHOWN)
         ax.set_ylim(-_SHOWN, _SHOWN)
+        ax.set_yticks([-2.0, -1.0, 0.0, 1.0, 2.0])  # the limits and their doubles
         ax.set_xlim(*span)
         ax.grid(True, alpha=0.3)
         ax.set_title(

@@ -33,6 +33,8 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     Returns:
         The path written.
     """
+    from matplotlib.ticker import MaxNLocator, NullLocator
+
     figure = new_figure(15.0, 9.5)
     grid = figure.add_gridspec(3, 4, height_ratios=[1.5, 1.0, 1.0], **SPACING)
     tip, desired = trace.pen_tip_in_world, trace.path.position_in_world
@@ -63,6 +65,8 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
         aspect="equal",
         title=f"Board plane x = {trace.circle.start_in_world[0]:.4f} m",
     )
+    board.xaxis.set_major_locator(MaxNLocator(5))
+    board.yaxis.set_major_locator(MaxNLocator(5))
     board.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.18), ncols=4)
 
     errors = figure.add_subplot(grid[0, 2])
@@ -73,6 +77,7 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     errors.semilogy(
         t, np.maximum(trace.orientation_error_rad[1:], floor), label="orientation [rad]"
     )
+    errors.yaxis.set_minor_locator(NullLocator())  # decades only: each tick costs 3 ms
     errors.set(xlabel="t [s]", title="Tracking error")
     errors.legend(fontsize="small")
     errors.grid(True, which="major", alpha=0.3)
