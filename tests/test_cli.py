@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-import pandapen as pp
+from pandapen.feasibility import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
+from pandapen.path import TIMINGS
 from pandapen_cli.main import cli
 
 
@@ -207,8 +208,8 @@ def test_cli_defaults_repeat_the_library_constants() -> None:
     from pandapen_cli.main import check as check_command
 
     defaults = {p.name: p.default for p in check_command.params}
-    assert defaults["slowdown_condition"] == pp.DEFAULT_SLOWDOWN_CONDITION
-    assert defaults["halt_condition"] == pp.DEFAULT_HALT_CONDITION
+    assert defaults["slowdown_condition"] == DEFAULT_SLOWDOWN_CONDITION
+    assert defaults["halt_condition"] == DEFAULT_HALT_CONDITION
     timing = next(p for p in check_command.params if p.name == "timing")
     assert isinstance(timing.type, click.Choice)
-    assert tuple(timing.type.choices) == pp.TIMINGS
+    assert tuple(timing.type.choices) == TIMINGS

@@ -71,3 +71,26 @@ def test_the_shown_output_is_what_the_command_prints(
             position += 1
         assert position < len(printed), f"{where}: not printed (or out of order): {line!r}"
         position += 1
+
+
+def library_examples() -> list[tuple[str, str]]:
+    """(document, its ``python`` blocks joined in order) for every document that has some."""
+    found = []
+    for document in DOCUMENTS:
+        blocks = re.findall(r"```python\n(.*?)```", document.read_text(), re.S)
+        if blocks:
+            found.append((document.name, "\n".join(blocks)))
+    return found
+
+
+EXAMPLES = library_examples()
+
+
+@pytest.mark.parametrize(("where", "code"), EXAMPLES, ids=[e[0] for e in EXAMPLES])
+def test_the_library_examples_run(
+    where: str, code: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The blocks of a document run in order in one namespace, in a fresh folder: each
+    # name they use must be the library's, each call must succeed as shown.
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, where, "exec"), {"__name__": "__docs__"})

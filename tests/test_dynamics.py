@@ -7,6 +7,7 @@ import pinocchio as pin
 import pytest
 
 import pandapen as pp
+from pandapen.dynamics import trajectory_rates
 
 
 @pytest.fixture(scope="module")
@@ -17,7 +18,7 @@ def smooth_trace(model: pp.PenModel) -> pp.Trace:
 def test_trajectory_rates_are_the_jacobian_solution_of_the_path_velocity(
     model: pp.PenModel, smooth_trace: pp.Trace
 ) -> None:
-    qd, _ = pp.trajectory_rates(smooth_trace)
+    qd, _ = trajectory_rates(model, smooth_trace)
     free = list(model.free_indices)
     for k in (1, 500, 1000, 1700):
         twist = np.concatenate([smooth_trace.path.velocity_in_world[k], np.zeros(3)])
@@ -31,7 +32,7 @@ def test_inertial_power_is_the_rate_of_kinetic_energy(
 ) -> None:
     # q'^T (M q'' + C q') = d/dt (q'^T M q' / 2), because M' - 2C is skew-symmetric.
     profile = pp.torque_profile(model, smooth_trace)
-    qd, _ = pp.trajectory_rates(smooth_trace)
+    qd, _ = trajectory_rates(model, smooth_trace)
     full, data = model.full, model.full.createData()
     kinetic = np.array(
         [0.5 * v @ pin.crba(full, data, q) @ v for q, v in zip(smooth_trace.q_rad, qd, strict=True)]
@@ -47,7 +48,7 @@ def test_inertial_torques_are_m_qdd_plus_nonlinear_minus_gravity(
     model: pp.PenModel, smooth_trace: pp.Trace
 ) -> None:
     profile = pp.torque_profile(model, smooth_trace)
-    qd, qdd = pp.trajectory_rates(smooth_trace)
+    qd, qdd = trajectory_rates(model, smooth_trace)
     full, data = model.full, model.full.createData()
     for k in (0, 700, 1999):
         q = smooth_trace.q_rad[k]

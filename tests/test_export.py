@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.export import atomic_path
+from pandapen.export import atomic_path, prepare_output_dir, torque_table, trace_table, write_csv
 
 
 def test_trace_csv_has_a_header_and_round_trips(tmp_path: Path, seed_trace: pp.Trace) -> None:
-    path = pp.write_csv(tmp_path / "trace.csv", *pp.trace_table(seed_trace))
+    path = write_csv(tmp_path / "trace.csv", *trace_table(seed_trace))
     header = path.read_text().splitlines()[0].split(",")
     assert header[:8] == ["t", "q1", "q2", "q3", "q4", "q5", "q6", "q7"]
     for name in ("x", "y", "z", "x_des", "y_des", "z_des"):
@@ -28,7 +28,7 @@ def test_trace_csv_has_a_header_and_round_trips(tmp_path: Path, seed_trace: pp.T
 def test_torque_csv_holds_tau3_and_both_parts(
     tmp_path: Path, seed_profile: pp.TorqueProfile
 ) -> None:
-    path = pp.write_csv(tmp_path / "torques.csv", *pp.torque_table(seed_profile))
+    path = write_csv(tmp_path / "torques.csv", *torque_table(seed_profile))
     header = path.read_text().splitlines()[0].split(",")
     data = np.loadtxt(path, delimiter=",", skiprows=1)
     for j in range(1, 8):
@@ -57,6 +57,6 @@ def test_output_folder_that_is_a_file_is_refused(tmp_path: Path) -> None:
     blocker = tmp_path / "out"
     blocker.write_text("")
     with pytest.raises(pp.OutputError, match="not a folder"):
-        pp.prepare_output_dir(blocker)
+        prepare_output_dir(blocker)
     with pytest.raises(pp.OutputError):
-        pp.prepare_output_dir(blocker / "sub")
+        prepare_output_dir(blocker / "sub")

@@ -96,7 +96,7 @@ def test_conditioning_thresholds_are_validated(model: pp.PenModel, seed_trace: p
 
 
 def test_joint_motion_differences_by_hand(model: pp.PenModel, seed_trace: pp.Trace) -> None:
-    motion = pp.joint_motion(ramp(model, seed_trace, 0, 1.0))
+    motion = pp.joint_motion(model, ramp(model, seed_trace, 0, 1.0))
     # At rest after T: the last velocity is zero, and the stop is a deceleration spike.
     assert motion.qd_rad_s[-1, 0] == 0.0
     np.testing.assert_allclose(motion.qd_rad_s[:-1, 0], 0.2, rtol=1e-9)

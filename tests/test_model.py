@@ -12,8 +12,12 @@ import pandapen as pp
 from conftest import random_configuration
 
 
-def test_joint3_is_locked_leaving_six_named_joints(model: pp.PenModel) -> None:
-    assert model.joint_names == ("q1", "q2", "q4", "q5", "q6", "q7")
+def test_joint3_is_locked_leaving_six_named_joints(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    assert model.free_joint_names == ("q1", "q2", "q4", "q5", "q6", "q7")
+    # The arm's seven name the columns of every array, the model's as a trace's.
+    assert model.joint_names == seed_trace.joint_names == pp.JOINT_NAMES
     assert model.reduced.nq == 6
     assert model.full.nq == 7
     assert model.locked_joints == (("q3", 0.0),)
@@ -83,7 +87,7 @@ def test_jacobian_at_the_seed_start_is_square_and_invertible(model: pp.PenModel)
 def test_joint3_can_be_locked_at_another_value() -> None:
     locked = pp.load_model(locked_joints={"q3": -2.0})
     assert locked.seed_start()[2] == -2.0
-    assert locked.joint_names == ("q1", "q2", "q4", "q5", "q6", "q7")
+    assert locked.free_joint_names == ("q1", "q2", "q4", "q5", "q6", "q7")
 
 
 @pytest.mark.parametrize(
@@ -110,3 +114,15 @@ def test_configuration_with_a_moved_locked_joint_is_refused(model: pp.PenModel) 
     q[2] = 0.3
     with pytest.raises(pp.InvalidParameterError, match="locked"):
         model.pen_tip_pose(q)
+
+
+def test_a_trace_of_another_model_is_refused(model: pp.PenModel, seed_trace: pp.Trace) -> None:
+    model.check_trace(seed_trace)  # its own
+    elsewhere = pp.load_model(locked_joints={"q3": 0.5})
+    with pytest.raises(pp.InvalidParameterError, match="q3 away from its lock"):
+        pp.torque_profile(elsewhere, seed_trace)
+    free = pp.load_model(locked_joints={})
+    with pytest.raises(pp.InvalidParameterError, match="free joints q1, q2, q4"):
+        pp.joint_motion(free, seed_trace)
+    with pytest.raises(pp.InvalidParameterError, match="a trace of this model"):
+        pp.check_collisions(elsewhere, seed_trace)

@@ -14,6 +14,10 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen.export import write_csv
+from pandapen.outputs import OutputSet
+from pandapen.path import time_law
+from pandapen.start import solve_start
 from pandapen_cli.main import cli
 
 
@@ -63,13 +67,13 @@ def test_a_failing_output_leaves_none_of_the_runs_files(tmp_path: Path) -> None:
 
 
 def test_output_set_commits_all_or_discards_all(tmp_path: Path) -> None:
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
         staged = outputs.stage(tmp_path / "b.csv")
     assert not staged.exists()
     assert [p.name for p in tmp_path.iterdir()] == []
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(tmp_path / "a.csv"), ["x"], np.zeros((2, 1)))
         outputs.stage(tmp_path / "b.csv")  # staged, never written
         with pytest.raises(pp.OutputError, match="not written"):
             outputs.commit()
@@ -123,12 +127,12 @@ def test_library_calls_raise_pandapen_errors(model: pp.PenModel, seed_trace: pp.
     with pytest.raises(pp.InvalidParameterError, match="mapping"):
         pp.load_model(locked_joints=["q3"])  # type: ignore[arg-type]
     with pytest.raises(pp.InvalidParameterError, match="period_s"):
-        pp.time_law(np.zeros(3), 0.0)
+        time_law(np.zeros(3), 0.0)
     with pytest.raises(pp.InvalidParameterError, match="3x3"):
-        pp.solve_start(model, model.seed_start(), np.zeros(3), np.eye(2))
+        solve_start(model, model.seed_start(), np.zeros(3), np.eye(2))
     with pytest.raises(pp.InvalidParameterError, match="finite"):
-        pp.solve_start(model, model.seed_start(), np.array([np.nan, 0, 0]), np.eye(3))
+        solve_start(model, model.seed_start(), np.array([np.nan, 0, 0]), np.eye(3))
     with pytest.raises(pp.InvalidParameterError, match="columns"):
-        pp.write_csv("unused.csv", ["a", "b"], np.zeros((3, 5)))
+        write_csv("unused.csv", ["a", "b"], np.zeros((3, 5)))
     with pytest.raises(pp.InvalidParameterError, match="1 to 50"):
         pp.plot_snapshot(model, seed_trace, "unused.png", instants=10**6)

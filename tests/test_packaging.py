@@ -70,3 +70,21 @@ def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> 
     )
     assert done.returncode == 0, done.stderr
     assert abs(float(done.stdout) - 0.8195) < 1e-12
+
+
+def test_the_top_level_holds_the_library_api_and_no_command_line_helpers() -> None:
+    import pandapen
+
+    assert all(hasattr(pandapen, name) for name in pandapen.__all__)
+    assert len(pandapen.__all__) == len(set(pandapen.__all__))
+    # Helpers of the command line and internals live in their modules, not at the top.
+    for module, name in [
+        ("feasibility", "condition_band"),
+        ("animation", "require_viewer"),
+        ("export", "prepare_output_dir"),
+        ("outputs", "OutputSet"),
+        ("start", "solve_start"),
+        ("dynamics", "trajectory_rates"),
+    ]:
+        assert name not in pandapen.__all__
+        assert hasattr(__import__(f"pandapen.{module}", fromlist=[name]), name)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
+from pandapen.path import time_law
 
 START = np.array([0.6735, 0.0, 0.8195])
 
@@ -63,7 +64,7 @@ def test_bad_circle_spec_is_refused(kwargs: dict[str, float]) -> None:
 
 def test_smooth_time_law_starts_and_ends_at_rest_and_draws_the_whole_circle() -> None:
     t = np.linspace(0.0, 5.0, 2001)
-    s, rate, acceleration = pp.time_law(t, 5.0, "smooth")
+    s, rate, acceleration = time_law(t, 5.0, "smooth")
     assert (s[0], s[-1]) == (0.0, 1.0)
     np.testing.assert_allclose(
         [rate[0], rate[-1], acceleration[0], acceleration[-1]], 0.0, atol=1e-15

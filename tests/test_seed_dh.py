@@ -12,6 +12,7 @@ from click.testing import CliRunner
 
 import pandapen as pp
 from conftest import random_configuration
+from pandapen.model import GEOMETRIES
 from pandapen_cli.main import cli
 
 # The seed's second D-H table, typed in again here: the test's own reference.
@@ -138,4 +139,4 @@ def test_cli_model_choices_are_the_library_geometries() -> None:
     # The CLI spells the choices out so that --help need not import the library.
     trace_command = cli.commands["trace"]
     option = next(p for p in trace_command.params if p.name == "geometry")
-    assert tuple(option.type.choices) == pp.GEOMETRIES  # type: ignore[attr-defined]
+    assert tuple(option.type.choices) == GEOMETRIES  # type: ignore[attr-defined]

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
+from pandapen.sources import order_strokes
 
 SHAPES = Path(__file__).parent / "data" / "shapes.svg"
 # The SVG's content: an L (20,10)-(20,60)-(60,60) and a square 150..170 x 70..90 (y down).
@@ -67,7 +68,7 @@ def test_touching_strokes_are_merged_and_the_order_shortens_travel() -> None:
     pieces = pp.drawing_from_polylines(
         [[(0.0, 0.0), (0.01, 0.0)], [(0.05, 0.0), (0.06, 0.0)], [(0.01, 0.0), (0.02, 0.01)]]
     )
-    ordered = pp.order_strokes(pieces)
+    ordered = order_strokes(pieces)
     assert len(ordered.strokes) == 2
     assert ordered.ink_length_m() == pytest.approx(pieces.ink_length_m())
     assert ordered.travel_length_m() <= pieces.travel_length_m()

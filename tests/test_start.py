@@ -10,6 +10,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen.start import given_start
 from pandapen_cli.main import cli
 
 # The configuration, rounded: joint 3 locked at -2.0.
@@ -24,7 +25,7 @@ def auto() -> tuple[pp.PenModel, pp.StartChoice, pp.Trace]:
 
 
 def test_given_start_is_refined_onto_the_seed_pen_pose(model: pp.PenModel) -> None:
-    locked, q = pp.given_start(ROUNDED)
+    locked, q = given_start(ROUNDED)
     assert dict(locked.locked_joints) == {"q3": -2.0}
     position, rotation = locked.pen_tip_pose(q)
     target_position, target_rotation = model.pen_tip_pose(model.seed_start())
@@ -37,7 +38,7 @@ def test_given_start_far_from_the_pose_says_how_far(model: pp.PenModel) -> None:
     far = list(model.seed_start())
     far[1] = 0.3
     with pytest.raises(pp.InvalidParameterError, match=r"puts it 0\.\d+ m and 0\.3 rad away"):
-        pp.given_start(far)
+        given_start(far)
 
 
 def test_auto_start_reaches_s_and_keeps_every_limit(
@@ -52,7 +53,7 @@ def test_auto_start_reaches_s_and_keeps_every_limit(
     # Independent of the search's own screening: every sample inside the limits.
     assert np.all(trace.q_rad >= locked.lower_limits_rad)
     assert np.all(trace.q_rad <= locked.upper_limits_rad)
-    assert np.all(np.abs(pp.joint_motion(trace).qd_rad_s) <= locked.velocity_limits_rad_s)
+    assert np.all(np.abs(pp.joint_motion(locked, trace).qd_rad_s) <= locked.velocity_limits_rad_s)
     assert pp.check_feasibility(locked, trace).feasible
     assert choice.feasible >= 1
     assert choice.candidates >= choice.feasible

@@ -7,6 +7,8 @@ from pathlib import Path
 from typing import Any
 
 import pandapen as pp
+from pandapen.export import prepare_output_dir
+from pandapen.outputs import OutputSet
 from pandapen_cli.output import Job, listed
 
 __all__ = [
@@ -155,8 +157,8 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     )
     files: list[Path] = []
     if options["out"] is not None:
-        out = pp.prepare_output_dir(options["out"])
-        with pp.OutputSet() as outputs:
+        out = prepare_output_dir(options["out"])
+        with OutputSet() as outputs:
             if not options["no_plot"]:
                 pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
             files = outputs.commit()

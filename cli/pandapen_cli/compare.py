@@ -7,6 +7,9 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
+from pandapen.export import prepare_output_dir
+from pandapen.outputs import OutputSet
+from pandapen.seed_dh import URDF_TO_SEED_SIGNS
 from pandapen_cli.output import Job, fmt, listed
 
 __all__ = ["run_compare"]
@@ -18,8 +21,8 @@ def run_compare(options: dict[str, Any]) -> Job:
     c = pp.compare_geometries(
         spec, pen_length_m=options["pen_length"], closed_loop=not options["open_loop"]
     )
-    out = pp.prepare_output_dir(options["out"])
-    with pp.OutputSet() as outputs:
+    out = prepare_output_dir(options["out"])
+    with OutputSet() as outputs:
         if not options["no_plot"]:
             pp.plot_comparison(c, outputs.stage(out / "compare.png"))
         files = outputs.commit()
@@ -32,7 +35,7 @@ def run_compare(options: dict[str, Any]) -> Job:
         "steps": spec.steps,
         "timing": spec.timing,
         "joint_convention": "seed (q_seed = signs * q_urdf)",
-        "urdf_to_seed_signs": listed(pp.URDF_TO_SEED_SIGNS),
+        "urdf_to_seed_signs": listed(URDF_TO_SEED_SIGNS),
         "start_urdf": listed(c.urdf.circle.start_in_world),
         "start_seed_dh": listed(c.seed_dh.circle.start_in_world),
         "start_offset_m": listed(c.start_offset_m),

@@ -7,6 +7,9 @@ import json
 from typing import Any
 
 import pandapen as pp
+from pandapen.animation import require_viewer
+from pandapen.export import drawing_table, prepare_output_dir, write_csv
+from pandapen.outputs import OutputSet
 from pandapen_cli.check import feasibility_payload, feasibility_summary
 from pandapen_cli.output import Job, fmt, listed
 
@@ -56,10 +59,10 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         The job and whether the motion is feasible.
     """
     if options.get("animate") is not None:
-        pp.require_viewer()
+        require_viewer()
     for extra in ("animate", "snapshot"):
         if options.get(extra) is not None:
-            pp.prepare_output_dir(options[extra].parent)
+            prepare_output_dir(options[extra].parent)
     board, fit = board_from_options(options)
     drawing = _drawing(options)
     timing = pp.StrokeTiming(
@@ -85,7 +88,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     )
     trace, report = plan.trace, plan.feasibility
     torques = report.torques if report.torques is not None else plan.torques
-    header, table = pp.drawing_table(trace, torques)
+    header, table = drawing_table(trace, torques)
     path = plan.path
     ink = drawing.ink_length_m()
     durations = _durations(plan, board, drawing, timing)
@@ -147,9 +150,9 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         )
         payload["files"] = []
         return Job(payload, summary), False
-    out = pp.prepare_output_dir(options["out"])
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(out / "drawing.csv"), header, table)
+    out = prepare_output_dir(options["out"])
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(out / "drawing.csv"), header, table)
         metadata = {key: value for key, value in payload.items() if key not in ("samples",)}
         metadata |= {
             "pen_length_m": options["pen_length"],
@@ -165,7 +168,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         if options.get("export") == "ros2":
             from pandapen.ros2 import joint_trajectory_yaml
 
-            text = joint_trajectory_yaml(trace, options["robot"])
+            text = joint_trajectory_yaml(plan.model, trace)
             outputs.stage(out / "drawing.ros2.yaml").write_text(text)
         if options.get("snapshot") is not None:
             pp.plot_snapshot(plan.model, trace, outputs.stage(options["snapshot"]))

@@ -9,6 +9,8 @@ import click
 import numpy as np
 
 import pandapen as pp
+from pandapen.export import write_csv
+from pandapen.outputs import OutputSet
 from pandapen_cli.output import Job
 
 __all__ = ["run_execute"]
@@ -80,8 +82,8 @@ def run_execute(options: dict[str, Any]) -> Job:
     table = np.column_stack([record.t_s, record.q_rad, record.q_commanded_rad, record.tau_Nm])
     header = ["t", *[f"q{j}" for j in range(1, 8)], *[f"q{j}_cmd" for j in range(1, 8)]]
     header += [f"tau{j}" for j in range(1, 8)]
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(folder / "executed.csv"), header, table)
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(folder / "executed.csv"), header, table)
         files = outputs.commit()
     payload = {
         "host": options["host"],

@@ -187,13 +187,13 @@ def check(**options: Any) -> int:
     first time each limit is broken. The motion starts and ends at rest. Exit 0 when
     everything holds, 3 when it does not.
     """
-    import pandapen as pp
+    from pandapen.feasibility import condition_band
     from pandapen_cli.check import run_check
     from pandapen_cli.output import emit
     from pandapen_cli.report import build_trace
 
     # Bad thresholds are refused before the (possibly long) start search, not after it.
-    pp.condition_band(options["slowdown_condition"], options["halt_condition"])
+    condition_band(options["slowdown_condition"], options["halt_condition"])
     model, trace, note = build_trace(options)
     job = run_check(model, trace, options)
     if note:

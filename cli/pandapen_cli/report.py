@@ -8,6 +8,9 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
+from pandapen.animation import require_viewer
+from pandapen.export import prepare_output_dir, torque_table, trace_table, write_csv
+from pandapen.outputs import OutputSet
 from pandapen_cli.output import Job, fmt, listed
 
 __all__ = ["build_trace", "run_torques", "run_trace"]
@@ -119,10 +122,10 @@ def run_trace(options: dict[str, Any]) -> Job:
 
     # Fail on a missing viewer or an unwritable extra output before the work, not after.
     if options.get("animate") is not None:
-        pp.require_viewer()
+        require_viewer()
     for extra in ("animate", "snapshot"):
         if options.get(extra) is not None:
-            pp.prepare_output_dir(options[extra].parent)
+            prepare_output_dir(options[extra].parent)
     model, trace, _, job = _trace(options)
     report = pp.check_feasibility(model, trace, floor_z_m=options["floor_z"])
     job.payload["feasibility"] = feasibility_payload(report)
@@ -134,9 +137,9 @@ def run_trace(options: dict[str, Any]) -> Job:
         if report.feasible
         else f"  first limit broken: {report.first_failure} (pandapen check has the report)"
     )
-    out = pp.prepare_output_dir(options["out"])
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(out / "trace.csv"), *pp.trace_table(trace))
+    out = prepare_output_dir(options["out"])
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(out / "trace.csv"), *trace_table(trace))
         if not options["no_plot"]:
             pp.plot_trace(model, trace, outputs.stage(out / "trace.png"))
             pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
@@ -161,9 +164,9 @@ def run_torques(options: dict[str, Any]) -> Job:
         if model.geometry == "urdf"
         else None
     )
-    out = pp.prepare_output_dir(options["out"])
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(out / "torques.csv"), *pp.torque_table(profile))
+    out = prepare_output_dir(options["out"])
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(out / "torques.csv"), *torque_table(profile))
         if not options["no_plot"]:
             pp.plot_torques(model, profile, outputs.stage(out / "torques.png"))
         files = outputs.commit()

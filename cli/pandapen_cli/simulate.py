@@ -8,6 +8,8 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
+from pandapen.export import write_csv
+from pandapen.outputs import OutputSet
 from pandapen_cli.output import Job
 
 __all__ = ["run_simulate"]
@@ -46,8 +48,8 @@ def run_simulate(options: dict[str, Any]) -> Job:
         [result.t_s, result.q_rad, result.pen_tip_in_world, result.contact_force_N]
     )
     columns = ["t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "contact_force_N"]
-    with pp.OutputSet() as outputs:
-        pp.write_csv(outputs.stage(folder / "simulated.csv"), columns, simulated)
+    with OutputSet() as outputs:
+        write_csv(outputs.stage(folder / "simulated.csv"), columns, simulated)
         if not options["no_plot"]:
             plot_simulation(
                 result, contact * force, planned_tip, outputs.stage(folder / "simulated.png")

@@ -17,15 +17,23 @@ on the pen::
     torques = pandapen.torque_profile(model, trace, pandapen.Wrench([-5.0, 0.0, 0.0]))
 
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
+
+The top level holds what a library user needs; the rest lives in its module:
+``pandapen.export`` (CSV tables, ``write_csv``), ``pandapen.outputs`` (``OutputSet``, a
+run's files written together), ``pandapen.start`` (``solve_start``, one pen pose's
+inverse kinematics), ``pandapen.path`` (``time_law``, ``TIMINGS``), ``pandapen.sources``
+(``order_strokes``, ``font_names``), ``pandapen.feasibility`` (``condition_band``),
+``pandapen.dynamics`` (``trajectory_rates``), ``pandapen.seed_dh`` (the seed's D-H
+table), ``pandapen.execution`` and ``pandapen.simulation`` (the robot and MuJoCo).
 """
 
-from pandapen.animation import animate_trace, require_viewer
+from pandapen.animation import animate_trace
 from pandapen.board import Board, BoardFit, board_from_points
 from pandapen.collisions import Clearance, CollisionReport, check_collisions
 from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.drawing import Drawing, drawing_from_polylines, fit_drawing
-from pandapen.drawing_path import TIME_LAWS, SegmentLaw, StrokeTiming, drawing_path
-from pandapen.dynamics import dynamic_torques, trajectory_rates
+from pandapen.drawing_path import StrokeTiming, drawing_path
+from pandapen.dynamics import dynamic_torques
 from pandapen.errors import (
     InfeasibleError,
     InvalidParameterError,
@@ -35,28 +43,11 @@ from pandapen.errors import (
     SingularityError,
     TrackingError,
 )
-from pandapen.export import (
-    drawing_table,
-    prepare_output_dir,
-    torque_table,
-    trace_table,
-    write_csv,
-)
-from pandapen.feasibility import (
-    DEFAULT_HALT_CONDITION,
-    DEFAULT_SLOWDOWN_CONDITION,
-    Conditioning,
-    FeasibilityReport,
-    JointUsage,
-    check_feasibility,
-    condition_band,
-    motion_limit_violations,
-)
+from pandapen.feasibility import Conditioning, FeasibilityReport, JointUsage, check_feasibility
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
-from pandapen.model import GEOMETRIES, JOINT_NAMES, PEN_FRAME, SEED_START, PenModel, load_model
+from pandapen.model import JOINT_NAMES, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
-from pandapen.outputs import OutputSet
-from pandapen.path import TIMINGS, CirclePath, CircleSpec, PenPath, circle_path, time_law
+from pandapen.path import CirclePath, CircleSpec, PenPath, circle_path
 from pandapen.plan import Plan, plan_circle, plan_drawing
 from pandapen.plots import (
     plot_comparison,
@@ -67,15 +58,7 @@ from pandapen.plots import (
     plot_trace,
 )
 from pandapen.redundant import trace_circle_redundant, trace_path_redundant
-from pandapen.seed_dh import PANDA_OFFSET_M, SEED_DH_OFFSET_M, URDF_TO_SEED_SIGNS
-from pandapen.sources import (
-    circle_drawing,
-    font_names,
-    order_strokes,
-    svg_drawing,
-    text_drawing,
-)
-from pandapen.start import given_start, pen_pose_target, solve_start
+from pandapen.sources import circle_drawing, svg_drawing, text_drawing
 from pandapen.start_search import StartChoice, find_path_start, find_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
 from pandapen.tracking import Trace, trace_circle, trace_path
@@ -83,17 +66,8 @@ from pandapen.tracking import Trace, trace_circle, trace_path
 __version__ = "0.1.0"
 
 __all__ = [
-    "DEFAULT_HALT_CONDITION",
-    "DEFAULT_SLOWDOWN_CONDITION",
-    "GEOMETRIES",
     "JOINT_NAMES",
-    "PANDA_OFFSET_M",
-    "PEN_FRAME",
-    "SEED_DH_OFFSET_M",
     "SEED_START",
-    "TIME_LAWS",
-    "TIMINGS",
-    "URDF_TO_SEED_SIGNS",
     "Board",
     "BoardFit",
     "CirclePath",
@@ -112,13 +86,11 @@ __all__ = [
     "LimitViolation",
     "MissingDependencyError",
     "OutputError",
-    "OutputSet",
     "PandapenError",
     "PenModel",
     "PenPath",
     "Plan",
     "PublishedLimits",
-    "SegmentLaw",
     "SingularityError",
     "StartChoice",
     "StrokeTiming",
@@ -136,21 +108,14 @@ __all__ = [
     "circle_drawing",
     "circle_path",
     "compare_geometries",
-    "condition_band",
     "drawing_from_polylines",
     "drawing_path",
-    "drawing_table",
     "dynamic_torques",
     "find_path_start",
     "find_start",
     "fit_drawing",
-    "font_names",
-    "given_start",
     "joint_motion",
     "load_model",
-    "motion_limit_violations",
-    "order_strokes",
-    "pen_pose_target",
     "plan_circle",
     "plan_drawing",
     "plot_comparison",
@@ -159,21 +124,13 @@ __all__ = [
     "plot_snapshot",
     "plot_torques",
     "plot_trace",
-    "prepare_output_dir",
     "published_limits",
     "quasi_static_torques",
-    "require_viewer",
-    "solve_start",
     "svg_drawing",
     "text_drawing",
-    "time_law",
     "torque_profile",
-    "torque_table",
     "trace_circle",
     "trace_circle_redundant",
     "trace_path",
     "trace_path_redundant",
-    "trace_table",
-    "trajectory_rates",
-    "write_csv",
 ]

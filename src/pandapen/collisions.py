@@ -104,9 +104,14 @@ def check_collisions(
 
     Returns:
         The report.
+
+    Raises:
+        InvalidParameterError: If a parameter is out of range or the trace is not one
+            of ``model``.
     """
     import pinocchio as pin
 
+    model.check_trace(trace)
     floor = finite_float("floor_z", floor_z_m)
     step = positive_float("collision_step", step_rad)
     geometry, names = _collision_model(model.pen_length_m, model.geometry)

@@ -19,15 +19,20 @@ from pandapen.tracking import Trace
 __all__ = ["dynamic_torques", "trajectory_rates"]
 
 
-def trajectory_rates(trace: Trace) -> tuple[FloatArray, FloatArray]:
+def trajectory_rates(model: PenModel, trace: Trace) -> tuple[FloatArray, FloatArray]:
     """Joint velocity and acceleration along the path, by central differences.
 
     Args:
-        trace: The traced circle.
+        model: The model the trace was made with.
+        trace: The trace.
 
     Returns:
         ``(qd, qdd)``: (N + 1, 7) arrays [rad/s], [rad/s^2].
+
+    Raises:
+        InvalidParameterError: If the trace is not one of ``model`` (its joints).
     """
+    model.check_trace(trace)
     dt = trace.path.dt_s
     if trace.q_rad.shape[0] < 3:
         zero = np.zeros_like(trace.q_rad)
@@ -49,7 +54,8 @@ def dynamic_torques(model: PenModel, trace: Trace) -> FloatArray:
         the quasi-static torque plus this.
 
     Raises:
-        InvalidParameterError: If the model has no masses (``seed-dh``).
+        InvalidParameterError: If the model has no masses (``seed-dh``), or the trace
+            is not one of it.
     """
     import pinocchio as pin
 
@@ -59,7 +65,7 @@ def dynamic_torques(model: PenModel, trace: Trace) -> FloatArray:
         )
     full = model.full
     data = full.createData()
-    velocity, acceleration = trajectory_rates(trace)
+    velocity, acceleration = trajectory_rates(model, trace)
     inertial = np.empty_like(trace.q_rad)
     for k, (q, qd, qdd) in enumerate(zip(trace.q_rad, velocity, acceleration, strict=True)):
         inertial[k] = pin.rnea(full, data, q, qd, qdd) - pin.computeGeneralizedGravity(

@@ -201,7 +201,7 @@ def check_feasibility(
         InvalidParameterError: If a threshold is not positive or slow-down exceeds halt.
     """
     slowdown, halt = condition_band(slowdown_condition, halt_condition)
-    motion = joint_motion(trace)
+    motion = joint_motion(model, trace)
     published = published_limits(model.robot)
     t = motion.t_s
     velocity, effort = model.velocity_limits_rad_s, model.effort_limits_Nm

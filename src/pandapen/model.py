@@ -63,7 +63,8 @@ class PenModel:
         pen_length_m: Pen length beyond the flange [m].
         pen_mass_kg: Pen mass [kg], a uniform rod from the flange to the tip.
         locked_joints: ``(name, value [rad])`` pairs of the locked joints.
-        joint_names: Names of the free joints, in the reduced model's order.
+        free_joint_names: Names of the free joints, in the reduced model's order (the
+            arm's seven, ``q1`` ... ``q7``, are ``joint_names``).
         free_indices: Index in the full seven-vector of each free joint.
         pen_frame_id: Id of the ``pen_tip`` frame in ``reduced``.
         full_pen_frame_id: Id of the ``pen_tip`` frame in ``full``.
@@ -78,7 +79,7 @@ class PenModel:
     pen_length_m: float
     pen_mass_kg: float
     locked_joints: tuple[tuple[str, float], ...]
-    joint_names: tuple[str, ...]
+    free_joint_names: tuple[str, ...]
     free_indices: tuple[int, ...]
     pen_frame_id: int
     full_pen_frame_id: int
@@ -90,6 +91,31 @@ class PenModel:
             f"PenModel({self.robot}, {self.geometry} geometry, pen {self.pen_length_m:g} m / "
             f"{self.pen_mass_kg:g} kg, locked: {locks or 'none'})"
         )
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """The arm's seven joints, ``q1`` ... ``q7``: the columns of a trace's arrays."""
+        return JOINT_NAMES
+
+    def check_trace(self, trace: Any) -> None:
+        """Raise unless ``trace`` was made with this model's free and locked joints.
+
+        Raises:
+            InvalidParameterError: If its joints move where this model locks them, or
+                the other way round (a trace of another model).
+        """
+        q = np.asarray(getattr(trace, "q_rad", None), dtype=np.float64)
+        free = tuple(getattr(trace, "free_indices", ()))
+        expected = f"a trace of this model (free joints {', '.join(self.free_joint_names)})"
+        if q.ndim != 2 or q.shape[1] != len(JOINT_NAMES) or free != self.free_indices:
+            moving = ", ".join(JOINT_NAMES[i] for i in free if 0 <= i < len(JOINT_NAMES))
+            raise InvalidParameterError("trace", f"free joints {moving or 'none'}", expected)
+        for name, value in self.locked_joints:
+            column = q[:, JOINT_NAMES.index(name)]
+            if not np.all(np.abs(column - value) <= 1e-12):
+                raise InvalidParameterError(
+                    "trace", f"{name} away from its lock at {value:+.4f} rad", expected
+                )
 
     @property
     def lower_limits_rad(self) -> FloatArray:
@@ -290,7 +316,7 @@ def load_model(
         pen_length_m=length,
         pen_mass_kg=mass,
         locked_joints=tuple((name, float(reference[JOINT_NAMES.index(name)])) for name in locks),
-        joint_names=tuple(JOINT_NAMES[i] for i in free),
+        free_joint_names=tuple(JOINT_NAMES[i] for i in free),
         free_indices=free,
         pen_frame_id=reduced.getFrameId(PEN_FRAME),
         full_pen_frame_id=full.getFrameId(PEN_FRAME),

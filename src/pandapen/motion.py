@@ -18,6 +18,7 @@ import numpy as np
 
 from pandapen._checks import FloatArray
 from pandapen.errors import InvalidParameterError
+from pandapen.model import PenModel
 from pandapen.tracking import Trace
 
 __all__ = ["ROBOTS", "JointMotion", "PublishedLimits", "joint_motion", "published_limits"]
@@ -44,15 +45,20 @@ class JointMotion:
     jerk_rad_s3: FloatArray
 
 
-def joint_motion(trace: Trace) -> JointMotion:
+def joint_motion(model: PenModel, trace: Trace) -> JointMotion:
     """The motion that executes a trace, starting and ending at rest.
 
     Args:
-        trace: The traced circle.
+        model: The model the trace was made with.
+        trace: The trace.
 
     Returns:
         Positions, velocities, accelerations and jerks at the trace's samples.
+
+    Raises:
+        InvalidParameterError: If the trace is not one of ``model`` (its joints).
     """
+    model.check_trace(trace)
     q = trace.q_rad
     dt = trace.path.dt_s
     velocity = np.zeros_like(q)

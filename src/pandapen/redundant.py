@@ -201,8 +201,9 @@ def trace_path_redundant(
             f"t = {path.t_s[blocked[0]]:.3f} s the task cannot be met within the joint limits "
             f"({', '.join(blocked[1])} held at a position or velocity bound)",
         )
-    check_tracking(path, True, jacobian, position_error, CORRECTED_ERROR, max_condition)
-    check_tracking(path, True, jacobian, orientation_error, CORRECTED_ERROR, max_condition)
+    # Both within 1e-9 (m and rad), checked as one: the larger at each sample.
+    off = np.maximum(position_error, orientation_error)
+    check_tracking(path, True, jacobian, off, CORRECTED_ERROR, max_condition)
     dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
     return Trace(
         path=path,

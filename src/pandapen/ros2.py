@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pandapen.model import PenModel
 from pandapen.motion import joint_motion
 from pandapen.tracking import Trace
 
@@ -23,17 +24,21 @@ def joint_names(robot: str) -> list[str]:
     return [f"{robot}_joint{j}" for j in range(1, 8)]
 
 
-def joint_trajectory_yaml(trace: Trace, robot: str = "panda") -> str:
+def joint_trajectory_yaml(model: PenModel, trace: Trace) -> str:
     """The trace as a ``trajectory_msgs/msg/JointTrajectory`` in YAML.
 
     Args:
+        model: The model the trace was made with (its robot names the joints).
         trace: The traced drawing (at the robot's rate, for a robot).
-        robot: ``"panda"`` or ``"fr3"``, for the joint names.
 
     Returns:
         The YAML text.
+
+    Raises:
+        InvalidParameterError: If the trace is not one of ``model`` (its joints).
     """
-    motion = joint_motion(trace)
+    motion = joint_motion(model, trace)
+    robot = model.robot
     lines = [
         "header:",
         "  stamp: {sec: 0, nanosec: 0}",

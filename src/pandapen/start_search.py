@@ -258,7 +258,7 @@ def _screen(
         trace = trace_path(model, path, q_start=q, correct=correct)
     except PandapenError:
         return None
-    motion = joint_motion(trace)
+    motion = joint_motion(model, trace)
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     velocity = model.velocity_limits_rad_s
     violations = motion_limit_violations(model, motion)

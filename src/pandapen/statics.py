@@ -135,11 +135,13 @@ def torque_profile(model: PenModel, trace: Trace, wrench: Wrench | None = None) 
         The torque profile, one row per trace sample.
 
     Raises:
-        InvalidParameterError: If the model has no masses (``seed-dh``).
+        InvalidParameterError: If the model has no masses (``seed-dh``), the wrench is
+            not a ``Wrench``, or the trace is not one of ``model``.
     """
     wrench = wrench or Wrench()
     if not isinstance(wrench, Wrench):
         raise InvalidParameterError("wrench", type(wrench).__name__, "a pandapen.Wrench")
+    model.check_trace(trace)
     rows = trace.path.contact[:, None] * wrench.vector[None, :]
     tau, gravity, contact = _torques(model, trace.q_rad, rows)
     return TorqueProfile(
