@@ -19,34 +19,10 @@ SETTLE_S = 1.0
 """How long the arm is left to settle after the last command before its end is read [s]."""
 
 
-def _lag(measured: np.ndarray, commanded: np.ndarray, dt: float) -> tuple[float, float]:
-    """The delay that best aligns measured with commanded joints, and the error left."""
-    best = (0.0, float(np.abs(measured - commanded).max()))
-    for shift in range(1, min(400, len(measured) // 2)):
-        error = float(np.abs(measured[shift:] - commanded[:-shift]).max())
-        if error < best[1]:
-            best = (shift * dt, error)
-    return best
-
-
-def _path_deviation(commanded: np.ndarray, planned: np.ndarray, window: int = 500) -> float:
-    """The largest distance of a commanded sample from the planned path [rad].
-
-    Each commanded sample is compared with its nearest planned sample within ``window``
-    samples, whatever the timing along the path.
-    """
-    worst = 0.0
-    last = len(planned) - 1
-    for i in range(0, len(commanded), 5):
-        centre = min(i, last)
-        near = planned[max(0, centre - window) : centre + window + 1]
-        worst = max(worst, float(np.abs(near - commanded[i]).max(axis=1).min()))
-    return worst
-
-
 def run_execute(options: dict[str, Any]) -> Job:
     """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
     from pandapen.execution import check_for_robot, connect, play, read_planned
+    from pandapen.execution_report import compare_execution
 
     folder = options["out_dir"]
     plan = read_planned(folder)
@@ -72,13 +48,9 @@ def run_execute(options: dict[str, Any]) -> Job:
     record = play(robot, plan, playback=options["playback"])
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
-    dt = 1.0 / 1000.0
-    count = min(len(record.t_s), len(plan.q_rad))
-    commanded_error = float(np.abs(record.q_commanded_rad[:count] - plan.q_rad[:count]).max())
-    path_error = _path_deviation(record.q_commanded_rad, plan.q_rad)
-    measured_error = float(np.abs(record.q_rad[:count] - plan.q_rad[:count]).max())
-    lag_s, aligned_error = _lag(record.q_rad[:count], record.q_commanded_rad[:count], dt)
-    end_error = float(np.abs(final - plan.q_rad[-1]).max())
+    result = compare_execution(
+        plan.q_rad, record.q_rad, record.q_commanded_rad, final, dt_s=1.0 / 1000.0
+    )
     table = np.column_stack([record.t_s, record.q_rad, record.q_commanded_rad, record.tau_Nm])
     header = ["t", *[f"q{j}" for j in range(1, 8)], *[f"q{j}_cmd" for j in range(1, 8)]]
     header += [f"tau{j}" for j in range(1, 8)]
@@ -88,26 +60,29 @@ def run_execute(options: dict[str, Any]) -> Job:
     payload = {
         "host": options["host"],
         "robot": robot_name,
-        "cycles": len(record.t_s),
-        "planned_samples": len(plan.q_rad),
+        "cycles": result.cycles,
+        "planned_samples": result.planned_samples,
         "stopped": record.stopped,
-        "max_commanded_deviation_rad": commanded_error,
-        "max_commanded_path_deviation_rad": path_error,
+        "max_commanded_deviation_rad": result.commanded_deviation_rad,
+        "max_commanded_path_deviation_rad": result.commanded_path_deviation_rad,
         "playback": options["playback"],
-        "max_measured_deviation_rad": measured_error,
-        "lag_s": lag_s,
-        "max_deviation_after_lag_rad": aligned_error,
-        "final_deviation_rad": end_error,
+        "max_measured_deviation_rad": result.measured_deviation_rad,
+        "lag_s": result.lag_s,
+        "max_deviation_after_lag_rad": result.aligned_deviation_rad,
+        "final_deviation_rad": result.final_deviation_rad,
         "files": [str(f) for f in files],
     }
     lines = [
         f"executed {folder / 'drawing.csv'} on the {robot_name} at {options['host']}: "
-        f"{len(record.t_s)} control cycles for {len(plan.q_rad)} planned samples",
+        f"{result.cycles} control cycles for {result.planned_samples} planned samples",
         f"  commanded against the plan ({options['playback']}): at the same instant at most "
-        f"{commanded_error:.2g} rad apart, within {path_error:.2g} rad of its path",
-        f"  measured against the command: {lag_s * 1e3:.0f} ms behind, at most "
-        f"{aligned_error:.2g} rad off once aligned ({measured_error:.2g} rad without)",
-        f"  settled {SETTLE_S:g} s after the end: {end_error:.2g} rad from the plan's end",
+        f"{result.commanded_deviation_rad:.2g} rad apart, within "
+        f"{result.commanded_path_deviation_rad:.2g} rad of its path",
+        f"  measured against the command: {result.lag_s * 1e3:.0f} ms behind, at most "
+        f"{result.aligned_deviation_rad:.2g} rad off once aligned "
+        f"({result.measured_deviation_rad:.2g} rad without)",
+        f"  settled {SETTLE_S:g} s after the end: {result.final_deviation_rad:.2g} rad from "
+        "the plan's end",
         "  wrote " + ", ".join(str(f) for f in files),
     ]
     if record.stopped is not None:

@@ -246,17 +246,21 @@ def plan_drawing(
     reference = load_model(
         pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry, robot=robot
     )
-    _check_reach(reference, drawing_path(board, drawing, timing))
     choice = None
     # The start is searched on the constant-speed law (positions and speeds decide it).
     search = dataclasses.replace(timing, law="constant", rate_hz=min(timing.rate_hz, 200.0))
+    unrolled = drawing_path(board, drawing, search)  # where the pen goes, at most 200 Hz
+    _check_reach(reference, unrolled)
     if isinstance(start, str):
         if start != "auto":
             raise InvalidParameterError("start", start, "auto or seven joint angles [rad]")
         rolls = [float(r) for r in rolls_rad]
         screening = dataclasses.replace(search, rate_hz=SCREENING_RATE_HZ)
         model, choice = find_path_start(
-            [drawing_path(board, drawing, search, roll) for roll in rolls],
+            [
+                unrolled if roll == 0.0 else drawing_path(board, drawing, search, roll)
+                for roll in rolls
+            ],
             [drawing_path(board, drawing, screening, roll) for roll in rolls],
             what="the drawing",
             pose="above the first stroke pointing into the board",
