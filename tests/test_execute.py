@@ -15,7 +15,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.execution import PlannedTrajectory, check_for_robot, read_planned
+from pandapen.planned import PlannedTrajectory, check_for_robot, read_planned
 from pandapen_cli.main import cli
 
 TILTED = ("--board-origin", "0.5,0.1,0.45", "--board-normal", "-1,0,1", "--board-up", "1,0,1")
@@ -47,6 +47,20 @@ def test_a_drawing_for_the_other_arm_or_rate_is_refused(fr3_drawing: Path) -> No
     jumpy[100:, 0] += 0.01  # a 10 mrad step in one millisecond
     with pytest.raises(pp.InfeasibleError, match="q1 velocity"):
         check_for_robot(PlannedTrajectory(plan.t_s, jumpy, "fr3", 0.5, 5.0), "fr3", None)
+
+
+def test_an_fr3_plan_too_fast_near_a_position_limit_is_refused() -> None:
+    # Joint 1 at 0.3 rad/s (an eighth of its 2.62 rad/s) up to 2.74 rad, 0.004 rad from
+    # its limit, where the FR3 allows it almost nothing: refused for the FR3.
+    t = np.arange(2001) / 1000.0
+    q = np.tile(pp.load_model(robot="fr3").seed_start(), (t.size, 1))
+    q[:, 0] = np.minimum(2.14 + 0.3 * t, 2.74)
+    with pytest.raises(pp.InfeasibleError, match="q1 velocity leaves the fr3's limit"):
+        check_for_robot(PlannedTrajectory(t, q, "fr3", None, 5.0), "fr3", None)
+    # Slowing down as it nears the limit (a quintic from rest to rest to 2.74 rad): allowed.
+    x = t / t[-1]
+    q[:, 0] = 2.70 + 0.04 * x**3 * (10.0 - 15.0 * x + 6.0 * x**2)
+    check_for_robot(PlannedTrajectory(t, q, "fr3", None, 5.0), "fr3", None)
 
 
 def test_execute_without_a_robot_says_so_in_one_line(fr3_drawing: Path) -> None:

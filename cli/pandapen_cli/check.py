@@ -123,6 +123,12 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
             f" {cell(u.jerk_peak_rad_s3, u.jerk_limit_rad_s3, u.joint, 'jerk')}"
             f" {tau} {', '.join(times) or '-'}"
         )
+    if report.robot == "FR3":
+        fraction, joint, time_s = report.peak_velocity_fraction
+        lines.append(
+            "  velocity against the FR3's limits at each position (lower near the position "
+            f"limits): at most {fraction:.0%} of the limit ({joint}, t = {time_s:.3f} s)"
+        )
     c = report.conditioning
     lines += [
         f"  Jacobian: smallest singular value {c.sigma_min:.4g} (t = {c.sigma_min_time_s:.3f} s), "

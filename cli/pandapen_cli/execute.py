@@ -21,8 +21,9 @@ SETTLE_S = 1.0
 
 def run_execute(options: dict[str, Any]) -> Job:
     """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
-    from pandapen.execution import check_for_robot, connect, play, read_planned
+    from pandapen.execution import connect, play
     from pandapen.execution_report import compare_execution
+    from pandapen.planned import check_for_robot, read_planned
 
     folder = options["out_dir"]
     plan = read_planned(folder)

@@ -17,7 +17,7 @@ __all__ = ["run_simulate"]
 
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
-    from pandapen.execution import read_drawing_folder
+    from pandapen.planned import read_drawing_folder
     from pandapen.plots.simulation import plot_simulation
     from pandapen.simulation import SimulationSettings, contact_summary, simulate
 

@@ -24,6 +24,7 @@ from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.motion import JointMotion, joint_motion, published_limits
 from pandapen.statics import TorqueProfile, Wrench, torque_profile
 from pandapen.tracking import Trace
+from pandapen.velocity_limits import joint_velocity_limits, velocity_bounds
 
 __all__ = [
     "DEFAULT_HALT_CONDITION",
@@ -120,6 +121,9 @@ class FeasibilityReport:
         violations: Every limit broken, with the first time it is broken.
         conditioning: The Jacobian's conditioning along the path.
         motion: The motion checked, from rest to rest.
+        velocity_fraction: Each sample's velocity as a fraction of its limit in its
+            direction at that position (the FR3's depend on it), (N + 1, 7): 1 at the
+            upper limit, -1 at the lower.
         torques: The torques checked, or None for a model without masses.
         collisions: The floor, self-collision and board clearances, or None when not
             checked (a model without collision geometry, or not asked for).
@@ -130,6 +134,7 @@ class FeasibilityReport:
     violations: tuple[LimitViolation, ...]
     conditioning: Conditioning
     motion: JointMotion
+    velocity_fraction: FloatArray
     torques: TorqueProfile | None
     collisions: CollisionReport | None = None
     robot: str = "Panda"
@@ -144,6 +149,13 @@ class FeasibilityReport:
             if usage.joint == name:
                 return usage
         raise InvalidParameterError("joint", name, ", ".join(u.joint for u in self.joints))
+
+    @property
+    def peak_velocity_fraction(self) -> tuple[float, str, float]:
+        """The largest velocity against its limit at its position: (fraction, joint, t [s])."""
+        used = np.abs(self.velocity_fraction)
+        k, j = np.unravel_index(int(np.argmax(used)), used.shape)
+        return float(used[k, j]), JOINT_NAMES[int(j)], float(self.motion.t_s[k])
 
     @property
     def feasible(self) -> bool:
@@ -259,6 +271,7 @@ def check_feasibility(
         violations,
         _conditioning(trace, slowdown, halt),
         motion,
+        _velocity_fraction(model, motion),
         torques,
         clearances,
         {"panda": "Panda", "fr3": "FR3"}.get(model.robot, model.robot),
@@ -284,11 +297,26 @@ def condition_band(slowdown_condition: float, halt_condition: float) -> tuple[fl
 
 
 def motion_limit_violations(model: PenModel, motion: JointMotion) -> tuple[LimitViolation, ...]:
-    """Position and velocity violations of a rest-to-rest motion, against the URDF's limits."""
-    velocity = model.velocity_limits_rad_s
+    """Position and velocity violations of a rest-to-rest motion, against the robot's limits.
+
+    Velocities are checked against the model's limits and, for an FR3, its
+    position-dependent ones at each sample's position (``velocity_limits``).
+    """
+    low, high = joint_velocity_limits(model, motion.q_rad)
     return find_violations(
         motion.t_s, motion.q_rad, model.lower_limits_rad, model.upper_limits_rad, "position", "rad"
-    ) + find_violations(motion.t_s, motion.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+    ) + find_violations(motion.t_s, motion.qd_rad_s, low, high, "velocity", "rad/s")
+
+
+def _velocity_fraction(model: PenModel, motion: JointMotion) -> FloatArray:
+    """Velocities over their limit in their own direction at each sample's position."""
+    lower, upper = velocity_bounds(model, motion.q_rad)
+    qd = motion.qd_rad_s
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fraction = np.where(qd >= 0.0, qd / upper, -qd / lower)
+    # A limit of zero (at a position limit): standing still uses none of it, moving all.
+    fraction[qd == 0.0] = 0.0
+    return np.asarray(np.nan_to_num(fraction, posinf=np.inf, neginf=-np.inf), dtype=np.float64)
 
 
 def _conditioning(trace: Trace, slowdown: float, halt: float) -> Conditioning:

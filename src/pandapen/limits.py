@@ -29,11 +29,13 @@ class LimitViolation:
         quantity: ``"position"``, ``"velocity"``, ``"acceleration"``, ``"jerk"`` or
             ``"effort"``.
         unit: Unit of the values (``rad``, ``rad/s``, ``rad/s^2``, ``rad/s^3``, ``Nm``).
-        lower: Lower limit.
-        upper: Upper limit.
+        lower: Lower limit (where the limits depend on the position: at the first time).
+        upper: Upper limit (likewise).
         first_time_s: First time the quantity is outside the limits [s].
         worst_value: The value farthest outside the limits.
         worst_time_s: When the worst value is reached [s].
+        position_dependent: Whether the limits depend on the joint position (the FR3's
+            velocity limits near its position limits).
     """
 
     joint: str
@@ -44,13 +46,15 @@ class LimitViolation:
     first_time_s: float
     worst_value: float
     worst_time_s: float
+    position_dependent: bool = False
 
     def describe(self) -> str:
         """One line for a user, e.g. ``q5 position reaches 6.283 rad ...``."""
+        where = " (its limits at that position)" if self.position_dependent else ""
         return (
-            f"{self.joint} {self.quantity} leaves [{self.lower:g}, {self.upper:g}] {self.unit} "
-            f"at t = {self.first_time_s:.3f} s and reaches {self.worst_value:.4g} {self.unit} "
-            f"at t = {self.worst_time_s:.3f} s"
+            f"{self.joint} {self.quantity} leaves [{self.lower:g}, {self.upper:g}] {self.unit}"
+            f"{where} at t = {self.first_time_s:.3f} s and reaches {self.worst_value:.4g} "
+            f"{self.unit} at t = {self.worst_time_s:.3f} s"
         )
 
 
@@ -76,7 +80,10 @@ class LimitReport:
 
 
 def check_motion_limits(model: PenModel, trace: Trace) -> LimitReport:
-    """Check joint positions and velocities along a trace against the URDF's limits.
+    """Check joint positions and velocities along a trace against the robot's limits.
+
+    Velocities are the trace's own rates, against the model's limits and, for an FR3,
+    its position-dependent ones (``velocity_limits``).
 
     Args:
         model: The model the trace was made with.
@@ -85,7 +92,10 @@ def check_motion_limits(model: PenModel, trace: Trace) -> LimitReport:
     Returns:
         Position and velocity violations, per joint.
     """
-    velocity = model.velocity_limits_rad_s
+    from pandapen.velocity_limits import joint_velocity_limits
+
+    model.check_trace(trace)
+    low, high = joint_velocity_limits(model, trace.q_rad)
     return LimitReport(
         find_violations(
             trace.t_s,
@@ -95,7 +105,7 @@ def check_motion_limits(model: PenModel, trace: Trace) -> LimitReport:
             "position",
             "rad",
         )
-        + find_violations(trace.t_s, trace.qd_rad_s, -velocity, velocity, "velocity", "rad/s")
+        + find_violations(trace.t_s, trace.qd_rad_s, low, high, "velocity", "rad/s")
     )
 
 
@@ -128,8 +138,8 @@ def find_violations(
     Args:
         t_s: Sample times, (K,) [s].
         values: One column per joint ``q1 ... q7``, (K, 7).
-        lower: Lower limits, (7,).
-        upper: Upper limits, (7,).
+        lower: Lower limits, (7,), or (K, 7) for limits that vary along the samples.
+        upper: Upper limits, likewise.
         quantity: What the values are, e.g. ``"position"``.
         unit: Their unit, e.g. ``"rad"``.
 
@@ -137,22 +147,26 @@ def find_violations(
         One violation per joint that leaves its limits, in joint order.
     """
     found = []
-    excess = np.maximum(lower - values, values - upper)
+    varying = np.ndim(lower) == 2 or np.ndim(upper) == 2
+    lows = np.broadcast_to(lower, np.shape(values))
+    highs = np.broadcast_to(upper, np.shape(values))
+    excess = np.maximum(lows - values, values - highs)
     for j, name in enumerate(JOINT_NAMES):
         outside = np.flatnonzero(excess[:, j] > 0.0)
         if outside.size == 0:
             continue
-        worst = int(np.argmax(excess[:, j]))
+        worst, first = int(np.argmax(excess[:, j])), int(outside[0])
         found.append(
             LimitViolation(
                 joint=name,
                 quantity=quantity,
                 unit=unit,
-                lower=float(lower[j]),
-                upper=float(upper[j]),
-                first_time_s=float(t_s[outside[0]]),
+                lower=float(lows[first, j]),
+                upper=float(highs[first, j]),
+                first_time_s=float(t_s[first]),
                 worst_value=float(values[worst, j]),
                 worst_time_s=float(t_s[worst]),
+                position_dependent=varying,
             )
         )
     return tuple(found)

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -30,6 +31,8 @@ from pandapen.model import PenModel
 from pandapen.motion import published_limits
 from pandapen.path import PenPath
 from pandapen.segments import Segment
+from pandapen.travel import travel_law
+from pandapen.velocity_limits import velocity_bounds, velocity_envelope
 
 __all__ = ["OptimalTiming", "optimal_laws", "scaled_limits", "toppra_law"]
 
@@ -39,8 +42,6 @@ ACCELERATION_MARGIN = 0.8
 """Share of the (scaled) acceleration limits TOPP-RA may use; the rest absorbs smoothing."""
 JERK_MARGIN = 1.0
 """Share of the (scaled) jerk limits the smoothing is sized for."""
-TRAVEL_LIMITS = (0.5, 2.0, 40.0)
-"""Pen-up moves at most: speed [m/s], acceleration [m/s^2], jerk [m/s^3] along the line."""
 
 
 @dataclass(frozen=True)
@@ -114,7 +115,7 @@ def optimal_laws(
             )
             toppra_s += raw
         else:
-            law = _travel_law(piece, q_piece, velocity, acceleration, jerk, timing.rate_hz)
+            law = travel_law(model, piece, q_piece, (velocity, acceleration, jerk), timing.rate_hz)
         laws.append(law)
     rate = timing.rate_hz
     strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
@@ -198,7 +199,7 @@ def toppra_law(
 
     big = 1e9
     limits = [
-        constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s]),
+        _velocity_constraint(constraint, model, q, s_grid, velocity, speed_cap_m_s),
         constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
         constraint.JointTorqueConstraint(
             inverse_dynamics,
@@ -261,51 +262,35 @@ def _smoothed(
     return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
 
 
-def _travel_law(
-    piece: Segment,
+def _velocity_constraint(
+    constraint: Any,
+    model: PenModel,
     q: FloatArray,
+    s_grid: FloatArray,
     velocity: FloatArray,
-    acceleration: FloatArray,
-    jerk: FloatArray,
-    rate: float,
-) -> SegmentLaw:
-    """A jerk-limited rest-to-rest move along a pen-up line (ruckig), sampled at ``rate``.
+    speed_cap_m_s: float,
+) -> Any:
+    """TOPP-RA's joint velocity constraint: the scaled limits, and an FR3's envelope.
 
-    The line's speed, acceleration and jerk limits are the largest that keep every joint
-    within its (scaled) limits wherever it is on the line, from the joint path's
-    derivatives along the line (first, second, third): qd = q1 v, qdd = q1 a + q2 v^2
-    and the jerk q1 j + 3 q2 v a + q3 v^3, each term given a share of the joint's limit.
+    Where the robot's velocity limits depend on the position (``velocity_limits``), the
+    bounds at each grid point are those at the joints' positions there, within the
+    scaled limits; the last coordinate is the arc length, capped at the pen speed.
     """
-    try:
-        from ruckig import InputParameter, Result, Ruckig, Trajectory
-    except ImportError:
-        raise MissingDependencyError("ruckig", "timing", "the time-optimal law") from None
-    s_grid = np.linspace(0.0, piece.length_m, len(q))
-    d1 = np.gradient(q, s_grid, axis=0)
-    d2 = np.gradient(d1, s_grid, axis=0)
-    d3 = np.gradient(d2, s_grid, axis=0)
-    first = np.abs(d1).max(axis=0) + 1e-9
-    second = np.abs(d2).max(axis=0) + 1e-12
-    third = np.abs(d3).max(axis=0) + 1e-12
-    top_speed, top_acceleration, top_jerk = TRAVEL_LIMITS
-    speed = min(
-        top_speed,
-        float(np.min(velocity / first)),
-        float(np.min(np.sqrt(0.5 * acceleration / second))),
-        float(np.min(np.cbrt(0.25 * jerk / third))),
-    )
-    accel = min(top_acceleration, float(np.min((acceleration - second * speed**2) / first)))
-    jolt = min(
-        top_jerk, float(np.min((jerk - 3.0 * second * speed * accel - third * speed**3) / first))
-    )
-    request = InputParameter(1)
-    request.current_position, request.target_position = [0.0], [piece.length_m]
-    request.max_velocity, request.max_acceleration, request.max_jerk = [speed], [accel], [jolt]
-    trajectory = Trajectory(1)
-    result = Ruckig(1).calculate(request, trajectory)
-    if result not in (Result.Working, Result.Finished):
-        raise InfeasibleError(f"ruckig finds no pen-up move of {piece.length_m:.4f} m ({result})")
-    t = np.minimum(np.arange(math.ceil(trajectory.duration * rate) + 1) / rate, trajectory.duration)
-    states = np.array([np.ravel(trajectory.at_time(float(time))) for time in t])
-    states[-1] = [piece.length_m, 0.0, 0.0]
-    return SegmentLaw(np.clip(states[:, 0], 0.0, piece.length_m), states[:, 1], states[:, 2])
+    if velocity_envelope(model.robot) is None:
+        return constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s])
+    lower, upper = velocity_bounds(model, q)
+    cap = np.full((len(q), 1), speed_cap_m_s)
+    bounds = np.stack(
+        [
+            np.hstack([np.maximum(lower, -velocity), -cap]),
+            np.hstack([np.minimum(upper, velocity), cap]),
+        ],
+        axis=-1,
+    )  # (K, 8, 2)
+
+    def at(s: float) -> FloatArray:
+        i = int(np.clip(np.searchsorted(s_grid, s), 1, len(s_grid) - 1))
+        nearest = i if abs(s_grid[i] - s) < abs(s - s_grid[i - 1]) else i - 1
+        return np.asarray(bounds[nearest], dtype=np.float64)
+
+    return constraint.JointVelocityConstraintVarying(at)

@@ -37,6 +37,7 @@ from pandapen.tracking import (
     DEFAULT_MAX_POSITION_ERROR_M,
     Trace,
 )
+from pandapen.velocity_limits import velocity_bounds, velocity_envelope
 
 __all__ = ["DEFAULT_NULL_SPACE_GAIN", "trace_circle_redundant", "trace_path_redundant"]
 
@@ -133,6 +134,7 @@ def trace_path_redundant(
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
     speed = model.velocity_limits_rad_s
+    varying = velocity_envelope(model.robot) is not None
     # The pull follows the time law, so that with smooth timing it also starts from rest.
     pen_speed = np.linalg.norm(path.velocity_in_world, axis=1)
     pace = pen_speed / max(float(pen_speed.max()), 1e-300)
@@ -175,8 +177,12 @@ def trace_path_redundant(
             else:
                 task = step_des[k]
             pull = -gain * dt * pace[k] * (q - middle) ** 3 / half**4
-            low = np.maximum(-speed * dt, LIMIT_APPROACH * (lower - q))
-            high = np.minimum(speed * dt, LIMIT_APPROACH * (upper - q))
+            if varying:  # the FR3's velocity limits at this position
+                slowest, fastest = (bound[0] for bound in velocity_bounds(model, q[None, :]))
+            else:
+                slowest, fastest = -speed, speed
+            low = np.maximum(slowest * dt, LIMIT_APPROACH * (lower - q))
+            high = np.minimum(fastest * dt, LIMIT_APPROACH * (upper - q))
             try:
                 dq, held = _saturated_step(jac, task, pull, low, high)
             except np.linalg.LinAlgError:  # rank lost exactly: report it at this sample

@@ -43,7 +43,10 @@ def plot_feasibility(report: FeasibilityReport, path: Path | str) -> Path:
     position = 2.0 * (motion.q_rad - lower) / (upper - lower) - 1.0
     panels: list[tuple[str, FloatArray | None]] = [
         ("position (-1 lower, +1 upper limit)", position),
-        ("velocity / limit", motion.qd_rad_s / [u.qd_limit_rad_s for u in joints]),
+        (
+            "velocity / limit" + (" at its position" if report.robot == "FR3" else ""),
+            report.velocity_fraction,
+        ),
         ("acceleration / limit", motion.qdd_rad_s2 / [u.qdd_limit_rad_s2 for u in joints]),
         ("jerk / limit", motion.jerk_rad_s3 / [u.jerk_limit_rad_s3 for u in joints]),
         (
