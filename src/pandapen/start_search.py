@@ -25,6 +25,7 @@ from pandapen.motion import joint_motion
 from pandapen.path import CircleSpec, PenPath, circle_path
 from pandapen.start import pen_pose_target, solve_start
 from pandapen.tracking import trace_path
+from pandapen.velocity_limits import velocity_bounds
 
 __all__ = ["StartChoice", "find_path_start", "find_start"]
 
@@ -260,7 +261,10 @@ def _screen(
         return None
     motion = joint_motion(model, trace)
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    velocity = model.velocity_limits_rad_s
+    slowest, fastest = velocity_bounds(model, motion.q_rad)  # an FR3's at each position
+    qd = motion.qd_rad_s
+    with np.errstate(divide="ignore", invalid="ignore"):
+        speed_use = np.where(qd > 0.0, qd / fastest, np.where(qd < 0.0, qd / slowest, 0.0))
     violations = motion_limit_violations(model, motion)
     free = list(model.free_indices)
     gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
@@ -269,6 +273,6 @@ def _screen(
         violations,
         float(gap[worst]),
         JOINT_NAMES[free[worst]],
-        float((np.abs(motion.qd_rad_s) / velocity).max()),
+        float(np.nan_to_num(speed_use, nan=np.inf).max()),
         float(trace.condition_number.max()),
     )
