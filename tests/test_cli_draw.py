@@ -48,6 +48,7 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
     assert header == [
         "t", *names, *[f"qd{j}" for j in range(1, 8)], "x", "y", "z", "x_des", "y_des", "z_des",
         "pen_down", "stroke", "contact", *[f"tau{j}" for j in range(1, 8)],
+        *[f"tau_contact{j}" for j in range(1, 8)],
     ]  # fmt: skip
     table = np.loadtxt(out / "drawing.csv", delimiter=",", skiprows=1)
     assert report["sample_columns"] == header
@@ -62,6 +63,15 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
     assert report["feasibility"]["feasible"] is True
     assert report["max_position_error_m"] < 1e-9
     assert report["duration_s"] == pytest.approx(table[-1, 0])
+    # The contact torque is -J^T F with the board pushing back on the pen along its normal.
+    arm = pp.load_model(locked_joints={})
+    q = table[:, header.index("q1") : header.index("q1") + 7]
+    contact = table[:, header.index("tau_contact1") : header.index("tau_contact1") + 7]
+    share = table[:, header.index("contact")]
+    force = report["pen_force_N"] * np.array(report["board"]["normal"])
+    for k in (int(np.argmax(share)), int(np.argmin(share))):
+        expected = -arm.pen_tip_jacobian(q[k])[:3].T @ (share[k] * force)
+        np.testing.assert_allclose(contact[k], expected, atol=1e-9)
 
 
 def test_board_points_fit_the_board_and_report_the_residual(tmp_path: Path) -> None:

@@ -15,6 +15,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen.execution import IMPEDANCE_STIFFNESS
 from pandapen.planned import PlannedTrajectory, check_for_robot, read_planned
 from pandapen_cli.main import cli
 
@@ -72,12 +73,17 @@ def test_execute_without_a_robot_says_so_in_one_line(fr3_drawing: Path) -> None:
     assert not (fr3_drawing / "executed.csv").exists()
 
 
-def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None:
+def simulated_robot() -> str:
     host = os.environ.get("PANDAPEN_TEST_ROBOT")
     if not host:
         if os.environ.get("CI") == "true":
             pytest.fail("no franky-sim server: .ci/run starts one and sets PANDAPEN_TEST_ROBOT")
         pytest.skip("no simulated robot (franky-sim): CI starts one, PANDAPEN_TEST_ROBOT names it")
+    return host
+
+
+def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None:
+    host = simulated_robot()
     result = CliRunner().invoke(
         cli, ["execute", str(fr3_drawing), "--host", host, "--yes", "--json"]
     )
@@ -94,3 +100,47 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     assert len(executed) >= report["planned_samples"]
     # The measured joints follow the command within a fraction of a second.
     assert 0.0 <= report["lag_s"] < 0.2
+
+
+def test_press_pushes_the_pen_into_the_board_by_the_arm_s_compliance(fr3_drawing: Path) -> None:
+    # The simulated arm has no board: with the planned contact torque fed forward the pen
+    # tip goes beyond the plan into where the board would be, by about the compliance of
+    # the joint impedance K^-1 mapped to the tip (J K^-1 J^T F, ~1.4 mm here), and not
+    # without it. A wrong sign would pull the pen off the board instead.
+    host = simulated_robot()
+    depths = {}
+    for flags in ([], ["--press"]):
+        result = CliRunner().invoke(
+            cli, ["execute", str(fr3_drawing), "--host", host, "--yes", "--json", *flags]
+        )
+        assert result.exit_code == 0, result.stderr
+        depths[bool(flags)] = json.loads(result.stdout)["pen_depth_median_m"]
+    plan = read_planned(fr3_drawing)
+    assert plan.contact is not None
+    assert plan.contact_torque_Nm is not None
+    assert plan.board_normal_in_world is not None
+    arm = pp.load_model(robot="fr3", locked_joints={})
+    stiffness = np.array(IMPEDANCE_STIFFNESS)
+    pressing = np.flatnonzero(plan.contact >= 1.0)
+    predicted = np.median(
+        [
+            -plan.board_normal_in_world
+            @ (arm.pen_tip_jacobian(plan.q_rad[k])[:3] @ (plan.contact_torque_Nm[k] / stiffness))
+            for k in pressing[::50]
+        ]
+    )
+    assert 1e-3 < predicted < 2e-3
+    pushed = depths[True] - depths[False]
+    assert 0.4 * predicted < pushed < 1.5 * predicted
+    assert abs(depths[False]) < 0.5e-3  # positions only: the pen stays on the planned surface
+
+
+def test_press_needs_the_references_playback(fr3_drawing: Path) -> None:
+    result = CliRunner().invoke(
+        cli,
+        ["execute", str(fr3_drawing), "--host", "127.0.0.250", "--yes", "--press",
+         "--playback", "waypoints"],
+    )  # fmt: skip
+    assert result.exit_code != 0
+    assert "press" in result.stderr
+    assert "the references playback" in result.stderr

@@ -21,14 +21,15 @@ SETTLE_S = 1.0
 
 def run_execute(options: dict[str, Any]) -> Job:
     """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
-    from pandapen.execution import connect, play
-    from pandapen.execution_report import compare_execution
+    from pandapen.execution import check_playback, connect, play
+    from pandapen.execution_report import compare_execution, pen_depth
     from pandapen.planned import check_for_robot, read_planned
 
     folder = options["out_dir"]
     plan = read_planned(folder)
     robot_name = options["robot"] or plan.robot
     check_for_robot(plan, robot_name, None)
+    check_playback(plan, options["playback"], options["press"])
     factor = options["speed_factor"]
     if plan.speed_factor is not None and plan.speed_factor > factor + 1e-12:
         raise pp.InfeasibleError(
@@ -46,12 +47,19 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         raise click.Abort
-    record = play(robot, plan, playback=options["playback"])
+    record = play(robot, plan, playback=options["playback"], press=options["press"])
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
     result = compare_execution(
         plan.q_rad, record.q_rad, record.q_commanded_rad, final, dt_s=1.0 / 1000.0
     )
+    depth = None
+    if plan.contact is not None and plan.board_normal_in_world is not None and len(record.t_s):
+        arm = pp.load_model(pen_length_m=plan.pen_length_m, locked_joints={}, robot=robot_name)
+        lag = round(result.lag_s * 1000.0)
+        depth = pen_depth(
+            arm, plan.q_rad, record.q_rad, plan.contact, plan.board_normal_in_world, lag
+        )
     table = np.column_stack([record.t_s, record.q_rad, record.q_commanded_rad, record.tau_Nm])
     header = ["t", *[f"q{j}" for j in range(1, 8)], *[f"q{j}_cmd" for j in range(1, 8)]]
     header += [f"tau{j}" for j in range(1, 8)]
@@ -67,6 +75,9 @@ def run_execute(options: dict[str, Any]) -> Job:
         "max_commanded_deviation_rad": result.commanded_deviation_rad,
         "max_commanded_path_deviation_rad": result.commanded_path_deviation_rad,
         "playback": options["playback"],
+        "press": options["press"],
+        "pen_depth_median_m": None if depth is None else depth.median_m,
+        "pen_depth_max_m": None if depth is None else depth.largest_m,
         "max_measured_deviation_rad": result.measured_deviation_rad,
         "lag_s": result.lag_s,
         "max_deviation_after_lag_rad": result.aligned_deviation_rad,
@@ -84,6 +95,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         f"({result.measured_deviation_rad:.2g} rad without)",
         f"  settled {SETTLE_S:g} s after the end: {result.final_deviation_rad:.2g} rad from "
         "the plan's end",
+        *_depth_lines(depth, options["press"]),
         "  wrote " + ", ".join(str(f) for f in files),
     ]
     if record.stopped is not None:
@@ -95,3 +107,19 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"{folder / 'executed.csv'}",
         )
     return Job(payload, lines)
+
+
+def _depth_lines(depth: Any, press: bool) -> list[str]:
+    """Where the pen tip went along the board's normal while it pressed, for a human."""
+    if depth is None:
+        return []
+    if press:
+        how, after = "pressing (feed-forward -J^T F)", "where a board stops it, the pen pushes"
+        after += " with about the planned force"
+    else:
+        how, after = "positions only", "--press pushes with the planned force"
+    return [
+        f"  pen tip beyond the plan into the board while drawing, {how}: median "
+        f"{depth.median_m * 1e3:.2f} mm, at most {depth.largest_m * 1e3:.2f} mm "
+        f"({depth.samples} samples; {after})"
+    ]

@@ -391,6 +391,12 @@ def simulate(**options: Any) -> None:
     "impedance tracking controller; waypoints: a waypoint motion every 10 ms with the plan's "
     "velocities (franky times the moves between them).",
 )  # fmt: skip
+@click.option(
+    "--press", is_flag=True,
+    help="Add the planned contact torque -J^T F (drawing.csv's tau_contact) to each "
+    "reference as feed-forward, so that the pen pushes on the board with the planned force "
+    "(references playback only). Without a board there, the arm gives way by its compliance.",
+)  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:

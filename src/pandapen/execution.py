@@ -24,7 +24,7 @@ from pandapen._checks import FloatArray
 from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
 from pandapen.planned import ROBOT_RATE_HZ, PlannedTrajectory
 
-__all__ = ["ExecutionRecord", "connect", "play"]
+__all__ = ["ExecutionRecord", "check_playback", "connect", "play"]
 DEFAULT_STRIDE_MS = 10
 """Waypoints are this far apart along the plan [ms]."""
 PLAYBACKS = ("references", "waypoints")
@@ -83,6 +83,23 @@ def connect(host: str, speed_factor: float) -> Any:
     return robot
 
 
+def check_playback(plan: PlannedTrajectory, playback: str, press: bool) -> None:
+    """Raise unless ``play`` can run ``plan`` this way (before connecting to a robot).
+
+    Raises:
+        InvalidParameterError: If the playback is unknown, or ``press`` is asked of the
+            waypoint playback or of a plan without its contact torque.
+    """
+    if playback not in PLAYBACKS:
+        raise InvalidParameterError("playback", playback, " or ".join(PLAYBACKS))
+    if press and playback != "references":
+        raise InvalidParameterError("press", f"with {playback}", "the references playback")
+    if press and plan.contact_torque_Nm is None:
+        raise InvalidParameterError(
+            "press", "a drawing.csv without tau_contact1..7", "a drawing planned by draw"
+        )
+
+
 def play(
     robot: Any,
     plan: PlannedTrajectory,
@@ -90,6 +107,7 @@ def play(
     playback: str = "references",
     stride_ms: int = DEFAULT_STRIDE_MS,
     contact_allowance_N: float = 10.0,
+    press: bool = False,
 ) -> ExecutionRecord:
     """Move to the drawing's start, then play it; record every control cycle.
 
@@ -104,11 +122,19 @@ def play(
         stride_ms: Distance between waypoints along the plan [ms].
         contact_allowance_N: How much above the default the force thresholds are raised
             for the pen's push [N].
+        press: Add the planned contact torque -J^T F to each reference as feed-forward
+            (``references`` playback only), so that the pen pushes on the board with the
+            planned force; without a board there, the arm gives way by its compliance.
 
     Returns:
         The record; ``stopped`` says why when a reflex, a lost connection or an
         interrupt ended the motion early (the arm is then stopped).
+
+    Raises:
+        InvalidParameterError: If the playback is unknown, or ``press`` is asked of the
+            waypoint playback or of a plan without its contact torque.
     """
+    check_playback(plan, playback, press)
     franky = _franky()
     force = 30.0 + contact_allowance_N + plan.pen_force_N
     robot.set_collision_behavior([40.0] * 7, [force] * 6)
@@ -123,10 +149,9 @@ def play(
     velocity = np.gradient(plan.q_rad, dt, axis=0)
     velocity[[0, -1]] = 0.0
     rows: list[tuple[float, list[float], list[float], list[float]]] = []
-    if playback not in PLAYBACKS:
-        raise InvalidParameterError("playback", playback, " or ".join(PLAYBACKS))
     if playback == "references":
-        stopped = _play_references(franky, robot, plan, velocity, rows)
+        feedforward = plan.contact_torque_Nm if press else None
+        stopped = _play_references(franky, robot, plan, velocity, feedforward, rows)
     else:
         stopped = _play_waypoints(franky, robot, plan, velocity, stride_ms, rows)
     if stopped is not None:
@@ -151,12 +176,14 @@ def _play_references(
     robot: Any,
     plan: PlannedTrajectory,
     velocity: FloatArray,
+    feedforward: FloatArray | None,
     rows: list[tuple[float, list[float], list[float], list[float]]],
 ) -> str | None:
     """Stream the plan cycle by cycle as the joint impedance controller's reference.
 
-    Each 1 ms the reference is the plan's sample (position and velocity); after the end,
-    the last one while the arm settles, then a graceful torque stop.
+    Each 1 ms the reference is the plan's sample (position, velocity and, to press, the
+    feed-forward torque); after the end, the last one while the arm settles, then a
+    graceful torque stop.
     """
     motion = franky.JointImpedanceTrackingMotion(
         stiffness=np.array(IMPEDANCE_STIFFNESS), damping=np.array(IMPEDANCE_DAMPING)
@@ -165,7 +192,8 @@ def _play_references(
 
     def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
         k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
-        motion.set_reference(franky.JointReference(q=plan.q_rad[k], dq=velocity[k]))
+        tau = None if feedforward is None else feedforward[k]
+        motion.set_reference(franky.JointReference(q=plan.q_rad[k], dq=velocity[k], tau_ff=tau))
         rows.append((relative.to_sec(), list(state.q), list(plan.q_rad[k]), list(state.tau_J)))
 
     motion.register_callback(next_reference)

@@ -16,8 +16,16 @@ import numpy as np
 
 from pandapen._checks import FloatArray
 from pandapen.errors import InvalidParameterError
+from pandapen.model import PenModel
 
-__all__ = ["ExecutionComparison", "best_lag", "compare_execution", "path_deviation"]
+__all__ = [
+    "ExecutionComparison",
+    "PenDepth",
+    "best_lag",
+    "compare_execution",
+    "path_deviation",
+    "pen_depth",
+]
 
 MAX_LAG_SAMPLES = 400
 """The longest delay searched between command and measurement [samples]."""
@@ -99,6 +107,68 @@ def compare_execution(
         aligned_deviation_rad=aligned,
         final_deviation_rad=float(np.abs(final - planned[-1]).max()),
     )
+
+
+@dataclass(frozen=True)
+class PenDepth:
+    """How far the measured pen tip went beyond the planned one, into the board.
+
+    Attributes:
+        median_m: Median over the samples where the pen presses fully [m]; negative:
+            short of the board.
+        largest_m: The largest [m].
+        samples: How many samples were compared.
+    """
+
+    median_m: float
+    largest_m: float
+    samples: int
+
+
+def pen_depth(
+    model: PenModel,
+    planned_q_rad: FloatArray,
+    measured_q_rad: FloatArray,
+    contact: FloatArray,
+    normal_in_world: FloatArray,
+    lag_samples: int,
+    stride: int = 5,
+) -> PenDepth | None:
+    """The measured pen tip against the planned one along the board's normal, drawing.
+
+    Measured sample k + lag is compared with planned sample k (the lag from
+    ``best_lag``), at every ``stride``-th sample where ``contact`` is 1; the depth is the
+    tip's displacement into the board (against the normal, which points at the robot).
+
+    Args:
+        model: The model of the arm and pen (its full seven joints).
+        planned_q_rad: The planned joints, (N, 7) [rad].
+        measured_q_rad: The measured joints, (M, 7) [rad].
+        contact: The share of the pen's force at each planned sample, (N,).
+        normal_in_world: The board's normal, towards the robot.
+        lag_samples: How many samples the measurement is behind the plan.
+        stride: Every how many samples to compare.
+
+    Returns:
+        The depth, or None when no sample presses fully within the recording.
+    """
+    normal = np.asarray(normal_in_world, dtype=np.float64)
+    normal = normal / np.linalg.norm(normal)
+    last = len(measured_q_rad) - 1 - lag_samples
+    pressing = np.flatnonzero(np.asarray(contact)[: max(last + 1, 0)] >= 1.0)[::stride]
+    if pressing.size == 0:
+        return None
+    depth = np.array(
+        [
+            -normal
+            @ (
+                model.pen_tip_pose(measured_q_rad[k + lag_samples])[0]
+                - model.pen_tip_pose(planned_q_rad[k])[0]
+            )
+            for k in pressing
+        ]
+    )
+    return PenDepth(float(np.median(depth)), float(depth.max()), int(depth.size))
 
 
 def best_lag(measured: FloatArray, commanded: FloatArray, dt_s: float) -> tuple[float, float]:

@@ -157,11 +157,13 @@ def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], Floa
     reached) and ``x_des,y_des,z_des`` [m]; ``pen_down`` (1 or 0); ``stroke`` (its index
     from 0 while drawing, -1 while travelling); ``contact``, the share of the pen's force
     on the board (1 while drawing, ramping at each stroke's ends, 0 in the air);
-    ``tau1..tau7`` [Nm] (tau = g - J^T F).
+    ``tau1..tau7`` [Nm] (tau = g - J^T F) and ``tau_contact1..tau_contact7`` [Nm], its
+    contact part -J^T F (what the motors add to press the pen on the board).
     """
     names = list(trace.joint_names)
     header = ["t", *names, *_numbered("qd", names), "x", "y", "z", "x_des", "y_des", "z_des"]
     header += ["pen_down", "stroke", "contact", *_numbered("tau", names)]
+    header += _numbered("tau_contact", names)
     path = trace.path
     table = np.column_stack(
         [
@@ -174,6 +176,7 @@ def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], Floa
             path.stroke.astype(np.float64),
             path.contact,
             profile.tau_Nm,
+            profile.contact_Nm,
         ]
     )
     return header, table

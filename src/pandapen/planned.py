@@ -43,6 +43,12 @@ class PlannedTrajectory:
         robot: The arm it was planned for (``"panda"`` or ``"fr3"``).
         speed_factor: The speed factor it was planned with (None for a constant law).
         pen_force_N: The pen's planned push [N].
+        contact_torque_Nm: The planned contact torque -J^T F, (N + 1, 7) [Nm]: what the
+            motors add to press the pen (None when the folder does not give it).
+        contact: The share of the pen's force on the board at each sample, (N + 1,)
+            (None when the folder does not give it).
+        board_normal_in_world: The board's normal, towards the robot (None if unknown).
+        pen_length_m: The pen's length beyond the flange [m].
     """
 
     t_s: FloatArray
@@ -50,6 +56,10 @@ class PlannedTrajectory:
     robot: str
     speed_factor: float | None
     pen_force_N: float
+    contact_torque_Nm: FloatArray | None = None
+    contact: FloatArray | None = None
+    board_normal_in_world: FloatArray | None = None
+    pen_length_m: float = 0.1
 
     @property
     def rate_hz(self) -> float:
@@ -102,12 +112,21 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
     """
     metadata, header, table = read_drawing_folder(folder)
     factor = metadata.get("speed_factor")
+    contact = [f"tau_contact{j}" for j in range(1, 8)]
+    board = metadata.get("board")
+    normal = board.get("normal") if isinstance(board, dict) else None
     return PlannedTrajectory(
         t_s=table[:, header.index("t")],
         q_rad=table[:, [header.index(f"q{j}") for j in range(1, 8)]],
         robot=str(metadata.get("robot", "panda")),
         speed_factor=None if factor is None else float(factor),
         pen_force_N=float(metadata.get("pen_force_N", 0.0)),
+        contact_torque_Nm=table[:, [header.index(name) for name in contact]]
+        if all(name in header for name in contact)
+        else None,
+        contact=table[:, header.index("contact")] if "contact" in header else None,
+        board_normal_in_world=None if normal is None else np.asarray(normal, dtype=np.float64),
+        pen_length_m=float(metadata.get("pen_length_m", 0.1)),
     )
 
 
