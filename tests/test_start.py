@@ -121,3 +121,16 @@ def test_cli_free_joint3_refuses_open_loop(tmp_path: Path) -> None:
     )
     assert result.exit_code == 2
     assert "--free-joint3" in result.stderr
+
+
+def test_a_denser_second_search_finds_the_fr3_a_start_for_the_seed_circle() -> None:
+    # The FR3's narrower wrist range and its velocity limits near the position limits
+    # leave no start among the first pass's; the denser pass finds one, and the circle
+    # from it is feasible on a real FR3 (an independent check of every limit).
+    spec = pp.CircleSpec(radius_m=0.1, period_s=5.0, timing="smooth")
+    with pytest.raises(pp.InfeasibleError, match="no start configuration"):
+        pp.find_start(spec, robot="fr3", widen=False)
+    locked, choice = pp.find_start(spec, robot="fr3")
+    assert choice.candidates > 18
+    trace = pp.trace_circle(locked, spec, q_start=choice.q_rad)
+    assert pp.check_feasibility(locked, trace).feasible

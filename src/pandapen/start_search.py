@@ -11,6 +11,7 @@ confirmed on the full path.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -30,6 +31,10 @@ from pandapen.velocity_limits import velocity_bounds
 __all__ = ["StartChoice", "find_path_start", "find_start"]
 
 _Q3 = JOINT_NAMES.index("q3")
+WIDE_LOCK_VALUES = 41
+"""Joint-3 lock values of the denser search, across its range."""
+WIDE_GUESS_FACTOR = 4
+"""The denser search tries this many times the guesses per lock value."""
 
 
 @dataclass(frozen=True)
@@ -70,6 +75,7 @@ def find_start(
     guesses_per_lock: int = 8,
     halt_condition: float = DEFAULT_HALT_CONDITION,
     seed: int = 0,
+    widen: bool = True,
 ) -> tuple[PenModel, StartChoice]:
     """A start for the seed's circle: the pen at S pointing along +x, the circle feasible.
 
@@ -83,6 +89,7 @@ def find_start(
         guesses_per_lock: Random initial guesses per lock value, besides the seed's pose.
         halt_condition: Condition numbers below this are preferred.
         seed: Seed of the random guesses (the search is deterministic).
+        widen: When no start is found, search once more, denser (``find_path_start``).
 
     Returns:
         The model to trace with (joint 3 locked at the chosen value; the returned
@@ -108,6 +115,7 @@ def find_start(
         seed=seed,
         what="the circle",
         pose="at S pointing along +x",
+        widen=widen,
     )
     return model, choice
 
@@ -126,8 +134,13 @@ def find_path_start(
     seed: int = 0,
     what: str = "the path",
     pose: str = "at the path's start pose",
+    widen: bool = True,
 ) -> tuple[PenModel, StartChoice]:
     """Search the configurations that start one of ``paths`` for one that keeps it feasible.
+
+    When none does, the search is run once more, denser (``WIDE_LOCK_VALUES`` lock values
+    across joint 3's range and ``WIDE_GUESS_FACTOR`` times the guesses), unless ``widen``
+    is False.
 
     Args:
         paths: Alternatives for the same task (a drawing with different pen rolls); the
@@ -146,6 +159,7 @@ def find_path_start(
         seed: Seed of the random guesses (the search is deterministic).
         what: The task's name, for the messages.
         pose: The start pose in words, for the messages.
+        widen: Search denser before giving up.
 
     Returns:
         The model with joint 3 locked at the chosen value, and the choice.
@@ -168,6 +182,46 @@ def find_path_start(
         if lock_values_rad is None
         else np.asarray(lock_values_rad, dtype=np.float64)
     )
+    search = functools.partial(
+        _search,
+        list(paths),
+        screening,
+        (pen_length_m, pen_mass_kg, geometry, robot),
+        halt_condition=halt_condition,
+        what=what,
+        pose=pose,
+    )
+    try:
+        return search(values, guesses_per_lock, seed)
+    except InfeasibleError:
+        if not widen:
+            raise
+    # A denser search before giving up: more lock values, more guesses for each.
+    wide = np.linspace(q3_lower + 0.1, q3_upper - 0.1, WIDE_LOCK_VALUES)
+    guesses = guesses_per_lock * WIDE_GUESS_FACTOR
+    try:
+        return search(wide, guesses, seed + 1)
+    except InfeasibleError as error:
+        raise InfeasibleError(
+            f"{error} (in a second, denser search: {len(wide)} joint-3 lock values, "
+            f"{guesses} guesses each)"
+        ) from None
+
+
+def _search(
+    paths: list[PenPath],
+    screening: list[PenPath],
+    arm: tuple[float, float, str, str],
+    values: FloatArray,
+    guesses_per_lock: int,
+    seed: int,
+    *,
+    halt_condition: float,
+    what: str,
+    pose: str,
+) -> tuple[PenModel, StartChoice]:
+    """One pass of the search over ``values`` of joint 3, ``guesses_per_lock`` each."""
+    pen_length_m, pen_mass_kg, geometry, robot = arm
     rng = np.random.default_rng(seed)
     found: list[tuple[tuple[bool, float, float], PenModel, int, FloatArray]] = []
     closest: tuple[float, LimitViolation] | None = None
