@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from pandapen.feasibility import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
+from pandapen.conditioning import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
 from pandapen.path import TIMINGS
 from pandapen_cli.main import cli
 

@@ -79,7 +79,7 @@ def test_the_top_level_holds_the_library_api_and_no_command_line_helpers() -> No
     assert len(pandapen.__all__) == len(set(pandapen.__all__))
     # Helpers of the command line and internals live in their modules, not at the top.
     for module, name in [
-        ("feasibility", "condition_band"),
+        ("conditioning", "condition_band"),
         ("animation", "require_viewer"),
         ("export", "prepare_output_dir"),
         ("outputs", "OutputSet"),

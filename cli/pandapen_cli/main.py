@@ -187,7 +187,7 @@ def check(**options: Any) -> int:
     first time each limit is broken. The motion starts and ends at rest. Exit 0 when
     everything holds, 3 when it does not.
     """
-    from pandapen.feasibility import condition_band
+    from pandapen.conditioning import condition_band
     from pandapen_cli.check import run_check
     from pandapen_cli.output import emit
     from pandapen_cli.report import build_trace

@@ -22,7 +22,7 @@ The top level holds what a library user needs; the rest lives in its module:
 ``pandapen.export`` (CSV tables, ``write_csv``), ``pandapen.outputs`` (``OutputSet``, a
 run's files written together), ``pandapen.start`` (``solve_start``, one pen pose's
 inverse kinematics), ``pandapen.path`` (``time_law``, ``TIMINGS``), ``pandapen.sources``
-(``order_strokes``, ``font_names``), ``pandapen.feasibility`` (``condition_band``),
+(``order_strokes``, ``font_names``), ``pandapen.conditioning`` (``condition_band``),
 ``pandapen.dynamics`` (``trajectory_rates``), ``pandapen.seed_dh`` (the seed's D-H
 table), ``pandapen.execution`` and ``pandapen.simulation`` (the robot and MuJoCo).
 """
@@ -31,6 +31,7 @@ from pandapen.animation import animate_trace
 from pandapen.board import Board, BoardFit, board_from_points
 from pandapen.collisions import Clearance, CollisionReport, check_collisions
 from pandapen.compare import GeometryComparison, compare_geometries
+from pandapen.conditioning import Conditioning
 from pandapen.drawing import Drawing, drawing_from_polylines, fit_drawing
 from pandapen.drawing_path import StrokeTiming, drawing_path
 from pandapen.dynamics import dynamic_torques
@@ -43,7 +44,7 @@ from pandapen.errors import (
     SingularityError,
     TrackingError,
 )
-from pandapen.feasibility import Conditioning, FeasibilityReport, JointUsage, check_feasibility
+from pandapen.feasibility import FeasibilityReport, JointUsage, check_feasibility
 from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
 from pandapen.model import JOINT_NAMES, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
@@ -61,7 +62,8 @@ from pandapen.redundant import trace_circle_redundant, trace_path_redundant
 from pandapen.sources import circle_drawing, svg_drawing, text_drawing
 from pandapen.start_search import StartChoice, find_path_start, find_start
 from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
-from pandapen.tracking import Trace, trace_circle, trace_path
+from pandapen.trace import Trace
+from pandapen.tracking import trace_circle, trace_path
 
 __version__ = "0.1.0"
 

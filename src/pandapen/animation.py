@@ -27,7 +27,7 @@ from pandapen._checks import FloatArray, positive_int
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 from pandapen.export import atomic_path
 from pandapen.model import PenModel
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["BACKGROUND_RGB", "animate_trace", "require_viewer"]
 

@@ -17,7 +17,8 @@ from pandapen.optimal import GRID_STEP_M, scaled_limits, toppra_law
 from pandapen.path import CircleSpec, circle_path
 from pandapen.redundant import trace_circle_redundant, trace_path_redundant
 from pandapen.statics import Wrench
-from pandapen.tracking import Trace, trace_circle, trace_path
+from pandapen.trace import Trace
+from pandapen.tracking import trace_circle, trace_path
 
 __all__ = ["optimal_circle"]
 

@@ -24,7 +24,7 @@ import numpy as np
 
 from pandapen._checks import FloatArray, finite_float, positive_float
 from pandapen.model import PenModel
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["DEFAULT_FLOOR_Z_M", "Clearance", "CollisionReport", "check_collisions"]
 

@@ -20,7 +20,8 @@ from pandapen._checks import FloatArray
 from pandapen.model import DEFAULT_PEN_LENGTH_M, PenModel, load_model
 from pandapen.path import CircleSpec
 from pandapen.seed_dh import PANDA_OFFSET_M, URDF_TO_SEED_SIGNS
-from pandapen.tracking import Trace, trace_circle
+from pandapen.trace import Trace
+from pandapen.tracking import trace_circle
 
 __all__ = ["GeometryComparison", "compare_geometries"]
 

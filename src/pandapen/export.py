@@ -14,7 +14,7 @@ from pandapen._checks import FloatArray
 from pandapen.errors import InvalidParameterError, OutputError
 from pandapen.outputs import check_replaceable
 from pandapen.statics import TorqueProfile
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = [
     "atomic_path",

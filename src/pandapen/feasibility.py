@@ -14,34 +14,30 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import numpy.typing as npt
 
-from pandapen._checks import FloatArray, positive_float
+from pandapen._checks import FloatArray
 from pandapen.collisions import DEFAULT_FLOOR_Z_M, CollisionReport, check_collisions
+from pandapen.conditioning import (
+    DEFAULT_HALT_CONDITION,
+    DEFAULT_SLOWDOWN_CONDITION,
+    Conditioning,
+    condition_band,
+    conditioning,
+)
 from pandapen.errors import InvalidParameterError
 from pandapen.limits import LimitViolation, find_violations
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.motion import JointMotion, joint_motion, published_limits
 from pandapen.statics import TorqueProfile, Wrench, torque_profile
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 from pandapen.velocity_limits import joint_velocity_limits, velocity_bounds
 
 __all__ = [
-    "DEFAULT_HALT_CONDITION",
-    "DEFAULT_SLOWDOWN_CONDITION",
-    "Conditioning",
     "FeasibilityReport",
     "JointUsage",
     "check_feasibility",
-    "condition_band",
     "motion_limit_violations",
 ]
-
-DEFAULT_SLOWDOWN_CONDITION = 17.0
-"""Condition number from which a MoveIt-Servo-like controller slows down."""
-
-DEFAULT_HALT_CONDITION = 30.0
-"""Condition number at which it halts."""
 
 
 @dataclass(frozen=True)
@@ -81,35 +77,6 @@ class JointUsage:
     tau_limit_Nm: float
     tau_rate_peak_Nm_s: float
     tau_rate_limit_Nm_s: float
-
-
-@dataclass(frozen=True)
-class Conditioning:
-    """The pen-tip Jacobian along the path.
-
-    Attributes:
-        sigma_min: Smallest singular value over the path.
-        sigma_min_time_s: When it is reached [s].
-        condition_max: Largest condition number over the path.
-        condition_max_time_s: When it is reached [s].
-        slowdown_condition: Start of the slow-down band.
-        halt_condition: Condition number at which a controller halts.
-        first_slowdown_time_s: First time in the slow-down band or beyond, or None.
-        first_halt_time_s: First time at or beyond the halt threshold, or None.
-        condition_number: Condition number at each sample, (N + 1,).
-        smallest_singular_value: Smallest singular value at each sample, (N + 1,).
-    """
-
-    sigma_min: float
-    sigma_min_time_s: float
-    condition_max: float
-    condition_max_time_s: float
-    slowdown_condition: float
-    halt_condition: float
-    first_slowdown_time_s: float | None
-    first_halt_time_s: float | None
-    condition_number: FloatArray
-    smallest_singular_value: FloatArray
 
 
 @dataclass(frozen=True)
@@ -269,31 +236,13 @@ def check_feasibility(
     return FeasibilityReport(
         usage,
         violations,
-        _conditioning(trace, slowdown, halt),
+        conditioning(trace, slowdown, halt),
         motion,
         _velocity_fraction(model, motion),
         torques,
         clearances,
         {"panda": "Panda", "fr3": "FR3"}.get(model.robot, model.robot),
     )
-
-
-def condition_band(slowdown_condition: float, halt_condition: float) -> tuple[float, float]:
-    """Validate a slow-down and halt pair of condition numbers.
-
-    Returns:
-        ``(slowdown, halt)`` as floats.
-
-    Raises:
-        InvalidParameterError: If either is not positive or slow-down exceeds halt.
-    """
-    slowdown = positive_float("slowdown_condition", slowdown_condition)
-    halt = positive_float("halt_condition", halt_condition)
-    if slowdown > halt:
-        raise InvalidParameterError(
-            "slowdown_condition", slowdown, f"at most the halt condition {halt:g}"
-        )
-    return slowdown, halt
 
 
 def motion_limit_violations(model: PenModel, motion: JointMotion) -> tuple[LimitViolation, ...]:
@@ -317,28 +266,3 @@ def _velocity_fraction(model: PenModel, motion: JointMotion) -> FloatArray:
     # A limit of zero (at a position limit): standing still uses none of it, moving all.
     fraction[qd == 0.0] = 0.0
     return np.asarray(np.nan_to_num(fraction, posinf=np.inf, neginf=-np.inf), dtype=np.float64)
-
-
-def _conditioning(trace: Trace, slowdown: float, halt: float) -> Conditioning:
-    """Smallest singular value, largest condition number, and the first band crossings."""
-    sigma = trace.singular_values[:, -1]
-    condition = trace.condition_number
-    t = trace.t_s
-
-    def first(mask: npt.NDArray[np.bool_]) -> float | None:
-        hits = np.flatnonzero(mask)
-        return float(t[hits[0]]) if hits.size else None
-
-    k_sigma, k_condition = int(np.argmin(sigma)), int(np.argmax(condition))
-    return Conditioning(
-        sigma_min=float(sigma[k_sigma]),
-        sigma_min_time_s=float(t[k_sigma]),
-        condition_max=float(condition[k_condition]),
-        condition_max_time_s=float(t[k_condition]),
-        slowdown_condition=slowdown,
-        halt_condition=halt,
-        first_slowdown_time_s=first(condition >= slowdown),
-        first_halt_time_s=first(condition >= halt),
-        condition_number=condition,
-        smallest_singular_value=sigma,
-    )

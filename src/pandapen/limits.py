@@ -9,7 +9,7 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.statics import TorqueProfile
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = [
     "LimitReport",

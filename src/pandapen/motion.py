@@ -19,7 +19,7 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.errors import InvalidParameterError
 from pandapen.model import PenModel
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["ROBOTS", "JointMotion", "PublishedLimits", "joint_motion", "published_limits"]
 

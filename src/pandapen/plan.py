@@ -30,8 +30,9 @@ from pandapen.path import CircleSpec, PenPath
 from pandapen.start import START_TOLERANCE_M, START_TOLERANCE_RAD, given_start, solve_start
 from pandapen.start_search import StartChoice, find_path_start, find_start
 from pandapen.statics import TorqueProfile, Wrench, torque_profile
+from pandapen.trace import Trace
 from pandapen.trace_checks import check_reach
-from pandapen.tracking import Trace, trace_circle, trace_path
+from pandapen.tracking import trace_circle, trace_path
 
 __all__ = ["DEFAULT_ROLLS_RAD", "Plan", "plan_circle", "plan_drawing"]
 

@@ -28,6 +28,7 @@ from pandapen._checks import FloatArray, nonnegative_float, positive_float
 from pandapen.errors import InvalidParameterError, TrackingError
 from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.path import CircleSpec, PenPath, circle_path
+from pandapen.trace import Trace
 from pandapen.trace_checks import check_path_start, check_reach, check_tracking
 from pandapen.tracking import (
     CORRECTED_ERROR,
@@ -35,7 +36,6 @@ from pandapen.tracking import (
     CORRECTION_TOLERANCE,
     DEFAULT_MAX_CONDITION_NUMBER,
     DEFAULT_MAX_POSITION_ERROR_M,
-    Trace,
 )
 from pandapen.velocity_limits import velocity_bounds, velocity_envelope
 

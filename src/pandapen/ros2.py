@@ -14,7 +14,7 @@ import numpy as np
 
 from pandapen.model import PenModel
 from pandapen.motion import joint_motion
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["joint_names", "joint_trajectory_yaml"]
 

@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._checks import FloatArray
+from pandapen.conditioning import DEFAULT_HALT_CONDITION
 from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
-from pandapen.feasibility import DEFAULT_HALT_CONDITION, motion_limit_violations
+from pandapen.feasibility import motion_limit_violations
 from pandapen.limits import LimitViolation
 from pandapen.model import JOINT_NAMES, PenModel, load_model
 from pandapen.motion import joint_motion

@@ -11,7 +11,7 @@ from pandapen._checks import FloatArray, finite_vector
 from pandapen.dynamics import dynamic_torques
 from pandapen.errors import InvalidParameterError
 from pandapen.model import JOINT_NAMES, PenModel
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["TorqueProfile", "Wrench", "quasi_static_torques", "torque_profile"]
 

@@ -12,7 +12,7 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.export import atomic_path
 from pandapen.model import PenModel
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = [
     "DESIRED",

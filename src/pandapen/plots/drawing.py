@@ -8,7 +8,7 @@ import numpy as np
 
 from pandapen.model import PenModel
 from pandapen.plots._common import DESIRED, LIMIT, SPACING, joint_panels, new_figure, save, styled
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["plot_drawing"]
 

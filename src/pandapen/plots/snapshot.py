@@ -11,7 +11,7 @@ from pandapen.errors import InvalidParameterError
 from pandapen.model import PenModel
 from pandapen.path import CirclePath
 from pandapen.plots._common import equal_3d, new_figure, save, styled
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["plot_snapshot", "stick_points"]
 

@@ -16,7 +16,7 @@ from pandapen.plots._common import (
     save,
     styled,
 )
-from pandapen.tracking import Trace
+from pandapen.trace import Trace
 
 __all__ = ["plot_trace"]
 
