@@ -19,7 +19,8 @@ def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
     from pandapen.planned import read_drawing_folder
     from pandapen.plots.simulation import plot_simulation
-    from pandapen.simulation import SimulationSettings, contact_summary, simulate
+    from pandapen.simulation import SimulationSettings, simulate
+    from pandapen.simulation_report import contact_summary
 
     folder = options["out_dir"]
     metadata, header, table = read_drawing_folder(folder)
