@@ -29,6 +29,7 @@ table), ``pandapen.execution`` and ``pandapen.simulation`` (the robot and MuJoCo
 
 from pandapen.animation import animate_trace
 from pandapen.board import Board, BoardFit, board_from_points
+from pandapen.circle_plan import plan_circle
 from pandapen.collisions import Clearance, CollisionReport, check_collisions
 from pandapen.compare import GeometryComparison, compare_geometries
 from pandapen.conditioning import Conditioning
@@ -49,7 +50,7 @@ from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, ch
 from pandapen.model import JOINT_NAMES, SEED_START, PenModel, load_model
 from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
 from pandapen.path import CirclePath, CircleSpec, PenPath, circle_path
-from pandapen.plan import Plan, plan_circle, plan_drawing
+from pandapen.plan import Plan, plan_drawing
 from pandapen.plots import (
     plot_comparison,
     plot_drawing,

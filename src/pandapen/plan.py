@@ -1,7 +1,7 @@
 """One call from a task to a checked motion: which model, which start, which tracker.
 
 ``plan_drawing`` turns a drawing on a board into a traced, checked motion;
-``plan_circle`` does the same for the seed's circle. Both make the choices a command
+``circle_plan.plan_circle`` does the same for the seed's circle. Both make the choices a command
 makes (the start configuration, joint 3 locked or free, the tracker) and return one
 ``Plan``: the model it was traced with, the trace, how the start was chosen, the pen's
 wrench, and, on demand, the torques and the feasibility report.
@@ -26,15 +26,15 @@ from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingErro
 from pandapen.feasibility import FeasibilityReport, check_feasibility
 from pandapen.model import JOINT_NAMES, PenModel, load_model
 from pandapen.optimal import OptimalTiming
-from pandapen.path import CircleSpec, PenPath
-from pandapen.start import START_TOLERANCE_M, START_TOLERANCE_RAD, given_start, solve_start
-from pandapen.start_search import StartChoice, find_path_start, find_start
+from pandapen.path import PenPath
+from pandapen.start import START_TOLERANCE_M, START_TOLERANCE_RAD, solve_start
+from pandapen.start_search import StartChoice, find_path_start
 from pandapen.statics import TorqueProfile, Wrench, torque_profile
 from pandapen.trace import Trace
 from pandapen.trace_checks import check_reach
-from pandapen.tracking import trace_circle, trace_path
+from pandapen.tracking import trace_path
 
-__all__ = ["DEFAULT_ROLLS_RAD", "Plan", "plan_circle", "plan_drawing"]
+__all__ = ["DEFAULT_ROLLS_RAD", "Plan", "plan_drawing"]
 
 DEFAULT_ROLLS_RAD = (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)
 """Pen rolls about its own axis the start search tries for a drawing [rad]."""
@@ -98,98 +98,6 @@ class Plan:
     def __repr__(self) -> str:
         what = "circle" if self.drawing is None else repr(self.drawing)
         return f"Plan({what}, {self.trace!r})"
-
-
-def plan_circle(
-    spec: CircleSpec | None = None,
-    *,
-    start: str | Sequence[float] = "seed",
-    free_joint3: bool = False,
-    closed_loop: bool = True,
-    pen_length_m: float = 0.1,
-    pen_mass_kg: float = 0.0,
-    geometry: str = "urdf",
-    wrench: Wrench | None = None,
-    speed_factor: float = 0.5,
-    rate_hz: float = 1000.0,
-    robot: str = "panda",
-) -> Plan:
-    """The seed's circle, from the start asked for, with the tracker asked for.
-
-    Args:
-        spec: Radius, period, steps and timing; ``CircleSpec()`` by default.
-        start: ``"seed"`` (the seed's pose), ``"auto"`` (``find_start``) or a full
-            configuration that puts the pen at S pointing along +x [rad].
-        free_joint3: Track with all seven joints (from the same start).
-        closed_loop: The closed-loop tracker (False: the seed's pure integration).
-        pen_length_m: Pen length [m].
-        pen_mass_kg: Pen mass [kg].
-        geometry: ``"urdf"`` or ``"seed-dh"``.
-        wrench: The board's wrench on the pen; the seed's F = (-5, 0, 0) N by default.
-        speed_factor: With ``spec.timing == "optimal"``: the scale of every joint rate
-            limit, 0 < k <= 1. The period is then the law's, sampled at ``rate_hz``
-            (``spec.period_s`` and ``spec.steps`` are not used).
-        rate_hz: Sample rate of the optimal law [Hz].
-        robot: ``"panda"`` or ``"fr3"``: whose limits the plan keeps.
-
-    Raises:
-        InvalidParameterError: On a bad option or combination.
-        InfeasibleError: If ``start="auto"`` finds no feasible start.
-        TrackingError: If the circle cannot be followed.
-    """
-    from pandapen.redundant import trace_circle_redundant
-
-    if free_joint3 and not closed_loop:
-        raise InvalidParameterError(
-            "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
-        )
-    spec = CircleSpec() if spec is None else spec
-    choice = None
-    q_start = None
-    if isinstance(start, str) and start == "seed":
-        model = load_model(
-            pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry, robot=robot
-        )
-    elif isinstance(start, str) and start == "auto":
-        # The optimal law is found from the start: the start is searched on the smooth one.
-        searched = dataclasses.replace(spec, timing="smooth") if spec.timing == "optimal" else spec
-        model, choice = find_start(
-            searched,
-            pen_length_m=pen_length_m,
-            pen_mass_kg=pen_mass_kg,
-            geometry=geometry,
-            robot=robot,
-        )
-        q_start = choice.q_rad
-    elif isinstance(start, str):
-        raise InvalidParameterError("start", start, "seed, auto or seven joint angles [rad]")
-    else:
-        model, q_start = given_start(
-            start,
-            pen_length_m=pen_length_m,
-            pen_mass_kg=pen_mass_kg,
-            geometry=geometry,
-            robot=robot,
-        )
-    wrench = wrench or Wrench()
-    if free_joint3:
-        q_start = model.seed_start() if q_start is None else q_start
-        model = load_model(
-            pen_length_m=pen_length_m,
-            pen_mass_kg=pen_mass_kg,
-            locked_joints={},
-            geometry=geometry,
-            robot=robot,
-        )
-    if spec.timing == "optimal":
-        from pandapen.circle_timing import optimal_circle
-
-        trace = optimal_circle(model, spec, q_start, wrench, speed_factor, rate_hz)
-    elif free_joint3:
-        trace = trace_circle_redundant(model, spec, q_start=q_start)
-    else:
-        trace = trace_circle(model, spec, q_start=q_start, closed_loop=closed_loop)
-    return Plan(model, trace, choice, wrench)
 
 
 def plan_drawing(
