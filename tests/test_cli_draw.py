@@ -194,3 +194,26 @@ def test_the_ros2_export_reads_back_as_a_joint_trajectory_message(tmp_path: Path
     np.testing.assert_allclose(times, table[:, 0], atol=1e-9)
     velocities = np.array([p.velocities for p in back.points])
     np.testing.assert_allclose(velocities[:-1], np.diff(table[:, 1:8], axis=0) / 1e-3, atol=1e-6)
+
+
+def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_raised(
+    tmp_path: Path,
+) -> None:
+    # On this board every start the search finds has a condition number above 30: draw
+    # refuses, says that every other limit holds, and with the bands raised it writes.
+    board = ("--board-origin", "0.6,-0.2,0.6", "--board-normal", "-1,0.3,0.2",
+             "--board-up", "0,0,1")  # fmt: skip
+    common = ("draw", "--text", "o", "--height", "0.02", *board, "--timing", "optimal",
+              "--rate", "100", "--no-plot", "--out", str(tmp_path))  # fmt: skip
+    code, stdout, _ = run(*common)
+    assert code == 3
+    assert "every limit holds but the conditioning" in stdout
+    assert "--halt-condition raises the band" in stdout
+    assert not (tmp_path / "drawing.csv").exists()
+    code, stdout, stderr = run(*common, "--halt-condition", "120", "--slowdown-condition", "60")
+    assert code == 0, stderr
+    assert "FEASIBLE" in stdout
+    assert (tmp_path / "drawing.csv").exists()
+    code, _, stderr = run(*common, "--halt-condition", "10")
+    assert code == 2
+    assert "slowdown_condition" in stderr

@@ -85,6 +85,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         geometry=options["geometry"],
         floor_z_m=options["floor_z"],
         robot=options["robot"],
+        slowdown_condition=options["slowdown_condition"],
+        halt_condition=options["halt_condition"],
     )
     trace, report = plan.trace, plan.feasibility
     torques = report.torques if report.torques is not None else plan.torques
@@ -148,6 +150,13 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
             "  nothing written: a trajectory for a robot must hold every limit "
             "(--allow-infeasible writes it anyway)"
         )
+        collides = report.collisions is not None and not report.collisions.ok
+        if not report.violations and not collides and plan.start is not None:
+            summary.append(
+                "  every limit holds but the conditioning: the start search found no start "
+                f"below the halt band ({report.conditioning.halt_condition:g}); a joint "
+                "trajectory played back is not servoed, --halt-condition raises the band"
+            )
         payload["files"] = []
         return Job(payload, summary), False
     out = prepare_output_dir(options["out"])

@@ -14,7 +14,7 @@ from typing import Any
 
 import click
 
-from pandapen_cli.options import circle_options, wrench_options
+from pandapen_cli.options import circle_options, condition_options, wrench_options
 from pandapen_cli.params import (
     FINITE_FLOAT,
     NONNEGATIVE_FLOAT,
@@ -163,20 +163,7 @@ def torques(**options: Any) -> None:
 @cli.command()
 @circle_options(default_period_s=5.0, out=None)
 @wrench_options
-@click.option(
-    "--slowdown-condition",
-    type=POSITIVE_FLOAT,
-    default=17.0,
-    show_default=True,
-    help="Jacobian condition number where a servo controller starts slowing down.",
-)
-@click.option(
-    "--halt-condition",
-    type=POSITIVE_FLOAT,
-    default=30.0,
-    show_default=True,
-    help="Jacobian condition number where it halts (beyond it: infeasible).",
-)
+@condition_options
 def check(**options: Any) -> int:
     """Could a real Panda draw this circle? Every limit along the motion; exit 3 if not.
 
@@ -306,6 +293,7 @@ def compare(**options: Any) -> None:
     "--robot", type=click.Choice(["panda", "fr3"]), default="panda", show_default=True,
     help="The arm: the Panda, or the Franka Research 3 (its own published limits).",
 )  # fmt: skip
+@condition_options
 @click.option(
     "--allow-infeasible", is_flag=True,
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",

@@ -184,3 +184,23 @@ def wrench_options(command: F) -> F:
         show_default=True,
         help="Force fx,fy,fz the board applies to the pen, world axes [N].",
     )(command)
+
+
+def condition_options(command: F) -> F:
+    """``--slowdown-condition`` and ``--halt-condition``: the conditioning bands."""
+    command = click.option(
+        "--halt-condition",
+        type=POSITIVE_FLOAT,
+        default=30.0,
+        show_default=True,
+        help="Jacobian condition number where it halts (beyond it: infeasible). A joint "
+        "trajectory played back is not servoed in Cartesian space: raise it to accept "
+        "starts whose conditioning a servo controller would refuse.",
+    )(command)
+    return click.option(
+        "--slowdown-condition",
+        type=POSITIVE_FLOAT,
+        default=17.0,
+        show_default=True,
+        help="Jacobian condition number where a servo controller starts slowing down.",
+    )(command)

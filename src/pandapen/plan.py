@@ -20,6 +20,7 @@ import numpy as np
 from pandapen._checks import FloatArray, finite_float, finite_vector, nonnegative_float
 from pandapen.board import Board
 from pandapen.collisions import DEFAULT_FLOOR_Z_M
+from pandapen.conditioning import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION, condition_band
 from pandapen.drawing import Drawing
 from pandapen.drawing_path import StrokeTiming, drawing_path
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
@@ -63,6 +64,8 @@ class Plan:
         requested: The timing asked for, when the optimal law had to slow down below its
             speed factor to keep every joint rate limit (``timing`` has the one used).
         floor_z_m: Height of the floor for the collision checks [m].
+        slowdown_condition: Condition number where the slow-down band starts.
+        halt_condition: Condition number beyond which the motion is infeasible.
     """
 
     model: PenModel
@@ -74,6 +77,8 @@ class Plan:
     optimal: OptimalTiming | None = None
     requested: StrokeTiming | None = None
     floor_z_m: float = DEFAULT_FLOOR_Z_M
+    slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION
+    halt_condition: float = DEFAULT_HALT_CONDITION
 
     @property
     def path(self) -> PenPath:
@@ -93,7 +98,14 @@ class Plan:
     @cached_property
     def feasibility(self) -> FeasibilityReport:
         """Every joint limit and the conditioning along the motion (``check_feasibility``)."""
-        return check_feasibility(self.model, self.trace, self.wrench, floor_z_m=self.floor_z_m)
+        return check_feasibility(
+            self.model,
+            self.trace,
+            self.wrench,
+            slowdown_condition=self.slowdown_condition,
+            halt_condition=self.halt_condition,
+            floor_z_m=self.floor_z_m,
+        )
 
     def __repr__(self) -> str:
         what = "circle" if self.drawing is None else repr(self.drawing)
@@ -114,6 +126,8 @@ def plan_drawing(
     rolls_rad: Sequence[float] = DEFAULT_ROLLS_RAD,
     floor_z_m: float = DEFAULT_FLOOR_Z_M,
     robot: str = "panda",
+    slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION,
+    halt_condition: float = DEFAULT_HALT_CONDITION,
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -135,6 +149,9 @@ def plan_drawing(
         rolls_rad: Pen rolls the start search tries [rad].
         floor_z_m: Height of the floor for the collision checks [m].
         robot: ``"panda"`` or ``"fr3"``: whose limits the plan keeps.
+        slowdown_condition: Condition number where the slow-down band starts.
+        halt_condition: Condition number beyond which the motion is infeasible (the
+            start search prefers starts below it).
 
     Returns:
         The plan.
@@ -151,6 +168,7 @@ def plan_drawing(
     timing = StrokeTiming() if timing is None else timing
     force = nonnegative_float("pen_force", pen_force_N)
     floor = finite_float("floor_z", floor_z_m)
+    slowdown, halt = condition_band(slowdown_condition, halt_condition)
     wrench = Wrench(force * board.normal_in_world)
     reference = load_model(
         pen_length_m=pen_length_m, pen_mass_kg=pen_mass_kg, geometry=geometry, robot=robot
@@ -179,6 +197,7 @@ def plan_drawing(
             pen_mass_kg=pen_mass_kg,
             geometry=geometry,
             robot=robot,
+            halt_condition=halt,
         )
         q_start, roll = choice.q_rad, rolls[choice.path_index]
     else:
@@ -201,9 +220,14 @@ def plan_drawing(
 
     if timing.law == "constant":
         trace = track(drawing_path(board, drawing, timing, roll))
-        return Plan(model, trace, choice, wrench, drawing, timing, floor_z_m=floor)
+        return Plan(
+            model, trace, choice, wrench, drawing, timing, floor_z_m=floor,
+            slowdown_condition=slowdown, halt_condition=halt,
+        )  # fmt: skip
     plan = _optimal_plan(model, q_start, roll, board, drawing, timing, wrench, choice, track)
-    return dataclasses.replace(plan, floor_z_m=floor)
+    return dataclasses.replace(
+        plan, floor_z_m=floor, slowdown_condition=slowdown, halt_condition=halt
+    )
 
 
 def _optimal_plan(
