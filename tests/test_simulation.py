@@ -19,8 +19,11 @@ from pandapen.simulation import build_mujoco_model, simulate  # noqa: E402
 BOARD = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
 
 
-def test_masses_and_the_pen_tip_match_the_pinocchio_model(rng: np.random.Generator) -> None:
-    model = pp.load_model(pen_length_m=0.12, pen_mass_kg=0.05, locked_joints={})
+@pytest.mark.parametrize("robot", ["panda", "fr3"])
+def test_masses_and_the_pen_tip_match_the_pinocchio_model(
+    rng: np.random.Generator, robot: str
+) -> None:
+    model = pp.load_model(pen_length_m=0.12, pen_mass_kg=0.05, locked_joints={}, robot=robot)
     sim = build_mujoco_model(model, BOARD)
     data = mujoco.MjData(sim)
     # Body masses: MuJoCo's links (and the pen) against Pinocchio's inertias.
@@ -43,6 +46,12 @@ def test_masses_and_the_pen_tip_match_the_pinocchio_model(rng: np.random.Generat
 
     gravity = pin.computeGeneralizedGravity(model.full, model.full.createData(), q)
     np.testing.assert_allclose(data.qfrc_bias, gravity, atol=1e-9)
+    # And the joint-space mass matrix: every link's inertia tensor, not its mass alone.
+    mass_matrix = np.zeros((sim.nv, sim.nv))
+    mujoco.mj_fullM(sim, data, mass_matrix)
+    expected = pin.crba(model.full, model.full.createData(), q)
+    expected = np.triu(expected) + np.triu(expected, 1).T
+    np.testing.assert_allclose(mass_matrix, expected, atol=1e-9)
 
 
 def test_a_pen_held_against_the_board_presses_with_the_planned_force() -> None:
@@ -78,9 +87,11 @@ def test_simulate_a_drawing_presses_about_5_n_and_leaves_the_board_in_travel(
     result = runner.invoke(cli, ["simulate", str(tmp_path), "--json", "--no-plot"])
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
-    assert report["force_median_N"] == pytest.approx(5.0, abs=0.1)
-    assert report["force_min_N"] > 4.0
-    assert report["force_max_N"] < 6.5
+    # The force averaged over each 1 ms sample stays within 2% of the plan's while drawing
+    # at constant speed (the instant at each sample rang between 4.3 and 5.8 N).
+    assert report["force_median_N"] == pytest.approx(5.0, abs=0.02)
+    assert report["force_min_N"] > 4.9
+    assert report["force_max_N"] < 5.1
     assert report["drawing_contact_share"] == 1.0
     assert report["travel_free_share"] > 0.95
     assert report["max_tip_deviation_m"] < 2e-3

@@ -28,7 +28,13 @@ def run_simulate(options: dict[str, Any]) -> Job:
     board = pp.Board(
         board_data["origin"], board_data["normal"], board_data["up"], board_data["size"]
     )
-    model = pp.load_model(metadata["pen_length_m"], metadata["pen_mass_kg"], {}, metadata["model"])
+    model = pp.load_model(
+        metadata["pen_length_m"],
+        metadata["pen_mass_kg"],
+        {},
+        metadata["model"],
+        robot=str(metadata.get("robot", "panda")),
+    )
     column = {name: i for i, name in enumerate(header)}
     q = table[:, [column[f"q{j}"] for j in range(1, 8)]]
     t = table[:, column["t"]]

@@ -334,7 +334,23 @@ def _set_fr3_inertias(pin: Any, model: Any) -> None:
         MissingDependencyError: If franky-sim is not installed.
         InvalidParameterError: If its FR3 chain is not the Panda's.
     """
+    fr3 = fr3_reference_model()
+    for joint in range(1, 8):
+        ours, theirs = model.jointPlacements[joint], fr3.jointPlacements[joint]
+        if not np.allclose(ours.homogeneous, theirs.homogeneous, atol=1e-9):
+            raise InvalidParameterError("robot", "fr3", "an FR3 URDF with the Panda's chain")
+        model.inertias[joint] = fr3.inertias[joint]
+
+
+def fr3_reference_model() -> Any:
+    """The Pinocchio model of the FR3 URDF that franky-sim ships (its links' inertias).
+
+    Raises:
+        MissingDependencyError: If franky-sim is not installed.
+    """
     from importlib import resources
+
+    import pinocchio as pin
 
     from pandapen.errors import MissingDependencyError
 
@@ -342,12 +358,7 @@ def _set_fr3_inertias(pin: Any, model: Any) -> None:
         assets = resources.files("franky_sim") / "assets" / "fr3_clean.urdf"
     except ModuleNotFoundError:
         raise MissingDependencyError("franky-sim", "robot", "the FR3's inertias") from None
-    fr3 = pin.buildModelFromUrdf(str(assets))
-    for joint in range(1, 8):
-        ours, theirs = model.jointPlacements[joint], fr3.jointPlacements[joint]
-        if not np.allclose(ours.homogeneous, theirs.homogeneous, atol=1e-9):
-            raise InvalidParameterError("robot", "fr3", "an FR3 URDF with the Panda's chain")
-        model.inertias[joint] = fr3.inertias[joint]
+    return pin.buildModelFromUrdf(str(assets))
 
 
 def _set_pen(pin: Any, model: Any, length_m: float, mass_kg: float) -> None:

@@ -77,7 +77,8 @@ class SimulationResult:
         t_s: Sample times [s].
         q_rad: Measured joint positions, (N + 1, 7) [rad].
         pen_tip_in_world: The pen tip's position, (N + 1, 3) [m].
-        contact_force_N: Normal force between pen and board, (N + 1,) [N].
+        contact_force_N: Normal force between pen and board, its mean over each sample
+            period, (N + 1,) [N].
         settings: The settings used.
     """
 
@@ -96,6 +97,28 @@ def _mujoco() -> Any:
     return mujoco
 
 
+def _set_fr3_inertials(spec: Any) -> None:
+    """Give the MuJoCo links the FR3's masses and inertias (those pandapen models it with)."""
+    from pandapen.model import fr3_reference_model
+
+    fr3 = fr3_reference_model()
+    for joint in range(1, 8):
+        inertia = fr3.inertias[joint]  # in the joint's frame: the link's, as in the URDF
+        body = spec.body(f"panda_link{joint}")
+        tensor = np.asarray(inertia.inertia)
+        body.mass = float(inertia.mass)
+        body.ipos = np.asarray(inertia.lever, dtype=np.float64)
+        body.fullinertia = [
+            tensor[0, 0],
+            tensor[1, 1],
+            tensor[2, 2],
+            tensor[0, 1],
+            tensor[0, 2],
+            tensor[1, 2],
+        ]
+        body.explicitinertial = True
+
+
 def build_mujoco_model(
     model: PenModel,
     board: Board,
@@ -105,7 +128,8 @@ def build_mujoco_model(
     """The MuJoCo model of the arm with its pen, the board and the floor.
 
     Args:
-        model: The Pinocchio model whose pen length and mass are used (``urdf``).
+        model: The Pinocchio model whose pen length and mass are used (``urdf``), and its
+            robot's link inertias (the FR3's for ``robot="fr3"``).
         board: The board, as a fixed box behind its surface.
         floor_z_m: Height of the floor plane [m].
         settings: Gains and contact parameters.
@@ -142,6 +166,8 @@ def build_mujoco_model(
         # of the actuator's force, not the feed-forward: the plan keeps its torques within
         # them (pandapen checks that), the feedback corrections are small.
         joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
+    if model.robot == "fr3":
+        _set_fr3_inertials(spec)
     for geom in spec.geoms:  # the links' shapes: seen, not touching (pandapen checks those)
         geom.contype, geom.conaffinity = 0, 0
     flange = spec.body("panda_link8")
@@ -256,8 +282,19 @@ def simulate(
     measured, tips, forces = np.empty_like(q), np.empty((len(q), 3)), np.empty(len(q))
     force = np.zeros(6)
     position_jacobian = np.zeros((3, sim.nv))
+
+    def pen_on_board() -> float:
+        total = 0.0
+        for i in range(data.ncon):
+            touching = {data.contact[i].geom1, data.contact[i].geom2}
+            if touching == {pen, plate}:
+                mujoco.mj_contactForce(sim, data, i, force)
+                total += force[0]
+        return total
+
     for k in range(len(q)):
         data.qfrc_applied[:] = feed_forward[k]
+        pushed = 0.0
         for _ in range(steps):
             target = q[k]
             if pressed[k] and not settings.normal_feedback:
@@ -267,15 +304,12 @@ def simulate(
                 target = q[k] + np.linalg.pinv(position_jacobian) @ offset
             data.ctrl[:] = target
             mujoco.mj_step(sim, data)
+            pushed += pen_on_board()
         measured[k] = data.qpos
         tips[k] = data.site_xpos[tip_site]
-        total = 0.0
-        for i in range(data.ncon):
-            touching = {data.contact[i].geom1, data.contact[i].geom2}
-            if touching == {pen, plate}:
-                mujoco.mj_contactForce(sim, data, i, force)
-                total += force[0]
-        forces[k] = total
+        # The mean over the sample period (the impulse over dt), not one instant's: the
+        # stiff contact rings at a few steps' period, which one instant per sample aliases.
+        forces[k] = pushed / steps
     return SimulationResult(
         t_s=np.arange(len(q), dtype=np.float64) * dt_s,
         q_rad=measured,
