@@ -144,3 +144,26 @@ def test_press_needs_the_references_playback(fr3_drawing: Path) -> None:
     assert result.exit_code != 0
     assert "press" in result.stderr
     assert "the references playback" in result.stderr
+
+
+def test_a_drawing_written_infeasible_is_refused_before_connecting(tmp_path: Path) -> None:
+    # Drawn below the floor (a collision) and written only because it was asked for.
+    result = CliRunner().invoke(
+        cli,
+        ["draw", "--robot", "fr3", "--text", "o", "--height", "0.02", *TILTED,
+         "--floor-z", "0.5", "--rate", "1000", "--no-plot", "--allow-infeasible",
+         "--out", str(tmp_path)],
+    )  # fmt: skip
+    assert result.exit_code == 3
+    plan = read_planned(tmp_path)
+    assert plan.feasible is False
+    assert plan.first_failure is not None
+    assert "floor" in plan.first_failure
+    with pytest.raises(pp.InfeasibleError, match="planned infeasible"):
+        check_for_robot(plan, "fr3", None)
+    check_for_robot(plan, "fr3", None, allow_infeasible=True)  # the rate checks pass
+    refused = CliRunner().invoke(cli, ["execute", str(tmp_path), "--host", "127.0.0.250"])
+    assert refused.exit_code != 0
+    assert refused.stderr.count("\n") == 1
+    assert "planned infeasible" in refused.stderr
+    assert "cannot connect" not in refused.stderr

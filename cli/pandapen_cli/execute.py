@@ -28,7 +28,8 @@ def run_execute(options: dict[str, Any]) -> Job:
     folder = options["out_dir"]
     plan = read_planned(folder)
     robot_name = options["robot"] or plan.robot
-    check_for_robot(plan, robot_name, None)
+    allowed = options["allow_infeasible"]
+    check_for_robot(plan, robot_name, None, allow_infeasible=allowed)
     check_playback(plan, options["playback"], options["press"])
     factor = options["speed_factor"]
     if plan.speed_factor is not None and plan.speed_factor > factor + 1e-12:
@@ -38,7 +39,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         )
     robot = connect(options["host"], factor)
     q_now = np.asarray(robot.state.q, dtype=np.float64)
-    check_for_robot(plan, robot_name, q_now)
+    check_for_robot(plan, robot_name, q_now, allow_infeasible=allowed)
     distance = float(np.abs(plan.q_rad[0] - q_now).max())
     duration = float(plan.t_s[-1] - plan.t_s[0])
     question = (

@@ -385,6 +385,11 @@ def simulate(**options: Any) -> None:
     "reference as feed-forward, so that the pen pushes on the board with the planned force "
     "(references playback only). Without a board there, the arm gives way by its compliance.",
 )  # fmt: skip
+@click.option(
+    "--allow-infeasible", is_flag=True,
+    help="Run a drawing its planner found infeasible (written with draw --allow-infeasible). "
+    "The robot's own position and rate limits are still checked.",
+)  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:

@@ -49,6 +49,9 @@ class PlannedTrajectory:
             (None when the folder does not give it).
         board_normal_in_world: The board's normal, towards the robot (None if unknown).
         pen_length_m: The pen's length beyond the flange [m].
+        feasible: The planner's verdict on every limit and collision (False for a drawing
+            written with ``--allow-infeasible``; None when the folder does not say).
+        first_failure: What failed first, in words, when not feasible.
     """
 
     t_s: FloatArray
@@ -60,6 +63,8 @@ class PlannedTrajectory:
     contact: FloatArray | None = None
     board_normal_in_world: FloatArray | None = None
     pen_length_m: float = 0.1
+    feasible: bool | None = None
+    first_failure: str | None = None
 
     @property
     def rate_hz(self) -> float:
@@ -115,6 +120,8 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
     contact = [f"tau_contact{j}" for j in range(1, 8)]
     board = metadata.get("board")
     normal = board.get("normal") if isinstance(board, dict) else None
+    verdict = metadata.get("feasibility")
+    verdict = verdict if isinstance(verdict, dict) else {}
     return PlannedTrajectory(
         t_s=table[:, header.index("t")],
         q_rad=table[:, [header.index(f"q{j}") for j in range(1, 8)]],
@@ -127,21 +134,39 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         contact=table[:, header.index("contact")] if "contact" in header else None,
         board_normal_in_world=None if normal is None else np.asarray(normal, dtype=np.float64),
         pen_length_m=float(metadata.get("pen_length_m", 0.1)),
+        feasible=None if "feasible" not in verdict else bool(verdict["feasible"]),
+        first_failure=None
+        if verdict.get("first_failure") is None
+        else str(verdict["first_failure"]),
     )
 
 
-def check_for_robot(plan: PlannedTrajectory, robot: str, q_now_rad: FloatArray | None) -> None:
+def check_for_robot(
+    plan: PlannedTrajectory,
+    robot: str,
+    q_now_rad: FloatArray | None,
+    *,
+    allow_infeasible: bool = False,
+) -> None:
     """Refuse a plan that the connected robot must not run.
 
     Args:
         plan: The planned trajectory.
         robot: The connected arm, ``"panda"`` or ``"fr3"``.
         q_now_rad: Its joints now [rad], to check they are finite (None to skip).
+        allow_infeasible: Run a plan its planner found infeasible (written with
+            ``--allow-infeasible``); the checks below still apply.
 
     Raises:
-        InfeasibleError: If it was planned for the other arm, is not sampled at 1 kHz, or
-            leaves the arm's position or rate limits (the first problem is named).
+        InfeasibleError: If the planner found it infeasible (unless allowed), it was
+            planned for the other arm, is not sampled at 1 kHz, or leaves the arm's
+            position or rate limits (the first problem is named).
     """
+    if plan.feasible is False and not allow_infeasible:
+        raise InfeasibleError(
+            f"the drawing was planned infeasible ({plan.first_failure}) and written with "
+            "--allow-infeasible; execute --allow-infeasible runs it anyway"
+        )
     if plan.robot != robot:
         raise InfeasibleError(f"the drawing was planned for the {plan.robot}, not the {robot}")
     if abs(plan.rate_hz - ROBOT_RATE_HZ) > 1e-6 * ROBOT_RATE_HZ:
