@@ -217,3 +217,13 @@ def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_r
     code, _, stderr = run(*common, "--halt-condition", "10")
     assert code == 2
     assert "slowdown_condition" in stderr
+
+
+def test_an_infeasible_ros2_export_says_so_in_its_first_line(tmp_path: Path) -> None:
+    code, _, _ = run(
+        "draw", "--text", "o", "--height", "0.02", "--floor-z", "0.5", "--rate", "100",
+        "--no-plot", "--allow-infeasible", "--export", "ros2", "--out", str(tmp_path),
+    )  # fmt: skip
+    assert code == 3
+    first = (tmp_path / "drawing.ros2.yaml").read_text().splitlines()[0]
+    assert first.startswith("# NOT feasible on a real Panda: floor collision")

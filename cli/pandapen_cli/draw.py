@@ -178,6 +178,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
             from pandapen.ros2 import joint_trajectory_yaml
 
             text = joint_trajectory_yaml(plan.model, trace)
+            if not feasible:  # written only because --allow-infeasible asked for it
+                text = f"# NOT feasible on a real {report.robot}: {report.first_failure}\n" + text
             outputs.stage(out / "drawing.ros2.yaml").write_text(text)
         if options.get("snapshot") is not None:
             pp.plot_snapshot(plan.model, trace, outputs.stage(options["snapshot"]))
