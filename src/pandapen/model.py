@@ -270,6 +270,7 @@ def load_model(
 
     full = pin.buildModelFromUrdf(str(urdf_path()))
     if robot != "panda":
+        from pandapen.fr3 import set_fr3_inertias
         from pandapen.motion import published_limits
 
         limits = published_limits(robot)
@@ -279,7 +280,7 @@ def load_model(
         full.upperPositionLimit[:] = limits.q_max_rad
         full.velocityLimit[:] = limits.qd_max_rad_s
         full.effortLimit[:] = limits.tau_max_Nm
-        _set_fr3_inertias(pin, full)
+        set_fr3_inertias(full)
     if geometry == "urdf":
         _set_pen(pin, full, length, mass)
         start, joint_names = SEED_START, URDF_JOINT_NAMES
@@ -322,43 +323,6 @@ def load_model(
         full_pen_frame_id=full.getFrameId(PEN_FRAME),
         robot=robot,
     )
-
-
-def _set_fr3_inertias(pin: Any, model: Any) -> None:
-    """Give the links the FR3's inertias, from the FR3 URDF that franky-sim ships.
-
-    The FR3's kinematic chain is the Panda's (checked here, joint by joint); its links'
-    masses differ (link 2: 2.94 kg against 0.65 kg).
-
-    Raises:
-        MissingDependencyError: If franky-sim is not installed.
-        InvalidParameterError: If its FR3 chain is not the Panda's.
-    """
-    fr3 = fr3_reference_model()
-    for joint in range(1, 8):
-        ours, theirs = model.jointPlacements[joint], fr3.jointPlacements[joint]
-        if not np.allclose(ours.homogeneous, theirs.homogeneous, atol=1e-9):
-            raise InvalidParameterError("robot", "fr3", "an FR3 URDF with the Panda's chain")
-        model.inertias[joint] = fr3.inertias[joint]
-
-
-def fr3_reference_model() -> Any:
-    """The Pinocchio model of the FR3 URDF that franky-sim ships (its links' inertias).
-
-    Raises:
-        MissingDependencyError: If franky-sim is not installed.
-    """
-    from importlib import resources
-
-    import pinocchio as pin
-
-    from pandapen.errors import MissingDependencyError
-
-    try:
-        assets = resources.files("franky_sim") / "assets" / "fr3_clean.urdf"
-    except ModuleNotFoundError:
-        raise MissingDependencyError("franky-sim", "robot", "the FR3's inertias") from None
-    return pin.buildModelFromUrdf(str(assets))
 
 
 def _set_pen(pin: Any, model: Any, length_m: float, mass_kg: float) -> None:

@@ -99,7 +99,7 @@ def _mujoco() -> Any:
 
 def _set_fr3_inertials(spec: Any) -> None:
     """Give the MuJoCo links the FR3's masses and inertias (those pandapen models it with)."""
-    from pandapen.model import fr3_reference_model
+    from pandapen.fr3 import fr3_reference_model
 
     fr3 = fr3_reference_model()
     for joint in range(1, 8):
