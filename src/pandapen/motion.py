@@ -9,14 +9,13 @@ ends, which shows as an acceleration of about (jump / dt): unbounded as dt shrin
 
 from __future__ import annotations
 
-import csv
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cache
-from importlib import resources
 
 import numpy as np
 
 from pandapen._checks import FloatArray
+from pandapen._tables import joint_table
 from pandapen.errors import InvalidParameterError
 from pandapen.model import PenModel
 from pandapen.trace import Trace
@@ -110,20 +109,5 @@ def published_limits(robot: str = "panda") -> PublishedLimits:
     """
     if robot not in ROBOTS:
         raise InvalidParameterError("robot", robot, " or ".join(ROBOTS))
-    text = resources.files("pandapen").joinpath(f"data/{robot}_joint_limits.csv").read_text()
-    rows = list(csv.DictReader(text.splitlines()))
-
-    def column(name: str) -> FloatArray:
-        values = np.array([float(row[name]) for row in rows])
-        values.setflags(write=False)
-        return values
-
-    return PublishedLimits(
-        q_min_rad=column("q_min_rad"),
-        q_max_rad=column("q_max_rad"),
-        qd_max_rad_s=column("qd_max_rad_s"),
-        qdd_max_rad_s2=column("qdd_max_rad_s2"),
-        jerk_max_rad_s3=column("jerk_max_rad_s3"),
-        tau_max_Nm=column("tau_max_Nm"),
-        tau_rate_max_Nm_s=column("tau_rate_max_Nm_s"),
-    )
+    names = [field.name for field in fields(PublishedLimits)]
+    return PublishedLimits(**joint_table(f"{robot}_joint_limits.csv", names))

@@ -18,14 +18,13 @@ against the bounds at q_k.
 
 from __future__ import annotations
 
-import csv
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cache
-from importlib import resources
 
 import numpy as np
 
 from pandapen._checks import FloatArray
+from pandapen._tables import joint_table
 from pandapen.model import PenModel
 
 __all__ = [
@@ -85,21 +84,8 @@ def velocity_envelope(robot: str) -> VelocityEnvelope | None:
     """
     if robot != "fr3":
         return None
-    text = resources.files("pandapen").joinpath(f"data/{robot}_velocity_limits.csv").read_text()
-    rows = list(csv.DictReader(text.splitlines()))
-
-    def column(name: str) -> FloatArray:
-        values = np.array([float(row[name]) for row in rows])
-        values.setflags(write=False)
-        return values
-
-    return VelocityEnvelope(
-        q_lower_bound_rad=column("q_lower_bound_rad"),
-        q_upper_bound_rad=column("q_upper_bound_rad"),
-        twice_deceleration_rad_s2=column("twice_deceleration_rad_s2"),
-        velocity_offset_rad_s=column("velocity_offset_rad_s"),
-        qd_max_rad_s=column("qd_max_rad_s"),
-    )
+    names = [field.name for field in fields(VelocityEnvelope)]
+    return VelocityEnvelope(**joint_table(f"{robot}_velocity_limits.csv", names))
 
 
 def velocity_bounds(model: PenModel, q_rad: FloatArray) -> tuple[FloatArray, FloatArray]:
