@@ -28,7 +28,8 @@ DEFAULT_MAX_POSITION_ERROR_M = 1.0e-3
 """Largest pen-tip position error accepted along an open-loop path [m]."""
 
 CORRECTION_TOLERANCE = 1e-10
-"""Newton corrections stop once every pose-error component is below this [m, rad]."""
+"""Newton corrections stop once the pose error's norm (position and rotation together,
+so each of them) is below this [m, rad]."""
 
 CORRECTED_ERROR = 1e-9
 """Largest pose error a closed-loop sample may keep after its corrections [m, rad]."""
@@ -174,7 +175,7 @@ def trace_path(
     placement = data.oMf[frame]
     factor, solve, rotation_error = lu.compute, lu.solve, rotation_des.dot
     corrected = closed_loop and correct
-    converged = CORRECTION_TOLERANCE**2  # on |e|^2: every component below the tolerance
+    converged = CORRECTION_TOLERANCE**2  # on |e|^2: one dot product, no reduction
     with np.errstate(all="ignore"):
         for k in range(n + 1):
             # Measure sample k: the Jacobian, the pen-tip pose and its error.
