@@ -90,9 +90,11 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["stopped"] is None
-    # Commanded as planned: the reference is the plan's sample each cycle.
-    assert report["max_commanded_deviation_rad"] < 1e-3
+    # Commanded as planned: the reference is the plan's sample each cycle, on the path
+    # whatever the timing; at the same instant within a few cycles of the plan's motion
+    # (a loaded machine makes the client miss cycles: 1.8 mrad was seen so).
     assert report["max_commanded_path_deviation_rad"] < 1e-3
+    assert report["max_commanded_deviation_rad"] < 5e-3
     assert report["final_deviation_rad"] < 0.01
     executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
     assert executed.shape[1] == 22
