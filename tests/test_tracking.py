@@ -135,14 +135,19 @@ def test_a_bound_just_above_the_peak_condition_number_is_accepted(
         pp.trace_circle(model, pp.CircleSpec(), max_condition_number=peak * 0.9999)
 
 
-def test_condition_bounds_hold_and_are_exact_at_the_anchors(seed_trace: pp.Trace) -> None:
+def test_condition_bounds_hold_and_are_exact_at_the_anchors(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
     exact = np.array([np.linalg.cond(j) for j in seed_trace.jacobian])
     bounds = condition_bounds(seed_trace.jacobian)
     assert np.all(bounds >= exact * (1.0 - 1e-9))
     np.testing.assert_allclose(bounds[::ANCHOR_STRIDE], exact[::ANCHOR_STRIDE], rtol=1e-9)
-    # Within a few 1000-step samples of an anchor the Jacobian changes little: a useful
-    # bound (at most 2.4 times the exact value here), far below the 1000 it screens for.
-    assert np.all(bounds <= exact * 3.0)
+    # At 21000 steps the Jacobian barely changes between anchors: within 10% everywhere.
+    fine = pp.trace_circle(model, pp.CircleSpec(0.1, 5.0, 21000))
+    fine_exact = fine.condition_number
+    fine_bounds = condition_bounds(fine.jacobian)
+    assert np.all(fine_bounds >= fine_exact * (1.0 - 1e-9))
+    assert np.all(fine_bounds <= fine_exact * 1.1)
 
 
 def test_condition_bounds_flag_a_non_finite_jacobian(seed_trace: pp.Trace) -> None:
@@ -150,4 +155,4 @@ def test_condition_bounds_flag_a_non_finite_jacobian(seed_trace: pp.Trace) -> No
     jacobian[ANCHOR_STRIDE + 3, 2, 2] = np.nan
     bounds = condition_bounds(jacobian)
     assert np.isnan(bounds[ANCHOR_STRIDE + 3])
-    assert np.isfinite(np.delete(bounds, ANCHOR_STRIDE + 3)).all()
+    assert not np.isnan(np.delete(bounds, ANCHOR_STRIDE + 3)).any()

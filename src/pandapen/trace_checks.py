@@ -20,7 +20,7 @@ __all__ = [
     "jacobian_singular_values",
 ]
 
-ANCHOR_STRIDE = 8
+ANCHOR_STRIDE = 16
 """Every how many samples ``check_tracking`` computes singular values exactly."""
 
 START_POSE_TOLERANCE = 1e-6
