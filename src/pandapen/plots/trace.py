@@ -53,6 +53,8 @@ def plot_trace(model: PenModel, trace: Trace, path: Path | str) -> Path:
     ax3d.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="3-D (world frame)")
     ax3d.set_box_aspect((1.0, 1.0, 1.0))
     equal_3d(ax3d, np.vstack([desired, tip]))
+    for axis in (ax3d.xaxis, ax3d.yaxis, ax3d.zaxis):  # few ticks: a 3-D tick is costly
+        axis.set_major_locator(MaxNLocator(4))
 
     board = figure.add_subplot(grid[0, 1])
     board.plot(tip[:, 1], tip[:, 2], color="tab:blue", linewidth=2.5, label="pen tip")
