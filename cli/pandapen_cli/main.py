@@ -395,13 +395,15 @@ def simulate(**options: Any) -> None:
 def execute(**options: Any) -> None:
     """Run OUT_DIR's drawing (draw --rate 1000) on a Franka arm through franky.
 
-    Connects, reads the robot's state, refuses a drawing planned for the other arm,
-    outside its limits or not sampled at 1 kHz, and asks before moving (unless --yes).
-    Moves to the start with a jerk-limited joint motion, plays the trajectory cycle by
-    cycle (or as waypoints), and records OUT_DIR/executed.csv (t, q1..q7
-    measured, q1_cmd..q7_cmd commanded, tau1..tau7 measured). A reflex, a lost
-    connection or Ctrl-C stops the arm; the recording so far is kept. Needs the robot
-    extra: pip install 'pandapen[robot]'.
+    Refuses, before connecting, a drawing planned for the other arm, outside its limits
+    (an FR3's velocity limits at each position included), not sampled at 1 kHz, or found
+    infeasible by its planner; connects, reads the robot's state, and asks before moving
+    (unless --yes). Moves to the start with a jerk-limited joint motion, plays the
+    trajectory cycle by cycle (or as waypoints), records OUT_DIR/executed.csv (t, q1..q7
+    measured, q1_cmd..q7_cmd commanded, tau1..tau7 measured) and reports the command and
+    the measured joints against the plan, and where the pen tip went along the board's
+    normal while it pressed. A reflex, a lost connection or Ctrl-C stops the arm; the
+    recording so far is kept. Needs the robot extra: pip install 'pandapen[robot]'.
     """
     from pandapen_cli.execute import run_execute
     from pandapen_cli.output import emit
