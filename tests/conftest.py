@@ -1,11 +1,15 @@
-"""Fixtures that load the model and trace the seed's circle once per session."""
+"""Fixtures that load the model, trace the seed's circle and plan an FR3 drawing once."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen_cli.main import cli
 
 
 @pytest.fixture(scope="session")
@@ -34,3 +38,19 @@ def random_configuration(model: pp.PenModel, rng: np.random.Generator) -> np.nda
     for name, value in model.locked_joints:
         q[pp.JOINT_NAMES.index(name)] = value
     return q
+
+
+TILTED = ("--board-origin", "0.5,0.1,0.45", "--board-normal", "-1,0,1", "--board-up", "1,0,1")
+"""The README's board, tilted 45 degrees."""
+
+
+@pytest.fixture(scope="session")
+def fr3_drawing(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("fr3")
+    result = CliRunner().invoke(
+        cli,
+        ["draw", "--robot", "fr3", "--text", "Hi", "--height", "0.03", *TILTED,
+         "--timing", "optimal", "--rate", "1000", "--no-plot", "--out", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    return out
