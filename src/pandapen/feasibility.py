@@ -30,7 +30,7 @@ from pandapen.model import JOINT_NAMES, PenModel
 from pandapen.motion import JointMotion, joint_motion, published_limits
 from pandapen.statics import TorqueProfile, Wrench, torque_profile
 from pandapen.trace import Trace
-from pandapen.velocity_limits import joint_velocity_limits, velocity_bounds
+from pandapen.velocity_limits import joint_velocity_limits, velocity_fraction
 
 __all__ = [
     "FeasibilityReport",
@@ -238,7 +238,7 @@ def check_feasibility(
         violations,
         conditioning(trace, slowdown, halt),
         motion,
-        _velocity_fraction(model, motion),
+        velocity_fraction(model, motion.q_rad, motion.qd_rad_s),
         torques,
         clearances,
         {"panda": "Panda", "fr3": "FR3"}.get(model.robot, model.robot),
@@ -255,14 +255,3 @@ def motion_limit_violations(model: PenModel, motion: JointMotion) -> tuple[Limit
     return find_violations(
         motion.t_s, motion.q_rad, model.lower_limits_rad, model.upper_limits_rad, "position", "rad"
     ) + find_violations(motion.t_s, motion.qd_rad_s, low, high, "velocity", "rad/s")
-
-
-def _velocity_fraction(model: PenModel, motion: JointMotion) -> FloatArray:
-    """Velocities over their limit in their own direction at each sample's position."""
-    lower, upper = velocity_bounds(model, motion.q_rad)
-    qd = motion.qd_rad_s
-    with np.errstate(divide="ignore", invalid="ignore"):
-        fraction = np.where(qd >= 0.0, qd / upper, -qd / lower)
-    # A limit of zero (at a position limit): standing still uses none of it, moving all.
-    fraction[qd == 0.0] = 0.0
-    return np.asarray(np.nan_to_num(fraction, posinf=np.inf, neginf=-np.inf), dtype=np.float64)

@@ -278,15 +278,9 @@ def _velocity_constraint(
     """
     if velocity_envelope(model.robot) is None:
         return constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s])
-    lower, upper = velocity_bounds(model, q)
+    lower, upper = velocity_bounds(model, q, velocity)
     cap = np.full((len(q), 1), speed_cap_m_s)
-    bounds = np.stack(
-        [
-            np.hstack([np.maximum(lower, -velocity), -cap]),
-            np.hstack([np.minimum(upper, velocity), cap]),
-        ],
-        axis=-1,
-    )  # (K, 8, 2)
+    bounds = np.stack([np.hstack([lower, -cap]), np.hstack([upper, cap])], axis=-1)  # (K, 8, 2)
 
     def at(s: float) -> FloatArray:
         i = int(np.clip(np.searchsorted(s_grid, s), 1, len(s_grid) - 1))

@@ -19,7 +19,7 @@ import numpy as np
 from pandapen._checks import FloatArray
 from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.motion import published_limits
-from pandapen.velocity_limits import velocity_envelope
+from pandapen.velocity_limits import robot_velocity_bounds
 
 __all__ = [
     "ROBOT_RATE_HZ",
@@ -189,11 +189,8 @@ def check_for_robot(
     velocity = np.diff(held, axis=0) / dt
     acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
     jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
-    low, high = -limits.qd_max_rad_s, limits.qd_max_rad_s
-    envelope = velocity_envelope(robot)
-    if envelope is not None:  # the FR3's velocity limits at each position
-        slowest, fastest = envelope.bounds(held[:-1])
-        low, high = np.maximum(slowest, low), np.minimum(fastest, high)
+    # The velocity of row i, (held[i+1] - held[i]) / dt, against the limits at held[i].
+    low, high = robot_velocity_bounds(robot, held[:-1], limits.qd_max_rad_s)
     for name, values, lower, upper in (
         ("velocity", velocity, low, high),
         ("acceleration", acceleration, -limits.qdd_max_rad_s2, limits.qdd_max_rad_s2),

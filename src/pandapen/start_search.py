@@ -27,7 +27,7 @@ from pandapen.motion import joint_motion
 from pandapen.path import CircleSpec, PenPath, circle_path
 from pandapen.start import pen_pose_target, solve_start
 from pandapen.tracking import trace_path
-from pandapen.velocity_limits import velocity_bounds
+from pandapen.velocity_limits import velocity_fraction
 
 __all__ = ["StartChoice", "find_path_start", "find_start"]
 
@@ -316,10 +316,7 @@ def _screen(
         return None
     motion = joint_motion(model, trace)
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    slowest, fastest = velocity_bounds(model, motion.q_rad)  # an FR3's at each position
-    qd = motion.qd_rad_s
-    with np.errstate(divide="ignore", invalid="ignore"):
-        speed_use = np.where(qd > 0.0, qd / fastest, np.where(qd < 0.0, qd / slowest, 0.0))
+    speed_use = velocity_fraction(model, motion.q_rad, motion.qd_rad_s)  # an FR3's envelope
     violations = motion_limit_violations(model, motion)
     free = list(model.free_indices)
     gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
@@ -328,6 +325,6 @@ def _screen(
         violations,
         float(gap[worst]),
         JOINT_NAMES[free[worst]],
-        float(np.nan_to_num(speed_use, nan=np.inf).max()),
+        float(np.abs(speed_use).max()),
         float(trace.condition_number.max()),
     )

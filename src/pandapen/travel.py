@@ -18,7 +18,7 @@ from pandapen.drawing_path import SegmentLaw
 from pandapen.errors import InfeasibleError, MissingDependencyError
 from pandapen.model import PenModel
 from pandapen.segments import Segment
-from pandapen.velocity_limits import velocity_bounds, velocity_envelope
+from pandapen.velocity_limits import velocity_bounds
 
 __all__ = ["TRAVEL_LIMITS", "travel_law"]
 
@@ -32,12 +32,10 @@ def _line_velocity(model: PenModel, q: FloatArray, velocity: FloatArray) -> Floa
     Direction-blind (ruckig moves along the line with one speed limit): the smallest of
     the upper and minus the lower limits over the line, for each joint that moves.
     """
-    if velocity_envelope(model.robot) is None:
-        return velocity
-    lower, upper = velocity_bounds(model, q)
+    lower, upper = velocity_bounds(model, q, velocity)
     local = np.minimum(upper.min(axis=0), -lower.max(axis=0))
     moves = np.ptp(q, axis=0) > 0.0
-    return np.where(moves, np.minimum(velocity, local), velocity)
+    return np.where(moves, local, velocity)
 
 
 def travel_law(

@@ -31,8 +31,10 @@ __all__ = [
     "TOLERANCE_RAD_S",
     "VelocityEnvelope",
     "joint_velocity_limits",
+    "robot_velocity_bounds",
     "velocity_bounds",
     "velocity_envelope",
+    "velocity_fraction",
 ]
 
 TOLERANCE_RAD_S = 1e-3
@@ -88,26 +90,59 @@ def velocity_envelope(robot: str) -> VelocityEnvelope | None:
     return VelocityEnvelope(**joint_table(f"{robot}_velocity_limits.csv", names))
 
 
-def velocity_bounds(model: PenModel, q_rad: FloatArray) -> tuple[FloatArray, FloatArray]:
+def velocity_bounds(
+    model: PenModel, q_rad: FloatArray, top_rad_s: FloatArray | None = None
+) -> tuple[FloatArray, FloatArray]:
     """The joint velocity limits of ``model``'s robot at each row of ``q_rad`` [rad/s].
 
-    The model's constant limits, lowered by the robot's envelope where it has one (the
-    FR3 near its position limits).
+    Args:
+        model: The model (its ``robot``, and its velocity limits by default).
+        q_rad: Joint positions, (K, 7) [rad].
+        top_rad_s: Constant limits to stay within, (7,) [rad/s]: the model's by default
+            (scaled ones for a time law).
+
+    Returns:
+        ``(lower, upper)``, each (K, 7) [rad/s].
+    """
+    top = model.velocity_limits_rad_s if top_rad_s is None else top_rad_s
+    return robot_velocity_bounds(model.robot, q_rad, top)
+
+
+def robot_velocity_bounds(
+    robot: str, q_rad: FloatArray, top_rad_s: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The constant limits ``top_rad_s``, lowered by ``robot``'s envelope where it has one.
 
     Args:
-        model: The model (its ``robot`` and velocity limits).
+        robot: ``"panda"`` or ``"fr3"``.
         q_rad: Joint positions, (K, 7) [rad].
+        top_rad_s: Constant limits, (7,) [rad/s].
 
     Returns:
         ``(lower, upper)``, each (K, 7) [rad/s].
     """
     q = np.asarray(q_rad, dtype=np.float64)
-    top = np.broadcast_to(np.asarray(model.velocity_limits_rad_s), q.shape)
-    envelope = velocity_envelope(model.robot)
+    top = np.broadcast_to(np.asarray(top_rad_s, dtype=np.float64), q.shape)
+    envelope = velocity_envelope(robot)
     if envelope is None:
         return -top, top
     lower, upper = envelope.bounds(q)
     return np.maximum(lower, -top), np.minimum(upper, top)
+
+
+def velocity_fraction(model: PenModel, q_rad: FloatArray, qd_rad_s: FloatArray) -> FloatArray:
+    """Velocities over their limit in their own direction at each row's position, (K, 7).
+
+    1 at the upper limit, -1 at the lower; 0 standing still (even where a limit is zero,
+    at a position limit), +-inf moving against a zero limit, inf for a velocity that is
+    not a number.
+    """
+    lower, upper = velocity_bounds(model, q_rad)
+    qd = np.asarray(qd_rad_s, dtype=np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fraction = np.where(qd >= 0.0, qd / upper, -qd / lower)
+    fraction[qd == 0.0] = 0.0
+    return np.asarray(np.nan_to_num(fraction, nan=np.inf, posinf=np.inf, neginf=-np.inf))
 
 
 def joint_velocity_limits(model: PenModel, q_rad: FloatArray) -> tuple[FloatArray, FloatArray]:
