@@ -17,8 +17,8 @@ from click.testing import CliRunner
 from PIL import Image
 
 import pandapen as pp
-from pandapen.animation import BACKGROUND_RGB
-from pandapen.plots.snapshot import stick_points
+from pandapen.viz.animation import BACKGROUND_RGB
+from pandapen.viz.snapshot import stick_points
 from pandapen_cli.main import cli
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from pandapen.conditioning import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
 from pandapen.path import TIMINGS
+from pandapen.tracking.conditioning import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
 from pandapen_cli.main import cli
 
 

@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 
 import pandapen as pp
-from pandapen.dynamics import trajectory_rates
+from pandapen.checks.dynamics import trajectory_rates
 
 
 @pytest.fixture(scope="module")

@@ -15,8 +15,8 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.execution import IMPEDANCE_STIFFNESS
-from pandapen.planned import read_planned
+from pandapen.io.planned import read_planned
+from pandapen.run.execution import IMPEDANCE_STIFFNESS
 from pandapen_cli.main import cli
 
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.execution_report import best_lag, compare_execution, path_deviation
+from pandapen.run.execution_report import best_lag, compare_execution, path_deviation
 
 DT = 1e-3
 

@@ -34,7 +34,7 @@ def test_published_limits_agree_with_the_urdf(model: pp.PenModel) -> None:
 
 @pytest.mark.skipif(not REFERENCE.exists(), reason="the shared reference folder is not beside")
 def test_shipped_limits_are_the_reference_file() -> None:
-    shipped = Path(pp.__file__).parent / "data" / "panda_joint_limits.csv"
+    shipped = Path(pp.__file__).parent / "robot" / "data" / "panda_joint_limits.csv"
     assert shipped.read_text() == REFERENCE.read_text()
 
 
@@ -105,7 +105,7 @@ def test_joint_motion_differences_by_hand(model: pp.PenModel, seed_trace: pp.Tra
 
 
 def test_shipped_table_has_a_row_per_joint() -> None:
-    shipped = Path(pp.__file__).parent / "data" / "panda_joint_limits.csv"
+    shipped = Path(pp.__file__).parent / "robot" / "data" / "panda_joint_limits.csv"
     rows = list(csv.DictReader(shipped.read_text().splitlines()))
     assert [row["joint"] for row in rows] == [f"panda_joint{i}" for i in range(1, 8)]
 

@@ -14,10 +14,10 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.export import write_csv
-from pandapen.outputs import OutputSet
-from pandapen.path import time_law
-from pandapen.start import solve_start
+from pandapen.io.export import write_csv
+from pandapen.io.outputs import OutputSet
+from pandapen.path.circle import time_law
+from pandapen.tracking.start import solve_start
 from pandapen_cli.main import cli
 
 

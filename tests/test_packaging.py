@@ -33,8 +33,8 @@ def test_wheel_ships_the_urdf_and_an_installed_copy_finds_it(tmp_path: Path) -> 
     assert "pandapen_urdf/panda_pen.urdf" in names
     assert "pandapen/__init__.py" in names
     assert "pandapen_cli/main.py" in names
-    assert "pandapen/data/panda_joint_limits.csv" in names
-    assert "pandapen/plots/feasibility.py" in names
+    assert "pandapen/robot/data/panda_joint_limits.csv" in names
+    assert "pandapen/viz/feasibility.py" in names
 
     target = tmp_path / "site"
     subprocess.run(
@@ -79,12 +79,12 @@ def test_the_top_level_holds_the_library_api_and_no_command_line_helpers() -> No
     assert len(pandapen.__all__) == len(set(pandapen.__all__))
     # Helpers of the command line and internals live in their modules, not at the top.
     for module, name in [
-        ("conditioning", "condition_band"),
-        ("animation", "require_viewer"),
-        ("export", "prepare_output_dir"),
-        ("outputs", "OutputSet"),
-        ("start", "solve_start"),
-        ("dynamics", "trajectory_rates"),
+        ("tracking", "condition_band"),
+        ("viz", "require_viewer"),
+        ("io", "prepare_output_dir"),
+        ("io", "OutputSet"),
+        ("tracking", "solve_start"),
+        ("checks", "trajectory_rates"),
     ]:
         assert name not in pandapen.__all__
         assert hasattr(__import__(f"pandapen.{module}", fromlist=[name]), name)

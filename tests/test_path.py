@@ -8,9 +8,15 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.path import time_law
+from pandapen.path.circle import time_law
 
 START = np.array([0.6735, 0.0, 0.8195])
+
+
+def center(path: pp.PenPath) -> np.ndarray:
+    """The centre of the circle a path draws (a circle's path says which circle)."""
+    assert path.circle is not None
+    return path.circle.center_in_world
 
 
 def test_circle_starts_at_its_top_and_has_n_plus_one_samples() -> None:
@@ -18,14 +24,14 @@ def test_circle_starts_at_its_top_and_has_n_plus_one_samples() -> None:
     assert path.t_s.shape == (1001,)
     assert path.t_s[0] == 0.0
     assert path.t_s[-1] == pytest.approx(5.0, abs=1e-12)
-    np.testing.assert_allclose(path.center_in_world, START - [0.0, 0.0, 0.1])
+    np.testing.assert_allclose(center(path), START - [0.0, 0.0, 0.1])
     np.testing.assert_allclose(path.position_in_world[0], START, atol=1e-15)
     np.testing.assert_allclose(path.position_in_world[-1], START, atol=1e-15)
 
 
 def test_every_sample_lies_on_the_circle_in_the_board_plane() -> None:
     path = pp.circle_path(START, pp.CircleSpec(radius_m=0.2, period_s=3.0, steps=77))
-    offset = path.position_in_world - path.center_in_world
+    offset = path.position_in_world - center(path)
     np.testing.assert_allclose(offset[:, 0], 0.0, atol=1e-15)
     np.testing.assert_allclose(np.linalg.norm(offset, axis=1), 0.2, atol=1e-15)
 
@@ -85,12 +91,12 @@ def test_smooth_path_is_the_same_circle_with_zero_end_velocity() -> None:
     np.testing.assert_allclose(
         smooth.position_in_world[[0, -1]], constant.position_in_world[[0, -1]], atol=1e-12
     )
-    radius = np.linalg.norm(smooth.position_in_world - smooth.center_in_world, axis=1)
+    radius = np.linalg.norm(smooth.position_in_world - center(smooth), axis=1)
     np.testing.assert_allclose(radius, 0.1, atol=1e-12)
     np.testing.assert_allclose(smooth.velocity_in_world[[0, -1]], 0.0, atol=1e-15)
     np.testing.assert_allclose(smooth.acceleration_in_world[[0, -1]], 0.0, atol=1e-15)
     # The constant law's acceleration is centripetal: r w^2 towards the centre.
-    inward = constant.center_in_world - constant.position_in_world
+    inward = center(constant) - constant.position_in_world
     np.testing.assert_allclose(
         constant.acceleration_in_world, inward * (2 * np.pi / 5.0) ** 2, atol=1e-12
     )

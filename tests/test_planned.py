@@ -10,7 +10,7 @@ from click.testing import CliRunner
 
 import pandapen as pp
 from conftest import TILTED
-from pandapen.planned import PlannedTrajectory, check_for_robot, read_planned
+from pandapen.io.planned import PlannedTrajectory, check_for_robot, read_planned
 from pandapen_cli.main import cli
 
 

@@ -12,7 +12,7 @@ from click.testing import CliRunner
 
 import pandapen as pp
 from conftest import random_configuration
-from pandapen.model import GEOMETRIES
+from pandapen.robot.model import GEOMETRIES
 from pandapen_cli.main import cli
 
 # The seed's second D-H table, typed in again here: the test's own reference.

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.sources import order_strokes
+from pandapen.drawing.sources import order_strokes
 
 SHAPES = Path(__file__).parent / "data" / "shapes.svg"
 # The SVG's content: an L (20,10)-(20,60)-(60,60) and a square 150..170 x 70..90 (y down).

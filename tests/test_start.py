@@ -10,7 +10,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.start import given_start
+from pandapen.tracking.start import given_start
 from pandapen_cli.main import cli
 
 # The configuration, rounded: joint 3 locked at -2.0.

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.trace_checks import ANCHOR_STRIDE, condition_bounds
+from pandapen.tracking.checks import ANCHOR_STRIDE, condition_bounds
 
 
 def test_closed_loop_holds_every_sample_on_the_circle(
@@ -97,10 +97,17 @@ def test_condition_number_bound_raises_a_singularity_error(model: pp.PenModel) -
     assert info.value.condition_number == pytest.approx(38.55, abs=0.01)
 
 
-def test_tracking_needs_exactly_one_locked_joint() -> None:
+def test_one_tracker_takes_one_locked_joint_or_none_and_refuses_two() -> None:
+    two = pp.load_model(locked_joints={"q3": 0.0, "q1": 0.0})
+    with pytest.raises(pp.InvalidParameterError, match="one locked joint, or none"):
+        pp.trace_circle(two)
+    # With none locked the same call tracks with all seven joints: from the seed's pose
+    # joints 1 and 3 are aligned and q7 reaches its bound, which it says (README).
     free = pp.load_model(locked_joints={})
-    with pytest.raises(pp.InvalidParameterError, match="exactly one locked joint"):
+    with pytest.raises(pp.TrackingError, match="cannot be met within the joint limits"):
         pp.trace_circle(free)
+    with pytest.raises(pp.InvalidParameterError, match="open loop needs a square Jacobian"):
+        pp.trace_circle(free, closed_loop=False)
 
 
 def test_start_can_be_given_and_is_checked(model: pp.PenModel) -> None:

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.optimal import scaled_limits, toppra_law
-from pandapen.velocity_limits import TOLERANCE_RAD_S, velocity_bounds, velocity_envelope
+from pandapen.robot.velocity_limits import TOLERANCE_RAD_S, velocity_bounds, velocity_envelope
+from pandapen.timing.optimal import scaled_limits, toppra_law
 
 
 def libfranka_upper(q: list[float]) -> list[float]:

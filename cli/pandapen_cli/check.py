@@ -7,8 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import pandapen as pp
-from pandapen.export import prepare_output_dir
-from pandapen.outputs import OutputSet
+from pandapen.io import OutputSet, prepare_output_dir
 from pandapen_cli.output import Job, listed
 
 __all__ = [

@@ -7,9 +7,8 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
-from pandapen.export import prepare_output_dir
-from pandapen.outputs import OutputSet
-from pandapen.seed_dh import URDF_TO_SEED_SIGNS
+from pandapen.io import OutputSet, prepare_output_dir
+from pandapen.robot import URDF_TO_SEED_SIGNS
 from pandapen_cli.output import Job, fmt, listed
 
 __all__ = ["run_compare"]

@@ -7,9 +7,8 @@ import json
 from typing import Any
 
 import pandapen as pp
-from pandapen.animation import require_viewer
-from pandapen.export import drawing_table, prepare_output_dir, write_csv
-from pandapen.outputs import OutputSet
+from pandapen.io import OutputSet, drawing_table, prepare_output_dir, write_csv
+from pandapen.viz import require_viewer
 from pandapen_cli.check import feasibility_payload, feasibility_summary
 from pandapen_cli.output import Job, fmt, listed
 
@@ -73,7 +72,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         law=options["timing"],
         speed_factor=options["speed_factor"],
     )
-    plan = pp.plan_drawing(
+    plan = pp.plan(
         drawing,
         board,
         timing,
@@ -175,7 +174,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
             pp.plot_drawing(plan.model, trace, outputs.stage(out / "drawing.png"))
             pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
         if options.get("export") == "ros2":
-            from pandapen.ros2 import joint_trajectory_yaml
+            from pandapen.io.ros2 import joint_trajectory_yaml
 
             text = joint_trajectory_yaml(plan.model, trace)
             if not feasible:  # written only because --allow-infeasible asked for it

@@ -9,8 +9,7 @@ import click
 import numpy as np
 
 import pandapen as pp
-from pandapen.export import write_csv
-from pandapen.outputs import OutputSet
+from pandapen.io import OutputSet, write_csv
 from pandapen_cli.output import Job
 
 __all__ = ["run_execute"]
@@ -21,9 +20,8 @@ SETTLE_S = 1.0
 
 def run_execute(options: dict[str, Any]) -> Job:
     """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
-    from pandapen.execution import check_playback, connect, play
-    from pandapen.execution_report import compare_execution, pen_depth
-    from pandapen.planned import check_for_robot, read_planned
+    from pandapen.io import check_for_robot, read_planned
+    from pandapen.run import check_playback, compare_execution, connect, pen_depth, play
 
     folder = options["out_dir"]
     plan = read_planned(folder)

@@ -137,7 +137,7 @@ def trace(**options: Any) -> None:
     ``pandapen check``.
     """
     from pandapen_cli.output import emit
-    from pandapen_cli.report import run_trace
+    from pandapen_cli.trace import run_trace
 
     emit(run_trace(options), options["as_json"])
 
@@ -155,7 +155,7 @@ def torques(**options: Any) -> None:
     200 s, slow enough for the quasi-static assumption.
     """
     from pandapen_cli.output import emit
-    from pandapen_cli.report import run_torques
+    from pandapen_cli.torques import run_torques
 
     emit(run_torques(options), options["as_json"])
 
@@ -174,10 +174,10 @@ def check(**options: Any) -> int:
     first time each limit is broken. The motion starts and ends at rest. Exit 0 when
     everything holds, 3 when it does not.
     """
-    from pandapen.conditioning import condition_band
+    from pandapen.tracking import condition_band
     from pandapen_cli.check import run_check
+    from pandapen_cli.circle import build_trace
     from pandapen_cli.output import emit
-    from pandapen_cli.report import build_trace
 
     # Bad thresholds are refused before the (possibly long) start search, not after it.
     condition_band(options["slowdown_condition"], options["halt_condition"])

@@ -8,8 +8,7 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
-from pandapen.export import write_csv
-from pandapen.outputs import OutputSet
+from pandapen.io import OutputSet, write_csv
 from pandapen_cli.output import Job
 
 __all__ = ["run_simulate"]
@@ -17,10 +16,9 @@ __all__ = ["run_simulate"]
 
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
-    from pandapen.planned import read_drawing_folder
-    from pandapen.plots.simulation import plot_simulation
-    from pandapen.simulation import SimulationSettings, simulate
-    from pandapen.simulation_report import contact_summary
+    from pandapen.io import read_drawing_folder
+    from pandapen.run import SimulationSettings, contact_summary, simulate
+    from pandapen.viz import plot_simulation
 
     folder = options["out_dir"]
     metadata, header, table = read_drawing_folder(folder)

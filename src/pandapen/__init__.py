@@ -18,24 +18,49 @@ on the pen::
 
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
 
-The top level holds what a library user needs; the rest lives in its module:
-``pandapen.export`` (CSV tables, ``write_csv``), ``pandapen.outputs`` (``OutputSet``, a
-run's files written together), ``pandapen.start`` (``solve_start``, one pen pose's
-inverse kinematics), ``pandapen.path`` (``time_law``, ``TIMINGS``), ``pandapen.sources``
-(``order_strokes``, ``font_names``), ``pandapen.conditioning`` (``condition_band``),
-``pandapen.dynamics`` (``trajectory_rates``), ``pandapen.seed_dh`` (the seed's D-H
-table), ``pandapen.execution`` and ``pandapen.simulation`` (the robot and MuJoCo).
+The top level holds what a library user needs. The library is nine parts, one
+subpackage each, in a one-way order (a part uses only those below it): ``robot`` and
+``drawing`` (the arm; the board and the strokes), ``path`` (the pen path every task
+becomes), ``tracking`` (the tracker, the start's inverse kinematics, the Trace),
+``checks`` (limits, torques, collisions, feasibility), ``timing`` (time-optimal laws),
+``planning`` (the start search, the Plan), ``io`` (files), ``run`` (the robot through
+franky, the MuJoCo replay) and ``viz`` (figures, the animation). Each exports its own
+public names, the helpers of the command line among them (``pandapen.io.OutputSet``,
+``pandapen.tracking.solve_start``, ``pandapen.drawing.font_names``).
 """
 
-from pandapen.animation import animate_trace
-from pandapen.board import Board, BoardFit, board_from_points
-from pandapen.circle_plan import plan_circle
-from pandapen.collisions import Clearance, CollisionReport, check_collisions
-from pandapen.compare import GeometryComparison, compare_geometries
-from pandapen.conditioning import Conditioning
-from pandapen.drawing import Drawing, drawing_from_polylines, fit_drawing
-from pandapen.drawing_path import StrokeTiming, drawing_path
-from pandapen.dynamics import dynamic_torques
+from pandapen.checks import (
+    Clearance,
+    CollisionReport,
+    FeasibilityReport,
+    GeometryComparison,
+    JointMotion,
+    JointUsage,
+    LimitReport,
+    LimitViolation,
+    TorqueProfile,
+    Wrench,
+    check_collisions,
+    check_effort_limits,
+    check_feasibility,
+    check_motion_limits,
+    compare_geometries,
+    dynamic_torques,
+    joint_motion,
+    quasi_static_torques,
+    torque_profile,
+)
+from pandapen.drawing import (
+    Board,
+    BoardFit,
+    Drawing,
+    board_from_points,
+    circle_drawing,
+    drawing_from_polylines,
+    fit_drawing,
+    svg_drawing,
+    text_drawing,
+)
 from pandapen.errors import (
     InfeasibleError,
     InvalidParameterError,
@@ -45,13 +70,43 @@ from pandapen.errors import (
     SingularityError,
     TrackingError,
 )
-from pandapen.feasibility import FeasibilityReport, JointUsage, check_feasibility
-from pandapen.limits import LimitReport, LimitViolation, check_effort_limits, check_motion_limits
-from pandapen.model import JOINT_NAMES, SEED_START, PenModel, load_model
-from pandapen.motion import JointMotion, PublishedLimits, joint_motion, published_limits
-from pandapen.path import CirclePath, CircleSpec, PenPath, circle_path
-from pandapen.plan import Plan, plan_drawing
-from pandapen.plots import (
+from pandapen.path import (
+    Circle,
+    CirclePath,
+    CircleSpec,
+    PenPath,
+    StrokeTiming,
+    circle_path,
+    drawing_path,
+)
+from pandapen.planning import (
+    Plan,
+    StartChoice,
+    find_path_start,
+    find_start,
+    plan,
+    plan_circle,
+    plan_drawing,
+)
+from pandapen.robot import (
+    JOINT_NAMES,
+    SEED_START,
+    PenModel,
+    PublishedLimits,
+    load_model,
+    published_limits,
+)
+from pandapen.tracking import (
+    Conditioning,
+    Trace,
+    trace_circle,
+    trace_circle_redundant,
+    trace_path,
+    trace_path_redundant,
+    track,
+)
+from pandapen.viz import (
+    animate_trace,
     plot_comparison,
     plot_drawing,
     plot_feasibility,
@@ -59,12 +114,6 @@ from pandapen.plots import (
     plot_torques,
     plot_trace,
 )
-from pandapen.redundant import trace_circle_redundant, trace_path_redundant
-from pandapen.sources import circle_drawing, svg_drawing, text_drawing
-from pandapen.start_search import StartChoice, find_path_start, find_start
-from pandapen.statics import TorqueProfile, Wrench, quasi_static_torques, torque_profile
-from pandapen.trace import Trace
-from pandapen.tracking import trace_circle, trace_path
 
 __version__ = "0.1.0"
 
@@ -73,6 +122,7 @@ __all__ = [
     "SEED_START",
     "Board",
     "BoardFit",
+    "Circle",
     "CirclePath",
     "CircleSpec",
     "Clearance",
@@ -119,6 +169,7 @@ __all__ = [
     "fit_drawing",
     "joint_motion",
     "load_model",
+    "plan",
     "plan_circle",
     "plan_drawing",
     "plot_comparison",
@@ -136,4 +187,5 @@ __all__ = [
     "trace_circle_redundant",
     "trace_path",
     "trace_path_redundant",
+    "track",
 ]

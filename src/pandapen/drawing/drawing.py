@@ -1,0 +1,193 @@
+"""A drawing: ordered pen strokes in board coordinates, and how it is placed on the board.
+
+A ``Drawing`` is the one value every source produces (an SVG file, a line of Hershey
+text, a circle, polylines of your own) and the path planner consumes. Each stroke is an
+(n, 2) array of board coordinates (u right, v up) [m]. Sources are read and prepared
+with vpype (``pandapen.drawing.sources``); this module holds the value and the geometry on it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._validation import FloatArray, positive_float
+from pandapen.errors import InvalidParameterError
+
+__all__ = [
+    "DEFAULT_DRAWING_WIDTH_M",
+    "Drawing",
+    "drawing_from_polylines",
+    "fit_drawing",
+    "fit_scale",
+]
+
+DEFAULT_DRAWING_WIDTH_M = 0.15
+"""Width a drawing is scaled to when neither width nor height is given [m]."""
+
+MAX_STROKE_POINTS = 1_000_000
+"""Most points a drawing may hold, over all its strokes (a bound on memory)."""
+
+
+@dataclass(frozen=True)
+class Drawing:
+    """Pen strokes in board coordinates, in the order they are drawn.
+
+    Attributes:
+        strokes: One (n, 2) array per stroke, n >= 2, board coordinates (u, v) [m].
+        source: Where the drawing came from, for reports (a file name, the text).
+    """
+
+    strokes: tuple[FloatArray, ...]
+    source: str = "polylines"
+
+    def __post_init__(self) -> None:
+        if not self.strokes:
+            raise InvalidParameterError("drawing", self.source, "at least one stroke to draw")
+        total = sum(len(s) for s in self.strokes)
+        if total > MAX_STROKE_POINTS:
+            raise InvalidParameterError(
+                "drawing", f"{total} points", f"at most {MAX_STROKE_POINTS} points"
+            )
+        for stroke in self.strokes:
+            stroke.setflags(write=False)
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """The content's bounding box ``(u_min, v_min, u_max, v_max)`` [m]."""
+        points = np.concatenate(self.strokes)
+        low, high = points.min(axis=0), points.max(axis=0)
+        return float(low[0]), float(low[1]), float(high[0]), float(high[1])
+
+    @property
+    def size_m(self) -> tuple[float, float]:
+        """Width and height of the content's bounding box [m]."""
+        u0, v0, u1, v1 = self.bounds()
+        return u1 - u0, v1 - v0
+
+    def ink_length_m(self) -> float:
+        """Total length of the strokes [m]."""
+        return float(sum(np.linalg.norm(np.diff(s, axis=0), axis=1).sum() for s in self.strokes))
+
+    def travel_length_m(self) -> float:
+        """Total in-plane distance from each stroke's end to the next stroke's start [m]."""
+        gaps = [
+            float(np.linalg.norm(b[0] - a[-1]))
+            for a, b in zip(self.strokes[:-1], self.strokes[1:], strict=True)
+        ]
+        return float(sum(gaps))
+
+    def transformed(self, scale: float, rotate_rad: float, offset_m: FloatArray) -> Drawing:
+        """Scale about the origin, rotate counter-clockwise, then translate."""
+        cos, sin = math.cos(rotate_rad), math.sin(rotate_rad)
+        matrix = scale * np.array([[cos, -sin], [sin, cos]])
+        return Drawing(tuple(s @ matrix.T + offset_m for s in self.strokes), self.source)
+
+    def __repr__(self) -> str:
+        width, height = self.size_m
+        return (
+            f"Drawing({self.source!r}: {len(self.strokes)} strokes, "
+            f"{width * 1e3:.1f} x {height * 1e3:.1f} mm, ink {self.ink_length_m():.3f} m)"
+        )
+
+
+def drawing_from_polylines(
+    polylines: Iterable[Sequence[Sequence[float]] | FloatArray], source: str = "polylines"
+) -> Drawing:
+    """A drawing from polylines in board coordinates, kept as given (no placement).
+
+    Args:
+        polylines: Each an (n, 2) sequence of (u, v) [m], n >= 2; consecutive repeated
+            points are dropped.
+        source: A name for reports.
+
+    Raises:
+        InvalidParameterError: If a polyline is not (n, 2) finite numbers, or none has
+            any length.
+    """
+    strokes = []
+    for index, line in enumerate(polylines):
+        points = np.asarray(line, dtype=np.float64)
+        if points.ndim != 2 or points.shape[1] != 2:
+            raise InvalidParameterError(
+                f"polyline {index}", np.shape(points), "an (n, 2) array of board coordinates"
+            )
+        if not np.isfinite(points).all():
+            raise InvalidParameterError(f"polyline {index}", "non-finite", "finite coordinates")
+        if len(points) > 1:
+            keep = np.ones(len(points), dtype=bool)
+            keep[1:] = np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-12
+            points = points[keep]
+        if len(points) >= 2:
+            strokes.append(points)
+    if not strokes:
+        raise InvalidParameterError(source, "nothing to draw", "at least one stroke with length")
+    return Drawing(tuple(strokes), source)
+
+
+def fit_scale(drawing: Drawing, width_m: float | None, height_m: float | None) -> float:
+    """The uniform scale that fits the content's bounding box to a width and/or height.
+
+    Inside both when both are given; ``DEFAULT_DRAWING_WIDTH_M`` wide (or high, for a
+    vertical line) when neither is.
+
+    Raises:
+        InvalidParameterError: If a size is not positive, or the drawing has no extent to
+            scale (a single point).
+    """
+    width, height = drawing.size_m
+    scales = []
+    if width_m is not None:
+        target = positive_float("width", width_m)
+        if width > 0.0:
+            scales.append(target / width)
+    if height_m is not None:
+        target = positive_float("height", height_m)
+        if height > 0.0:
+            scales.append(target / height)
+    if width_m is None and height_m is None:
+        extent = width if width > 0.0 else height
+        scales.append(DEFAULT_DRAWING_WIDTH_M / extent if extent > 0.0 else math.nan)
+    scale = min(scales) if scales else math.nan
+    if not (math.isfinite(scale) and scale > 0.0):
+        raise InvalidParameterError(
+            "drawing", drawing.source, "content with a width or height to scale"
+        )
+    return scale
+
+
+def fit_drawing(
+    drawing: Drawing,
+    *,
+    width_m: float | None = None,
+    height_m: float | None = None,
+    rotate_deg: float = 0.0,
+) -> Drawing:
+    """Centre the drawing's content on the board origin and scale it uniformly.
+
+    The content's bounding box (not an SVG's page) is scaled by ``fit_scale`` to
+    ``width_m`` and/or ``height_m``, then rotated counter-clockwise by ``rotate_deg`` in
+    the board plane about the origin (the size is that of the unrotated drawing).
+
+    Args:
+        drawing: The drawing, in any units consistent in u and v.
+        width_m: Width to fit [m].
+        height_m: Height to fit [m].
+        rotate_deg: Rotation in the board plane, counter-clockwise seen from the robot [deg].
+
+    Returns:
+        The placed drawing [m].
+
+    Raises:
+        InvalidParameterError: If a size is not positive, the rotation not finite, or the
+            drawing has no extent to scale.
+    """
+    if not math.isfinite(rotate_deg):
+        raise InvalidParameterError("rotate", rotate_deg, "a finite angle [deg]")
+    scale = fit_scale(drawing, width_m, height_m)
+    u0, v0, u1, v1 = drawing.bounds()
+    centre = np.array([0.5 * (u0 + u1), 0.5 * (v0 + v1)])
+    centred = drawing.transformed(1.0, 0.0, -centre)
+    return centred.transformed(scale, math.radians(rotate_deg), np.zeros(2))

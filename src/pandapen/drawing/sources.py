@@ -1,0 +1,204 @@
+"""Drawings from SVG files, Hershey text and a circle, read and prepared with vpype.
+
+vpype (the optional ``draw`` extra) reads the SVG's paths, lines, polylines, rects,
+circles and ellipses, flattening curves to a tolerance and simplifying the result within
+it (Shapely); fills are not drawn, only outlines. It lays out single-stroke Hershey text,
+merges strokes whose ends touch and finds a stroke order with short pen-up travel. SVG
+and vpype's text have their y axis pointing down, the board's v axis points up: y is
+flipped, so nothing comes out mirrored.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._validation import FloatArray, positive_float
+from pandapen.drawing.drawing import Drawing, drawing_from_polylines, fit_drawing, fit_scale
+from pandapen.errors import InvalidParameterError, MissingDependencyError
+
+__all__ = [
+    "DEFAULT_FONT",
+    "DEFAULT_TOLERANCE_M",
+    "circle_drawing",
+    "font_names",
+    "order_strokes",
+    "svg_drawing",
+    "text_drawing",
+]
+
+DEFAULT_FONT = "futural"
+DEFAULT_TOLERANCE_M = 5e-4
+"""Largest distance of a flattened curve from the true one, on the board [m]."""
+MERGE_TOLERANCE_M = 1e-4
+"""Strokes whose ends are closer than this on the board are merged into one [m]."""
+MAX_TEXT_LENGTH = 10_000
+
+
+def _vpype() -> Any:
+    try:
+        import vpype
+    except ImportError:
+        raise MissingDependencyError("vpype", "draw", "drawing SVG files and text") from None
+    return vpype
+
+
+def font_names() -> tuple[str, ...]:
+    """The Hershey fonts vpype ships (``futural`` is the default)."""
+    return tuple(_vpype().FONT_NAMES)
+
+
+def _flipped(lines: Any) -> list[FloatArray]:
+    """Vpype's complex polylines (y down) as (n, 2) arrays with v up."""
+    return [np.column_stack([line.real, -line.imag]) for line in lines if len(line) > 1]
+
+
+def svg_drawing(
+    path: Path | str,
+    *,
+    width_m: float | None = None,
+    height_m: float | None = None,
+    rotate_deg: float = 0.0,
+    tolerance_m: float = DEFAULT_TOLERANCE_M,
+) -> Drawing:
+    """Read an SVG file's strokes, place them on the board and order them.
+
+    The content is read twice: once to find its extent, so that the scale to the board is
+    known, then with curves flattened to ``tolerance_m`` on the board.
+
+    Args:
+        path: The SVG file.
+        width_m: Width of the content on the board [m] (see ``fit_drawing``).
+        height_m: Height of the content on the board [m].
+        rotate_deg: Rotation on the board, counter-clockwise [deg].
+        tolerance_m: Curve flattening tolerance on the board [m].
+
+    Returns:
+        The drawing, centred on the board origin, strokes merged and ordered.
+
+    Raises:
+        InvalidParameterError: If the file is missing, unreadable, not an SVG, or has
+            nothing to draw.
+        MissingDependencyError: If vpype is not installed.
+    """
+    vpype = _vpype()
+    tolerance = positive_float("tolerance", tolerance_m)
+    source = Path(path)
+    if not source.is_file():
+        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
+    try:
+        lines, _, _ = vpype.read_svg(str(source), 1.0, crop=False)
+        raw = drawing_from_polylines(_flipped(lines), source.name)
+        scale = fit_scale(raw, width_m, height_m)
+        lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False, simplify=True)
+    except InvalidParameterError:
+        raise
+    except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
+        raise InvalidParameterError(
+            "SVG file", str(source), f"a readable SVG file ({type(exc).__name__})"
+        ) from None
+    placed = fit_drawing(
+        drawing_from_polylines(_flipped(lines), source.name),
+        width_m=width_m,
+        height_m=height_m,
+        rotate_deg=rotate_deg,
+    )
+    return order_strokes(placed)
+
+
+def text_drawing(
+    text: str,
+    *,
+    font: str = DEFAULT_FONT,
+    width_m: float | None = None,
+    height_m: float | None = None,
+    rotate_deg: float = 0.0,
+) -> Drawing:
+    """A line of single-stroke Hershey text, placed on the board and ordered.
+
+    Args:
+        text: The text (one line; newlines start new lines).
+        font: One of ``font_names()``.
+        width_m: Width of the text's bounding box [m].
+        height_m: Height of the text's bounding box [m] (ascenders to descenders).
+        rotate_deg: Rotation on the board, counter-clockwise [deg].
+
+    Raises:
+        InvalidParameterError: If the text is empty or has nothing to draw, or the font
+            is unknown.
+        MissingDependencyError: If vpype is not installed.
+    """
+    vpype = _vpype()
+    if not isinstance(text, str) or not text.strip():
+        raise InvalidParameterError("text", text, "a non-empty text")
+    if len(text) > MAX_TEXT_LENGTH:
+        raise InvalidParameterError("text", f"{len(text)} characters", f"<= {MAX_TEXT_LENGTH}")
+    if font not in vpype.FONT_NAMES:
+        raise InvalidParameterError("font", font, "one of " + ", ".join(vpype.FONT_NAMES))
+    lines: list[FloatArray] = []
+    for row, line in enumerate(text.splitlines()):
+        collection = vpype.text_line(line, font, 1.0)
+        lines.extend(stroke + np.array([0.0, -1.5 * row]) for stroke in _flipped(collection))
+    if not lines:
+        raise InvalidParameterError("text", text, "text with at least one visible character")
+    placed = fit_drawing(
+        drawing_from_polylines(lines, repr(text)),
+        width_m=width_m,
+        height_m=height_m,
+        rotate_deg=rotate_deg,
+    )
+    return order_strokes(placed)
+
+
+def circle_drawing(radius_m: float, *, tolerance_m: float = DEFAULT_TOLERANCE_M) -> Drawing:
+    """A circle centred on the board origin, as vpype flattens it.
+
+    Args:
+        radius_m: Radius [m].
+        tolerance_m: Largest segment length [m].
+    """
+    vpype = _vpype()
+    radius = positive_float("radius", radius_m)
+    line = vpype.circle(0.0, 0.0, radius, positive_float("tolerance", tolerance_m))
+    return drawing_from_polylines([np.column_stack([line.real, line.imag])], f"circle r={radius}")
+
+
+def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M) -> Drawing:
+    """Merge strokes whose ends touch, then order them for short pen-up travel.
+
+    vpype's ``LineCollection.merge`` joins strokes (reversing them where that helps); the
+    order is vpype's greedy nearest-neighbour sort over its ``LineIndex`` (its
+    ``linesort``), from the stroke that starts nearest the top left, and kept only if it
+    shortens the travel.
+
+    Args:
+        drawing: The placed drawing [m].
+        merge_tolerance_m: Largest gap between stroke ends that are merged [m].
+
+    Returns:
+        The drawing with merged, ordered strokes.
+    """
+    vpype = _vpype()
+    collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in drawing.strokes])
+    collection.merge(tolerance=positive_float("merge_tolerance", merge_tolerance_m), flip=True)
+    lines = list(collection)
+    first = min(range(len(lines)), key=lambda i: lines[i][0].real - lines[i][0].imag)
+    ordered = [lines.pop(first)]
+    if lines:
+        index = vpype.LineIndex(lines, reverse=True)
+        while len(index) > 0:
+            found, reverse = index.find_nearest(ordered[-1][-1])
+            line = index.pop(found)
+            if line is not None:
+                ordered.append(np.flip(line) if reverse else line)
+    candidate = drawing_from_polylines(
+        [np.column_stack([line.real, line.imag]) for line in ordered], drawing.source
+    )
+    merged = drawing_from_polylines(
+        [np.column_stack([line.real, line.imag]) for line in collection], drawing.source
+    )
+    if merged.travel_length_m() < candidate.travel_length_m():
+        return merged
+    return candidate

@@ -1,0 +1,204 @@
+"""A drawing planned for a robot: read back from its folder, and checked for the arm.
+
+``pandapen draw --rate 1000`` writes drawing.csv (the joints at 1 kHz) and drawing.json
+(what it was planned for). Before a robot moves, the plan is checked against the
+connected arm: the arm it was planned for, its sample rate, the arm's position limits and
+Franka's rate limits over 1 ms (velocity, with an FR3's position-dependent velocity
+limits, acceleration, jerk), as the robot's controller will see the commands.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.errors import InfeasibleError, InvalidParameterError
+from pandapen.robot.limits import published_limits
+from pandapen.robot.velocity_limits import robot_velocity_bounds
+
+__all__ = [
+    "ROBOT_RATE_HZ",
+    "PlannedTrajectory",
+    "check_for_robot",
+    "read_drawing_folder",
+    "read_planned",
+]
+
+ROBOT_RATE_HZ = 1000.0
+"""The Franka control loop's rate: a trajectory for the robot is sampled at it [Hz]."""
+
+
+@dataclass(frozen=True)
+class PlannedTrajectory:
+    """A drawing's joint trajectory as planned, read from its folder.
+
+    Attributes:
+        t_s: Sample times [s].
+        q_rad: Joint positions, (N + 1, 7) [rad].
+        robot: The arm it was planned for (``"panda"`` or ``"fr3"``).
+        speed_factor: The speed factor it was planned with (None for a constant law).
+        pen_force_N: The pen's planned push [N].
+        contact_torque_Nm: The planned contact torque -J^T F, (N + 1, 7) [Nm]: what the
+            motors add to press the pen (None when the folder does not give it).
+        contact: The share of the pen's force on the board at each sample, (N + 1,)
+            (None when the folder does not give it).
+        board_normal_in_world: The board's normal, towards the robot (None if unknown).
+        pen_length_m: The pen's length beyond the flange [m].
+        feasible: The planner's verdict on every limit and collision (False for a drawing
+            written with ``--allow-infeasible``; None when the folder does not say).
+        first_failure: What failed first, in words, when not feasible.
+    """
+
+    t_s: FloatArray
+    q_rad: FloatArray
+    robot: str
+    speed_factor: float | None
+    pen_force_N: float
+    contact_torque_Nm: FloatArray | None = None
+    contact: FloatArray | None = None
+    board_normal_in_world: FloatArray | None = None
+    pen_length_m: float = 0.1
+    feasible: bool | None = None
+    first_failure: str | None = None
+
+    @property
+    def rate_hz(self) -> float:
+        """Sample rate [Hz]."""
+        return float((len(self.t_s) - 1) / (self.t_s[-1] - self.t_s[0]))
+
+
+def read_drawing_folder(folder: Path | str) -> tuple[dict[str, Any], list[str], FloatArray]:
+    """The metadata (drawing.json), column names and table (drawing.csv) of a drawing.
+
+    Raises:
+        InvalidParameterError: If they are missing, unreadable, or not a finite table of
+            two or more samples with the columns of ``pandapen draw``.
+    """
+    where = Path(folder)
+    meta_path, table_path = where / "drawing.json", where / "drawing.csv"
+    for needed in (meta_path, table_path):
+        if not needed.is_file():
+            raise InvalidParameterError(
+                "OUT_DIR",
+                str(where),
+                f"a folder written by 'pandapen draw' ({needed.name} missing)",
+            )
+    try:
+        metadata = json.loads(meta_path.read_text())
+        header = table_path.read_text().split("\n", 1)[0].strip().split(",")
+        table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise InvalidParameterError(
+            "OUT_DIR", str(where), f"readable drawing.json and drawing.csv ({exc})"
+        ) from None
+    needed_columns = ["t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "contact"]
+    if (
+        table.shape[1] != len(header)
+        or any(name not in header for name in needed_columns)
+        or len(table) < 2
+        or not np.isfinite(table).all()
+    ):
+        raise InvalidParameterError(
+            "drawing.csv", table.shape, "two or more finite rows with the columns of pandapen draw"
+        )
+    return metadata, header, np.asarray(table, dtype=np.float64)
+
+
+def read_planned(folder: Path | str) -> PlannedTrajectory:
+    """The planned joint trajectory of a folder written by ``pandapen draw``.
+
+    Raises:
+        InvalidParameterError: If its files are missing, unreadable or malformed.
+    """
+    metadata, header, table = read_drawing_folder(folder)
+    factor = metadata.get("speed_factor")
+    contact = [f"tau_contact{j}" for j in range(1, 8)]
+    board = metadata.get("board")
+    normal = board.get("normal") if isinstance(board, dict) else None
+    verdict = metadata.get("feasibility")
+    verdict = verdict if isinstance(verdict, dict) else {}
+    return PlannedTrajectory(
+        t_s=table[:, header.index("t")],
+        q_rad=table[:, [header.index(f"q{j}") for j in range(1, 8)]],
+        robot=str(metadata.get("robot", "panda")),
+        speed_factor=None if factor is None else float(factor),
+        pen_force_N=float(metadata.get("pen_force_N", 0.0)),
+        contact_torque_Nm=table[:, [header.index(name) for name in contact]]
+        if all(name in header for name in contact)
+        else None,
+        contact=table[:, header.index("contact")] if "contact" in header else None,
+        board_normal_in_world=None if normal is None else np.asarray(normal, dtype=np.float64),
+        pen_length_m=float(metadata.get("pen_length_m", 0.1)),
+        feasible=None if "feasible" not in verdict else bool(verdict["feasible"]),
+        first_failure=None
+        if verdict.get("first_failure") is None
+        else str(verdict["first_failure"]),
+    )
+
+
+def check_for_robot(
+    plan: PlannedTrajectory,
+    robot: str,
+    q_now_rad: FloatArray | None,
+    *,
+    allow_infeasible: bool = False,
+) -> None:
+    """Refuse a plan that the connected robot must not run.
+
+    Args:
+        plan: The planned trajectory.
+        robot: The connected arm, ``"panda"`` or ``"fr3"``.
+        q_now_rad: Its joints now [rad], to check they are finite (None to skip).
+        allow_infeasible: Run a plan its planner found infeasible (written with
+            ``--allow-infeasible``); the checks below still apply.
+
+    Raises:
+        InfeasibleError: If the planner found it infeasible (unless allowed), it was
+            planned for the other arm, is not sampled at 1 kHz, or leaves the arm's
+            position or rate limits (the first problem is named).
+    """
+    if plan.feasible is False and not allow_infeasible:
+        raise InfeasibleError(
+            f"the drawing was planned infeasible ({plan.first_failure}) and written with "
+            "--allow-infeasible; execute --allow-infeasible runs it anyway"
+        )
+    if plan.robot != robot:
+        raise InfeasibleError(f"the drawing was planned for the {plan.robot}, not the {robot}")
+    if abs(plan.rate_hz - ROBOT_RATE_HZ) > 1e-6 * ROBOT_RATE_HZ:
+        raise InfeasibleError(
+            f"the drawing is sampled at {plan.rate_hz:g} Hz; the robot needs {ROBOT_RATE_HZ:g} Hz "
+            "(pandapen draw --rate 1000)"
+        )
+    if q_now_rad is not None and not np.isfinite(q_now_rad).all():
+        raise InfeasibleError("the robot reports joint positions that are not finite")
+    limits = published_limits(robot)
+    q = plan.q_rad
+    outside = (q < limits.q_min_rad) | (q > limits.q_max_rad)
+    if outside.any():
+        k, j = np.argwhere(outside)[0]
+        raise InfeasibleError(
+            f"q{j + 1} leaves the {robot}'s position limits at t = {plan.t_s[k]:.3f} s"
+        )
+    dt = 1.0 / ROBOT_RATE_HZ
+    held = np.vstack([q[:1], q, q[-1:]])
+    velocity = np.diff(held, axis=0) / dt
+    acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
+    jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
+    # The velocity of row i, (held[i+1] - held[i]) / dt, against the limits at held[i].
+    low, high = robot_velocity_bounds(robot, held[:-1], limits.qd_max_rad_s)
+    for name, values, lower, upper in (
+        ("velocity", velocity, low, high),
+        ("acceleration", acceleration, -limits.qdd_max_rad_s2, limits.qdd_max_rad_s2),
+        ("jerk", jerk, -limits.jerk_max_rad_s3, limits.jerk_max_rad_s3),
+    ):
+        over = (values < lower) | (values > upper)
+        if over.any():
+            k, j = np.argwhere(over)[0]
+            raise InfeasibleError(
+                f"q{j + 1} {name} leaves the {robot}'s limit at t = {max(k - 1, 0) * dt:.3f} s"
+            )

@@ -1,0 +1,257 @@
+"""From a drawing on a board to a pen path: strokes, lifts and travel, with their time law.
+
+The pen starts at rest ``lift_m`` above the first stroke's start, comes down along the
+board's normal, draws the stroke, goes up along the normal, travels ``lift_m`` above the
+board to the next stroke, comes down, and so on; it ends at rest above the last stroke
+(``segments``). Every piece is followed from rest to rest with its own time law, sampled
+at the path's rate: the constant-speed law here (the speed ramps up and down with a
+quintic smoothstep, continuous acceleration, finite jerk, and cruises in between), or the
+time-optimal one of ``pandapen.timing.optimal``. A stroke keeps its speed through gentle bends
+and stops at corners sharper than ``corner_deg``, where the pen would otherwise turn
+instantly.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from pandapen._validation import MAX_SAMPLES, FloatArray, nonnegative_float, positive_float
+from pandapen.drawing.board import Board
+from pandapen.drawing.drawing import Drawing
+from pandapen.errors import InvalidParameterError
+from pandapen.path.pen_path import PenPath
+from pandapen.path.segments import Segment, drawing_segments
+
+__all__ = ["TIME_LAWS", "SegmentLaw", "StrokeTiming", "drawing_path", "ramp_law", "segments"]
+
+FORCE_RAMP_S = 0.05
+"""The pen rests this long on the board at each stroke's start and end while its force
+ramps up or down: a step of force in one sample would be a torque-rate spike [s]."""
+
+TIME_LAWS = ("constant", "optimal")
+"""A drawing's time laws: constant pen speed with smooth ramps, or time-optimal."""
+
+
+@dataclass(frozen=True)
+class StrokeTiming:
+    """How the pen moves: lift height, speeds, time law, sampling.
+
+    Attributes:
+        lift_m: Height of pen-up travel above the board [m].
+        pen_speed_m_s: Speed along the strokes [m/s]: the cruise speed of the constant
+            law, the cap of the optimal one.
+        travel_speed_m_s: Cruise speed of pen-up moves with the constant law [m/s].
+        acceleration_m_s2: Peak pen-tip acceleration of the constant law's ramps [m/s^2].
+        corner_deg: A stroke stops at a vertex that turns by more than this [deg].
+        rate_hz: Samples per second [Hz] (1000 for a Franka arm's control loop).
+        law: ``"constant"`` or ``"optimal"`` (TOPP-RA on the strokes, jerk-limited ruckig
+            moves off them, within the joint limits scaled by ``speed_factor``).
+        speed_factor: Scale of every joint velocity, acceleration and jerk limit for the
+            optimal law, 0 < k <= 1 (like franky's relative dynamics factor).
+    """
+
+    lift_m: float = 0.01
+    pen_speed_m_s: float = 0.05
+    travel_speed_m_s: float = 0.1
+    acceleration_m_s2: float = 0.5
+    corner_deg: float = 15.0
+    rate_hz: float = 200.0
+    law: str = "constant"
+    speed_factor: float = 0.5
+
+    def __post_init__(self) -> None:
+        positive_float("lift", self.lift_m)
+        positive_float("pen_speed", self.pen_speed_m_s)
+        positive_float("travel_speed", self.travel_speed_m_s)
+        positive_float("acceleration", self.acceleration_m_s2)
+        if not 0.0 <= nonnegative_float("corner_deg", self.corner_deg) <= 180.0:
+            raise InvalidParameterError("corner_deg", self.corner_deg, "0 to 180 [deg]")
+        if not 1.0 <= positive_float("rate", self.rate_hz) <= 10_000.0:
+            raise InvalidParameterError("rate", self.rate_hz, "1 to 10000 [Hz]")
+        if self.law not in TIME_LAWS:
+            raise InvalidParameterError("timing", self.law, " or ".join(TIME_LAWS))
+        if not 0.0 < positive_float("speed_factor", self.speed_factor) <= 1.0:
+            raise InvalidParameterError("speed_factor", self.speed_factor, "0 < k <= 1")
+
+
+@dataclass(frozen=True)
+class SegmentLaw:
+    """A segment's time law sampled at the path's rate, from rest at s = 0 to rest at L.
+
+    Attributes:
+        s_m: Arc length at each sample [m].
+        rate_m_s: Its rate ds/dt [m/s].
+        acceleration_m_s2: d2s/dt2 [m/s^2].
+    """
+
+    s_m: FloatArray
+    rate_m_s: FloatArray
+    acceleration_m_s2: FloatArray
+
+
+def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segment]:
+    """The drawing's pieces (``segments.drawing_segments``) with the timing's speeds."""
+    return drawing_segments(
+        board,
+        drawing,
+        lift_m=timing.lift_m,
+        pen_speed_m_s=timing.pen_speed_m_s,
+        travel_speed_m_s=timing.travel_speed_m_s,
+        corner_deg=timing.corner_deg,
+    )
+
+
+def drawing_path(
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming | None = None,
+    roll_rad: float = 0.0,
+    laws: Sequence[SegmentLaw] | None = None,
+    *,
+    force_ramp_s: float = FORCE_RAMP_S,
+) -> PenPath:
+    """The pen path that draws ``drawing`` on ``board``.
+
+    Args:
+        board: Where the drawing is.
+        drawing: Strokes in board coordinates [m], in drawing order.
+        timing: Lift, speeds, acceleration and sampling; ``StrokeTiming()`` by default.
+        roll_rad: The pen's roll about its axis, held along the path [rad].
+        laws: One time law per segment (``timing.optimal.optimal_laws``); the constant-speed
+            ramps (``ramp_law``) by default.
+        force_ramp_s: How long the pen rests on the board at each stroke's start and end
+            while its force ramps [s]; 0 for none (the force then steps).
+
+    Returns:
+        The path, sampled uniformly at ``timing.rate_hz``, at rest at both ends and
+        between pieces.
+
+    Raises:
+        InvalidParameterError: If the path would need more than ``MAX_SAMPLES`` samples,
+            or ``laws`` do not match the segments.
+    """
+    timing = StrokeTiming() if timing is None else timing
+    pieces = segments(board, drawing, timing)
+    if laws is None:
+        laws = [ramp_law(p, timing.acceleration_m_s2, timing.rate_hz) for p in pieces]
+    if len(laws) != len(pieces):
+        raise InvalidParameterError("laws", len(laws), f"one per segment ({len(pieces)})")
+    dwell = round(nonnegative_float("force_ramp_s", force_ramp_s) * timing.rate_hz)
+    laws = _with_dwells(pieces, laws, dwell)
+    count = sum(len(law.s_m) - 1 for law in laws) + 1
+    if count > MAX_SAMPLES:
+        raise InvalidParameterError(
+            "drawing",
+            f"{count / timing.rate_hz:.1f} s at {timing.rate_hz:g} Hz",
+            f"a path of at most {MAX_SAMPLES} samples (a shorter drawing, a lower rate)",
+        )
+    position = np.empty((count, 3))
+    velocity = np.zeros((count, 3))
+    acceleration = np.zeros((count, 3))
+    pen_down = np.zeros(count, dtype=bool)
+    stroke = np.full(count, -1, dtype=np.int64)
+    row = 0
+    for piece, law in zip(pieces, laws, strict=True):
+        rows = slice(row, row + len(law.s_m))
+        point, tangent, curvature = piece.at(law.s_m)
+        position[rows] = point
+        velocity[rows] = tangent * law.rate_m_s[:, None]
+        acceleration[rows] = (
+            tangent * law.acceleration_m_s2[:, None] + curvature * law.rate_m_s[:, None] ** 2
+        )
+        # The shared sample at rest between two pieces belongs to the pen-down one.
+        inner = slice(row + 1, row + len(law.s_m) - 1) if not piece.pen_down else rows
+        pen_down[inner] = piece.pen_down
+        stroke[inner] = piece.stroke
+        row += len(law.s_m) - 1
+    return PenPath(
+        t_s=np.arange(count) / timing.rate_hz,
+        position_in_world=position,
+        velocity_in_world=velocity,
+        acceleration_in_world=acceleration,
+        rotation_in_world=board.pen_rotation(roll_rad),
+        pen_down=pen_down,
+        stroke=stroke,
+        board=board,
+        contact=_contact(stroke, dwell),
+    )
+
+
+def _with_dwells(
+    pieces: Sequence[Segment], laws: Sequence[SegmentLaw], dwell: int
+) -> list[SegmentLaw]:
+    """Each stroke's first piece starts, and its last ends, with ``dwell`` samples at rest."""
+    held = []
+    for index, (piece, law) in enumerate(zip(pieces, laws, strict=True)):
+        if piece.pen_down:
+            first = index == 0 or not pieces[index - 1].pen_down
+            last = index == len(pieces) - 1 or not pieces[index + 1].pen_down
+            before, after = (dwell if first else 0), (dwell if last else 0)
+            law = SegmentLaw(
+                np.pad(law.s_m, (before, after), mode="edge"),
+                np.pad(law.rate_m_s, (before, after)),
+                np.pad(law.acceleration_m_s2, (before, after)),
+            )
+        held.append(law)
+    return held
+
+
+def _contact(stroke: npt.NDArray[np.int64], dwell: int) -> FloatArray:
+    """1 while drawing, 0 in the air, a linear ramp over the dwell at each stroke's ends."""
+    contact = np.zeros(len(stroke))
+    down = np.flatnonzero(stroke >= 0)
+    if not down.size or dwell == 0:
+        contact[down] = 1.0
+        return contact
+    breaks = np.flatnonzero(np.diff(down) > 1)
+    starts = np.concatenate([[down[0]], down[breaks + 1]])
+    ends = np.concatenate([down[breaks], [down[-1]]])
+    for a, b in zip(starts, ends, strict=True):
+        k = np.arange(a, b + 1)
+        contact[a : b + 1] = np.clip(np.minimum(k - a, b - k) / dwell, 0.0, 1.0)
+    return contact
+
+
+def ramp_law(segment: Segment, acceleration_m_s2: float, rate_hz: float) -> SegmentLaw:
+    """The constant-speed law of a segment, sampled at ``rate_hz``, held at rest at its end.
+
+    Ramps: speed v h(u), h = 10u^3 - 15u^4 + 6u^5, u = t / tau, covering v tau / 2 each;
+    the peak acceleration 15/8 v / tau is ``acceleration_m_s2``.
+    """
+    length = segment.length_m
+    speed, tau = _ramp(segment.speed, length, acceleration_m_s2)
+    total = 2.0 * tau + (length - speed * tau) / speed
+    count = math.ceil(total * rate_hz - 1e-9) + 1
+    t = np.minimum(np.arange(count) / rate_hz, total)
+    s, rate, accel = np.empty_like(t), np.empty_like(t), np.empty_like(t)
+    up = t < tau
+    down = t > total - tau
+    cruise = ~(up | down)
+
+    def ramp(u: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        distance = speed * tau * u**4 * (2.5 - 3.0 * u + u**2)
+        velocity = speed * u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
+        rate_of = speed / tau * 30.0 * u**2 * (1.0 - u) ** 2
+        return distance, velocity, rate_of
+
+    s[up], rate[up], accel[up] = ramp(t[up] / tau)
+    s[cruise] = 0.5 * speed * tau + speed * (t[cruise] - tau)
+    rate[cruise], accel[cruise] = speed, 0.0
+    distance, velocity, rate_of = ramp((total - t[down]) / tau)
+    s[down], rate[down], accel[down] = length - distance, velocity, -rate_of
+    s[-1], rate[-1], accel[-1] = length, 0.0, 0.0
+    return SegmentLaw(np.clip(s, 0.0, length), rate, accel)
+
+
+def _ramp(speed: float, length: float, acceleration: float) -> tuple[float, float]:
+    """Cruise speed and ramp time: peak acceleration 15/8 v / tau = ``acceleration``."""
+    tau = 15.0 / 8.0 * speed / acceleration
+    if speed * tau > length:  # too short to reach the speed: ramp up, then straight down
+        speed = math.sqrt(8.0 * acceleration * length / 15.0)
+        tau = 15.0 / 8.0 * speed / acceleration
+    return speed, tau

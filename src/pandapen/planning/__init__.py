@@ -1,0 +1,25 @@
+"""From a task to a checked motion: the start search, and one ``Plan`` for a command.
+
+``start_search`` looks for a start configuration from which a whole path stays inside
+the limits; ``plan`` is the one entry from a task, a drawing on a board
+(``drawing_plan``) or the seed's circle (``circle_plan``), to a ``Plan`` (``result``):
+the choices a command makes (model, start, tracker, time law), with its torques and
+feasibility report. Uses every part below it, up to ``timing``.
+"""
+
+from pandapen.planning.circle_plan import plan_circle
+from pandapen.planning.drawing_plan import DEFAULT_ROLLS_RAD, plan_drawing
+from pandapen.planning.plan import plan
+from pandapen.planning.result import Plan
+from pandapen.planning.start_search import StartChoice, find_path_start, find_start
+
+__all__ = [
+    "DEFAULT_ROLLS_RAD",
+    "Plan",
+    "StartChoice",
+    "find_path_start",
+    "find_start",
+    "plan",
+    "plan_circle",
+    "plan_drawing",
+]

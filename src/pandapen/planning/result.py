@@ -1,0 +1,85 @@
+"""The Plan: a traced, checkable motion, what a command computes, as one value."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
+from pandapen.checks.feasibility import FeasibilityReport, check_feasibility
+from pandapen.checks.statics import TorqueProfile, Wrench, torque_profile
+from pandapen.drawing.board import Board
+from pandapen.drawing.drawing import Drawing
+from pandapen.path.drawing_path import StrokeTiming
+from pandapen.path.pen_path import PenPath
+from pandapen.planning.start_search import StartChoice
+from pandapen.robot.model import PenModel
+from pandapen.timing.optimal import OptimalTiming
+from pandapen.tracking.conditioning import DEFAULT_HALT_CONDITION, DEFAULT_SLOWDOWN_CONDITION
+from pandapen.tracking.trace import Trace
+
+__all__ = ["Plan"]
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A traced, checkable motion: what a command computes, as one value.
+
+    Attributes:
+        model: The model the trace was made with (joint 3 locked where the start has it,
+            or free with ``free_joint3``).
+        trace: The traced path.
+        start: How ``start="auto"`` chose the start (None for a given start).
+        wrench: The board's wrench on the pen while it is down.
+        drawing: The drawing (None for the circle).
+        timing: The drawing's lift, speeds and sampling as used (None for the circle).
+        optimal: The time-optimal law's durations (None for the constant law).
+        requested: The timing asked for, when the optimal law had to slow down below its
+            speed factor to keep every joint rate limit (``timing`` has the one used).
+        floor_z_m: Height of the floor for the collision checks [m].
+        slowdown_condition: Condition number where the slow-down band starts.
+        halt_condition: Condition number beyond which the motion is infeasible.
+    """
+
+    model: PenModel
+    trace: Trace
+    start: StartChoice | None
+    wrench: Wrench
+    drawing: Drawing | None = None
+    timing: StrokeTiming | None = None
+    optimal: OptimalTiming | None = None
+    requested: StrokeTiming | None = None
+    floor_z_m: float = DEFAULT_FLOOR_Z_M
+    slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION
+    halt_condition: float = DEFAULT_HALT_CONDITION
+
+    @property
+    def path(self) -> PenPath:
+        """The pen path traced."""
+        return self.trace.path
+
+    @property
+    def board(self) -> Board:
+        """The board drawn on."""
+        return self.trace.path.board
+
+    @cached_property
+    def torques(self) -> TorqueProfile:
+        """Quasi-static torques tau = g - J^T F along the trace, F following the pen."""
+        return torque_profile(self.model, self.trace, self.wrench)
+
+    @cached_property
+    def feasibility(self) -> FeasibilityReport:
+        """Every joint limit and the conditioning along the motion (``check_feasibility``)."""
+        return check_feasibility(
+            self.model,
+            self.trace,
+            self.wrench,
+            slowdown_condition=self.slowdown_condition,
+            halt_condition=self.halt_condition,
+            floor_z_m=self.floor_z_m,
+        )
+
+    def __repr__(self) -> str:
+        what = "circle" if self.drawing is None else repr(self.drawing)
+        return f"Plan({what}, {self.trace!r})"

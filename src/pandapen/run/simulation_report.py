@@ -1,0 +1,71 @@
+"""A MuJoCo replay against its plan: the pen's force while drawing, contact, deviations."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.run.simulation import SimulationResult
+
+__all__ = ["ContactSummary", "contact_summary"]
+
+
+@dataclass(frozen=True)
+class ContactSummary:
+    """How the simulated pen met the board, against the plan.
+
+    Attributes:
+        force_median_N: Median normal force while the plan draws (full force) [N].
+        force_min_N: Smallest such force [N].
+        force_max_N: Largest such force [N].
+        planned_force_N: The plan's force while drawing [N].
+        drawing_contact_share: Share of the drawing samples with the pen touching.
+        travel_free_share: Share of the pen-up samples with the pen off the board.
+        max_tip_deviation_m: Largest distance of the tip from the plan's [m].
+        max_joint_deviation_rad: Largest joint error against the plan [rad].
+    """
+
+    force_median_N: float
+    force_min_N: float
+    force_max_N: float
+    planned_force_N: float
+    drawing_contact_share: float
+    travel_free_share: float
+    max_tip_deviation_m: float
+    max_joint_deviation_rad: float
+
+
+def contact_summary(
+    result: SimulationResult,
+    planned_q_rad: FloatArray,
+    planned_tip_in_world: FloatArray,
+    contact: FloatArray,
+    pen_force_N: float,
+) -> ContactSummary:
+    """Compare a replay with its plan.
+
+    Args:
+        result: The replay.
+        planned_q_rad: The plan's joints, (N + 1, 7) [rad].
+        planned_tip_in_world: The plan's pen tip, (N + 1, 3) [m].
+        contact: The plan's share of the pen force at each sample (1 while drawing).
+        pen_force_N: The plan's force [N].
+    """
+    drawing = np.asarray(contact) >= 1.0
+    travel = np.asarray(contact) <= 0.0
+    force = result.contact_force_N
+    drawn = force[drawing] if drawing.any() else np.zeros(1)
+    return ContactSummary(
+        force_median_N=float(np.median(drawn)),
+        force_min_N=float(drawn.min()),
+        force_max_N=float(drawn.max()),
+        planned_force_N=float(pen_force_N),
+        drawing_contact_share=float(np.mean(drawn > 0.0)),
+        travel_free_share=float(np.mean(force[travel] <= 0.0)) if travel.any() else 1.0,
+        max_tip_deviation_m=float(
+            np.linalg.norm(result.pen_tip_in_world - planned_tip_in_world, axis=1).max()
+        ),
+        max_joint_deviation_rad=float(np.abs(result.q_rad - planned_q_rad).max()),
+    )

@@ -1,0 +1,290 @@
+"""The time-optimal drawing: TOPP-RA on the strokes, jerk-limited ruckig moves off them.
+
+Each pen-down piece is a geometric path q(s) in joint space (the pen-tip curve tracked at
+every millimetre of arc length, through a cubic spline) to which the ``toppra`` package
+gives the fastest time law within the joint velocity, acceleration and torque limits
+(the torque with the pen's force, ``rnea - J^T F``) and the pen speed cap, from rest to
+rest. TOPP-RA's acceleration is piecewise constant, so its jerk is unbounded: the time
+law s(t) is then smoothed by a moving average as long as the acceleration's largest jump
+needs to keep the jerk within Franka's limits (which also makes both ends rest with zero
+acceleration), and the acceleration limits given to TOPP-RA keep a margin for it.
+Pen-up moves (down, up, travel at the lift height) are straight lines timed by the
+``ruckig`` package, jerk-limited from rest to rest. Pieces whose samples still break a
+limit at the final rate are slowed down and timed again.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.drawing.board import Board
+from pandapen.drawing.drawing import Drawing
+from pandapen.errors import InfeasibleError, MissingDependencyError
+from pandapen.path.drawing_path import SegmentLaw, StrokeTiming, drawing_path, segments
+from pandapen.path.pen_path import PenPath
+from pandapen.path.segments import Segment
+from pandapen.robot.limits import published_limits
+from pandapen.robot.model import PenModel
+from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
+from pandapen.timing.travel import travel_law
+
+__all__ = ["OptimalTiming", "optimal_laws", "scaled_limits", "toppra_law"]
+
+GRID_STEP_M = 1e-3
+"""Arc length between the gridpoints TOPP-RA works on [m]."""
+ACCELERATION_MARGIN = 0.8
+"""Share of the (scaled) acceleration limits TOPP-RA may use; the rest absorbs smoothing."""
+JERK_MARGIN = 1.0
+"""Share of the (scaled) jerk limits the smoothing is sized for."""
+
+
+@dataclass(frozen=True)
+class OptimalTiming:
+    """How long each part of the time-optimal drawing takes.
+
+    Attributes:
+        laws: One time law per segment.
+        stroke_duration_s: Time on the strokes after smoothing [s].
+        toppra_duration_s: TOPP-RA's own time on the strokes, before smoothing [s].
+        travel_duration_s: Time of the pen-up moves [s].
+    """
+
+    laws: tuple[SegmentLaw, ...]
+    stroke_duration_s: float
+    toppra_duration_s: float
+    travel_duration_s: float
+
+
+def optimal_laws(
+    model: PenModel,
+    q_start: FloatArray,
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    roll_rad: float,
+    pen_force_N: float,
+    track: Callable[[PenPath], FloatArray],
+) -> OptimalTiming:
+    """The time-optimal law of every segment of a drawing.
+
+    Args:
+        model: The model the drawing is tracked with.
+        q_start: Its start configuration [rad].
+        board: The board.
+        drawing: The drawing.
+        timing: Lift, pen speed cap, rate and speed factor.
+        roll_rad: The pen's roll [rad].
+        pen_force_N: The pen's push on the board while down [N].
+        track: Joint positions (N + 1, 7) [rad] of a pen path tracked from ``q_start``.
+
+    Returns:
+        The laws and their durations.
+
+    Raises:
+        MissingDependencyError: If toppra or ruckig is not installed.
+        InfeasibleError: If TOPP-RA finds no time law within the limits for a stroke.
+    """
+    pieces = segments(board, drawing, timing)
+    geometric = _geometric_path(board, drawing, timing, roll_rad, pieces)
+    q = track(geometric)
+    velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
+    wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
+    laws: list[SegmentLaw] = []
+    toppra_s = 0.0
+    row = 0
+    for piece in pieces:
+        count = _grid_count(piece)
+        q_piece = q[row : row + count]
+        row += count - 1
+        if piece.pen_down:
+            law, raw = toppra_law(
+                model,
+                piece.length_m,
+                f"stroke {piece.stroke}",
+                q_piece,
+                (velocity, acceleration, jerk),
+                wrench,
+                timing.pen_speed_m_s,
+                timing.rate_hz,
+            )
+            toppra_s += raw
+        else:
+            law = travel_law(model, piece, q_piece, (velocity, acceleration, jerk), timing.rate_hz)
+        laws.append(law)
+    rate = timing.rate_hz
+    strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
+    travel = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if not p.pen_down)
+    return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate)
+
+
+def scaled_limits(
+    model: PenModel, speed_factor: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Joint velocity (the model's), acceleration and jerk limits (Franka's), times k."""
+    published = published_limits(model.robot)
+    return (
+        speed_factor * np.asarray(model.velocity_limits_rad_s),
+        speed_factor * np.asarray(published.qdd_max_rad_s2),
+        speed_factor * np.asarray(published.jerk_max_rad_s3),
+    )
+
+
+def _grid_count(piece: Segment) -> int:
+    return max(math.ceil(piece.length_m / GRID_STEP_M), 4) + 1
+
+
+def _geometric_path(
+    board: Board, drawing: Drawing, timing: StrokeTiming, roll: float, pieces: Sequence[Segment]
+) -> PenPath:
+    """The whole drawing sampled every millimetre of arc length (time is a mere index)."""
+    laws = []
+    for piece in pieces:
+        s = np.linspace(0.0, piece.length_m, _grid_count(piece))
+        laws.append(SegmentLaw(s, np.zeros_like(s), np.zeros_like(s)))
+    return drawing_path(board, drawing, timing, roll, laws, force_ramp_s=0.0)
+
+
+def toppra_law(
+    model: PenModel,
+    length_m: float,
+    what: str,
+    q: FloatArray,
+    limits_k: tuple[FloatArray, FloatArray, FloatArray],
+    wrench: FloatArray,
+    speed_cap_m_s: float,
+    rate_hz: float,
+) -> tuple[SegmentLaw, float]:
+    """TOPP-RA on a pen-down curve from rest to rest, then the smoothing.
+
+    Args:
+        model: The model.
+        length_m: The curve's arc length [m].
+        what: Its name, for the messages.
+        q: Full joint configurations at uniform arc-length steps along it, (n, 7) [rad].
+        limits_k: Joint velocity, acceleration and jerk limits, already scaled.
+        wrench: The board's wrench on the pen, (6,) [N, Nm].
+        speed_cap_m_s: Largest pen speed [m/s].
+        rate_hz: Sample rate of the law [Hz].
+
+    Returns:
+        The smoothed law, and TOPP-RA's own duration [s].
+    """
+    import pinocchio as pin
+
+    velocity, acceleration, jerk = limits_k
+    try:
+        import toppra
+        import toppra.algorithm
+        import toppra.constraint as constraint
+    except ImportError:
+        raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
+    toppra.setup_logging("CRITICAL")
+    s_grid = np.linspace(0.0, length_m, len(q))
+    # The path's last coordinate is s itself: its velocity limit is the pen speed cap.
+    path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
+    full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
+    effort = np.asarray(model.effort_limits_Nm)
+
+    def inverse_dynamics(qs: FloatArray, qds: FloatArray, qdds: FloatArray) -> FloatArray:
+        joints = qs[:7]
+        tau = pin.rnea(full, data, joints, qds[:7], qdds[:7])
+        jac = pin.computeFrameJacobian(full, data, joints, frame, pin.LOCAL_WORLD_ALIGNED)
+        return np.concatenate([tau - jac.T @ wrench, [0.0]])
+
+    big = 1e9
+    limits = [
+        _velocity_constraint(constraint, model, q, s_grid, velocity, speed_cap_m_s),
+        constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
+        constraint.JointTorqueConstraint(
+            inverse_dynamics,
+            np.column_stack([np.r_[-effort, -big], np.r_[effort, big]]),
+            np.zeros(8),
+        ),
+    ]
+    instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
+    _, sd, _ = instance.compute_parameterization(0.0, 0.0)  # (sdd, sd, v)
+    if sd is None or not np.all(np.isfinite(sd)):
+        raise InfeasibleError(f"TOPP-RA finds no time law within the limits for {what}")
+    sd = np.maximum(sd, 0.0)
+    ds = np.diff(s_grid)
+    steps = 2.0 * ds / np.maximum(sd[:-1] + sd[1:], 1e-12)
+    times = np.concatenate([[0.0], np.cumsum(steps)])
+    sdd = (sd[1:] ** 2 - sd[:-1] ** 2) / (2.0 * ds)
+    rate = rate_hz
+    t = np.arange(math.ceil(times[-1] * rate) + 1) / rate
+    i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(ds) - 1)
+    tau = np.minimum(t - times[i], steps[i])
+    s = np.minimum(s_grid[i] + sd[i] * tau + 0.5 * sdd[i] * tau**2, length_m)
+    s_rate = np.maximum(sd[i] + sdd[i] * tau, 0.0)
+    s_accel = sdd[i]
+    # The largest jumps of the joint accelerations and of the inertial torques decide how
+    # long the moving average must be for the jerk and the torque rate to stay bounded.
+    q_s, q_ss = path(s_grid, 1)[:, :7], path(s_grid, 2)[:, :7]
+    qdd = np.abs(q_s[:-1] * sdd[:, None]) + np.abs(q_ss[:-1] * sd[:-1, None] ** 2)
+    inertial = np.array(
+        [
+            pin.rnea(full, data, q[j], q_s[j] * sd[j], q_s[j] * sdd[j] + q_ss[j] * sd[j] ** 2)
+            - pin.computeGeneralizedGravity(full, data, q[j])
+            for j in range(len(sdd))
+        ]
+    )
+    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
+    width_s = max(
+        float((2.0 * qdd.max(axis=0) / (JERK_MARGIN * jerk)).max()),
+        float((2.0 * np.abs(inertial).max(axis=0) / (JERK_MARGIN * torque_rate)).max()),
+    )
+    width = max(math.ceil(width_s * rate), 3)
+    return _smoothed(s, s_rate, s_accel, width, length_m), float(times[-1])
+
+
+def _smoothed(
+    s: FloatArray, rate: FloatArray, accel: FloatArray, width: int, length: float
+) -> SegmentLaw:
+    """A moving average of ``width`` samples of the law, held at rest before and after.
+
+    The averaged law's acceleration is a difference of rates over the window and its
+    jerk a difference of accelerations: both bounded, and zero at both ends.
+    """
+    kernel = np.full(width, 1.0 / width)
+
+    def average(values: FloatArray, before: float, after: float) -> FloatArray:
+        padded = np.concatenate([np.full(width - 1, before), values, np.full(width - 1, after)])
+        return np.convolve(padded, kernel, mode="valid")
+
+    smooth = average(s, 0.0, length)
+    smooth[0], smooth[-1] = 0.0, length
+    return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
+
+
+def _velocity_constraint(
+    constraint: Any,
+    model: PenModel,
+    q: FloatArray,
+    s_grid: FloatArray,
+    velocity: FloatArray,
+    speed_cap_m_s: float,
+) -> Any:
+    """TOPP-RA's joint velocity constraint: the scaled limits, and an FR3's envelope.
+
+    Where the robot's velocity limits depend on the position (``velocity_limits``), the
+    bounds at each grid point are those at the joints' positions there, within the
+    scaled limits; the last coordinate is the arc length, capped at the pen speed.
+    """
+    if velocity_envelope(model.robot) is None:
+        return constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s])
+    lower, upper = velocity_bounds(model, q, velocity)
+    cap = np.full((len(q), 1), speed_cap_m_s)
+    bounds = np.stack([np.hstack([lower, -cap]), np.hstack([upper, cap])], axis=-1)  # (K, 8, 2)
+
+    def at(s: float) -> FloatArray:
+        i = int(np.clip(np.searchsorted(s_grid, s), 1, len(s_grid) - 1))
+        nearest = i if abs(s_grid[i] - s) < abs(s - s_grid[i - 1]) else i - 1
+        return np.asarray(bounds[nearest], dtype=np.float64)
+
+    return constraint.JointVelocityConstraintVarying(at)
