@@ -64,9 +64,17 @@ def test_three_points_define_the_board_and_more_are_fitted(rng: np.random.Genera
     truth = pp.Board((0.55, -0.1, 0.45), (-0.8, 0.2, 0.6), (0.6, 0.0, 0.8))
     uv = np.array([[0.0, 0.0], [0.3, 0.0], [0.1, 0.2], [-0.1, 0.15], [0.25, 0.3], [0.05, 0.1]])
     exact = pp.board_from_points(truth.to_world(uv[:3]))
-    for name in ("origin_in_world", "normal_in_world", "up_in_world", "right_in_world"):
+    for name in ("normal_in_world", "up_in_world", "right_in_world"):
         np.testing.assert_allclose(getattr(exact.board, name), getattr(truth, name), atol=1e-12)
     assert exact.residual_m < 1e-12
+    # The plate spans the touched points: its origin at their bounding rectangle's centre.
+    np.testing.assert_allclose(
+        exact.board.origin_in_world, truth.to_world(np.array([0.15, 0.1])), atol=1e-12
+    )
+    assert exact.board.size_m == pytest.approx((0.3, 0.2), abs=1e-12)
+    sized = pp.board_from_points(truth.to_world(uv[:3]), (0.8, 0.6))
+    assert sized.board.size_m == (0.8, 0.6)
+    np.testing.assert_allclose(sized.board.origin_in_world, exact.board.origin_in_world)
     noise = rng.normal(0.0, 1e-4, len(uv))
     fit = pp.board_from_points(truth.to_world(uv, noise))
     assert fit.points == len(uv)
@@ -75,6 +83,22 @@ def test_three_points_define_the_board_and_more_are_fitted(rng: np.random.Genera
     assert angle < 2e-3
     _, heights = fit.board.to_board(truth.to_world(uv, noise))
     np.testing.assert_allclose(np.abs(heights).max(), fit.residual_m, rtol=1e-9)
+
+
+def test_corners_touched_in_order_give_the_board_and_its_size() -> None:
+    # A whiteboard's corners, bottom left, bottom right, top right: the plate is theirs.
+    corners = [[0.6, 0.3, 0.3], [0.6, -0.3, 0.3], [0.6, -0.3, 0.7], [0.6, 0.3, 0.7]]
+    board = pp.board_from_points(corners).board
+    np.testing.assert_allclose(board.origin_in_world, [0.6, 0.0, 0.5], atol=1e-12)
+    np.testing.assert_allclose(board.normal_in_world, [-1.0, 0.0, 0.0], atol=1e-12)
+    assert board.size_m == pytest.approx((0.6, 0.4), abs=1e-12)
+
+
+def test_points_that_do_not_say_the_board_s_size_need_it_given() -> None:
+    close = [[0.6, 0.0, 0.5], [0.6, -0.1, 0.5], [0.6, -0.1, 0.505]]
+    with pytest.raises(pp.InvalidParameterError, match="board's size"):
+        pp.board_from_points(close)
+    assert pp.board_from_points(close, (0.3, 0.2)).board.size_m == (0.3, 0.2)
 
 
 def test_collinear_or_too_few_points_are_refused() -> None:

@@ -38,10 +38,12 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
 ) -> None:
     out, report = drawn
     assert sorted(p.name for p in out.iterdir()) == [
+        "approach.csv",
         "drawing.csv",
         "drawing.json",
         "drawing.png",
         "feasibility.png",
+        "retreat.csv",
     ]
     header = (out / "drawing.csv").read_text().splitlines()[0].split(",")
     names = [f"q{j}" for j in range(1, 8)]
@@ -144,12 +146,12 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(
 
 def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None:
     snapshot = tmp_path / "arm.png"
-    code, stdout, stderr = run(
+    code, _, stderr = run(
         "draw", str(SHAPES), "--width", "0.05", *TILTED, "--rate", "50", "--no-plot",
         "--snapshot", str(snapshot), "--out", str(tmp_path / "out"),
     )  # fmt: skip
     assert code == 0, stderr
-    assert "SVG fills are not drawn" in stdout
+    assert "warning: 1 filled shape: fills are not drawn, only their outlines" in stderr
     assert snapshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -192,8 +194,12 @@ def test_the_ros2_export_reads_back_as_a_joint_trajectory_message(tmp_path: Path
         [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in back.points]
     )
     np.testing.assert_allclose(times, table[:, 0], atol=1e-9)
+    # Central differences, and at rest (exactly 0) at both ends: the arm stands still.
     velocities = np.array([p.velocities for p in back.points])
-    np.testing.assert_allclose(velocities[:-1], np.diff(table[:, 1:8], axis=0) / 1e-3, atol=1e-6)
+    central = (table[2:, 1:8] - table[:-2, 1:8]) / 2e-3
+    np.testing.assert_allclose(velocities[1:-1], central, atol=1e-6)
+    assert not velocities[[0, -1]].any()
+    assert not table[[0, -1], 8:15].any()  # drawing.csv's qd1..qd7 too
 
 
 def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_raised(
@@ -226,4 +232,5 @@ def test_an_infeasible_ros2_export_says_so_in_its_first_line(tmp_path: Path) -> 
     )  # fmt: skip
     assert code == 3
     first = (tmp_path / "drawing.ros2.yaml").read_text().splitlines()[0]
-    assert first.startswith("# NOT feasible on a real Panda: floor collision")
+    # The approach meets the raised floor first (the drawing would too).
+    assert first.startswith("# NOT feasible on a real Panda: approach: floor collision")

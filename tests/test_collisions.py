@@ -26,17 +26,18 @@ def test_the_seed_circle_collides_with_nothing(model: pp.PenModel, seed_trace: p
     clearance = {c.kind: c.distance_m for c in report.clearances}
     assert clearance["floor"] > 0.1
     assert clearance["self"] > 0.05
-    # The pen's tip is on the board; its capsule stops 12 mm short of the tip.
-    np.testing.assert_allclose(clearance["board"], 0.012, atol=1e-6)
+    # The pen's tip is on the board by design: the board's clearance is the arm's links'.
+    board = next(c for c in report.clearances if c.kind == "board")
+    assert "pen" not in board.pair
+    assert board.distance_m > 0.05
+    # Nor does the base, standing on the floor, or link 1 turning above it, say anything.
+    floor = next(c for c in report.clearances if c.kind == "floor")
+    assert not {"panda_link0_0", "panda_link1_0"} & set(floor.pair)
 
 
 def test_equal_clearances_report_the_earliest_sample(
     model: pp.PenModel, seed_trace: pp.Trace
 ) -> None:
-    # The pen is on the board all along the seed's circle: its capsule is 12 mm from the
-    # plate at every sample, equal to well within 1 um, and the first sample is reported.
-    board = next(c for c in pp.check_collisions(model, seed_trace).clearances if c.kind == "board")
-    assert board.time_s == 0.0
     # Held at one pose, every sample has the same distances: t = 0 for every kind.
     report = pp.check_collisions(model, held(seed_trace, list(seed_trace.q_rad[400])))
     assert {c.time_s for c in report.clearances} == {0.0}

@@ -19,6 +19,9 @@ from pandapen.io.planned import read_planned
 from pandapen.run.execution import IMPEDANCE_STIFFNESS
 from pandapen_cli.main import cli
 
+SIM = ("--yes", "--ignore-realtime-kernel")
+"""franky-sim runs on a kernel without real-time capabilities: connect anyway."""
+
 
 def test_execute_without_a_robot_says_so_in_one_line(fr3_drawing: Path) -> None:
     result = CliRunner().invoke(
@@ -34,15 +37,16 @@ def simulated_robot() -> str:
     if not host:
         if os.environ.get("CI") == "true":
             pytest.fail("no franky-sim server: .ci/run starts one and sets PANDAPEN_TEST_ROBOT")
-        pytest.skip("no simulated robot (franky-sim): CI starts one, PANDAPEN_TEST_ROBOT names it")
+        pytest.skip(
+            "no simulated robot: start one with 'python -m franky_sim.run_server -s mujoco "
+            "--hostname 127.0.0.2' and set PANDAPEN_TEST_ROBOT=127.0.0.2 (.ci/run does)"
+        )
     return host
 
 
 def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None:
     host = simulated_robot()
-    result = CliRunner().invoke(
-        cli, ["execute", str(fr3_drawing), "--host", host, "--yes", "--json"]
-    )
+    result = CliRunner().invoke(cli, ["execute", str(fr3_drawing), "--host", host, *SIM, "--json"])
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["stopped"] is None
@@ -53,11 +57,53 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     assert report["max_commanded_deviation_rad"] < 5e-3
     assert report["final_deviation_rad"] < 0.01
     executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
-    assert executed.shape[1] == 22
-    # Every planned sample was commanded, then 1 s of settling.
-    assert len(executed) >= report["planned_samples"]
+    assert executed.shape[1] == 24
+    # Every sample of the run (approach, drawing, retreat) was commanded, then 1 s of
+    # settling; the drawing's rows are its samples, in order.
+    assert len(executed) >= report["stream_samples"] == report["planned_samples"]
+    phase = executed[:, 2]
+    assert set(phase) == {0.0, 1.0, 2.0}
+    assert (np.diff(phase) >= 0).all()
     # The measured joints follow the command within a fraction of a second.
     assert 0.0 <= report["lag_s"] < 0.2
+
+
+def test_the_pen_never_goes_behind_the_board_but_where_it_draws(fr3_drawing: Path) -> None:
+    # The whole run on the simulated arm, the approach planned from wherever the arm is:
+    # the measured pen tip stays in front of the board's surface wherever it is over the
+    # board, but while it draws (pressing, by at most a few mm).
+    host = simulated_robot()
+    result = CliRunner().invoke(
+        cli, ["execute", str(fr3_drawing), "--host", host, *SIM, "--press", "--json"]
+    )
+    assert result.exit_code == 0, result.stderr
+    report = json.loads(result.stdout)
+    start = report["drawing_start_sample"]
+    executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
+    plan = read_planned(fr3_drawing)
+    assert plan.board is not None
+    assert plan.contact is not None
+    tips = pp.load_model(robot="fr3", locked_joints={}).pen_tip_positions(executed[:, 3:10])
+    uv, height = plan.board.to_board(tips)
+    width, tall = plan.board.size_m
+    over = (np.abs(uv[:, 0]) <= width / 2) & (np.abs(uv[:, 1]) <= tall / 2)
+    # The drawing's row commanded at each cycle, and whether the pen is drawing there:
+    # going down to the board, on it, or lifting from it (below the lift height), or was
+    # within the time the arm takes to follow. It lags the command and overshoots a
+    # landing by about a millimetre (on a board: it lands a little early), and, with no
+    # board to stop it here, comes back from the push once the force has ramped down.
+    table = np.loadtxt(fr3_drawing / "drawing.csv", delimiter=",", skiprows=1)
+    _, planned_height = plan.board.to_board(table[:, 15:18])  # x, y, z: the tip planned
+    row = executed[:, 1].astype(int) - start
+    inside = (row >= 0) & (row < len(table))
+    near = np.zeros(len(row), dtype=bool)
+    near[inside] = planned_height[row[inside]] < 0.01 - 1e-6  # below the lift height
+    lag, rebound = round(report["lag_s"] * 1000.0) + 20, 300
+    pressing = np.convolve(near, np.ones(lag + rebound + 1), mode="full")[: len(row)] > 0
+    assert over.any()
+    assert pressing.any()
+    assert height[over & ~pressing].min() > 0.0
+    assert height[pressing].min() > -3e-3
 
 
 def test_press_pushes_the_pen_into_the_board_by_the_arm_s_compliance(fr3_drawing: Path) -> None:
@@ -69,7 +115,7 @@ def test_press_pushes_the_pen_into_the_board_by_the_arm_s_compliance(fr3_drawing
     depths = {}
     for flags in ([], ["--press"]):
         result = CliRunner().invoke(
-            cli, ["execute", str(fr3_drawing), "--host", host, "--yes", "--json", *flags]
+            cli, ["execute", str(fr3_drawing), "--host", host, *SIM, "--json", *flags]
         )
         assert result.exit_code == 0, result.stderr
         depths[bool(flags)] = json.loads(result.stdout)["pen_depth_median_m"]
@@ -102,3 +148,59 @@ def test_press_needs_the_references_playback(fr3_drawing: Path) -> None:
     assert result.exit_code != 0
     assert "press" in result.stderr
     assert "the references playback" in result.stderr
+
+
+def test_answering_no_moves_nothing_and_exits_0(fr3_drawing: Path) -> None:
+    import franky
+
+    host = simulated_robot()
+    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+    before = np.array(robot.state.q)
+    del robot  # the server takes one client at a time
+    result = CliRunner().invoke(
+        cli,
+        ["execute", str(fr3_drawing), "--host", host, "--ignore-realtime-kernel"],
+        input="n\n",
+    )
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.strip().splitlines()[-1] == "nothing moved"
+    assert "the FR3 at" in result.stderr  # the prompt names the arm franky reports
+    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+    np.testing.assert_allclose(np.array(robot.state.q), before, atol=1e-4)
+
+
+class _Arm:
+    def __init__(self, urdf: str | None) -> None:
+        self._urdf = urdf
+
+    @property
+    def model_urdf(self) -> str:
+        if self._urdf is None:
+            raise RuntimeError("libfranka before 0.15 gives no model")
+        return self._urdf
+
+
+@pytest.mark.parametrize(
+    ("urdf", "arm"),
+    [
+        ('<?xml version="1.0" ?>\n<robot name="fr3">\n<link name="base"/>', "fr3"),
+        ('<robot name="panda"><link name="panda_link0"/></robot>', "panda"),
+        ('<robot name="kuka"/>', None),
+        (None, None),
+    ],
+)
+def test_the_connected_arm_is_the_one_franky_reports_or_unknown(
+    urdf: str | None, arm: str | None
+) -> None:
+    from pandapen.run import connected_arm
+
+    assert connected_arm(_Arm(urdf)) == arm
+
+
+def test_without_the_option_a_kernel_without_real_time_is_refused(fr3_drawing: Path) -> None:
+    host = simulated_robot()
+    result = CliRunner().invoke(cli, ["execute", str(fr3_drawing), "--host", host, "--yes"])
+    assert result.exit_code != 0
+    assert "realtime" in result.stderr
+    assert "--ignore-realtime-kernel" in result.stderr
+    assert result.stderr.count("\n") == 1

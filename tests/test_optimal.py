@@ -93,3 +93,30 @@ def test_the_optimal_circle_is_faster_than_smooth_and_within_the_limits_at_1khz(
     assert 0.4 < use <= 0.5 + 1e-3
     # The same start with the smooth 5 s law is slower (and its peak speed far lower).
     assert trace.path.duration_s < 5.0
+
+
+def test_a_move_on_a_ruckig_profile_boundary_is_planned_anyway() -> None:
+    # ruckig 0.19 raises (rather than returns a code) for this 10 mm lift at the pen-up
+    # caps: a 64-character text at --speed-factor 1 met it. The move is planned off the
+    # boundary, within the limits, ending where it must.
+    from ruckig import InputParameter, Ruckig, RuckigError, Trajectory
+
+    from pandapen.timing.travel import rest_to_rest_1d
+
+    length, speed, acceleration, jerk = 0.01000000000000001, 0.5, 2.0, 40.0
+    request = InputParameter(1)
+    request.current_position, request.target_position = [0.0], [length]
+    request.max_velocity, request.max_acceleration, request.max_jerk = (
+        [speed],
+        [acceleration],
+        [jerk],
+    )
+    with pytest.raises(RuckigError):  # the boundary itself (fixed upstream, this test says)
+        Ruckig(1).calculate(request, Trajectory(1))
+    trajectory = rest_to_rest_1d(length, speed, acceleration, jerk)
+    t = np.linspace(0.0, trajectory.duration, 2001)
+    states = np.array([np.ravel(trajectory.at_time(float(time))) for time in t])
+    assert states[-1, 0] == pytest.approx(length, abs=1e-12)
+    assert np.abs(states[:, 1]).max() <= speed * (1 + 1e-9)
+    assert np.abs(states[:, 2]).max() <= acceleration * (1 + 1e-9)
+    assert trajectory.duration == pytest.approx(0.2, rel=1e-4)

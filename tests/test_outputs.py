@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import fcntl
 import os
 import signal
 import subprocess
@@ -81,18 +82,35 @@ def test_output_set_commits_all_or_discards_all(tmp_path: Path) -> None:
 
 
 def test_sigterm_cleans_up_and_says_so_in_one_line(tmp_path: Path) -> None:
+    # No race with the planning's speed: the test holds the folder's lock, so the run
+    # stages all its files and then waits to rename them; it is signalled once its staged
+    # files are there (what it shows of its progress on disk), at the last moment.
     out = tmp_path / "out"
+    out.mkdir()
     command = [
-        sys.executable, "-m", "pandapen", "draw", "--text", "pandapen", "--timing", "optimal",
-        "--rate", "1000", "--out", str(out),
+        sys.executable, "-m", "pandapen", "draw", "--text", "pandapen", "--out", str(out),
     ]  # fmt: skip
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(4.0)  # planning: past the imports, before the files
-    process.send_signal(signal.SIGTERM)
-    _, stderr = process.communicate(timeout=60)
+    handle = os.open(out, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+        deadline = time.monotonic() + 120.0
+        while not any(".staged" in p.name for p in out.iterdir()):
+            assert process.poll() is None, process.communicate()[1]
+            assert time.monotonic() < deadline, "the run never staged its files"
+            time.sleep(0.05)
+        while sum(".staged" in p.name for p in out.iterdir()) < 4:  # csv, json, the moves
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        process.send_signal(signal.SIGTERM)
+        _, stderr = process.communicate(timeout=60)
+    finally:
+        os.close(handle)
     assert process.returncode == 143, stderr
     assert stderr.strip().splitlines()[-1].startswith("error: pandapen: terminated")
-    assert not out.exists() or list(out.iterdir()) == []
+    assert list(out.iterdir()) == []
 
 
 @pytest.mark.parametrize(

@@ -41,13 +41,18 @@ def test_svg_strokes_land_scaled_centred_and_not_mirrored() -> None:
     np.testing.assert_allclose(square.max(axis=0), board_of_svg(170, 70), atol=1e-12)
 
 
-def test_rotation_turns_the_drawing_counter_clockwise() -> None:
-    straight = pp.svg_drawing(SHAPES, width_m=0.15)
-    turned = pp.svg_drawing(SHAPES, width_m=0.15, rotate_deg=90.0)
+def test_rotation_turns_the_drawing_counter_clockwise_and_the_width_is_the_turned_one() -> None:
+    straight = pp.svg_drawing(SHAPES, height_m=0.075)
+    turned = pp.svg_drawing(SHAPES, width_m=0.075, rotate_deg=90.0)
+    # The size applies to the drawing as it lies on the board: turned by 90 degrees, its
+    # width is the straight one's height.
+    assert turned.size_m[0] == pytest.approx(0.075, abs=1e-12)
+    assert turned.size_m[1] == pytest.approx(straight.size_m[0], abs=1e-9)
     for a in straight.strokes:
         rotated = a @ np.array([[0.0, 1.0], [-1.0, 0.0]])  # (u, v) -> (-v, u)
         assert any(
-            b.shape == a.shape and (np.allclose(b, rotated) or np.allclose(b[::-1], rotated))
+            b.shape == a.shape
+            and (np.allclose(b, rotated, atol=1e-9) or np.allclose(b[::-1], rotated, atol=1e-9))
             for b in turned.strokes
         )
 

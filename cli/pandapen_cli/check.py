@@ -2,65 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, prepare_output_dir
-from pandapen_cli.output import Job, listed
+from pandapen.io import OutputSet, feasibility_payload, files_replaced_by, prepare_output_dir
+from pandapen_cli.output import Job, listed, replaced_lines
 
-__all__ = [
-    "collision_lines",
-    "collision_payload",
-    "feasibility_payload",
-    "feasibility_summary",
-    "run_check",
-]
+__all__ = ["collision_lines", "feasibility_summary", "run_check", "run_check_folder"]
 
 
 def _time(value: float | None) -> str:
     return "never" if value is None else f"t = {value:.3f} s"
-
-
-def feasibility_payload(report: pp.FeasibilityReport) -> dict[str, Any]:
-    """The report as JSON: per-joint usage, conditioning, violations with first times."""
-    c = report.conditioning
-    return {
-        "feasible": report.feasible,
-        "first_failure": report.first_failure,
-        "joints": [
-            {key: value for key, value in asdict(usage).items() if value == value}  # drop NaN
-            for usage in report.joints
-        ],
-        "sigma_min": c.sigma_min,
-        "sigma_min_time_s": c.sigma_min_time_s,
-        "condition_max": c.condition_max,
-        "condition_max_time_s": c.condition_max_time_s,
-        "slowdown_condition": c.slowdown_condition,
-        "halt_condition": c.halt_condition,
-        "first_slowdown_time_s": c.first_slowdown_time_s,
-        "first_halt_time_s": c.first_halt_time_s,
-        "max_dynamic_torque_Nm": None
-        if report.torques is None
-        else report.torques.max_dynamic_torque_Nm,
-        "violations": [asdict(v) for v in report.violations],
-        "collisions": collision_payload(report.collisions),
-    }
-
-
-def collision_payload(report: pp.CollisionReport | None) -> dict[str, Any] | None:
-    """The clearances as JSON (None when collisions were not checked)."""
-    if report is None:
-        return None
-    return {
-        "ok": report.ok,
-        "checked_samples": report.checked_samples,
-        "clearances": [asdict(c) for c in report.clearances],
-        "first_collision": None
-        if report.first_collision is None
-        else asdict(report.first_collision),
-    }
 
 
 def collision_lines(report: pp.CollisionReport | None) -> list[str]:
@@ -78,8 +31,12 @@ def collision_lines(report: pp.CollisionReport | None) -> list[str]:
     return lines
 
 
-def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
-    """The per-joint table, the conditioning and the verdict, for a human."""
+def feasibility_summary(report: pp.FeasibilityReport, *, verdict: bool = True) -> list[str]:
+    """The per-joint table, the conditioning and the verdict, for a human.
+
+    ``verdict=False``: the last line speaks of this motion only (a drawing whose moves to
+    and from it are judged with it).
+    """
     first: dict[tuple[str, str], float] = {
         (v.joint, v.quantity): v.first_time_s for v in report.violations
     }
@@ -141,6 +98,13 @@ def feasibility_summary(report: pp.FeasibilityReport) -> list[str]:
             f"{report.torques.max_dynamic_torque_Nm:.3g} Nm"
         )
     lines += collision_lines(report.collisions)
+    if not verdict:
+        lines.append(
+            "  the drawing holds every limit"
+            if report.feasible
+            else f"  the drawing is NOT feasible; first: {report.first_failure}"
+        )
+        return lines
     lines.append(
         f"  FEASIBLE on a real {report.robot}: every limit holds"
         if report.feasible
@@ -163,7 +127,7 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     files: list[Path] = []
     if options["out"] is not None:
         out = prepare_output_dir(options["out"])
-        with OutputSet() as outputs:
+        with OutputSet(replaces=files_replaced_by("circle")) as outputs:
             if not options["no_plot"]:
                 pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
             files = outputs.commit()
@@ -190,4 +154,43 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     ]
     if files:
         summary.append("  wrote " + ", ".join(str(f) for f in files))
+        summary += replaced_lines(outputs.replaced)
     return Job(payload, summary)
+
+
+def run_check_folder(folder: Path, robot_given: str | None) -> Job:
+    """A drawing folder against the arm's limits, as ``execute`` checks it before it connects.
+
+    ``robot_given``: the arm to check for (the drawing's when None).
+    """
+    from pandapen.io import check_for_robot, read_planned
+
+    plan = read_planned(folder)
+    robot = plan.robot if robot_given is None else robot_given
+    arm = {"panda": "Panda", "fr3": "FR3"}.get(robot, robot)
+    payload: dict[str, Any] = {
+        "folder": str(folder),
+        "robot": robot,
+        "planner_feasible": plan.feasible,
+        "planner_first_failure": plan.first_failure,
+    }
+    try:
+        check_for_robot(plan, robot, None)
+    except pp.InfeasibleError as error:
+        payload |= {"feasible": False, "first_failure": str(error)}
+        return Job(payload, [f"{folder}: NOT for a real {arm}: {error}"])
+    moves = [
+        f"{name} {(len(q) - 1) / 1000.0:.2f} s"
+        for name, q in (("approach", plan.approach_q_rad), ("retreat", plan.retreat_q_rad))
+        if q is not None
+    ]
+    payload |= {"feasible": True, "first_failure": None}
+    return Job(
+        payload,
+        [
+            f"{folder}: the drawing ({plan.t_s[-1] - plan.t_s[0]:.2f} s at {plan.rate_hz:g} Hz"
+            + (", " + ", ".join(moves) if moves else ", no moves to and from it")
+            + f") holds the {arm}'s position and rate limits at 1 kHz, and its planner found "
+            "every limit and collision clear: execute would run it",
+        ],
+    )

@@ -7,9 +7,9 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
-from pandapen.io import OutputSet, prepare_output_dir
+from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir
 from pandapen.robot import URDF_TO_SEED_SIGNS
-from pandapen_cli.output import Job, fmt, listed
+from pandapen_cli.output import Job, fmt, listed, replaced_lines
 
 __all__ = ["run_compare"]
 
@@ -21,7 +21,7 @@ def run_compare(options: dict[str, Any]) -> Job:
         spec, pen_length_m=options["pen_length"], closed_loop=not options["open_loop"]
     )
     out = prepare_output_dir(options["out"])
-    with OutputSet() as outputs:
+    with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         if not options["no_plot"]:
             pp.plot_comparison(c, outputs.stage(out / "compare.png"))
         files = outputs.commit()
@@ -85,6 +85,7 @@ def run_compare(options: dict[str, Any]) -> Job:
     ]
     if files:
         summary.append("  wrote " + ", ".join(str(f) for f in files))
+        summary += replaced_lines(outputs.replaced)
     return Job(payload, summary)
 
 

@@ -19,9 +19,19 @@ SETTLE_S = 1.0
 
 
 def run_execute(options: dict[str, Any]) -> Job:
-    """Check, confirm, move to the start, play, record executed.csv, compare with the plan."""
+    """Check, connect, plan the approach from where the arm is, confirm, play, record."""
     from pandapen.io import check_for_robot, read_planned
-    from pandapen.run import check_playback, compare_execution, connect, pen_depth, play
+    from pandapen.run import (
+        approach_from,
+        best_lag,
+        check_playback,
+        compare_execution,
+        connect,
+        connected_arm,
+        pen_depth,
+        play,
+        run_stream,
+    )
 
     folder = options["out_dir"]
     plan = read_planned(folder)
@@ -35,39 +45,83 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"the drawing was timed with speed factor {plan.speed_factor:g}, above this run's "
             f"--speed-factor {factor:g}: plan it again with --speed-factor {factor:g}"
         )
-    robot = connect(options["host"], factor)
+    robot = connect(
+        options["host"], factor, ignore_realtime_kernel=options["ignore_realtime_kernel"]
+    )
+    reported = connected_arm(robot)
+    if reported is not None and reported != robot_name:
+        raise pp.InfeasibleError(
+            f"the connected arm is an {_arm(reported)} (as franky reports it); the drawing is "
+            f"for the {_arm(robot_name)}: plan it for this arm (draw --robot {reported})"
+        )
     q_now = np.asarray(robot.state.q, dtype=np.float64)
     check_for_robot(plan, robot_name, q_now, allow_infeasible=allowed)
-    distance = float(np.abs(plan.q_rad[0] - q_now).max())
-    duration = float(plan.t_s[-1] - plan.t_s[0])
+    approach = approach_from(plan, q_now, speed_factor=factor)
+    if not approach.feasible and not allowed:
+        raise pp.InfeasibleError(
+            f"nothing moved: the {approach.first_failure} (planned from the arm's "
+            "configuration now; move the arm nearer the drawing's rest pose, or plan the "
+            "drawing with --from the arm's configuration)"
+        )
+    stream = run_stream(plan, approach)
+    retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1000.0
+    arm = (
+        f"the {_arm(robot_name)} at {options['host']} (franky reports an {_arm(reported)})"
+        if reported is not None
+        else f"the arm at {options['host']}: franky cannot tell a Panda from an FR3, the "
+        f"drawing is for an {_arm(robot_name)}; is it one"
+    )
     question = (
-        f"move the {robot_name} at {options['host']} to the drawing's start (up to "
-        f"{distance:.2f} rad per joint) and draw for {duration:.1f} s?"
+        f"{arm}: approach {approach.duration_s:.1f} s from where it is, draw for "
+        f"{plan.t_s[-1] - plan.t_s[0]:.1f} s, retreat {retreat_s:.1f} s?"
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
-        raise click.Abort
-    record = play(robot, plan, playback=options["playback"], press=options["press"])
+        return Job({"moved": False, "files": []}, ["nothing moved"])
+    record = play(
+        robot,
+        stream,
+        pen_force_N=plan.pen_force_N,
+        playback=options["playback"],
+        press=options["press"],
+    )
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
     result = compare_execution(
-        plan.q_rad, record.q_rad, record.q_commanded_rad, final, dt_s=1.0 / 1000.0
+        stream.q_rad, record.q_rad, record.q_commanded_rad, final, dt_s=1.0 / 1000.0
     )
+    phase = stream.phase[np.minimum(record.sample, len(stream.phase) - 1)]
     depth = None
-    if plan.contact is not None and plan.board_normal_in_world is not None and len(record.t_s):
-        arm = pp.load_model(pen_length_m=plan.pen_length_m, locked_joints={}, robot=robot_name)
-        lag = round(result.lag_s * 1000.0)
+    drawing = np.flatnonzero(phase == 1)
+    if plan.board_normal_in_world is not None and len(drawing) > 2:
+        # How late the arm follows while it draws (the approach's fast joint motion would
+        # decide the lag of the whole run).
+        rows = slice(int(drawing[0]), int(drawing[-1]) + 1)
+        lag_s, _ = best_lag(record.q_rad[rows], record.q_commanded_rad[rows], 1.0 / 1000.0)
+        model = pp.load_model(pen_length_m=plan.pen_length_m, locked_joints={}, robot=robot_name)
         depth = pen_depth(
-            arm, plan.q_rad, record.q_rad, plan.contact, plan.board_normal_in_world, lag
+            model,
+            stream.q_rad,
+            record.q_rad,
+            stream.contact,
+            plan.board_normal_in_world,
+            round(lag_s * 1000.0),
         )
-    table = np.column_stack([record.t_s, record.q_rad, record.q_commanded_rad, record.tau_Nm])
-    header = ["t", *[f"q{j}" for j in range(1, 8)], *[f"q{j}_cmd" for j in range(1, 8)]]
-    header += [f"tau{j}" for j in range(1, 8)]
+    table = np.column_stack(
+        [record.t_s, record.sample, phase, record.q_rad, record.q_commanded_rad, record.tau_Nm]
+    )
+    header = ["t", "sample", "phase", *[f"q{j}" for j in range(1, 8)]]
+    header += [f"q{j}_cmd" for j in range(1, 8)] + [f"tau{j}" for j in range(1, 8)]
     with OutputSet() as outputs:
         write_csv(outputs.stage(folder / "executed.csv"), header, table)
         files = outputs.commit()
     payload = {
+        "moved": True,
         "host": options["host"],
         "robot": robot_name,
+        "reported_arm": reported,
+        "approach_duration_s": approach.duration_s,
+        "stream_samples": len(stream.q_rad),
+        "drawing_start_sample": stream.drawing_start,
         "cycles": result.cycles,
         "planned_samples": result.planned_samples,
         "stopped": record.stopped,
@@ -85,7 +139,9 @@ def run_execute(options: dict[str, Any]) -> Job:
     }
     lines = [
         f"executed {folder / 'drawing.csv'} on the {robot_name} at {options['host']}: "
-        f"{result.cycles} control cycles for {result.planned_samples} planned samples",
+        f"{result.cycles} control cycles for {result.planned_samples} planned samples "
+        f"(approach {approach.duration_s:.2f} s from where the arm was, the drawing, the "
+        "retreat)",
         f"  commanded against the plan ({options['playback']}): at the same instant at most "
         f"{result.commanded_deviation_rad:.2g} rad apart, within "
         f"{result.commanded_path_deviation_rad:.2g} rad of its path",
@@ -106,6 +162,10 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"{folder / 'executed.csv'}",
         )
     return Job(payload, lines)
+
+
+def _arm(robot: str | None) -> str:
+    return {"panda": "Panda", "fr3": "FR3"}.get(robot or "", str(robot))
 
 
 def _depth_lines(depth: Any, press: bool) -> list[str]:

@@ -7,6 +7,7 @@ The library is imported inside the commands so that ``pandapen --help`` stays fa
 
 from __future__ import annotations
 
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -16,17 +17,21 @@ import click
 
 from pandapen_cli.options import circle_options, condition_options, wrench_options
 from pandapen_cli.params import (
+    CONFIGURATION,
+    DRAWING_START,
     FINITE_FLOAT,
     NONNEGATIVE_FLOAT,
     PAIR,
     POINTS,
     POSITIVE_FLOAT,
-    START,
     VECTOR3,
     OutputPath,
 )
 
 __all__ = ["cli", "main"]
+
+READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.25 * math.pi)
+"""Franka's ready pose [rad] (the library's ``planning.approach.READY_POSE_RAD``)."""
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -100,17 +105,16 @@ def _fail(message: str, code: int) -> None:
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="pandapen")
 def cli() -> None:
-    """Kinematics and statics of a Franka Emika Panda drawing with a pen.
+    """Kinematics, statics and motion of a Franka arm (Panda or FR3) drawing with a pen.
 
-    draw: an SVG file or a line of text on a board placed anywhere. trace, torques,
-    check, compare: the seed's circle.
-
-    The Panda has joint 3 locked at 0 and a pen on its flange; it starts at the seed's
-    pose q(0) = [0, 0, 0, pi/2, 0, pi, 0] (D-H convention), which is
-    [0, 0, 0, -pi/2, 0, pi, 0] in the URDF's (--start picks another configuration with
-    the same pen pose). The circle lies in the vertical board
-    plane x = S_x through the start point S, which is the circle's top. World frame:
-    the robot's base, z up, x towards the board. Units: m, s, rad, N, Nm.
+    draw: an SVG file or a line of text on a board placed anywhere, with the checked
+    moves to and from it; check DRAWING_DIR, simulate, execute: that drawing checked
+    again, replayed in MuJoCo, run on the arm. trace, torques, check, compare: the
+    seed's circle, with joint 3 locked at 0 from the seed's pose
+    q(0) = [0, 0, 0, pi/2, 0, pi, 0] (D-H convention; [0, 0, 0, -pi/2, 0, pi, 0] in the
+    URDF's), in the vertical board plane x = S_x through the start point S, the circle's
+    top. World frame: the robot's base, z up, x towards the seed's board. Units: m, s,
+    rad, N, Nm.
     """
 
 
@@ -161,23 +165,36 @@ def torques(**options: Any) -> None:
 
 
 @cli.command()
+@click.argument(
+    "drawing_dir", required=False, type=click.Path(path_type=Path, file_okay=False, exists=True)
+)
 @circle_options(default_period_s=5.0, out=None)
 @wrench_options
 @condition_options
 def check(**options: Any) -> int:
-    """Could a real Panda draw this circle? Every limit along the motion; exit 3 if not.
+    """Could a real Panda draw this circle, or DRAWING_DIR's drawing? Exit 3 if not.
 
-    A per-joint table of the position range used and the peak speed, acceleration, jerk
-    and torque (full dynamics, with the board's wrench) against the Panda's limits
-    (URDF; Franka's published acceleration and jerk limits), the Jacobian's smallest
-    singular value and condition number against a slow-down and a halt band, and the
-    first time each limit is broken. The motion starts and ends at rest. Exit 0 when
-    everything holds, 3 when it does not.
+    For the circle: a per-joint table of the position range used and the peak speed,
+    acceleration, jerk and torque (full dynamics, with the board's wrench) against the
+    Panda's limits (URDF; Franka's published acceleration and jerk limits), the
+    Jacobian's smallest singular value and condition number against a slow-down and a
+    halt band, and the first time each limit is broken. The motion starts and ends at
+    rest. With DRAWING_DIR (a folder written by draw): the drawing and its approach and
+    retreat checked against the arm's limits at 1 kHz as execute checks them before it
+    connects (--robot names the arm; the drawing's by default), and the planner's
+    verdict. Exit 0 when everything holds, 3 when it does not.
     """
     from pandapen.tracking import condition_band
-    from pandapen_cli.check import run_check
+    from pandapen_cli.check import run_check, run_check_folder
     from pandapen_cli.circle import build_trace
     from pandapen_cli.output import emit
+
+    if options["drawing_dir"] is not None:
+        source = click.get_current_context().get_parameter_source("robot")
+        given = source is not click.core.ParameterSource.DEFAULT
+        job = run_check_folder(options["drawing_dir"], options["robot"] if given else None)
+        emit(job, options["as_json"])
+        return 0 if job.payload["feasible"] else EXIT_INFEASIBLE
 
     # Bad thresholds are refused before the (possibly long) start search, not after it.
     condition_band(options["slowdown_condition"], options["halt_condition"])
@@ -227,12 +244,15 @@ def compare(**options: Any) -> None:
 @click.option("--board-up", type=VECTOR3, help="The drawing's up on the board; default 0,0,1.")
 @click.option(
     "--board-points", type=POINTS,
-    help="Points touched with the pen on the board [m]: the origin, a point along board-right, "
-    "then points above that line; more than three are fitted by least squares.",
+    help="Points touched with the pen on the board [m]: a point, one along board-right from "
+    "it, then points above that line (touch its corners: bottom left, bottom right, top "
+    "right); more than three are fitted by least squares. The plate spans them and the "
+    "drawing is centred on their bounding rectangle.",
 )  # fmt: skip
 @click.option(
-    "--board-size", type=PAIR, default="0.6,0.4", show_default=True,
-    help="Board width and height around its origin [m].",
+    "--board-size", type=PAIR,
+    help="Board width and height around its origin [m]; 0.6,0.4 by default, the touched "
+    "points' extent with --board-points. The drawing must fit on it.",
 )  # fmt: skip
 @click.option(
     "--lift", type=POSITIVE_FLOAT, default=0.01, show_default=True,
@@ -267,10 +287,21 @@ def compare(**options: Any) -> None:
     "0 < k <= 1; below 1 for a first run on a real arm.",
 )  # fmt: skip
 @click.option(
-    "--start", type=START, default="auto", show_default=True,
+    "--start", type=DRAWING_START, default="auto", show_default=True,
     help="auto: a search for a start (joint 3 lock, inverse-kinematics branch, pen roll) "
     "from which the drawing stays inside the limits; or seven joint angles q1,...,q7 [rad] "
     "with the pen above the first stroke.",
+)  # fmt: skip
+@click.option(
+    "--from", "from_q", type=CONFIGURATION, default=",".join(f"{v:.17g}" for v in READY_POSE),
+    show_default="Franka's ready pose 0,-pi/4,0,-3pi/4,0,pi/2,pi/4",
+    help="Where the arm rests before and after [rad]: the approach comes from it (execute "
+    "replans it from where the arm is) and the retreat goes back to it.",
+)  # fmt: skip
+@click.option(
+    "--hover", type=POSITIVE_FLOAT, default=0.05, show_default=True,
+    help="How far above the first and last strokes the approach and retreat meet the "
+    "board's normal [m]; the pen moves straight along it from there.",
 )  # fmt: skip
 @click.option("--free-joint3", is_flag=True, help="Track with all seven joints.")
 @click.option(
@@ -280,10 +311,6 @@ def compare(**options: Any) -> None:
 @click.option(
     "--pen-mass", type=NONNEGATIVE_FLOAT, default=0.0, show_default=True,
     help="Pen mass [kg].",
-)  # fmt: skip
-@click.option(
-    "--model", "geometry", type=click.Choice(["urdf", "seed-dh"]), default="urdf",
-    show_default=True, help="Arm geometry.",
 )  # fmt: skip
 @click.option(
     "--floor-z", type=FINITE_FLOAT, default=0.0, show_default=True,
@@ -389,6 +416,12 @@ def simulate(**options: Any) -> None:
     "--allow-infeasible", is_flag=True,
     help="Run a drawing its planner found infeasible (written with draw --allow-infeasible). "
     "The robot's own position and rate limits are still checked.",
+)  # fmt: skip
+@click.option(
+    "--ignore-realtime-kernel", is_flag=True,
+    help="Connect without a real-time kernel (libfranka's RealtimeConfig.Ignore): for a "
+    "simulated robot (franky-sim) or a trial. Off by default: libfranka then refuses a "
+    "machine whose kernel cannot keep its 1 kHz loop, where missed cycles stop a real arm.",
 )  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")

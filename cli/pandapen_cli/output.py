@@ -10,7 +10,7 @@ from typing import Any
 import click
 import numpy as np
 
-__all__ = ["Job", "emit", "fmt", "listed"]
+__all__ = ["Job", "emit", "fmt", "listed", "replaced_lines"]
 
 
 @dataclass
@@ -68,3 +68,11 @@ def fmt(values: Any, digits: int = 4) -> str:
     """An array as ``[a, b, c]`` with fixed decimals, for summaries."""
     rounded = (round(float(v), digits) + 0.0 for v in np.asarray(values).ravel())  # no "-0.0"
     return "[" + ", ".join(f"{v:.{digits}f}" for v in rounded) + "]"
+
+
+def replaced_lines(replaced: list[Any]) -> list[str]:
+    """The line that says which of an earlier run's files a run removed (none: no line)."""
+    if not replaced:
+        return []
+    names = ", ".join(str(getattr(path, "name", path)) for path in replaced)
+    return [f"  removed an earlier run's {names} (a folder holds one run's files)"]

@@ -8,6 +8,8 @@ from typing import Any
 import click
 
 __all__ = [
+    "CONFIGURATION",
+    "DRAWING_START",
     "FINITE_FLOAT",
     "NONNEGATIVE_FLOAT",
     "PAIR",
@@ -122,6 +124,34 @@ class Start(click.ParamType[str | tuple[float, ...]]):
         return tuple(_numbers(self, value, 7, "1.2,0.89,-2,-1.44,1.86,2.47,-0.86", param, ctx))
 
 
+class DrawingStart(Start):
+    """``auto``, or seven joint angles ``q1,...,q7`` [rad] (a drawing has no seed pose)."""
+
+    name = "auto|q1,...,q7"
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> str | tuple[float, ...]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if value == "seed":
+            self.fail("'seed' is the circle's start: a drawing takes auto or q1,...,q7", param, ctx)
+        return super().convert(value, param, ctx)
+
+
+class Configuration(click.ParamType[tuple[float, ...]]):
+    """Seven joint angles ``q1,...,q7`` [rad]."""
+
+    name = "q1,...,q7"
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> tuple[float, ...]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if isinstance(value, tuple):
+            return value
+        return tuple(_numbers(self, value, 7, "0,-0.785,0,-2.356,0,1.571,0.785", param, ctx))
+
+
 class Points(click.ParamType[tuple[tuple[float, float, float], ...]]):
     """Three or more points ``X,Y,Z;X,Y,Z;X,Y,Z`` [m]."""
 
@@ -180,6 +210,8 @@ def _cut(value: Any, length: int = 80) -> str:
     return text if len(text) <= length else text[:length] + "..."
 
 
+CONFIGURATION = Configuration()
+DRAWING_START = DrawingStart()
 POSITIVE_FLOAT = FiniteFloat()
 FINITE_FLOAT = FiniteFloat(allow_negative=True)
 POINTS = Points()

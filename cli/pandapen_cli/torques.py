@@ -5,9 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, prepare_output_dir, torque_table, write_csv
+from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir, torque_table, write_csv
 from pandapen_cli.circle import circle_job
-from pandapen_cli.output import Job, fmt, listed
+from pandapen_cli.output import Job, fmt, listed, replaced_lines
 
 __all__ = ["run_torques"]
 
@@ -24,7 +24,7 @@ def run_torques(options: dict[str, Any]) -> Job:
         else None
     )
     out = prepare_output_dir(options["out"])
-    with OutputSet() as outputs:
+    with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         write_csv(outputs.stage(out / "torques.csv"), *torque_table(profile))
         if not options["no_plot"]:
             pp.plot_torques(model, profile, outputs.stage(out / "torques.png"))
@@ -71,6 +71,7 @@ def run_torques(options: dict[str, Any]) -> Job:
         if effort.ok
         else "  effort limits exceeded by " + ", ".join(effort.joints()),
         "  wrote " + ", ".join(str(f) for f in files),
+        *replaced_lines(outputs.replaced),
     ]
     warnings = job.warnings + [v.describe() for v in effort.violations]
     if collisions is not None and collisions.first_collision is not None:

@@ -5,10 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, prepare_output_dir, trace_table, write_csv
+from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir, trace_table, write_csv
 from pandapen.viz import require_viewer
 from pandapen_cli.circle import circle_job
-from pandapen_cli.output import Job
+from pandapen_cli.output import Job, replaced_lines
 
 __all__ = ["run_trace"]
 
@@ -19,7 +19,7 @@ def run_trace(options: dict[str, Any]) -> Job:
     The feasibility facts (every limit, conditioning; torques with the seed's wrench) go
     into the JSON under ``feasibility``.
     """
-    from pandapen_cli.check import feasibility_payload
+    from pandapen.io import feasibility_payload
 
     # Fail on a missing viewer or an unwritable extra output before the work, not after.
     if options.get("animate") is not None:
@@ -39,7 +39,7 @@ def run_trace(options: dict[str, Any]) -> Job:
         else f"  first limit broken: {report.first_failure} (pandapen check has the report)"
     )
     out = prepare_output_dir(options["out"])
-    with OutputSet() as outputs:
+    with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         write_csv(outputs.stage(out / "trace.csv"), *trace_table(trace))
         if not options["no_plot"]:
             pp.plot_trace(model, trace, outputs.stage(out / "trace.png"))
@@ -51,4 +51,5 @@ def run_trace(options: dict[str, Any]) -> Job:
         files = outputs.commit()
     job.payload["files"] = [str(f) for f in files]
     job.summary.append("  wrote " + ", ".join(str(f) for f in files))
+    job.summary += replaced_lines(outputs.replaced)
     return job

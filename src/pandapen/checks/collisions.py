@@ -8,7 +8,8 @@ Distances come from Pinocchio's collision API (``computeDistances`` over the pai
 underneath). The floor is the plane
 z = ``floor_z_m`` (every link but the base, which stands on it, and the pen stay above
 it); the board is a plate of the board's size with a thickness behind its surface that
-no link and no part of the pen but its tip may touch.
+no link and no part of the pen but its tip may touch, and the tip only where it draws:
+off the strokes it stays in front of the board's surface wherever it is over the plate.
 
 Samples are checked wherever the arm has moved by more than ``step_rad`` (on any joint)
 since the last checked one, and at the first and last sample.
@@ -21,12 +22,20 @@ from functools import cache
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_float, positive_float
+from pandapen.drawing.board import Board
 from pandapen.robot.model import PenModel
 from pandapen.tracking.trace import Trace
 
-__all__ = ["DEFAULT_FLOOR_Z_M", "Clearance", "CollisionReport", "check_collisions"]
+__all__ = [
+    "DEFAULT_FLOOR_Z_M",
+    "Clearance",
+    "CollisionReport",
+    "check_collisions",
+    "check_configurations",
+]
 
 DEFAULT_FLOOR_Z_M = 0.0
 """The plane the robot stands on [m, world z]."""
@@ -40,6 +49,8 @@ tip (radius included), so that the tip may touch the board and the mount is not 
 DEFAULT_STEP_RAD = 0.01
 TIE_M = 1e-6
 """Distances this close count as equal: the earliest of them is reported [m]."""
+TIP_TOLERANCE_M = 1e-6
+"""How far behind the board's surface the pen's tip may be found off the strokes [m]."""
 
 
 @dataclass(frozen=True)
@@ -97,7 +108,7 @@ def check_collisions(
 
     Args:
         model: The model the trace was made with (``urdf`` geometry).
-        trace: The trace.
+        trace: The trace; its pen may touch the board where its path has the pen down.
         floor_z_m: Height of the floor [m].
         board: Whether to check the trace's board (the plate of its size).
         step_rad: Largest joint motion between two checked samples [rad].
@@ -109,44 +120,133 @@ def check_collisions(
         InvalidParameterError: If a parameter is out of range or the trace is not one
             of ``model``.
     """
+    model.check_trace(trace)
+    return check_configurations(
+        model,
+        trace.t_s,
+        trace.q_rad,
+        trace.path.board if board else None,
+        floor_z_m=floor_z_m,
+        step_rad=step_rad,
+        pen_tip_in_world=trace.pen_tip_in_world,
+        touching=trace.path.pen_down,
+    )
+
+
+def check_configurations(
+    model: PenModel,
+    t_s: FloatArray,
+    q_rad: FloatArray,
+    board: Board | None,
+    *,
+    floor_z_m: float = DEFAULT_FLOOR_Z_M,
+    step_rad: float = DEFAULT_STEP_RAD,
+    pen_tip_in_world: FloatArray | None = None,
+    touching: npt.NDArray[np.bool_] | None = None,
+) -> CollisionReport:
+    """Check the floor, self-collisions and a board along joint configurations.
+
+    Besides the bodies' distances, the pen's tip must stay in front of the board
+    wherever it is over the plate, but where ``touching`` says it draws.
+
+    Args:
+        model: The model (``urdf`` geometry); any joints locked.
+        t_s: Sample times, (K,) [s].
+        q_rad: Full configurations, (K, 7) [rad].
+        board: The board (a plate of its size), or None for none.
+        floor_z_m: Height of the floor [m].
+        step_rad: Largest joint motion between two checked samples [rad].
+        pen_tip_in_world: The pen tip at every sample, (K, 3) [m]; from the forward
+            kinematics when not given.
+        touching: Samples where the tip is on the board by plan (the pen down), (K,);
+            none by default.
+
+    Returns:
+        The report: per kind the closest approach of two bodies that move relative to
+        each other (not the base on the floor, not the pen whose tip draws on the board),
+        and the earliest collision.
+    """
     import pinocchio as pin
 
-    model.check_trace(trace)
     floor = finite_float("floor_z", floor_z_m)
     step = positive_float("collision_step", step_rad)
+    q_all = np.asarray(q_rad, dtype=np.float64)
     geometry, names = _collision_model(model.pen_length_m, model.geometry)
     geometry = geometry.copy()
     coal = pin.coal if hasattr(pin, "coal") else __import__("coal")
-    extra = _add_environment(pin, coal, geometry, trace, floor, board)
+    extra = _add_environment(pin, coal, geometry, board, floor)
     pairs = _pairs(geometry, names, extra)
     for _, a, b in pairs:
         geometry.addCollisionPair(pin.CollisionPair(a, b))
     data, geometry_data = model.full.createData(), geometry.createData()
-    samples = _samples(trace.q_rad, step)
+    samples = _samples(q_all, step)
     closest: dict[str, list[Clearance]] = {}  # per kind, the closest pair at each sample
     first: Clearance | None = None
     labels = [obj.name for obj in geometry.geometryObjects]  # the floor and board included
+    reported = [_reported(kind, labels[a], labels[b]) for kind, a, b in pairs]
     for k in samples:
         # All pairs at once in Pinocchio's C++ loop (coal's distance per pair).
-        pin.computeDistances(model.full, data, geometry, geometry_data, trace.q_rad[k])
+        pin.computeDistances(model.full, data, geometry, geometry_data, q_all[k])
         here: dict[str, tuple[float, int, int]] = {}
-        for (kind, a, b), result in zip(pairs, geometry_data.distanceResults, strict=True):
+        for (kind, a, b), shown, result in zip(
+            pairs, reported, geometry_data.distanceResults, strict=True
+        ):
             distance = float(result.min_distance)
-            if kind not in here or distance < here[kind][0]:
+            earliest = first is None or first.time_s == float(t_s[k])
+            if distance <= 0.0 and earliest and (first is None or distance < first.distance_m):
+                first = Clearance(kind, distance, (labels[a], labels[b]), float(t_s[k]))
+            if shown and (kind not in here or distance < here[kind][0]):
                 here[kind] = (distance, a, b)
-        at_k = [
-            Clearance(kind, distance, (labels[a], labels[b]), float(trace.t_s[k]))
-            for kind, (distance, a, b) in here.items()
-        ]
-        for clearance in at_k:
-            closest.setdefault(clearance.kind, []).append(clearance)
-        touching = [c for c in at_k if c.distance_m <= 0.0]
-        if first is None and touching:
-            first = min(touching, key=lambda c: c.distance_m)  # the deepest, at the earliest
+        for kind, (distance, a, b) in here.items():
+            clearance = Clearance(kind, distance, (labels[a], labels[b]), float(t_s[k]))
+            closest.setdefault(kind, []).append(clearance)
+    if board is not None:
+        tip_hit = _tip_behind_board(model, t_s, q_all, board, pen_tip_in_world, touching)
+        if tip_hit is not None and (first is None or tip_hit.time_s < first.time_s):
+            first = tip_hit
     found = {kind: _earliest_smallest(values) for kind, values in closest.items()}
     order = {"floor": 0, "self": 1, "board": 2}
     clearances = tuple(sorted(found.values(), key=lambda c: order[c.kind]))
     return CollisionReport(clearances, first, len(samples))
+
+
+def _reported(kind: str, a: str, b: str) -> bool:
+    """Whether a pair's distance tells the user something: the bodies move apart.
+
+    The base and link 1 (which turns about the vertical) keep their height over the
+    floor; the pen is near the board by design (its tip draws; the tip's own check is
+    ``_tip_behind_board``).
+    """
+    bodies = {_link(a), _link(b)}
+    if kind == "floor":
+        return not bodies & {"panda_link0", "panda_link1"}
+    if kind == "board":
+        return "pen" not in bodies
+    return True
+
+
+def _tip_behind_board(
+    model: PenModel,
+    t_s: FloatArray,
+    q_rad: FloatArray,
+    board: Board,
+    tips: FloatArray | None,
+    touching: npt.NDArray[np.bool_] | None,
+) -> Clearance | None:
+    """The first sample where the pen's tip is behind the board's surface over the plate."""
+    if tips is None:
+        tips = model.pen_tip_positions(q_rad)
+    uv, height = board.to_board(tips)
+    width, tall = board.size_m
+    over = (np.abs(uv[:, 0]) <= 0.5 * width) & (np.abs(uv[:, 1]) <= 0.5 * tall)
+    behind = over & (height < -TIP_TOLERANCE_M)
+    if touching is not None:
+        behind &= ~np.asarray(touching, dtype=bool)
+    hits = np.flatnonzero(behind)
+    if not hits.size:
+        return None
+    k = int(hits[0])
+    return Clearance("board", float(height[k]), ("pen tip", "board"), float(t_s[k]))
 
 
 def _earliest_smallest(clearances: list[Clearance]) -> Clearance:
@@ -199,7 +299,7 @@ def _collision_model(pen_length_m: float, geometry: str) -> tuple[Any, tuple[str
 
 
 def _add_environment(
-    pin: Any, coal: Any, geometry: Any, trace: Trace, floor: float, board: bool
+    pin: Any, coal: Any, geometry: Any, plate: Board | None, floor: float
 ) -> dict[str, int]:
     """The floor and the board plate as fixed bodies; their indices by kind."""
     added = {}
@@ -207,8 +307,7 @@ def _add_environment(
         "floor", 0, pin.SE3.Identity(), coal.Halfspace(np.array([0.0, 0.0, 1.0]), floor)
     )
     added["floor"] = geometry.addGeometryObject(floor_object)
-    if board:
-        plate = trace.path.board
+    if plate is not None:
         width, height = plate.size_m
         centre = plate.origin_in_world - 0.5 * BOARD_THICKNESS_M * plate.normal_in_world
         placement = pin.SE3(plate.rotation_in_world, centre)

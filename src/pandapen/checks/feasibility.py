@@ -17,7 +17,12 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M, CollisionReport, check_collisions
-from pandapen.checks.limits import LimitViolation, find_violations
+from pandapen.checks.limits import (
+    LimitViolation,
+    find_violations,
+    joint_limit_violations,
+    torque_rate_of,
+)
 from pandapen.checks.motion import JointMotion, joint_motion
 from pandapen.checks.statics import TorqueProfile, Wrench, torque_profile
 from pandapen.errors import InvalidParameterError
@@ -134,22 +139,45 @@ class FeasibilityReport:
     @property
     def first_failure(self) -> str | None:
         """The limit that fails first, in words, or None when the motion is feasible."""
+        first = self._first()
+        return None if first is None else first[1]
+
+    @property
+    def first_failure_kind(self) -> str | None:
+        """What kind of check fails first, or None when the motion is feasible.
+
+        A quantity (``"position"``, ``"velocity"``, ``"acceleration"``, ``"jerk"``,
+        ``"effort"``, ``"effort rate"``), ``"conditioning"``, or a collision
+        (``"floor collision"``, ``"self collision"``, ``"board collision"``).
+        """
+        first = self._first()
+        return None if first is None else first[0]
+
+    def _first(self) -> tuple[str, str] | None:
         order = ("position", "velocity", "acceleration", "jerk", "effort", "effort rate")
-        events = [(v.first_time_s, order.index(v.quantity), v.describe()) for v in self.violations]
+        events = [
+            (v.first_time_s, order.index(v.quantity), v.quantity, v.describe())
+            for v in self.violations
+        ]
         halt = self.conditioning.first_halt_time_s
         if halt is not None:
             events.append(
                 (
                     halt,
                     len(order),
+                    "conditioning",
                     f"the Jacobian's condition number reaches {self.conditioning.halt_condition:g}"
                     f" (halt) at t = {halt:.3f} s",
                 )
             )
         if self.collisions is not None and self.collisions.first_collision is not None:
             hit = self.collisions.first_collision
-            events.append((hit.time_s, len(order) + 1, f"{hit.kind} collision: {hit.describe()}"))
-        return min(events)[2] if events else None
+            kind = f"{hit.kind} collision"
+            events.append((hit.time_s, len(order) + 1, kind, f"{kind}: {hit.describe()}"))
+        if not events:
+            return None
+        _, _, kind, words = min(events)
+        return kind, words
 
 
 def check_feasibility(
@@ -187,24 +215,15 @@ def check_feasibility(
     velocity, effort = model.velocity_limits_rad_s, model.effort_limits_Nm
     acceleration, jerk = published.qdd_max_rad_s2, published.jerk_max_rad_s3
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    violations = (
-        motion_limit_violations(model, motion)
-        + find_violations(
-            t, motion.qdd_rad_s2, -acceleration, acceleration, "acceleration", "rad/s^2"
-        )
-        + find_violations(t, motion.jerk_rad_s3, -jerk, jerk, "jerk", "rad/s^3")
-    )
     torques = torque_profile(model, trace, wrench) if model.has_inertia else None
     tau_peak = np.full(len(JOINT_NAMES), math.nan)
     tau_rate_peak = np.full(len(JOINT_NAMES), math.nan)
     torque_rate = published.tau_rate_max_Nm_s
-    if torques is not None:
-        full = torques.full_dynamics_Nm
-        # Forward differences over one sample, as the robot's controller sees them.
-        rate = np.diff(full, axis=0, append=full[-1:]) / trace.path.dt_s
-        tau_peak, tau_rate_peak = np.abs(full).max(axis=0), np.abs(rate).max(axis=0)
-        violations += find_violations(t, full, -effort, effort, "effort", "Nm")
-        violations += find_violations(t, rate, -torque_rate, torque_rate, "effort rate", "Nm/s")
+    full = None if torques is None else torques.full_dynamics_Nm
+    violations = joint_limit_violations(model, motion, full)
+    if full is not None:
+        tau_peak = np.abs(full).max(axis=0)
+        tau_rate_peak = np.abs(torque_rate_of(t, full)).max(axis=0)
 
     def peak(values: FloatArray) -> FloatArray:
         return np.asarray(np.abs(values).max(axis=0), dtype=np.float64)

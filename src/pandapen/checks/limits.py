@@ -7,8 +7,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.checks.motion import JointMotion
 from pandapen.checks.statics import TorqueProfile
+from pandapen.robot.limits import published_limits
 from pandapen.robot.model import JOINT_NAMES, PenModel
+from pandapen.robot.velocity_limits import joint_velocity_limits
 from pandapen.tracking.trace import Trace
 
 __all__ = [
@@ -17,6 +20,8 @@ __all__ = [
     "check_effort_limits",
     "check_motion_limits",
     "find_violations",
+    "joint_limit_violations",
+    "torque_rate_of",
 ]
 
 
@@ -123,6 +128,53 @@ def check_effort_limits(model: PenModel, profile: TorqueProfile) -> LimitReport:
     return LimitReport(
         find_violations(profile.t_s, profile.tau_Nm, -effort, effort, "effort", "Nm")
     )
+
+
+def joint_limit_violations(
+    model: PenModel, motion: JointMotion, full_torque_Nm: FloatArray | None = None
+) -> tuple[LimitViolation, ...]:
+    """Every joint limit along a rest-to-rest motion, in the order they are checked.
+
+    Position and velocity against the robot's limits (an FR3's velocity limits at each
+    sample's position), acceleration and jerk against Franka's published ones, and, given
+    the torques of the full dynamics, the effort limits and the torque rate (forward
+    differences over one sample, as the robot's controller sees them).
+
+    Args:
+        model: The model (its robot's limits).
+        motion: The motion, from rest to rest (``motion.rest_to_rest``).
+        full_torque_Nm: Joint torques of the full dynamics at each sample, (K, 7) [Nm].
+
+    Returns:
+        The violations, per quantity in the order above, each in joint order.
+    """
+    published = published_limits(model.robot)
+    t = motion.t_s
+    low, high = joint_velocity_limits(model, motion.q_rad)
+    acceleration, jerk = published.qdd_max_rad_s2, published.jerk_max_rad_s3
+    found = (
+        find_violations(
+            t, motion.q_rad, model.lower_limits_rad, model.upper_limits_rad, "position", "rad"
+        )
+        + find_violations(t, motion.qd_rad_s, low, high, "velocity", "rad/s")
+        + find_violations(
+            t, motion.qdd_rad_s2, -acceleration, acceleration, "acceleration", "rad/s^2"
+        )
+        + find_violations(t, motion.jerk_rad_s3, -jerk, jerk, "jerk", "rad/s^3")
+    )
+    if full_torque_Nm is not None:
+        effort, torque_rate = model.effort_limits_Nm, published.tau_rate_max_Nm_s
+        found += find_violations(t, full_torque_Nm, -effort, effort, "effort", "Nm")
+        found += find_violations(
+            t, torque_rate_of(t, full_torque_Nm), -torque_rate, torque_rate, "effort rate", "Nm/s"
+        )
+    return found
+
+
+def torque_rate_of(t_s: FloatArray, torque_Nm: FloatArray) -> FloatArray:
+    """The torque's rate of change, forward differences over one sample [Nm/s]."""
+    dt = float((t_s[-1] - t_s[0]) / max(len(t_s) - 1, 1)) if len(t_s) > 1 else 1.0
+    return np.diff(torque_Nm, axis=0, append=torque_Nm[-1:]) / dt
 
 
 def find_violations(

@@ -23,6 +23,8 @@ SEED_BOARD_ORIGIN = (0.6735, 0.0, 0.7195)
 """The seed circle's centre on the URDF's board plane x = S_x [m, world]."""
 
 _PARALLEL_TOLERANCE = 1e-6
+MIN_TOUCHED_EXTENT_M = 0.01
+"""Touched points spread less than this one way do not say how large the board is [m]."""
 
 
 @dataclass(frozen=True, init=False)
@@ -156,7 +158,8 @@ class BoardFit:
     """A board fitted to points touched with the pen.
 
     Attributes:
-        board: The fitted board (origin at the first point, right towards the second).
+        board: The fitted board (origin at the centre of the touched points' bounding
+            rectangle, right along the first two).
         residual_m: Largest distance of a point from the fitted plane [m].
         rms_residual_m: Root-mean-square distance of the points from the plane [m].
         points: How many points were fitted.
@@ -170,18 +173,21 @@ class BoardFit:
 
 def board_from_points(
     points_in_world: Sequence[Sequence[float]] | FloatArray,
-    size_m: Sequence[float] = (0.6, 0.4),
+    size_m: Sequence[float] | None = None,
 ) -> BoardFit:
     """Fit a board to three or more points touched with the pen on it.
 
-    The first point is the origin, the second lies along board-right from it, the others
-    anywhere on the board above that line (they decide which side of it is up). Three
-    points define the plane; more are fitted by least squares (the plane through their
-    centroid normal to the smallest singular vector).
+    The second point lies along board-right from the first, the others anywhere on the
+    board above that line (they decide which side of it is up, and so the normal, towards
+    the robot). Three points define the plane; more are fitted by least squares (the
+    plane through their centroid normal to the smallest singular vector). The board's
+    origin, where a drawing is centred, is the centre of the touched points' bounding
+    rectangle in the plane; the plate spans that rectangle (touch the board's corners),
+    or ``size_m`` around its centre.
 
     Args:
         points_in_world: Points, shape (n, 3), n >= 3 [m].
-        size_m: Board width and height [m].
+        size_m: Board width and height [m]; the touched points' extent by default.
 
     Returns:
         The board and the fit's residuals.
@@ -213,12 +219,25 @@ def board_from_points(
             "board_points", "first two coincide", "a second point apart from the first"
         )
     right /= np.linalg.norm(right)
-    # Up is the side of the origin-right line where the other points lie.
+    # Up is the side of the first-second line where the other points lie.
     above = float(np.mean((points[2:] - points[0]) @ np.cross(normal, right)))
     if above < 0.0:
         normal = -normal
     up = np.cross(normal, right)
-    origin = points[0] - float((points[0] - centroid) @ normal) * normal
+    on_plane = points - np.outer(spread @ normal, normal)
+    u, v = on_plane @ right, on_plane @ up
+    centre = 0.5 * (u.min() + u.max()) * right + 0.5 * (v.min() + v.max()) * up
+    origin = centre + float(centroid @ normal) * normal
+    extent = (float(np.ptp(u)), float(np.ptp(v)))
+    if size_m is None:
+        if min(extent) < MIN_TOUCHED_EXTENT_M:
+            raise InvalidParameterError(
+                "board_points",
+                f"{extent[0] * 1e3:.0f} x {extent[1] * 1e3:.0f} mm apart",
+                f"points at least {MIN_TOUCHED_EXTENT_M * 1e3:g} mm apart both ways (the "
+                "board's corners), or the board's size",
+            )
+        size_m = extent
     distance = spread @ normal
     return BoardFit(
         Board(origin, normal, up, size_m),

@@ -39,10 +39,13 @@ class Drawing:
     Attributes:
         strokes: One (n, 2) array per stroke, n >= 2, board coordinates (u, v) [m].
         source: Where the drawing came from, for reports (a file name, the text).
+        notes: What the source holds that is not drawn, in words (SVG text elements,
+            fills), for the user to know.
     """
 
     strokes: tuple[FloatArray, ...]
     source: str = "polylines"
+    notes: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.strokes:
@@ -83,7 +86,9 @@ class Drawing:
         """Scale about the origin, rotate counter-clockwise, then translate."""
         cos, sin = math.cos(rotate_rad), math.sin(rotate_rad)
         matrix = scale * np.array([[cos, -sin], [sin, cos]])
-        return Drawing(tuple(s @ matrix.T + offset_m for s in self.strokes), self.source)
+        return Drawing(
+            tuple(s @ matrix.T + offset_m for s in self.strokes), self.source, self.notes
+        )
 
     def __repr__(self) -> str:
         width, height = self.size_m
@@ -165,11 +170,12 @@ def fit_drawing(
     height_m: float | None = None,
     rotate_deg: float = 0.0,
 ) -> Drawing:
-    """Centre the drawing's content on the board origin and scale it uniformly.
+    """Rotate the drawing, then centre its content on the board origin and scale it.
 
-    The content's bounding box (not an SVG's page) is scaled by ``fit_scale`` to
-    ``width_m`` and/or ``height_m``, then rotated counter-clockwise by ``rotate_deg`` in
-    the board plane about the origin (the size is that of the unrotated drawing).
+    The content is rotated counter-clockwise by ``rotate_deg`` in the board plane, then
+    its bounding box (not an SVG's page) is centred on the origin and scaled uniformly by
+    ``fit_scale`` to ``width_m`` and/or ``height_m``: the sizes are those of the drawing
+    as it lies on the board.
 
     Args:
         drawing: The drawing, in any units consistent in u and v.
@@ -186,8 +192,7 @@ def fit_drawing(
     """
     if not math.isfinite(rotate_deg):
         raise InvalidParameterError("rotate", rotate_deg, "a finite angle [deg]")
-    scale = fit_scale(drawing, width_m, height_m)
-    u0, v0, u1, v1 = drawing.bounds()
-    centre = np.array([0.5 * (u0 + u1), 0.5 * (v0 + v1)])
-    centred = drawing.transformed(1.0, 0.0, -centre)
-    return centred.transformed(scale, math.radians(rotate_deg), np.zeros(2))
+    turned = drawing.transformed(1.0, math.radians(rotate_deg), np.zeros(2))
+    u0, v0, u1, v1 = turned.bounds()
+    centred = turned.transformed(1.0, 0.0, -np.array([0.5 * (u0 + u1), 0.5 * (v0 + v1)]))
+    return centred.transformed(fit_scale(centred, width_m, height_m), 0.0, np.zeros(2))

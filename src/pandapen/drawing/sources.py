@@ -10,12 +10,14 @@ flipped, so nothing comes out mirrored.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from pandapen._validation import FloatArray, positive_float
+from pandapen._validation import FloatArray, finite_float, positive_float
 from pandapen.drawing.drawing import Drawing, drawing_from_polylines, fit_drawing, fit_scale
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 
@@ -24,6 +26,7 @@ __all__ = [
     "DEFAULT_TOLERANCE_M",
     "circle_drawing",
     "font_names",
+    "missing_characters",
     "order_strokes",
     "svg_drawing",
     "text_drawing",
@@ -91,8 +94,10 @@ def svg_drawing(
     try:
         lines, _, _ = vpype.read_svg(str(source), 1.0, crop=False)
         raw = drawing_from_polylines(_flipped(lines), source.name)
-        scale = fit_scale(raw, width_m, height_m)
+        turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
+        scale = fit_scale(turned, width_m, height_m)
         lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False, simplify=True)
+        notes = _svg_notes(source)
     except InvalidParameterError:
         raise
     except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
@@ -105,7 +110,49 @@ def svg_drawing(
         height_m=height_m,
         rotate_deg=rotate_deg,
     )
-    return order_strokes(placed)
+    return dataclasses.replace(order_strokes(placed), notes=notes)
+
+
+def _svg_notes(source: Path) -> tuple[str, ...]:
+    """What the SVG holds that is not drawn: text elements, and fills (only outlines are)."""
+    import svgelements
+
+    texts, fills = 0, 0
+    for element in svgelements.SVG.parse(str(source)).elements():
+        if isinstance(element, svgelements.Text):
+            texts += 1
+        elif isinstance(element, svgelements.Shape):
+            fill = element.fill
+            if fill is not None and fill.value is not None and fill.alpha > 0:
+                fills += 1
+    notes = []
+    if texts:
+        notes.append(
+            f"{texts} text element{'s' if texts > 1 else ''} not drawn: convert the text to "
+            "paths (in Inkscape: Path > Object to Path) to draw it"
+        )
+    if fills:
+        notes.append(
+            f"{fills} filled shape{'s' if fills > 1 else ''}: fills are not drawn, only "
+            "their outlines"
+        )
+    return tuple(notes)
+
+
+def missing_characters(text: str, font: str = DEFAULT_FONT) -> tuple[str, ...]:
+    """The characters of ``text`` that ``font`` has no glyph for (vpype drops them).
+
+    Raises:
+        MissingDependencyError: If vpype is not installed.
+    """
+    vpype = _vpype()
+    missing = []
+    for character in dict.fromkeys(text):
+        if character.isspace() and character in " \n\r":
+            continue
+        if not len(vpype.text_line(character, font, 1.0)) and character not in missing:
+            missing.append(character)
+    return tuple(missing)
 
 
 def text_drawing(
@@ -137,6 +184,14 @@ def text_drawing(
         raise InvalidParameterError("text", f"{len(text)} characters", f"<= {MAX_TEXT_LENGTH}")
     if font not in vpype.FONT_NAMES:
         raise InvalidParameterError("font", font, "one of " + ", ".join(vpype.FONT_NAMES))
+    missing = missing_characters(text, font)
+    if missing:
+        shown = " ".join(repr(c) for c in missing)
+        raise InvalidParameterError(
+            "text",
+            f"{shown} (not in the font {font})",
+            "characters the Hershey fonts have: ASCII letters, digits, punctuation and spaces",
+        )
     lines: list[FloatArray] = []
     for row, line in enumerate(text.splitlines()):
         collection = vpype.text_line(line, font, 1.0)

@@ -1,11 +1,20 @@
 """Files: CSV tables written atomically, a run's outputs together, a drawing folder read back.
 
 ``outputs`` stages a run's files and renames them together (never over a device or a
-link); ``export`` turns traces and torques into tables; ``planned`` reads a drawing
-folder back and checks it for the connected arm; ``ros2`` writes a JointTrajectory. Uses
+link); ``export`` turns traces and torques into tables, ``payloads`` reports into JSON;
+``drawing_folder`` writes a drawing's plan as the folder the robot commands read, and
+``planned`` reads it back and checks it for the connected arm; ``ros2`` writes a
+JointTrajectory. Uses
 every part below it, up to ``planning``.
 """
 
+from pandapen.io.drawing_folder import (
+    DRAWING_FILES,
+    drawing_metadata,
+    move_table,
+    stage_drawing_folder,
+    write_drawing_folder,
+)
 from pandapen.io.export import (
     atomic_path,
     drawing_table,
@@ -14,7 +23,8 @@ from pandapen.io.export import (
     trace_table,
     write_csv,
 )
-from pandapen.io.outputs import OutputSet, check_replaceable
+from pandapen.io.outputs import RUN_FILES, OutputSet, check_replaceable, files_replaced_by
+from pandapen.io.payloads import collision_payload, feasibility_payload, listed, move_payload
 from pandapen.io.planned import (
     ROBOT_RATE_HZ,
     PlannedTrajectory,
@@ -25,18 +35,29 @@ from pandapen.io.planned import (
 from pandapen.io.ros2 import joint_trajectory_yaml
 
 __all__ = [
+    "DRAWING_FILES",
     "ROBOT_RATE_HZ",
+    "RUN_FILES",
     "OutputSet",
     "PlannedTrajectory",
     "atomic_path",
     "check_for_robot",
     "check_replaceable",
+    "collision_payload",
+    "drawing_metadata",
     "drawing_table",
+    "feasibility_payload",
+    "files_replaced_by",
     "joint_trajectory_yaml",
+    "listed",
+    "move_payload",
+    "move_table",
     "prepare_output_dir",
     "read_drawing_folder",
     "read_planned",
+    "stage_drawing_folder",
     "torque_table",
     "trace_table",
     "write_csv",
+    "write_drawing_folder",
 ]

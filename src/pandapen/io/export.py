@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.checks.motion import rest_rates
 from pandapen.checks.statics import TorqueProfile
 from pandapen.errors import InvalidParameterError, OutputError
 from pandapen.io.outputs import check_replaceable
@@ -153,8 +154,9 @@ def torque_table(profile: TorqueProfile) -> tuple[list[str], FloatArray]:
 def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], FloatArray]:
     """A drawing's motion as a table: joints, pen tip, pen state, torques.
 
-    Columns: ``t`` [s]; ``q1..q7`` [rad]; ``qd1..qd7`` [rad/s]; ``x,y,z`` (pen tip
-    reached) and ``x_des,y_des,z_des`` [m]; ``pen_down`` (1 or 0); ``stroke`` (its index
+    Columns: ``t`` [s]; ``q1..q7`` [rad]; ``qd1..qd7`` [rad/s] (central differences, zero
+    at both ends where the arm stands still); ``x,y,z`` (pen tip reached) and
+    ``x_des,y_des,z_des`` [m]; ``pen_down`` (1 or 0); ``stroke`` (its index
     from 0 while drawing, -1 while travelling); ``contact``, the share of the pen's force
     on the board (1 while drawing, ramping at each stroke's ends, 0 in the air);
     ``tau1..tau7`` [Nm] (tau = g - J^T F) and ``tau_contact1..tau_contact7`` [Nm], its
@@ -165,11 +167,12 @@ def drawing_table(trace: Trace, profile: TorqueProfile) -> tuple[list[str], Floa
     header += ["pen_down", "stroke", "contact", *_numbered("tau", names)]
     header += _numbered("tau_contact", names)
     path = trace.path
+    velocity, _ = rest_rates(trace.q_rad, path.dt_s)
     table = np.column_stack(
         [
             trace.t_s,
             trace.q_rad,
-            trace.qd_rad_s,
+            velocity,
             trace.pen_tip_in_world,
             path.position_in_world,
             path.pen_down.astype(np.float64),

@@ -22,7 +22,48 @@ from types import TracebackType
 
 from pandapen.errors import OutputError
 
-__all__ = ["OutputSet", "check_replaceable"]
+__all__ = ["RUN_FILES", "OutputSet", "check_replaceable", "files_replaced_by"]
+
+RUN_FILES: dict[str, tuple[str, ...]] = {
+    "circle": (
+        "trace.csv",
+        "trace.png",
+        "torques.csv",
+        "torques.png",
+        "compare.png",
+        "feasibility.png",
+    ),
+    "drawing": (
+        "drawing.csv",
+        "drawing.json",
+        "approach.csv",
+        "retreat.csv",
+        "drawing.png",
+        "feasibility.png",
+        "drawing.ros2.yaml",
+        "simulated.csv",
+        "simulated.png",
+        "executed.csv",
+        "journal.json",
+    ),
+}
+"""The files of each kind of run. A folder holds one kind's: a drawing's run replaces
+every file of either kind it does not write itself (the simulation and execution of an
+earlier drawing included), the circle's commands replace a drawing's files and keep each
+other's (``make demo`` writes trace and torques into one folder)."""
+
+
+def files_replaced_by(kind: str) -> tuple[str, ...]:
+    """The file names a run of ``kind`` (``"circle"`` or ``"drawing"``) replaces.
+
+    Raises:
+        OutputError: If the kind is unknown.
+    """
+    if kind == "drawing":
+        return tuple(dict.fromkeys(RUN_FILES["drawing"] + RUN_FILES["circle"]))
+    if kind == "circle":
+        return tuple(name for name in RUN_FILES["drawing"] if name not in RUN_FILES["circle"])
+    raise OutputError(kind, "not a kind of run: circle or drawing")
 
 
 def check_replaceable(path: Path | str) -> Path:
@@ -53,11 +94,18 @@ class OutputSet:
 
     Use it as a context manager: leaving the block without ``commit`` (an error, an
     interrupt) removes every staged file.
+
+    Args:
+        replaces: File names an earlier run left in the folders written to that this
+            run's files replace (``files_replaced_by``): those it does not write itself
+            are removed by ``commit``, under the same lock, and listed in ``replaced``.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, replaces: tuple[str, ...] = ()) -> None:
         self._staged: list[tuple[Path, Path]] = []
+        self._replaces = replaces
         self.files: list[Path] = []
+        self.replaced: list[Path] = []
 
     def stage(self, path: Path | str) -> Path:
         """The staging name for ``path``; the final name is checked first.
@@ -90,12 +138,25 @@ class OutputSet:
                 check_replaceable(target)
                 if not staging.is_file():
                     raise OutputError(target, "its staged file was not written")
+            written = {target.resolve() for _, target in self._staged}
+            stale = [
+                folder / name
+                for folder in folders
+                for name in self._replaces
+                if (folder / name).resolve() not in written and (folder / name).is_file()
+            ]
+            for path in stale:
+                check_replaceable(path)
             for staging, target in self._staged:
                 try:
                     os.replace(staging, target)
                 except OSError as exc:
                     raise OutputError(target, exc.strerror or str(exc)) from None
                 self.files.append(target)
+            for path in stale:
+                with contextlib.suppress(FileNotFoundError):
+                    path.unlink()
+                self.replaced.append(path)
         self._staged = []
         return self.files
 

@@ -1,10 +1,11 @@
 """A drawing planned for a robot: read back from its folder, and checked for the arm.
 
-``pandapen draw --rate 1000`` writes drawing.csv (the joints at 1 kHz) and drawing.json
-(what it was planned for). Before a robot moves, the plan is checked against the
-connected arm: the arm it was planned for, its sample rate, the arm's position limits and
-Franka's rate limits over 1 ms (velocity, with an FR3's position-dependent velocity
-limits, acceleration, jerk), as the robot's controller will see the commands.
+``pandapen draw --rate 1000`` writes drawing.csv (the joints at 1 kHz), approach.csv and
+retreat.csv (the moves to and from it) and drawing.json (what it was planned for). Before
+a robot moves, the plan is checked against the connected arm: the arm it was planned for,
+its sample rate, the arm's position limits and Franka's rate limits over 1 ms (velocity,
+with an FR3's position-dependent velocity limits, acceleration, jerk), as the robot's
+controller will see the commands, on the drawing and on both moves.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.board import Board
 from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.robot.limits import published_limits
 from pandapen.robot.velocity_limits import robot_velocity_bounds
@@ -25,6 +27,7 @@ __all__ = [
     "ROBOT_RATE_HZ",
     "PlannedTrajectory",
     "check_for_robot",
+    "check_samples_for_robot",
     "read_drawing_folder",
     "read_planned",
 ]
@@ -52,6 +55,15 @@ class PlannedTrajectory:
         feasible: The planner's verdict on every limit and collision (False for a drawing
             written with ``--allow-infeasible``; None when the folder does not say).
         first_failure: What failed first, in words, when not feasible.
+        approach_q_rad: The planned approach, from the rest pose to the drawing's first
+            sample, (K, 7) [rad] (None when the folder has none).
+        approach_line_start: The approach's first sample on the board's normal: from
+            there on it is the straight descent, before it the joint motion.
+        retreat_q_rad: The planned retreat, from the drawing's last sample back to the
+            rest pose, (K, 7) [rad] (None when the folder has none).
+        board: The board (None when the folder does not give it).
+        pen_mass_kg: The pen's mass [kg].
+        floor_z_m: Height of the floor [m].
     """
 
     t_s: FloatArray
@@ -65,6 +77,12 @@ class PlannedTrajectory:
     pen_length_m: float = 0.1
     feasible: bool | None = None
     first_failure: str | None = None
+    approach_q_rad: FloatArray | None = None
+    approach_line_start: int = 0
+    retreat_q_rad: FloatArray | None = None
+    board: Board | None = None
+    pen_mass_kg: float = 0.0
+    floor_z_m: float = 0.0
 
     @property
     def rate_hz(self) -> float:
@@ -116,6 +134,9 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         InvalidParameterError: If its files are missing, unreadable or malformed.
     """
     metadata, header, table = read_drawing_folder(folder)
+    moves = {name: _read_move(Path(folder), name) for name in ("approach", "retreat")}
+    approach = metadata.get("approach")
+    approach = approach if isinstance(approach, dict) else {}
     factor = metadata.get("speed_factor")
     contact = [f"tau_contact{j}" for j in range(1, 8)]
     board = metadata.get("board")
@@ -134,11 +155,55 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         contact=table[:, header.index("contact")] if "contact" in header else None,
         board_normal_in_world=None if normal is None else np.asarray(normal, dtype=np.float64),
         pen_length_m=float(metadata.get("pen_length_m", 0.1)),
-        feasible=None if "feasible" not in verdict else bool(verdict["feasible"]),
+        feasible=_verdict(metadata, verdict),
         first_failure=None
-        if verdict.get("first_failure") is None
-        else str(verdict["first_failure"]),
+        if metadata.get("first_failure", verdict.get("first_failure")) is None
+        else str(metadata.get("first_failure", verdict.get("first_failure"))),
+        approach_q_rad=moves["approach"],
+        approach_line_start=int(approach.get("line_start", 0)),
+        retreat_q_rad=moves["retreat"],
+        board=_board(board),
+        pen_mass_kg=float(metadata.get("pen_mass_kg", 0.0)),
+        floor_z_m=float(metadata.get("floor_z_m", 0.0)),
     )
+
+
+def _verdict(metadata: dict[str, Any], drawing: dict[str, Any]) -> bool | None:
+    """The planner's verdict on the drawing and its moves (None if the folder is silent)."""
+    if "feasible" in metadata:
+        return bool(metadata["feasible"])
+    return None if "feasible" not in drawing else bool(drawing["feasible"])
+
+
+def _board(data: Any) -> Board | None:
+    if not isinstance(data, dict):
+        return None
+    try:
+        return Board(data["origin"], data["normal"], data["up"], data["size"])
+    except (KeyError, TypeError, InvalidParameterError):
+        return None
+
+
+def _read_move(folder: Path, name: str) -> FloatArray | None:
+    """A move's joints from ``<name>.csv`` (None when the folder has none).
+
+    Raises:
+        InvalidParameterError: If the file is there but not a finite table of joints.
+    """
+    where = folder / f"{name}.csv"
+    if not where.is_file():
+        return None
+    try:
+        header = where.read_text().split("\n", 1)[0].strip().split(",")
+        table = np.loadtxt(where, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise InvalidParameterError(
+            f"{name}.csv", str(where), f"a readable table ({exc})"
+        ) from None
+    columns = [f"q{j}" for j in range(1, 8)]
+    if any(c not in header for c in columns) or len(table) < 1 or not np.isfinite(table).all():
+        raise InvalidParameterError(f"{name}.csv", table.shape, "finite rows of q1..q7")
+    return np.asarray(table[:, [header.index(c) for c in columns]], dtype=np.float64)
 
 
 def check_for_robot(
@@ -176,13 +241,30 @@ def check_for_robot(
         )
     if q_now_rad is not None and not np.isfinite(q_now_rad).all():
         raise InfeasibleError("the robot reports joint positions that are not finite")
+    pieces = [("the drawing", plan.q_rad)]
+    if plan.approach_q_rad is not None:
+        pieces.insert(0, ("the approach", plan.approach_q_rad))
+    if plan.retreat_q_rad is not None:
+        pieces.append(("the retreat", plan.retreat_q_rad))
+    for what, q in pieces:
+        check_samples_for_robot(q, robot, what)
+
+
+def check_samples_for_robot(q_rad: FloatArray, robot: str, what: str = "the motion") -> None:
+    """Refuse joint samples at 1 kHz, held at rest before and after, that break a limit.
+
+    Raises:
+        InfeasibleError: Naming the first joint and time that leaves the robot's position
+            limits, or its velocity (at that position), acceleration or jerk limit.
+    """
     limits = published_limits(robot)
-    q = plan.q_rad
+    q = np.asarray(q_rad, dtype=np.float64)
     outside = (q < limits.q_min_rad) | (q > limits.q_max_rad)
     if outside.any():
         k, j = np.argwhere(outside)[0]
         raise InfeasibleError(
-            f"q{j + 1} leaves the {robot}'s position limits at t = {plan.t_s[k]:.3f} s"
+            f"{what}: q{j + 1} leaves the {robot}'s position limits at t = "
+            f"{k / ROBOT_RATE_HZ:.3f} s"
         )
     dt = 1.0 / ROBOT_RATE_HZ
     held = np.vstack([q[:1], q, q[-1:]])
@@ -200,5 +282,6 @@ def check_for_robot(
         if over.any():
             k, j = np.argwhere(over)[0]
             raise InfeasibleError(
-                f"q{j + 1} {name} leaves the {robot}'s limit at t = {max(k - 1, 0) * dt:.3f} s"
+                f"{what}: q{j + 1} {name} leaves the {robot}'s limit at t = "
+                f"{max(k - 1, 0) * dt:.3f} s"
             )

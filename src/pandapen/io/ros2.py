@@ -4,15 +4,15 @@ The message is written as YAML in the layout ``ros2 topic pub`` and the ROS 2 me
 libraries read: a header, the robot's joint names (``panda_joint1..7`` or
 ``fr3_joint1..7``) and one point per sample with positions [rad], velocities [rad/s],
 accelerations [rad/s^2] and ``time_from_start`` (``sec``, ``nanosec``). Velocities and
-accelerations are the samples' finite differences, from rest to rest, as the limit checks
-see them.
+accelerations are the samples' central differences, zero at both ends where the arm
+stands still.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from pandapen.checks.motion import joint_motion
+from pandapen.checks.motion import rest_rates
 from pandapen.robot.model import PenModel
 from pandapen.tracking.trace import Trace
 
@@ -37,7 +37,8 @@ def joint_trajectory_yaml(model: PenModel, trace: Trace) -> str:
     Raises:
         InvalidParameterError: If the trace is not one of ``model`` (its joints).
     """
-    motion = joint_motion(model, trace)
+    model.check_trace(trace)
+    velocity, acceleration = rest_rates(trace.q_rad, trace.path.dt_s)
     robot = model.robot
     lines = [
         "header:",
@@ -54,9 +55,9 @@ def joint_trajectory_yaml(model: PenModel, trace: Trace) -> str:
         nanoseconds = round(float(time_s) * 1e9)
         sec, nanosec = divmod(nanoseconds, 1_000_000_000)
         lines += [
-            f"- positions: {listed(motion.q_rad[k])}",
-            f"  velocities: {listed(motion.qd_rad_s[k])}",
-            f"  accelerations: {listed(motion.qdd_rad_s2[k])}",
+            f"- positions: {listed(trace.q_rad[k])}",
+            f"  velocities: {listed(velocity[k])}",
+            f"  accelerations: {listed(acceleration[k])}",
             "  effort: []",
             f"  time_from_start: {{sec: {sec}, nanosec: {nanosec}}}",
         ]

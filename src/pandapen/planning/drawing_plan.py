@@ -20,6 +20,12 @@ from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
 from pandapen.path.drawing_path import StrokeTiming, drawing_path
 from pandapen.path.pen_path import PenPath
+from pandapen.planning.approach import (
+    DEFAULT_HOVER_M,
+    READY_POSE_RAD,
+    plan_approach,
+    plan_retreat,
+)
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice, find_path_start
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
@@ -42,6 +48,11 @@ MAX_SLOWDOWNS = 4
 SLOWDOWN = 0.75
 """The optimal law is slowed down at most 4 times, by this factor of its speed factor."""
 
+SHOULDER_IN_WORLD = np.array([0.0, 0.0, 0.333])
+"""Joint 2's axis on the base's vertical: where a board's normal should point [m]."""
+MILLIMETRE_LOOKING_M = 5.0
+"""A board this far from the base was given in millimetres, most likely [m]."""
+
 SCREENING_RATE_HZ = 25.0
 """Sample rate of the coarse drawing paths the start search traces [Hz]."""
 
@@ -62,6 +73,8 @@ def plan_drawing(
     robot: str = "panda",
     slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION,
     halt_condition: float = DEFAULT_HALT_CONDITION,
+    from_rad: Sequence[float] | None = READY_POSE_RAD,
+    hover_m: float = DEFAULT_HOVER_M,
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -86,6 +99,11 @@ def plan_drawing(
         slowdown_condition: Condition number where the slow-down band starts.
         halt_condition: Condition number beyond which the motion is infeasible (the
             start search prefers starts below it).
+        from_rad: Where the arm rests before and after [rad]: the approach comes from
+            it and the retreat goes back to it (``approach.plan_approach``); Franka's
+            ready pose by default, None for no moves.
+        hover_m: How far above the first and last strokes the moves meet the board's
+            normal [m].
 
     Returns:
         The plan.
@@ -108,6 +126,7 @@ def plan_drawing(
     choice = None
     # The start is searched on the constant-speed law (positions and speeds decide it).
     search = dataclasses.replace(timing, law="constant", rate_hz=min(timing.rate_hz, 200.0))
+    _check_on_board(board, drawing)
     unrolled = drawing_path(board, drawing, search)  # where the pen goes, at most 200 Hz
     _check_reach(reference, unrolled)
     if isinstance(start, str):
@@ -115,22 +134,25 @@ def plan_drawing(
             raise InvalidParameterError("start", start, "auto or seven joint angles [rad]")
         rolls = [float(r) for r in rolls_rad]
         screening = dataclasses.replace(search, rate_hz=SCREENING_RATE_HZ)
-        model, choice = find_path_start(
-            [
-                unrolled if roll == 0.0 else drawing_path(board, drawing, search, roll)
-                for roll in rolls
-            ],
-            [drawing_path(board, drawing, screening, roll) for roll in rolls],
-            what="the drawing",
-            pose="above the first stroke pointing into the board",
-            guesses_per_lock=4,
-            lock_values_rad=[float(v) for v in np.linspace(-2.7, 2.7, 9)],
-            pen_length_m=pen_length_m,
-            pen_mass_kg=pen_mass_kg,
-            geometry=geometry,
-            robot=robot,
-            halt_condition=halt,
-        )
+        try:
+            model, choice = find_path_start(
+                [
+                    unrolled if roll == 0.0 else drawing_path(board, drawing, search, roll)
+                    for roll in rolls
+                ],
+                [drawing_path(board, drawing, screening, roll) for roll in rolls],
+                what="the drawing",
+                pose="above the first stroke pointing into the board",
+                guesses_per_lock=4,
+                lock_values_rad=[float(v) for v in np.linspace(-2.7, 2.7, 9)],
+                pen_length_m=pen_length_m,
+                pen_mass_kg=pen_mass_kg,
+                geometry=geometry,
+                robot=robot,
+                halt_condition=halt,
+            )
+        except InfeasibleError as error:
+            raise _facing_away(board, error) from None
         q_start, roll = choice.q_rad, rolls[choice.path_index]
     else:
         model, q_start, roll = _given_drawing_start(
@@ -148,15 +170,30 @@ def plan_drawing(
     def follow(path: PenPath) -> Trace:
         return track(model, path, q_start=q_start)
 
+    bands = (floor, slowdown, halt)
     if timing.law == "constant":
         trace = follow(drawing_path(board, drawing, timing, roll))
-        return Plan(
-            model, trace, choice, wrench, drawing, timing, floor_z_m=floor,
-            slowdown_condition=slowdown, halt_condition=halt,
-        )  # fmt: skip
-    plan = _optimal_plan(model, q_start, roll, board, drawing, timing, wrench, choice, follow)
+        plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
+    else:
+        plan = _optimal_plan(
+            model, q_start, roll, board, drawing, timing, wrench, choice, follow, bands
+        )
+    plan = dataclasses.replace(plan, pen_force_N=force)
+    if from_rad is None:
+        return plan
+    used = plan.timing or timing
+    moves = {
+        "lift_m": used.lift_m,
+        "hover_m": hover_m,
+        "speed_factor": used.speed_factor,
+        "rate_hz": used.rate_hz,
+        "floor_z_m": floor,
+    }
+    q = plan.trace.q_rad
     return dataclasses.replace(
-        plan, floor_z_m=floor, slowdown_condition=slowdown, halt_condition=halt
+        plan,
+        approach=plan_approach(model, from_rad, q[0], board, **moves),
+        retreat=plan_retreat(model, q[-1], from_rad, board, **moves),
     )
 
 
@@ -170,6 +207,7 @@ def _optimal_plan(
     wrench: Wrench,
     choice: StartChoice | None,
     track: Callable[[PenPath], Trace],
+    bands: tuple[float, float, float],
 ) -> Plan:
     """The time-optimal law, slowed down while a joint rate limit is broken at the rate."""
     from pandapen.timing.optimal import optimal_laws
@@ -182,7 +220,7 @@ def _optimal_plan(
             model, q_start, board, drawing, effective, roll, force, lambda p: track(p).q_rad
         )
         trace = track(drawing_path(board, drawing, effective, roll, optimal.laws))
-        plan = Plan(model, trace, choice, wrench, drawing, effective, optimal, timing)
+        plan = Plan(model, trace, choice, wrench, drawing, effective, optimal, timing, *bands)
         rates = {"velocity", "acceleration", "jerk", "effort rate"}
         broken = [v for v in plan.feasibility.violations if v.quantity in rates]
         if not broken or slowdowns == MAX_SLOWDOWNS:
@@ -191,15 +229,49 @@ def _optimal_plan(
         effective = dataclasses.replace(effective, speed_factor=SLOWDOWN * effective.speed_factor)
 
 
+def _check_on_board(board: Board, drawing: Drawing) -> None:
+    """Refuse a drawing whose ink would leave the board's plate, naming both sizes."""
+    u0, v0, u1, v1 = drawing.bounds()
+    width, height = board.size_m
+    if max(-u0, u1) > 0.5 * width + 1e-9 or max(-v0, v1) > 0.5 * height + 1e-9:
+        raise InvalidParameterError(
+            "drawing",
+            f"{(u1 - u0) * 1e3:.1f} x {(v1 - v0) * 1e3:.1f} mm",
+            f"a drawing within the board's {width * 1e3:.0f} x {height * 1e3:.0f} mm "
+            "(a smaller drawing, or the board's true size)",
+        )
+
+
+def _facing_away(board: Board, error: InfeasibleError) -> InfeasibleError:
+    """``error``, saying the board's normal faces away when that is why nothing reaches."""
+    towards = float(board.normal_in_world @ (SHOULDER_IN_WORLD - board.origin_in_world))
+    if towards >= 0.0 or " 0 configurations" not in str(error):
+        return error
+    shown = ",".join(f"{v:.3g}" for v in -board.normal_in_world)
+    return InfeasibleError(
+        f"{error}; the board's normal points away from the robot (a board's normal points "
+        f"from the board towards the arm): flip it ({shown}), or touch the board's points "
+        "in the other order"
+    )
+
+
 def _check_reach(model: PenModel, path: PenPath) -> None:
     """Refuse a drawing whose path leaves the arm's reach, naming the first point."""
     try:
         check_reach(model, path)
     except TrackingError as exc:
         uv, height = path.board.to_board(path.position_in_world[exc.sample])
+        origin = path.board.origin_in_world
+        units = ""
+        if np.abs(origin).max() > MILLIMETRE_LOOKING_M:
+            units = (
+                f" (board coordinates are in metres: {','.join(f'{v:g}' for v in origin)} "
+                "looks like millimetres)"
+            )
         raise InfeasibleError(
             f"the drawing is out of reach: the point (u, v) = ({uv[0] * 1e3:.1f}, "
-            f"{uv[1] * 1e3:.1f}) mm on the board ({height * 1e3:.1f} mm above it): {exc.reason}"
+            f"{uv[1] * 1e3:.1f}) mm on the board ({height * 1e3:.1f} mm above it): "
+            f"{exc.reason}{units}"
         ) from None
 
 

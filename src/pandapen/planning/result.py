@@ -12,6 +12,7 @@ from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.path.drawing_path import StrokeTiming
 from pandapen.path.pen_path import PenPath
+from pandapen.planning.approach import Move
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel
 from pandapen.timing.optimal import OptimalTiming
@@ -39,6 +40,11 @@ class Plan:
         floor_z_m: Height of the floor for the collision checks [m].
         slowdown_condition: Condition number where the slow-down band starts.
         halt_condition: Condition number beyond which the motion is infeasible.
+        approach: The checked move from the rest pose to the drawing's start (None when
+            not planned: the circle, or ``from_rad=None``).
+        retreat: The checked move from the drawing's end back to the rest pose.
+        pen_force_N: How hard the pen presses while down [N] (None for the circle, whose
+            ``wrench`` is given whole).
     """
 
     model: PenModel
@@ -52,6 +58,9 @@ class Plan:
     floor_z_m: float = DEFAULT_FLOOR_Z_M
     slowdown_condition: float = DEFAULT_SLOWDOWN_CONDITION
     halt_condition: float = DEFAULT_HALT_CONDITION
+    approach: Move | None = None
+    retreat: Move | None = None
+    pen_force_N: float | None = None
 
     @property
     def path(self) -> PenPath:
@@ -79,6 +88,37 @@ class Plan:
             halt_condition=self.halt_condition,
             floor_z_m=self.floor_z_m,
         )
+
+    @property
+    def moves(self) -> tuple[Move, ...]:
+        """The approach and the retreat, those planned."""
+        return tuple(move for move in (self.approach, self.retreat) if move is not None)
+
+    @property
+    def feasible(self) -> bool:
+        """Whether the drawing and the moves to and from it hold every limit."""
+        return self.feasibility.feasible and all(move.feasible for move in self.moves)
+
+    @property
+    def first_failure(self) -> str | None:
+        """What fails first: the approach, then the drawing, then the retreat (or None)."""
+        drawing = self.feasibility.first_failure
+        failures = [
+            self.approach.first_failure if self.approach is not None else None,
+            None if drawing is None else f"drawing: {drawing}" if self.moves else drawing,
+            self.retreat.first_failure if self.retreat is not None else None,
+        ]
+        return next((failure for failure in failures if failure is not None), None)
+
+    @property
+    def first_failure_kind(self) -> str | None:
+        """What kind of check fails first (``FeasibilityReport.first_failure_kind``)."""
+        kinds = [
+            None if self.approach is None else self.approach.report.first_failure_kind,
+            self.feasibility.first_failure_kind,
+            None if self.retreat is None else self.retreat.report.first_failure_kind,
+        ]
+        return next((kind for kind in kinds if kind is not None), None)
 
     def __repr__(self) -> str:
         what = "circle" if self.drawing is None else repr(self.drawing)

@@ -268,7 +268,8 @@ def _search(
             continue
         reason = (
             f"joint 3 locked at {q[_Q3]:+.3f} rad: of {tried} configurations that put the pen "
-            f"{pose}, {len(found)} keep {what} inside every position and velocity limit; this "
+            f"{pose}, {len(found)} {'keeps' if len(found) == 1 else 'keep'} {what} inside every "
+            "position and velocity limit; this "
             f"one has the largest margin to the position limits ({confirmed.margin_rad:.3f} "
             f"rad, {confirmed.margin_joint}), peak speed {confirmed.peak_speed_use:.0%} of "
             f"the limit and condition number at most {confirmed.condition_max:.3g}"

@@ -182,6 +182,27 @@ class PenModel:
         placement = data.oMf[self.full_pen_frame_id]
         return placement.translation.copy(), placement.rotation.copy()
 
+    def pen_tip_positions(self, q_rad: FloatArray) -> FloatArray:
+        """The pen tip's position at each row of full configurations, locks not checked.
+
+        For motions off the task (a move to the drawing's start turns a locked joint too).
+
+        Args:
+            q_rad: Full configurations, (K, 7) [rad].
+
+        Returns:
+            (K, 3) [m].
+        """
+        import pinocchio as pin
+
+        data = self.full.createData()
+        frame = self.full_pen_frame_id
+        tips = np.empty((len(q_rad), 3))
+        for k, q in enumerate(np.asarray(q_rad, dtype=np.float64)):
+            pin.forwardKinematics(self.full, data, q)
+            tips[k] = pin.updateFramePlacement(self.full, data, frame).translation
+        return tips
+
     def pen_tip_jacobian(self, q: Sequence[float] | FloatArray) -> FloatArray:
         """The pen tip's frame Jacobian over the free joints, in world axes at the tip.
 

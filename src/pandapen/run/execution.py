@@ -1,12 +1,13 @@
 """Run a planned drawing on a Franka arm through franky, and record what the robot did.
 
-The plan (drawing.csv at 1 kHz with drawing.json, from ``pandapen draw --rate 1000``) is
-read and checked against the connected robot first (``pandapen.io.planned``). The arm then
-moves to the drawing's start with franky's jerk-limited ``JointMotion`` and plays the
-trajectory cycle by cycle: each 1 ms the reference (position and velocity) of franky's
-joint impedance tracking controller is the plan's sample, with collision thresholds that
-allow the pen's push (or, with ``playback="waypoints"``, as a ``JointWaypointMotion``
-through the plan every ``stride_ms``). Every control cycle's measured and commanded
+The plan (drawing.csv at 1 kHz with its moves and drawing.json, from ``pandapen draw
+--rate 1000``) is read and checked against the connected robot first
+(``pandapen.io.planned``), the approach planned again from where the arm is and checked
+(``preflight``). The whole run, approach, drawing and retreat, is then played cycle by
+cycle: each 1 ms the reference (position and velocity) of franky's joint impedance
+tracking controller is the stream's sample, with collision thresholds that allow the
+pen's push (or, with ``playback="waypoints"``, as a ``JointWaypointMotion`` through the
+stream every ``stride_ms``). Every control cycle's measured and commanded
 joints and measured torques are recorded; a reflex, a lost connection or an interrupt
 stops the arm, and the recording so far is kept.
 """
@@ -14,15 +15,16 @@ stops the arm, and the recording so far is kept.
 from __future__ import annotations
 
 import contextlib
-import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray
 from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
+from pandapen.run.preflight import RunStream
 
 __all__ = ["ExecutionRecord", "check_playback", "connect", "play"]
 DEFAULT_STRIDE_MS = 10
@@ -33,11 +35,7 @@ IMPEDANCE_DAMPING = (50.0, 50.0, 50.0, 50.0, 30.0, 25.0, 15.0)
 """Joint impedance gains of the reference playback [Nm/rad], [Nm s/rad]: libfranka's
 joint impedance example's (franky's default is 50 Nm/rad on every joint)."""
 SETTLE_S = 1.0
-"""The last reference is held this long after the drawing's end while the arm settles [s]."""
-START_TOLERANCE_RAD = 5e-4
-SETTLE_TIMEOUT_S = 5.0
-"""Before drawing, the arm waits (5 s at most) until every joint is within 5e-4 rad of the
-drawing's start."""
+"""The last reference is held this long after the run's end while the arm settles [s]."""
 
 
 @dataclass(frozen=True)
@@ -45,7 +43,8 @@ class ExecutionRecord:
     """What the robot reported, one row per control cycle.
 
     Attributes:
-        t_s: Time since the drawing began [s].
+        t_s: Time since the run began [s].
+        sample: The stream's row commanded at each cycle, (M,).
         q_rad: Measured joints, (M, 7) [rad].
         q_commanded_rad: Commanded joints, (M, 7) [rad].
         tau_Nm: Measured joint torques, (M, 7) [Nm].
@@ -53,6 +52,7 @@ class ExecutionRecord:
     """
 
     t_s: FloatArray
+    sample: npt.NDArray[np.int64]
     q_rad: FloatArray
     q_commanded_rad: FloatArray
     tau_Nm: FloatArray
@@ -67,19 +67,32 @@ def _franky() -> Any:
     return franky
 
 
-def connect(host: str, speed_factor: float) -> Any:
+def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = False) -> Any:
     """Connect to the robot at ``host`` (franky), at ``speed_factor`` of its dynamics.
+
+    Args:
+        host: The robot's address (its FCI), or a franky-sim server's.
+        speed_factor: franky's relative dynamics factor, 0 < k <= 1.
+        ignore_realtime_kernel: Connect even without a real-time kernel (libfranka's
+            ``RealtimeConfig.Ignore``): for a simulated robot or a trial. libfranka
+            refuses by default, since missed control cycles stop a real arm.
 
     Raises:
         InfeasibleError: If the connection fails (the message says why).
     """
     franky = _franky()
+    realtime = (
+        franky.RealtimeConfig.Ignore if ignore_realtime_kernel else franky.RealtimeConfig.Enforce
+    )
     try:
-        robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+        robot = franky.Robot(host, realtime_config=realtime)
         robot.relative_dynamics_factor = speed_factor
         robot.recover_from_errors()
     except Exception as exc:  # franky raises its own exception types for network faults
-        raise InfeasibleError(f"cannot connect to the robot at {host}: {exc}") from None
+        hint = ""
+        if "realtime" in str(exc).lower():
+            hint = " (--ignore-realtime-kernel connects anyway: for a simulator or a trial)"
+        raise InfeasibleError(f"cannot connect to the robot at {host}: {exc}{hint}") from None
     return robot
 
 
@@ -102,24 +115,29 @@ def check_playback(plan: PlannedTrajectory, playback: str, press: bool) -> None:
 
 def play(
     robot: Any,
-    plan: PlannedTrajectory,
+    stream: RunStream,
     *,
+    pen_force_N: float,
     playback: str = "references",
     stride_ms: int = DEFAULT_STRIDE_MS,
     contact_allowance_N: float = 10.0,
     press: bool = False,
 ) -> ExecutionRecord:
-    """Move to the drawing's start, then play it; record every control cycle.
+    """Play the whole run, approach, drawing and retreat; record every control cycle.
+
+    The stream starts where the arm is (its approach was planned from the measured
+    configuration, ``preflight.approach_from``), so nothing moves that was not checked.
 
     Args:
         robot: A connected ``franky.Robot``.
-        plan: The planned trajectory (checked with ``check_for_robot``).
-        playback: ``"references"`` (default): the plan streamed cycle by cycle as the
+        stream: The run's references (``preflight.run_stream``).
+        pen_force_N: The pen's planned push [N], for the collision thresholds.
+        playback: ``"references"`` (default): the stream played cycle by cycle as the
             reference of franky's joint impedance tracking controller, so that the command
             is the plan sample for sample; ``"waypoints"``: a waypoint motion through the
-            plan every ``stride_ms`` with its velocities (franky times the moves between
+            stream every ``stride_ms`` with its velocities (franky times the moves between
             waypoints itself).
-        stride_ms: Distance between waypoints along the plan [ms].
+        stride_ms: Distance between waypoints along the stream [ms].
         contact_allowance_N: How much above the default the force thresholds are raised
             for the pen's push [N].
         press: Add the planned contact torque -J^T F to each reference as feed-forward
@@ -132,41 +150,40 @@ def play(
 
     Raises:
         InvalidParameterError: If the playback is unknown, or ``press`` is asked of the
-            waypoint playback or of a plan without its contact torque.
+            waypoint playback or of a stream without its contact torque.
     """
-    check_playback(plan, playback, press)
+    if playback not in PLAYBACKS:
+        raise InvalidParameterError("playback", playback, " or ".join(PLAYBACKS))
+    if press and (playback != "references" or stream.contact_torque_Nm is None):
+        raise InvalidParameterError("press", playback, "the references playback of a drawing")
     franky = _franky()
-    force = 30.0 + contact_allowance_N + plan.pen_force_N
+    force = 30.0 + contact_allowance_N + pen_force_N
     robot.set_collision_behavior([40.0] * 7, [force] * 6)
-    robot.move(franky.JointMotion(plan.q_rad[0].tolist()))
-    # The playback starts from where the arm is: let it settle on the start first.
-    deadline = time.monotonic() + SETTLE_TIMEOUT_S
-    while time.monotonic() < deadline:
-        if np.abs(np.asarray(robot.state.q) - plan.q_rad[0]).max() < START_TOLERANCE_RAD:
-            break
-        time.sleep(0.01)
     dt = 1.0 / ROBOT_RATE_HZ
-    velocity = np.gradient(plan.q_rad, dt, axis=0)
+    velocity = np.gradient(stream.q_rad, dt, axis=0)
     velocity[[0, -1]] = 0.0
-    rows: list[tuple[float, list[float], list[float], list[float]]] = []
+    rows: list[tuple[float, int, list[float], list[float], list[float]]] = []
     if playback == "references":
-        feedforward = plan.contact_torque_Nm if press else None
-        stopped = _play_references(franky, robot, plan, velocity, feedforward, rows)
+        feedforward = stream.contact_torque_Nm if press else None
+        stopped = _play_references(franky, robot, stream.q_rad, velocity, feedforward, rows)
     else:
-        stopped = _play_waypoints(franky, robot, plan, velocity, stride_ms, rows)
+        stopped = _play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows)
     if stopped is not None:
         # The connection may be gone; the record is what matters now.
         with contextlib.suppress(Exception):
             robot.recover_from_errors()
     if not rows:
         empty = np.zeros((0, 7))
-        return ExecutionRecord(np.zeros(0), empty, empty, empty, stopped or "no cycle ran")
+        return ExecutionRecord(
+            np.zeros(0), np.zeros(0, dtype=np.int64), empty, empty, empty, stopped or "no cycle ran"
+        )
     t = np.array([row[0] for row in rows])
     return ExecutionRecord(
         t - t[0],
-        np.array([row[1] for row in rows]),
+        np.array([row[1] for row in rows], dtype=np.int64),
         np.array([row[2] for row in rows]),
         np.array([row[3] for row in rows]),
+        np.array([row[4] for row in rows]),
         stopped,
     )
 
@@ -174,31 +191,31 @@ def play(
 def _play_references(
     franky: Any,
     robot: Any,
-    plan: PlannedTrajectory,
+    q_rad: FloatArray,
     velocity: FloatArray,
     feedforward: FloatArray | None,
-    rows: list[tuple[float, list[float], list[float], list[float]]],
+    rows: list[tuple[float, int, list[float], list[float], list[float]]],
 ) -> str | None:
-    """Stream the plan cycle by cycle as the joint impedance controller's reference.
+    """Stream the references cycle by cycle as the joint impedance controller's reference.
 
-    Each 1 ms the reference is the plan's sample (position, velocity and, to press, the
+    Each 1 ms the reference is the stream's sample (position, velocity and, to press, the
     feed-forward torque); after the end, the last one while the arm settles, then a
     graceful torque stop.
     """
     motion = franky.JointImpedanceTrackingMotion(
         stiffness=np.array(IMPEDANCE_STIFFNESS), damping=np.array(IMPEDANCE_DAMPING)
     )
-    last = len(plan.q_rad) - 1
+    last = len(q_rad) - 1
 
     def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
         k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
         tau = None if feedforward is None else feedforward[k]
-        motion.set_reference(franky.JointReference(q=plan.q_rad[k], dq=velocity[k], tau_ff=tau))
-        rows.append((relative.to_sec(), list(state.q), list(plan.q_rad[k]), list(state.tau_J)))
+        motion.set_reference(franky.JointReference(q=q_rad[k], dq=velocity[k], tau_ff=tau))
+        rows.append((relative.to_sec(), k, list(state.q), list(q_rad[k]), list(state.tau_J)))
 
     motion.register_callback(next_reference)
-    # When the drawing and the settling time are over, a graceful torque stop ends it.
-    end_s = float(plan.t_s[-1] - plan.t_s[0]) + SETTLE_S
+    # When the run and the settling time are over, a graceful torque stop ends it.
+    end_s = last / ROBOT_RATE_HZ + SETTLE_S
     elapsed = franky.Measure.REL_TIME
     motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
     return _move(robot, motion)
@@ -207,28 +224,31 @@ def _play_references(
 def _play_waypoints(
     franky: Any,
     robot: Any,
-    plan: PlannedTrajectory,
+    q_rad: FloatArray,
     velocity: FloatArray,
     stride_ms: int,
-    rows: list[tuple[float, list[float], list[float], list[float]]],
+    rows: list[tuple[float, int, list[float], list[float], list[float]]],
 ) -> str | None:
-    """The plan as a waypoint motion: a waypoint every ``stride_ms`` with its velocity."""
+    """The stream as a waypoint motion: a waypoint every ``stride_ms`` with its velocity."""
     dt = 1.0 / ROBOT_RATE_HZ
     stride = max(int(stride_ms), 1)
-    picks = list(range(stride, len(plan.q_rad), stride))
-    if not picks or picks[-1] != len(plan.q_rad) - 1:
-        picks.append(len(plan.q_rad) - 1)
+    picks = list(range(stride, len(q_rad), stride))
+    if not picks or picks[-1] != len(q_rad) - 1:
+        picks.append(len(q_rad) - 1)
     waypoints = []
     previous = 0
     for k in picks:
-        state = franky.JointState(plan.q_rad[k].tolist(), velocity[k].tolist())
+        state = franky.JointState(q_rad[k].tolist(), velocity[k].tolist())
         duration = franky.Duration(round((k - previous) * dt * 1000))
         waypoints.append(franky.JointWaypoint(state, minimum_time=duration))
         previous = k
     motion = franky.JointWaypointMotion(waypoints)
+    start: list[float] = []
 
     def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
-        rows.append((absolute.to_sec(), list(state.q), list(command.q), list(state.tau_J)))
+        start.append(absolute.to_sec()) if not start else None
+        k = min(round((absolute.to_sec() - start[0]) * ROBOT_RATE_HZ), len(q_rad) - 1)
+        rows.append((absolute.to_sec(), k, list(state.q), list(command.q), list(state.tau_J)))
 
     motion.register_callback(record)
     return _move(robot, motion)

@@ -10,6 +10,7 @@ an FR3's position-dependent velocity limits (``velocity_limits``).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -20,7 +21,7 @@ from pandapen.path.segments import Segment
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
 
-__all__ = ["TRAVEL_LIMITS", "travel_law"]
+__all__ = ["TRAVEL_LIMITS", "rest_to_rest_1d", "travel_law"]
 
 TRAVEL_LIMITS = (0.5, 2.0, 40.0)
 """Pen-up moves at most: speed [m/s], acceleration [m/s^2], jerk [m/s^3] along the line."""
@@ -36,6 +37,40 @@ def _line_velocity(model: PenModel, q: FloatArray, velocity: FloatArray) -> Floa
     local = np.minimum(upper.min(axis=0), -lower.max(axis=0))
     moves = np.ptp(q, axis=0) > 0.0
     return np.where(moves, local, velocity)
+
+
+BOUNDARY_NUDGE = 1e-6
+"""ruckig raises on some inputs that lie on a boundary between its profiles (a 10 mm move
+at 0.5 m/s, 2 m/s^2, 40 m/s^3): the jerk limit is then lowered by this share, up to
+three times, which moves the input off the boundary at a cost of microseconds."""
+
+
+def rest_to_rest_1d(length: float, speed: float, acceleration: float, jerk: float) -> Any:
+    """Ruckig's jerk-limited move over ``length`` from rest to rest (a ``ruckig.Trajectory``).
+
+    Raises:
+        MissingDependencyError: If ruckig is not installed.
+        InfeasibleError: If ruckig finds no move, even off a profile boundary.
+    """
+    try:
+        from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
+    except ImportError:
+        raise MissingDependencyError("ruckig", "timing", "the time-optimal law") from None
+    request = InputParameter(1)
+    request.current_position, request.target_position = [0.0], [length]
+    request.max_velocity, request.max_acceleration = [speed], [acceleration]
+    trajectory = Trajectory(1)
+    result: Any = None
+    for attempt in range(4):
+        request.max_jerk = [jerk * (1.0 - BOUNDARY_NUDGE) ** attempt]
+        try:
+            result = Ruckig(1).calculate(request, trajectory)
+        except RuckigError as error:  # raised on a profile boundary, not returned
+            result = str(error).strip().splitlines()[0]
+            continue
+        if result in (Result.Working, Result.Finished):
+            return trajectory
+    raise InfeasibleError(f"ruckig finds no pen-up move of {length:.4f} m ({result})")
 
 
 def travel_law(
@@ -68,10 +103,6 @@ def travel_law(
     """
     velocity, acceleration, jerk = limits_k
     velocity = _line_velocity(model, q, velocity)
-    try:
-        from ruckig import InputParameter, Result, Ruckig, Trajectory
-    except ImportError:
-        raise MissingDependencyError("ruckig", "timing", "the time-optimal law") from None
     s_grid = np.linspace(0.0, piece.length_m, len(q))
     d1 = np.gradient(q, s_grid, axis=0)
     d2 = np.gradient(d1, s_grid, axis=0)
@@ -90,13 +121,7 @@ def travel_law(
     jolt = min(
         top_jerk, float(np.min((jerk - 3.0 * second * speed * accel - third * speed**3) / first))
     )
-    request = InputParameter(1)
-    request.current_position, request.target_position = [0.0], [piece.length_m]
-    request.max_velocity, request.max_acceleration, request.max_jerk = [speed], [accel], [jolt]
-    trajectory = Trajectory(1)
-    result = Ruckig(1).calculate(request, trajectory)
-    if result not in (Result.Working, Result.Finished):
-        raise InfeasibleError(f"ruckig finds no pen-up move of {piece.length_m:.4f} m ({result})")
+    trajectory = rest_to_rest_1d(piece.length_m, speed, accel, jolt)
     t = np.minimum(np.arange(math.ceil(trajectory.duration * rate) + 1) / rate, trajectory.duration)
     states = np.array([np.ravel(trajectory.at_time(float(time))) for time in t])
     states[-1] = [piece.length_m, 0.0, 0.0]

@@ -1,0 +1,331 @@
+"""The moves to and from a drawing: from a rest pose to above the first stroke, and back.
+
+An approach is a jerk-limited joint motion from the rest pose (Franka's ready pose by
+default) to a hover pose ``hover_m`` above the drawing's first stroke, along the board's
+normal, then a straight line of the pen down that normal to the lift height where the
+drawing starts. A retreat is the same backwards from the drawing's end. The joint motion
+is a straight line in joint space timed by ruckig (one jerk-limited law along it, within
+every joint's velocity, acceleration and jerk limits times the speed factor, an FR3's
+envelope and the torque rate);
+the line is tracked like the drawing. Each move is checked like the drawing
+(``checks.move``); when the direct one collides, the joint motion meets the normal
+higher above the board (``VIA_HEIGHTS_M``), so that the pen comes straight at the board
+from further away.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._validation import FloatArray, finite_vector, positive_float
+from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
+from pandapen.checks.limits import torque_rate_of
+from pandapen.checks.move import MoveReport, check_move, full_dynamics
+from pandapen.drawing.board import Board
+from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
+from pandapen.path.drawing_path import ramp_law
+from pandapen.path.pen_path import PenPath
+from pandapen.path.segments import Segment
+from pandapen.robot.limits import published_limits
+from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.velocity_limits import robot_velocity_bounds
+from pandapen.timing.travel import rest_to_rest_1d
+from pandapen.tracking.track import track
+
+__all__ = [
+    "DEFAULT_HOVER_M",
+    "READY_POSE_RAD",
+    "VIA_HEIGHTS_M",
+    "Move",
+    "joint_move",
+    "plan_approach",
+    "plan_retreat",
+]
+
+READY_POSE_RAD: tuple[float, ...] = (
+    0.0,
+    -math.pi / 4,
+    0.0,
+    -3 * math.pi / 4,
+    0.0,
+    math.pi / 2,
+    math.pi / 4,
+)
+"""Franka's ready pose [rad]: where an arm is after homing, and where moves start by default."""
+DEFAULT_HOVER_M = 0.05
+"""How far above the first stroke the approach reaches the board's normal [m]."""
+VIA_HEIGHTS_M = (0.15, 0.3)
+"""Heights above the board the joint motion meets the normal at when a lower one collides [m]."""
+LINE_SPEED_M_S = 0.1
+LINE_ACCELERATION_M_S2 = 0.5
+"""The pen's cruise speed and peak acceleration along the normal line [m/s], [m/s^2]."""
+ENVELOPE_SLOWDOWN = 0.7
+"""A joint motion breaking an FR3's position-dependent velocity limits is slowed by this."""
+TORQUE_RATE_SHARE = 0.8
+"""A joint motion's jerk is softened until its torque rate is at most this share of the limit."""
+MAX_ATTEMPTS = 10
+"""Times a joint motion is planned again, slower or softer, before it is checked as is."""
+
+
+@dataclass(frozen=True)
+class Move:
+    """A checked move between a rest pose and the drawing.
+
+    Attributes:
+        name: ``"approach"`` or ``"retreat"``.
+        t_s: Sample times from 0, at the drawing's rate, (K,) [s].
+        q_rad: Full configurations, (K, 7) [rad]; at rest at both ends.
+        line_start: The first sample of the straight line along the normal (approach)
+            or the last (retreat): the joint motion is before (after) it.
+        via_height_m: How far above the board the joint motion meets the normal [m].
+        report: Every limit and collision along the move.
+    """
+
+    name: str
+    t_s: FloatArray
+    q_rad: FloatArray
+    line_start: int
+    via_height_m: float
+    report: MoveReport
+
+    @property
+    def duration_s(self) -> float:
+        """How long the move takes [s]."""
+        return float(self.t_s[-1] - self.t_s[0]) if len(self.t_s) else 0.0
+
+    @property
+    def feasible(self) -> bool:
+        """True when every limit holds and nothing collides along it."""
+        return self.report.feasible
+
+    @property
+    def first_failure(self) -> str | None:
+        """What fails first, in words (None when feasible)."""
+        failure = self.report.first_failure
+        return None if failure is None else f"{self.name}: {failure}"
+
+
+def joint_move(
+    model: PenModel,
+    q_from_rad: Sequence[float] | FloatArray,
+    q_to_rad: Sequence[float] | FloatArray,
+    *,
+    speed_factor: float,
+    rate_hz: float,
+) -> FloatArray:
+    """A jerk-limited joint motion from rest to rest, every joint on one straight line.
+
+    Args:
+        model: The model (its robot's limits).
+        q_from_rad: Full start configuration [rad].
+        q_to_rad: Full end configuration [rad].
+        speed_factor: Share of the velocity, acceleration and jerk limits, 0 < k <= 1.
+        rate_hz: Sample rate [Hz].
+
+    Returns:
+        The samples, (K, 7) [rad], the first ``q_from``, the last ``q_to``.
+
+    Raises:
+        MissingDependencyError: If ruckig is not installed.
+        InfeasibleError: If ruckig finds no motion.
+    """
+    start = finite_vector("q_from", q_from_rad, len(JOINT_NAMES))
+    end = finite_vector("q_to", q_to_rad, len(JOINT_NAMES))
+    k = positive_float("speed_factor", speed_factor)
+    published = published_limits(model.robot)
+    span = np.abs(end - start)
+    if not span.max() > 0.0:
+        return np.vstack([start, end])
+    moving = span > 0.0
+    # One law s(t) from 0 to 1 along the line q = start + s (end - start): each joint's
+    # limit divided by its share of the line bounds s's rate, acceleration and jerk.
+    velocity = k * np.asarray(model.velocity_limits_rad_s)
+    acceleration = k * np.asarray(published.qdd_max_rad_s2)
+    jerk = k * np.asarray(published.jerk_max_rad_s3)
+    q = np.vstack([start, end])
+    for _ in range(MAX_ATTEMPTS):
+        law = rest_to_rest_1d(
+            1.0,
+            float((velocity[moving] / span[moving]).min()),
+            float((acceleration[moving] / span[moving]).min()),
+            float((jerk[moving] / span[moving]).min()),
+        )
+        count = math.ceil(law.duration * rate_hz - 1e-9) + 1
+        t = np.minimum(np.arange(count) / rate_hz, law.duration)
+        s = np.clip([law.at_time(float(time))[0][0] for time in t], 0.0, 1.0)
+        s[-1] = 1.0
+        q = start + np.outer(s, end - start)
+        q[0], q[-1] = start, end
+        # An FR3 lowers its velocity limits near its position limits: slow down there.
+        step = np.diff(q, axis=0) * rate_hz
+        low, high = robot_velocity_bounds(model.robot, q[:-1], published.qd_max_rad_s)
+        if ((step < low) | (step > high)).any():
+            velocity = ENVELOPE_SLOWDOWN * velocity
+            continue
+        # The torque's rate follows the jerk (the inertia times it, and more): soften
+        # the jerk until the torque rate keeps within its limits.
+        if not model.has_inertia or len(q) < 3:
+            break
+        rate = torque_rate_of(t, full_dynamics(model, t, q))
+        peak = float((np.abs(rate) / published.tau_rate_max_Nm_s).max())
+        if peak <= TORQUE_RATE_SHARE:
+            break
+        jerk = jerk * TORQUE_RATE_SHARE / peak
+    return np.asarray(q, dtype=np.float64)
+
+
+def _normal_line(
+    model: PenModel, q_at_lift: FloatArray, board: Board, length_m: float, rate_hz: float
+) -> FloatArray:
+    """The joints as the pen goes ``length_m`` straight up the board's normal from ``q``."""
+    if length_m <= 0.0:
+        return q_at_lift[None, :]
+    position, rotation = model.pen_tip_pose(q_at_lift)
+    piece = Segment(
+        np.stack([position, position + length_m * board.normal_in_world]), 0.1, False, -1
+    )
+    law = ramp_law(piece, LINE_ACCELERATION_M_S2, rate_hz)
+    point, tangent, _ = piece.at(law.s_m)
+    count = len(law.s_m)
+    path = PenPath(
+        t_s=np.arange(count) / rate_hz,
+        position_in_world=point,
+        velocity_in_world=tangent * law.rate_m_s[:, None],
+        acceleration_in_world=tangent * law.acceleration_m_s2[:, None],
+        rotation_in_world=rotation,
+        pen_down=np.zeros(count, dtype=bool),
+        stroke=np.full(count, -1, dtype=np.int64),
+        board=board,
+        contact=np.zeros(count),
+    )
+    return track(model, path, q_start=q_at_lift).q_rad
+
+
+def _plan(
+    name: str,
+    model: PenModel,
+    rest_rad: Sequence[float] | FloatArray,
+    q_drawing: FloatArray,
+    board: Board,
+    *,
+    lift_m: float,
+    hover_m: float,
+    speed_factor: float,
+    rate_hz: float,
+    floor_z_m: float,
+) -> Move:
+    """A move between ``rest_rad`` and the drawing's first (approach) or last sample."""
+    rest = finite_vector("from", rest_rad, len(JOINT_NAMES))
+    # Off the drawing every joint may move: the line up the normal is tracked with seven.
+    free = load_model(model.pen_length_m, model.pen_mass_kg, {}, model.geometry, robot=model.robot)
+    hover = positive_float("hover", hover_m)
+    if hover < lift_m:
+        raise InvalidParameterError("hover", hover, f"at least the lift height {lift_m:g} m")
+    heights = [hover, *(h for h in VIA_HEIGHTS_M if h > hover)]
+    first: Move | None = None
+    for height in heights:
+        try:
+            line = _normal_line(free, q_drawing, board, height - lift_m, rate_hz)
+        except PandapenError:
+            continue  # the pen cannot go that far up the normal from here
+        top = line[-1]
+        if name == "approach":
+            moving = joint_move(free, rest, top, speed_factor=speed_factor, rate_hz=rate_hz)
+            q = np.vstack([moving, line[::-1][1:]])
+            line_start = len(moving) - 1
+        else:
+            moving = joint_move(free, top, rest, speed_factor=speed_factor, rate_hz=rate_hz)
+            q = np.vstack([line, moving[1:]])
+            line_start = len(line) - 1
+        t = np.arange(len(q)) / rate_hz
+        report = check_move(free, t, q, board, floor_z_m=floor_z_m)
+        move = Move(name, t, q, line_start, height, report)
+        if move.feasible:
+            return move
+        first = first or move
+    if first is None:
+        raise InfeasibleError(
+            f"the {name} cannot be planned: the pen cannot rise {hover * 1e3:g} mm along the "
+            "board's normal from the drawing's "
+            + ("start" if name == "approach" else "end")
+            + " within the arm's reach"
+        )
+    return first
+
+
+def plan_approach(
+    model: PenModel,
+    from_rad: Sequence[float] | FloatArray,
+    q_start_rad: FloatArray,
+    board: Board,
+    *,
+    lift_m: float,
+    hover_m: float = DEFAULT_HOVER_M,
+    speed_factor: float = 0.5,
+    rate_hz: float = 1000.0,
+    floor_z_m: float = DEFAULT_FLOOR_Z_M,
+) -> Move:
+    """The move from ``from_rad`` to the drawing's start, ``lift_m`` above its first stroke.
+
+    Args:
+        model: The model the drawing is tracked with (the line along the normal is).
+        from_rad: Where the arm is before [rad] (``READY_POSE_RAD`` for a planned run).
+        q_start_rad: The drawing's first configuration [rad].
+        board: The board.
+        lift_m: The drawing's lift height [m].
+        hover_m: Where the joint motion meets the normal, above the board [m].
+        speed_factor: Share of the joint limits the joint motion uses.
+        rate_hz: Sample rate, the drawing's [Hz].
+        floor_z_m: Height of the floor [m].
+
+    Returns:
+        The move, checked: the first feasible one of the hover and via heights, or the
+        direct one with what fails.
+
+    Raises:
+        InvalidParameterError: If ``hover_m`` is below the lift height or ``from_rad``
+            is not seven numbers.
+        InfeasibleError: If the pen cannot rise along the normal at all.
+    """
+    return _plan(
+        "approach", model, from_rad, q_start_rad, board, lift_m=lift_m, hover_m=hover_m,
+        speed_factor=speed_factor, rate_hz=rate_hz, floor_z_m=floor_z_m,
+    )  # fmt: skip
+
+
+def plan_retreat(
+    model: PenModel,
+    q_end_rad: FloatArray,
+    to_rad: Sequence[float] | FloatArray,
+    board: Board,
+    *,
+    lift_m: float,
+    hover_m: float = DEFAULT_HOVER_M,
+    speed_factor: float = 0.5,
+    rate_hz: float = 1000.0,
+    floor_z_m: float = DEFAULT_FLOOR_Z_M,
+) -> Move:
+    """The move from the drawing's end, up the normal to ``hover_m``, back to ``to_rad``.
+
+    Args:
+        model: The model the drawing is tracked with.
+        q_end_rad: The drawing's last configuration [rad].
+        to_rad: Where the arm goes after [rad].
+        board: The board.
+        lift_m: The drawing's lift height [m].
+        hover_m: Where the joint motion leaves the normal, above the board [m].
+        speed_factor: Share of the joint limits the joint motion uses.
+        rate_hz: Sample rate [Hz].
+        floor_z_m: Height of the floor [m].
+
+    Returns:
+        The move, checked (see ``plan_approach``).
+    """
+    return _plan(
+        "retreat", model, to_rad, q_end_rad, board, lift_m=lift_m, hover_m=hover_m,
+        speed_factor=speed_factor, rate_hz=rate_hz, floor_z_m=floor_z_m,
+    )  # fmt: skip
