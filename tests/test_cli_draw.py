@@ -89,23 +89,33 @@ def test_board_points_fit_the_board_and_report_the_residual(tmp_path: Path) -> N
 
 
 def test_an_infeasible_drawing_exits_3_and_writes_nothing(tmp_path: Path) -> None:
-    # Out of reach: the board 1.5 m away.
-    code, _stdout, stderr = run(
-        "draw", "--text", "Hi", "--board-origin", "1.5,0,0.5", "--out", str(tmp_path / "out")
-    )
+    # Out of reach: the board 1.5 m away. A refusal has one shape, whatever its cause: the
+    # summary says why on stdout (the JSON object with --json), and nothing is written.
+    out = str(tmp_path / "out")
+    code, stdout, stderr = run("draw", "--text", "Hi", "--board-origin", "1.5,0,0.5", "--out", out)
     assert code == 3
-    assert stderr.count("\n") == 1
-    assert "out of reach" in stderr
-    assert "mm on the board" in stderr
+    assert stderr == ""
+    assert stdout.startswith("NOT feasible: the drawing is out of reach")
+    assert "mm on the board" in stdout
+    assert "nothing written" in stdout
     assert not (tmp_path / "out").exists()
+    code, stdout, _ = run("draw", "--text", "Hi", "--board-origin", "1.5,0,0.5", "--out", out,
+                          "--json")  # fmt: skip
+    assert code == 3
+    report = json.loads(stdout)
+    assert report["feasible"] is False
+    assert "out of reach" in report["first_failure"]
+    assert report["files"] == []
 
 
 def test_a_limit_broken_refuses_the_file_unless_allowed(tmp_path: Path) -> None:
-    # A board tilted 27 degrees, low and close: the best start found nears a singularity
-    # (the condition number passes the halt band of 30).
+    # A board tilted 27 degrees, low and close, planned the seed's way (joint 3 locked):
+    # the best start found nears a singularity (the condition number passes 30). With all
+    # seven joints, the default, it draws.
     common = (
         "draw", "--text", "Hi", "--height", "0.05", "--board-origin", "0.55,0,0.35",
         "--board-normal", "-1,0,0.5", "--board-up", "1,0,1", "--rate", "100", "--no-plot",
+        "--lock-joint3",
     )  # fmt: skip
     code, stdout, _ = run(*common, "--out", str(tmp_path / "refused"))
     assert code == 3
@@ -151,7 +161,7 @@ def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None
         "--snapshot", str(snapshot), "--out", str(tmp_path / "out"),
     )  # fmt: skip
     assert code == 0, stderr
-    assert "warning: 1 filled shape: fills are not drawn, only their outlines" in stderr
+    assert "warning: 1 filled shape: its fill is not drawn, only its outline" in stderr
     assert snapshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -210,7 +220,7 @@ def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_r
     board = ("--board-origin", "0.6,-0.2,0.6", "--board-normal", "-1,0.3,0.2",
              "--board-up", "0,0,1")  # fmt: skip
     common = ("draw", "--text", "o", "--height", "0.02", *board, "--timing", "optimal",
-              "--rate", "100", "--no-plot", "--out", str(tmp_path))  # fmt: skip
+              "--rate", "100", "--no-plot", "--lock-joint3", "--out", str(tmp_path))  # fmt: skip
     code, stdout, _ = run(*common)
     assert code == 3
     assert "every limit holds but the conditioning" in stdout

@@ -55,20 +55,20 @@ def test_a_drawing_larger_than_its_board_is_refused_naming_both_sizes(tmp_path: 
 
 
 def test_a_board_given_in_millimetres_gets_a_hint(tmp_path: Path) -> None:
-    code, _, stderr = run("draw", "--text", "o", "--board-origin", "600,0,700", *FAST,
+    code, stdout, _ = run("draw", "--text", "o", "--board-origin", "600,0,700", *FAST,
                           "--out", str(tmp_path))  # fmt: skip
     assert code == 3
-    assert "in metres" in stderr
-    assert "looks like millimetres" in stderr
+    assert "in metres" in stdout
+    assert "looks like millimetres" in stdout
 
 
 def test_a_normal_pointing_away_from_the_robot_says_to_flip_it(tmp_path: Path) -> None:
-    code, _, stderr = run("draw", "--text", "o", "--height", "0.02", "--board-origin",
+    code, stdout, _ = run("draw", "--text", "o", "--height", "0.02", "--board-origin",
                           "0.6,0,0.5", "--board-normal", "1,0,0", *FAST,
                           "--out", str(tmp_path))  # fmt: skip
     assert code == 3
-    assert "points away from the robot" in stderr
-    assert "flip it (-1,-0,-0)" in stderr or "flip it (-1,0,0)" in stderr
+    assert "points away from the robot" in stdout
+    assert "flip it (-1,-0,-0)" in stdout or "flip it (-1,0,0)" in stdout
 
 
 def test_a_refusal_names_the_first_failure_and_what_helps(tmp_path: Path) -> None:

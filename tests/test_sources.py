@@ -97,5 +97,5 @@ def test_bad_sources_raise_one_clear_error(call: object, message: str) -> None:
 def test_an_svg_with_nothing_to_draw_is_refused(tmp_path: Path) -> None:
     empty = tmp_path / "empty.svg"
     empty.write_text('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"></svg>')
-    with pytest.raises(pp.InvalidParameterError, match="nothing to draw"):
+    with pytest.raises(pp.InvalidParameterError, match="a visible stroke or fill"):
         pp.svg_drawing(empty)

@@ -56,7 +56,19 @@ def _drawing(options: dict[str, Any]) -> pp.Drawing:
         )
     if options["text"] is not None:
         return pp.text_drawing(options["text"], font=options["font"], **place)
-    return pp.svg_drawing(options["svg"], **place)
+    return pp.svg_drawing(options["svg"], fills=options.get("fills", "auto"), **place)
+
+
+def _lock(value: str | None) -> float | str | None:
+    """``--lock-joint3``'s value: None, the search, or an angle [rad]."""
+    if value is None or value == "search":
+        return value
+    try:
+        return float(value)
+    except ValueError:
+        raise pp.InvalidParameterError(
+            "--lock-joint3", value, "an angle [rad], or no value for the search"
+        ) from None
 
 
 def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | None]:
@@ -77,7 +89,8 @@ def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | N
         timing,
         pen_force_N=options["pen_force"],
         start=options["start"],
-        free_joint3=options["free_joint3"],
+        lock_joint3=_lock(options["lock_joint3"]),
+        free_joint3=options["free_joint3"] or options["lock_joint3"] is None,
         pen_length_m=options["pen_length"],
         pen_mass_kg=options["pen_mass"],
         floor_z_m=options["floor_z"],
@@ -101,7 +114,10 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     for extra in ("animate", "snapshot"):
         if options.get(extra) is not None:
             prepare_output_dir(options[extra].parent)
-    plan, fit = plan_from_options(options)
+    try:
+        plan, fit = plan_from_options(options)
+    except pp.InfeasibleError as error:
+        return _refusal(str(error)), False
     drawing, board, timing = plan.drawing, plan.board, plan.timing
     if drawing is None or timing is None:
         raise pp.InvalidParameterError("plan", "the circle's", "a drawing's plan")
@@ -168,6 +184,19 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     summary.append("  wrote " + ", ".join(str(f) for f in files))
     summary += replaced_lines(outputs.replaced)
     return Job(payload, summary, warnings), feasible
+
+
+def _refusal(reason: str) -> Job:
+    """A drawing no start can follow: the same shape as any refusal, nothing written."""
+    payload = {"feasible": False, "first_failure": reason, "files": []}
+    summary = [
+        f"NOT feasible: {reason}",
+        "  nothing written: no start follows the whole drawing within the limits, so there "
+        "is no trajectory to write (--allow-infeasible cannot write one either)",
+        "  what helps: the board nearer the middle of the arm's reach (nearer, higher, or "
+        "tilted to face the arm), or a smaller drawing",
+    ]
+    return Job(payload, summary)
 
 
 def _conditioning_only(plan: pp.Plan) -> list[str]:

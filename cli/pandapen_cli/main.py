@@ -15,7 +15,12 @@ from typing import Any
 
 import click
 
-from pandapen_cli.options import circle_options, condition_options, wrench_options
+from pandapen_cli.options import (
+    circle_options,
+    condition_options,
+    drawing_condition_options,
+    wrench_options,
+)
 from pandapen_cli.params import (
     CONFIGURATION,
     DRAWING_START,
@@ -303,7 +308,24 @@ def compare(**options: Any) -> None:
     help="How far above the first and last strokes the approach and retreat meet the "
     "board's normal [m]; the pen moves straight along it from there.",
 )  # fmt: skip
-@click.option("--free-joint3", is_flag=True, help="Track with all seven joints.")
+@click.option(
+    "--lock-joint3", "lock_joint3", is_flag=False, flag_value="search", default=None,
+    metavar="[ANGLE]",
+    help="Plan the seed's way: joint 3 locked (at ANGLE [rad], or where the search finds "
+    "best) and the pen's roll held, the square 6x6 tracker. By default all seven joints "
+    "draw, the pen's roll free.",
+)  # fmt: skip
+@click.option(
+    "--free-joint3", is_flag=True,
+    help="With --lock-joint3: track with all seven joints from the locked start (without "
+    "it seven joints is the default).",
+)  # fmt: skip
+@click.option(
+    "--fills", type=click.Choice(["auto", "outline", "none"]), default="auto",
+    show_default=True,
+    help="An SVG's filled shapes: auto draws their outlines when the file has no visible "
+    "stroke; outline always; none never. Strokes that show are always drawn.",
+)  # fmt: skip
 @click.option(
     "--pen-length", type=POSITIVE_FLOAT, default=0.1, show_default=True,
     help="Pen length beyond the flange [m].",
@@ -320,7 +342,7 @@ def compare(**options: Any) -> None:
     "--robot", type=click.Choice(["panda", "fr3"]), default="panda", show_default=True,
     help="The arm: the Panda, or the Franka Research 3 (its own published limits).",
 )  # fmt: skip
-@condition_options
+@drawing_condition_options
 @click.option(
     "--allow-infeasible", is_flag=True,
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",

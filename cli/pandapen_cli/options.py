@@ -18,7 +18,7 @@ from pandapen_cli.params import (
     OutputPath,
 )
 
-__all__ = ["circle_options", "wrench_options"]
+__all__ = ["circle_options", "condition_options", "drawing_condition_options", "wrench_options"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -203,4 +203,28 @@ def condition_options(command: F) -> F:
         default=17.0,
         show_default=True,
         help="Jacobian condition number where a servo controller starts slowing down.",
+    )(command)
+
+
+def drawing_condition_options(command: F) -> F:
+    """``--slowdown-condition`` and ``--halt-condition`` for a drawing, whose measure differs.
+
+    Unset, they are the drawing's defaults: on the task Jacobian's scale-free condition
+    number with seven joints, the seed's 17 and 30 with ``--lock-joint3``.
+    """
+    command = click.option(
+        "--halt-condition",
+        type=POSITIVE_FLOAT,
+        default=None,
+        help="Condition number where the drawing halts (beyond it: infeasible): by default "
+        "100 on the seven-joint task's scale-free condition number (the tip's velocity and "
+        "the pen's tilt, the angular rows times 0.2 m), 30 on the 6x6 Jacobian's with "
+        "--lock-joint3.",
+    )(command)
+    return click.option(
+        "--slowdown-condition",
+        type=POSITIVE_FLOAT,
+        default=None,
+        help="Condition number where the drawing slows down: by default 40 (seven joints) "
+        "or 17 (--lock-joint3).",
     )(command)

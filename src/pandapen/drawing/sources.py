@@ -1,11 +1,10 @@
 """Drawings from SVG files, Hershey text and a circle, read and prepared with vpype.
 
-vpype (the optional ``draw`` extra) reads the SVG's paths, lines, polylines, rects,
-circles and ellipses, flattening curves to a tolerance and simplifying the result within
-it (Shapely); fills are not drawn, only outlines. It lays out single-stroke Hershey text,
-merges strokes whose ends touch and finds a stroke order with short pen-up travel. SVG
-and vpype's text have their y axis pointing down, the board's v axis points up: y is
-flipped, so nothing comes out mirrored.
+An SVG's visible ink is read with svgelements (``svg``): what a browser shows as a line,
+curves flattened to a tolerance on the board, straight segments exact. vpype lays out
+single-stroke Hershey text, merges strokes whose ends touch and finds a stroke order with
+short pen-up travel. SVG and vpype's text have their y axis pointing down, the board's v
+axis points up: y is flipped, so nothing comes out mirrored.
 """
 
 from __future__ import annotations
@@ -33,8 +32,11 @@ __all__ = [
 ]
 
 DEFAULT_FONT = "futural"
-DEFAULT_TOLERANCE_M = 5e-4
-"""Largest distance of a flattened curve from the true one, on the board [m]."""
+DEFAULT_TOLERANCE_M = 2.5e-5
+"""Largest distance of a flattened curve from the true one, on the board [m]: half the
+corner tolerance, the other half being the pen path's (``path.segments``)."""
+CIRCLE_STEP_M = 5e-4
+"""Largest segment of ``circle_drawing``'s polygon [m] (0.3 um from a 0.1 m circle)."""
 MERGE_TOLERANCE_M = 1e-4
 """Strokes whose ends are closer than this on the board are merged into one [m]."""
 MAX_TEXT_LENGTH = 10_000
@@ -65,11 +67,15 @@ def svg_drawing(
     height_m: float | None = None,
     rotate_deg: float = 0.0,
     tolerance_m: float = DEFAULT_TOLERANCE_M,
+    fills: str = "auto",
 ) -> Drawing:
-    """Read an SVG file's strokes, place them on the board and order them.
+    """Read an SVG file's visible ink, place it on the board and order it.
 
-    The content is read twice: once to find its extent, so that the scale to the board is
-    known, then with curves flattened to ``tolerance_m`` on the board.
+    What a browser shows as a line is drawn (``svg.read_svg_ink``: visible strokes, and
+    the outlines of visible fills as ``fills`` says), fitted and centred on that ink
+    alone. The file is read twice: once to find the ink's extent, so that the scale to
+    the board is known, then with curves flattened to ``tolerance_m`` on the board;
+    straight segments stay exact.
 
     Args:
         path: The SVG file.
@@ -77,66 +83,39 @@ def svg_drawing(
         height_m: Height of the content on the board [m].
         rotate_deg: Rotation on the board, counter-clockwise [deg].
         tolerance_m: Curve flattening tolerance on the board [m].
+        fills: ``"auto"`` (the outlines of fills when nothing is stroked), ``"outline"``
+            or ``"none"``.
 
     Returns:
-        The drawing, centred on the board origin, strokes merged and ordered.
+        The drawing, centred on the board origin, strokes merged and ordered; its notes
+        say what the file holds that is not drawn.
 
     Raises:
         InvalidParameterError: If the file is missing, unreadable, not an SVG, or has
-            nothing to draw.
-        MissingDependencyError: If vpype is not installed.
+            nothing visible to draw.
+        MissingDependencyError: If vpype or svgelements is not installed.
     """
-    vpype = _vpype()
+    from pandapen.drawing.svg import read_svg_ink
+
     tolerance = positive_float("tolerance", tolerance_m)
     source = Path(path)
-    if not source.is_file():
-        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
-    try:
-        lines, _, _ = vpype.read_svg(str(source), 1.0, crop=False)
-        raw = drawing_from_polylines(_flipped(lines), source.name)
-        turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
-        scale = fit_scale(turned, width_m, height_m)
-        lines, _, _ = vpype.read_svg(str(source), tolerance / scale, crop=False, simplify=True)
-        notes = _svg_notes(source)
-    except InvalidParameterError:
-        raise
-    except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
-        raise InvalidParameterError(
-            "SVG file", str(source), f"a readable SVG file ({type(exc).__name__})"
-        ) from None
+    first = read_svg_ink(source, fills=fills)
+    raw = drawing_from_polylines(_down_to_up(first.polylines), source.name)
+    turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
+    scale = fit_scale(turned, width_m, height_m)
+    ink = read_svg_ink(source, tolerance_per_unit=tolerance / scale, fills=fills)
     placed = fit_drawing(
-        drawing_from_polylines(_flipped(lines), source.name),
+        drawing_from_polylines(_down_to_up(ink.polylines), source.name),
         width_m=width_m,
         height_m=height_m,
         rotate_deg=rotate_deg,
     )
-    return dataclasses.replace(order_strokes(placed), notes=notes)
+    return dataclasses.replace(order_strokes(placed), notes=ink.notes)
 
 
-def _svg_notes(source: Path) -> tuple[str, ...]:
-    """What the SVG holds that is not drawn: text elements, and fills (only outlines are)."""
-    import svgelements
-
-    texts, fills = 0, 0
-    for element in svgelements.SVG.parse(str(source)).elements():
-        if isinstance(element, svgelements.Text):
-            texts += 1
-        elif isinstance(element, svgelements.Shape):
-            fill = element.fill
-            if fill is not None and fill.value is not None and fill.alpha > 0:
-                fills += 1
-    notes = []
-    if texts:
-        notes.append(
-            f"{texts} text element{'s' if texts > 1 else ''} not drawn: convert the text to "
-            "paths (in Inkscape: Path > Object to Path) to draw it"
-        )
-    if fills:
-        notes.append(
-            f"{fills} filled shape{'s' if fills > 1 else ''}: fills are not drawn, only "
-            "their outlines"
-        )
-    return tuple(notes)
+def _down_to_up(lines: tuple[FloatArray, ...]) -> list[FloatArray]:
+    """SVG's polylines (y down) with v up."""
+    return [np.column_stack([line[:, 0], -line[:, 1]]) for line in lines]
 
 
 def missing_characters(text: str, font: str = DEFAULT_FONT) -> tuple[str, ...]:
@@ -207,7 +186,7 @@ def text_drawing(
     return order_strokes(placed)
 
 
-def circle_drawing(radius_m: float, *, tolerance_m: float = DEFAULT_TOLERANCE_M) -> Drawing:
+def circle_drawing(radius_m: float, *, tolerance_m: float = CIRCLE_STEP_M) -> Drawing:
     """A circle centred on the board origin, as vpype flattens it.
 
     Args:

@@ -27,7 +27,16 @@ from pandapen.errors import InvalidParameterError
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment, drawing_segments
 
-__all__ = ["TIME_LAWS", "SegmentLaw", "StrokeTiming", "drawing_path", "ramp_law", "segments"]
+__all__ = [
+    "TIME_LAWS",
+    "SegmentLaw",
+    "StrokeTiming",
+    "drawing_path",
+    "geometric_path",
+    "grid_count",
+    "ramp_law",
+    "segments",
+]
 
 FORCE_RAMP_S = 0.05
 """The pen rests this long on the board at each stroke's start and end while its force
@@ -114,6 +123,7 @@ def drawing_path(
     laws: Sequence[SegmentLaw] | None = None,
     *,
     force_ramp_s: float = FORCE_RAMP_S,
+    pieces: Sequence[Segment] | None = None,
 ) -> PenPath:
     """The pen path that draws ``drawing`` on ``board``.
 
@@ -121,11 +131,13 @@ def drawing_path(
         board: Where the drawing is.
         drawing: Strokes in board coordinates [m], in drawing order.
         timing: Lift, speeds, acceleration and sampling; ``StrokeTiming()`` by default.
-        roll_rad: The pen's roll about its axis, held along the path [rad].
+        roll_rad: The pen's roll about its axis at the start [rad] (the path leaves it
+            free: a seven-joint tracker chooses it; a square one holds it).
         laws: One time law per segment (``timing.optimal.optimal_laws``); the constant-speed
             ramps (``ramp_law``) by default.
         force_ramp_s: How long the pen rests on the board at each stroke's start and end
             while its force ramps [s]; 0 for none (the force then steps).
+        pieces: The drawing's pieces when already made (``segments``).
 
     Returns:
         The path, sampled uniformly at ``timing.rate_hz``, at rest at both ends and
@@ -136,7 +148,7 @@ def drawing_path(
             or ``laws`` do not match the segments.
     """
     timing = StrokeTiming() if timing is None else timing
-    pieces = segments(board, drawing, timing)
+    pieces = segments(board, drawing, timing) if pieces is None else pieces
     if laws is None:
         laws = [ramp_law(p, timing.acceleration_m_s2, timing.rate_hz) for p in pieces]
     if len(laws) != len(pieces):
@@ -179,7 +191,34 @@ def drawing_path(
         stroke=stroke,
         board=board,
         contact=_contact(stroke, dwell),
+        roll_free=True,
     )
+
+
+def grid_count(piece: Segment, step_m: float) -> int:
+    """Samples of a piece on a grid of at most ``step_m`` of arc length (at least 5)."""
+    return max(math.ceil(piece.length_m / step_m), 4) + 1
+
+
+def geometric_path(
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    roll_rad: float,
+    step_m: float,
+    pieces: Sequence[Segment] | None = None,
+) -> PenPath:
+    """The whole drawing sampled every ``step_m`` of arc length (time is a mere index).
+
+    Each piece has ``grid_count`` samples, the last shared with the next piece's first:
+    a tracked joint path q(s) for the time laws and the start search.
+    """
+    pieces = segments(board, drawing, timing) if pieces is None else pieces
+    laws = []
+    for piece in pieces:
+        s = np.linspace(0.0, piece.length_m, grid_count(piece, step_m))
+        laws.append(SegmentLaw(s, np.zeros_like(s), np.zeros_like(s)))
+    return drawing_path(board, drawing, timing, roll_rad, laws, force_ramp_s=0.0, pieces=pieces)
 
 
 def _with_dwells(

@@ -35,6 +35,9 @@ class PenPath:
             drawing, 0 in the air, ramping while the pen rests on the board at each
             stroke's start and end (the force builds up before the pen moves).
         circle: The circle the path draws, for the seed's circle (None for a drawing).
+        roll_free: Whether the pen's roll about its own axis is free (a drawing's pen is
+            round: only the tip and the axis are asked for, the roll is the tracker's to
+            choose); ``rotation_in_world`` then gives the axis and the start's roll.
     """
 
     t_s: FloatArray
@@ -47,6 +50,7 @@ class PenPath:
     board: Board
     contact: FloatArray
     circle: Circle | None = None
+    roll_free: bool = False
 
     @property
     def dt_s(self) -> float:

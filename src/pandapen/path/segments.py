@@ -24,6 +24,12 @@ from pandapen.errors import MissingDependencyError
 
 __all__ = ["Segment", "drawing_segments"]
 
+DENSE_STEP_M = 2e-3
+"""Longest chord a spline piece is fitted through [m]."""
+PATH_TOLERANCE_M = 2.5e-5
+"""Farthest the pen's path may stray from a stroke's polyline [m]: with the curves'
+flattening tolerance (``drawing.sources``), 0.05 mm from the drawing's true geometry."""
+
 _TABLE_STEPS = 16
 """Arc-length table entries per chord of a spline piece."""
 
@@ -132,7 +138,8 @@ def drawing_segments(
             )
         segments.append(Segment(np.stack([above_start, start]), travel_speed_m_s, False, -1))
         for piece in _split_at_corners(stroke, corner_deg):
-            segments.append(Segment(board.to_world(piece), pen_speed_m_s, True, index))
+            for part in _faithful(piece):
+                segments.append(Segment(board.to_world(part), pen_speed_m_s, True, index))
         end = board.to_world(stroke[-1])
         segments.append(
             Segment(
@@ -140,6 +147,44 @@ def drawing_segments(
             )
         )
     return [s for s in segments if s.length_m > 0.0]
+
+
+def _faithful(piece: FloatArray) -> list[FloatArray]:
+    """The piece, split where its spline would stray from its polyline by more than allowed.
+
+    The piece's chords are first cut to at most ``DENSE_STEP_M`` (a spline through a long
+    straight chord beside a curve bows); then the spline through the vertices is compared
+    with the polyline at points along every chord, and where it strays by more than
+    ``PATH_TOLERANCE_M`` the piece is cut at the vertex nearest the worst (the pen stops
+    there), until every part keeps within it.
+    """
+    if len(piece) <= 2:
+        return [piece]  # a line: the line itself
+    points = _densified(piece)
+    u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    from scipy.interpolate import CubicSpline
+
+    spline = CubicSpline(u, points, bc_type="natural")
+    share = np.array([0.25, 0.5, 0.75])
+    at = (u[:-1, None] + share[None, :] * np.diff(u)[:, None]).ravel()
+    chord_points = points[:-1, None, :] + share[None, :, None] * np.diff(points, axis=0)[:, None, :]
+    stray = np.linalg.norm(spline(at) - chord_points.reshape(-1, points.shape[1]), axis=1)
+    worst = int(np.argmax(stray))
+    if stray[worst] <= PATH_TOLERANCE_M:
+        return [points]
+    chord = worst // len(share)
+    cut = chord + 1 if chord + 1 < len(points) - 1 else chord
+    cut = min(max(cut, 1), len(points) - 2)
+    return _faithful(points[: cut + 1]) + _faithful(points[cut:])
+
+
+def _densified(piece: FloatArray) -> FloatArray:
+    """The polyline with every chord longer than ``DENSE_STEP_M`` cut evenly."""
+    parts = [piece[:1]]
+    for a, b in itertools.pairwise(piece):
+        count = max(math.ceil(float(np.linalg.norm(b - a)) / DENSE_STEP_M), 1)
+        parts.append(a + np.outer(np.arange(1, count + 1) / count, b - a))
+    return np.concatenate(parts)
 
 
 def _split_at_corners(stroke: FloatArray, corner_deg: float) -> list[FloatArray]:

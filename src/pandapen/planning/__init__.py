@@ -8,13 +8,17 @@ feasibility report. Uses every part below it, up to ``timing``.
 """
 
 from pandapen.planning.circle_plan import plan_circle
-from pandapen.planning.drawing_plan import DEFAULT_ROLLS_RAD, plan_drawing
+from pandapen.planning.drawing_plan import LOCK_SEARCH, plan_drawing
+from pandapen.planning.drawing_start import DrawingStart, search_drawing_start
+from pandapen.planning.locked_start import DEFAULT_ROLLS_RAD
 from pandapen.planning.plan import plan
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice, find_path_start, find_start
 
 __all__ = [
     "DEFAULT_ROLLS_RAD",
+    "LOCK_SEARCH",
+    "DrawingStart",
     "Plan",
     "StartChoice",
     "find_path_start",
@@ -22,4 +26,5 @@ __all__ = [
     "plan",
     "plan_circle",
     "plan_drawing",
+    "search_drawing_start",
 ]

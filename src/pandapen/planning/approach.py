@@ -15,6 +15,7 @@ from further away.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -44,6 +45,7 @@ __all__ = [
     "joint_move",
     "plan_approach",
     "plan_retreat",
+    "routes",
 ]
 
 READY_POSE_RAD: tuple[float, ...] = (
@@ -178,6 +180,48 @@ def joint_move(
     return np.asarray(q, dtype=np.float64)
 
 
+def routes(
+    model: PenModel,
+    rest: FloatArray,
+    top: FloatArray,
+    name: str,
+    *,
+    speed_factor: float,
+    rate_hz: float,
+) -> list[FloatArray]:
+    """The joint motions tried between the rest pose and the normal, in order.
+
+    Straight from one to the other; then, turning the base first at the rest pose (the
+    arm folded, far from the board) and reaching out after (for a retreat: drawing back
+    first, then turning): the arm then comes at the board from the front, not across it.
+
+    Args:
+        model: The model.
+        rest: The rest pose [rad].
+        top: Where the move meets the board's normal [rad].
+        name: ``"approach"`` (rest to top) or ``"retreat"`` (top to rest).
+        speed_factor: Share of the joint limits.
+        rate_hz: Sample rate [Hz].
+
+    Returns:
+        Each motion's samples, (K, 7), from its first configuration to its last.
+    """
+    turned = rest.copy()
+    turned[0] = top[0]
+    legs = [[rest, top]]
+    if abs(turned[0] - rest[0]) > 1e-6:
+        legs.append([rest, turned, top])
+    found = []
+    for leg in legs:
+        points = leg if name == "approach" else leg[::-1]
+        pieces = [
+            joint_move(model, a, b, speed_factor=speed_factor, rate_hz=rate_hz)
+            for a, b in itertools.pairwise(points)
+        ]
+        found.append(np.vstack([pieces[0], *(piece[1:] for piece in pieces[1:])]))
+    return found
+
+
 def _normal_line(
     model: PenModel, q_at_lift: FloatArray, board: Board, length_m: float, rate_hz: float
 ) -> FloatArray:
@@ -233,20 +277,19 @@ def _plan(
         except PandapenError:
             continue  # the pen cannot go that far up the normal from here
         top = line[-1]
-        if name == "approach":
-            moving = joint_move(free, rest, top, speed_factor=speed_factor, rate_hz=rate_hz)
-            q = np.vstack([moving, line[::-1][1:]])
-            line_start = len(moving) - 1
-        else:
-            moving = joint_move(free, top, rest, speed_factor=speed_factor, rate_hz=rate_hz)
-            q = np.vstack([line, moving[1:]])
-            line_start = len(line) - 1
-        t = np.arange(len(q)) / rate_hz
-        report = check_move(free, t, q, board, floor_z_m=floor_z_m)
-        move = Move(name, t, q, line_start, height, report)
-        if move.feasible:
-            return move
-        first = first or move
+        for moving in routes(free, rest, top, name, speed_factor=speed_factor, rate_hz=rate_hz):
+            if name == "approach":
+                q = np.vstack([moving, line[::-1][1:]])
+                line_start = len(moving) - 1
+            else:
+                q = np.vstack([line, moving[1:]])
+                line_start = len(line) - 1
+            t = np.arange(len(q)) / rate_hz
+            report = check_move(free, t, q, board, floor_z_m=floor_z_m)
+            move = Move(name, t, q, line_start, height, report)
+            if move.feasible:
+                return move
+            first = first or move
     if first is None:
         raise InfeasibleError(
             f"the {name} cannot be planned: the pen cannot rise {hover * 1e3:g} mm along the "

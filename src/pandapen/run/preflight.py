@@ -20,7 +20,7 @@ from pandapen._validation import FloatArray, finite_vector
 from pandapen.checks.move import check_move
 from pandapen.errors import InfeasibleError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
-from pandapen.planning.approach import Move, joint_move
+from pandapen.planning.approach import Move, routes
 from pandapen.robot.limits import ROBOTS
 from pandapen.robot.model import JOINT_NAMES, load_model
 
@@ -64,14 +64,19 @@ def approach_from(plan: PlannedTrajectory, q_now_rad: FloatArray, *, speed_facto
     q_now = finite_vector("q_now", q_now_rad, len(JOINT_NAMES))
     model = load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
     descent = plan.approach_q_rad[plan.approach_line_start :]
-    moving = joint_move(model, q_now, descent[0], speed_factor=speed_factor, rate_hz=ROBOT_RATE_HZ)
-    q = np.vstack([moving, descent[1:]])
-    t = np.arange(len(q)) / ROBOT_RATE_HZ
     board = plan.board
-    tip = model.pen_tip_positions(descent[:1])
-    _, height = board.to_board(tip)
-    report = check_move(model, t, q, board, floor_z_m=plan.floor_z_m)
-    return Move("approach", t, q, len(moving) - 1, float(height[0]), report)
+    _, height = board.to_board(model.pen_tip_positions(descent[:1]))
+    moves = []
+    for moving in routes(
+        model, q_now, descent[0], "approach", speed_factor=speed_factor, rate_hz=ROBOT_RATE_HZ
+    ):
+        q = np.vstack([moving, descent[1:]])
+        t = np.arange(len(q)) / ROBOT_RATE_HZ
+        report = check_move(model, t, q, board, floor_z_m=plan.floor_z_m)
+        moves.append(Move("approach", t, q, len(moving) - 1, float(height[0]), report))
+        if moves[-1].feasible:
+            break
+    return next((move for move in moves if move.feasible), moves[0])
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ limit at the final rate are slowed down and timed again.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,9 +26,14 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, MissingDependencyError
-from pandapen.path.drawing_path import SegmentLaw, StrokeTiming, drawing_path, segments
+from pandapen.path.drawing_path import (
+    SegmentLaw,
+    StrokeTiming,
+    geometric_path,
+    grid_count,
+    segments,
+)
 from pandapen.path.pen_path import PenPath
-from pandapen.path.segments import Segment
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
@@ -91,7 +96,7 @@ def optimal_laws(
         InfeasibleError: If TOPP-RA finds no time law within the limits for a stroke.
     """
     pieces = segments(board, drawing, timing)
-    geometric = _geometric_path(board, drawing, timing, roll_rad, pieces)
+    geometric = geometric_path(board, drawing, timing, roll_rad, GRID_STEP_M, pieces)
     q = track(geometric)
     velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
     wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
@@ -99,7 +104,7 @@ def optimal_laws(
     toppra_s = 0.0
     row = 0
     for piece in pieces:
-        count = _grid_count(piece)
+        count = grid_count(piece, GRID_STEP_M)
         q_piece = q[row : row + count]
         row += count - 1
         if piece.pen_down:
@@ -133,21 +138,6 @@ def scaled_limits(
         speed_factor * np.asarray(published.qdd_max_rad_s2),
         speed_factor * np.asarray(published.jerk_max_rad_s3),
     )
-
-
-def _grid_count(piece: Segment) -> int:
-    return max(math.ceil(piece.length_m / GRID_STEP_M), 4) + 1
-
-
-def _geometric_path(
-    board: Board, drawing: Drawing, timing: StrokeTiming, roll: float, pieces: Sequence[Segment]
-) -> PenPath:
-    """The whole drawing sampled every millimetre of arc length (time is a mere index)."""
-    laws = []
-    for piece in pieces:
-        s = np.linspace(0.0, piece.length_m, _grid_count(piece))
-        laws.append(SegmentLaw(s, np.zeros_like(s), np.zeros_like(s)))
-    return drawing_path(board, drawing, timing, roll, laws, force_ramp_s=0.0)
 
 
 def toppra_law(

@@ -6,6 +6,7 @@ Shared by the square tracker (``square``) and the seven-joint one (``redundant``
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray
 from pandapen.errors import InvalidParameterError, SingularityError, TrackingError
@@ -23,12 +24,15 @@ __all__ = [
 ANCHOR_STRIDE = 16
 """Every how many samples ``check_tracking`` computes singular values exactly."""
 
+CAUSE_CONDITION = 100.0
+"""Below this condition number a pen off the path at a joint limit is the limit's doing."""
+
 START_POSE_TOLERANCE = 1e-6
 """How far the path's first pose may be from the pen's pose at the start [m, rad]."""
 
 
 def jacobian_singular_values(jacobian: FloatArray) -> FloatArray:
-    """Singular values of a stack of 6 x n Jacobians (n >= 6), largest first, (K, 6).
+    """Singular values of a stack of m x n Jacobians (n >= m), largest first, (K, m).
 
     From the eigenvalues of J J^T (batched ``eigvalsh``, 40% cheaper than a batched SVD):
     the relative error of the smallest is about eps * cond^2, below 1e-9 for every
@@ -67,8 +71,12 @@ def condition_bounds(jacobian: FloatArray) -> FloatArray:
     return np.asarray(bound, dtype=np.float64)
 
 
-def check_path_start(model: PenModel, path: PenPath, q_start: FloatArray) -> None:
+def check_path_start(
+    model: PenModel, path: PenPath, q_start: FloatArray, *, axis_only: bool = False
+) -> None:
     """Raise unless the path starts where the pen is at ``q_start``.
+
+    ``axis_only``: only the pen's axis must be the path's (its roll is free).
 
     Raises:
         InvalidParameterError: If the pen tip is more than 1e-6 m or rad from the path's
@@ -76,7 +84,10 @@ def check_path_start(model: PenModel, path: PenPath, q_start: FloatArray) -> Non
     """
     position, rotation = model.pen_tip_pose(q_start)
     distance = float(np.linalg.norm(position - path.position_in_world[0]))
-    cosine = (np.trace(np.asarray(path.rotation_in_world).T @ rotation) - 1.0) / 2.0
+    desired = np.asarray(path.rotation_in_world)
+    cosine = (np.trace(desired.T @ rotation) - 1.0) / 2.0
+    if axis_only:
+        cosine = float(desired[:, 2] @ rotation[:, 2])
     angle = float(np.arccos(np.clip(cosine, -1.0, 1.0)))
     if not (distance <= START_POSE_TOLERANCE and angle <= START_POSE_TOLERANCE):
         raise InvalidParameterError(
@@ -118,8 +129,13 @@ def check_tracking(
     position_error: FloatArray,
     tolerance: float,
     max_condition: float,
+    *,
+    joints_at_bounds: npt.NDArray[np.bool_] | None = None,
 ) -> None:
     """Raise at the first sample where the Jacobian is near-singular or the pen is off.
+
+    ``joints_at_bounds`` (K, 7) says where a joint sits at a position limit: where the
+    pen leaves the path there, that is the cause named (not a singularity).
 
     The condition number is bounded first by ``condition_bounds``, from exact singular
     values at every ``ANCHOR_STRIDE``-th sample: with d = ||J_k - J_a||_F from the
@@ -152,7 +168,15 @@ def check_tracking(
     sigma_k = jacobian_singular_values(jacobian[k : k + 1])[0]
     with np.errstate(divide="ignore", invalid="ignore"):
         condition_k = float(sigma_k[0] / sigma_k[-1])
-    if closed_loop:
+    at_bound = [] if joints_at_bounds is None else list(np.flatnonzero(joints_at_bounds[k]))
+    if closed_loop and at_bound and condition_k < CAUSE_CONDITION:
+        names = ", ".join(f"q{j + 1}" for j in at_bound)
+        reason = (
+            f"the pen is {error:.3g} (m or rad) off the path (more than {tolerance:.3g}) with "
+            f"{names} at its position limit (condition number {condition_k:.3g}): the path "
+            "cannot be followed within the joint limits from this start"
+        )
+    elif closed_loop:
         reason = (
             f"the pen is {error:.3g} (m or rad) off the path (more than {tolerance:.3g}) where "
             f"the Jacobian's condition number is {condition_k:.3g}: the path runs into a "

@@ -19,6 +19,8 @@ from pandapen.tracking.trace import Trace
 __all__ = [
     "DEFAULT_HALT_CONDITION",
     "DEFAULT_SLOWDOWN_CONDITION",
+    "DRAWING_HALT_CONDITION",
+    "DRAWING_SLOWDOWN_CONDITION",
     "Conditioning",
     "condition_band",
     "conditioning",
@@ -29,6 +31,14 @@ DEFAULT_SLOWDOWN_CONDITION = 17.0
 
 DEFAULT_HALT_CONDITION = 30.0
 """Condition number at which it halts."""
+
+DRAWING_SLOWDOWN_CONDITION = 40.0
+"""Where a seven-joint drawing slows down: the task Jacobian's scale-free condition
+number (``redundant.task_jacobian``: the tip's velocity and the pen's tilt, the angular
+rows times 0.2 m; the roll, free, is not part of it)."""
+
+DRAWING_HALT_CONDITION = 100.0
+"""Where a seven-joint drawing halts, on the same measure."""
 
 
 @dataclass(frozen=True)
@@ -89,8 +99,8 @@ def conditioning(trace: Trace, slowdown: float, halt: float) -> Conditioning:
     Returns:
         The smallest singular value, the largest condition number, the first crossings.
     """
-    sigma = trace.singular_values[:, -1]
-    condition = trace.condition_number
+    sigma = trace.task_singular_values[:, -1]
+    condition = trace.task_condition_number
     t = trace.t_s
 
     def first(mask: npt.NDArray[np.bool_]) -> float | None:

@@ -1,28 +1,40 @@
-"""Tracking with all seven joints: the pen's six-dimensional task within the joint limits.
+"""Tracking with all seven joints: the pen's task within the joint limits, margins kept.
 
-With joint 3 free the 6 x 7 Jacobian leaves a one-dimensional null space. Each step asks
-the pen to move as the closed-loop tracker does (``square.track_square``: the step
-along the path plus pose feedback) and resolves the redundancy by saturation in the null
-space (SNS, Flacco, De Luca and Khatib 2012), simplified:
+The pen's task is its tip's position and its axis, five numbers, when its roll about its
+own axis is free (a drawing's pen is round: ``PenPath.roll_free``), or its whole pose,
+six, when it is held (the seed's circle). Seven joints leave a null space of two (or
+one) dimensions. Each step asks the pen to move as the closed-loop tracker does (the
+step along the path plus pose feedback) and resolves the redundancy by saturation in the
+null space (SNS, Flacco, De Luca and Khatib 2012), simplified:
 
 1. the least-norm step ``dq = J^+ dx + (I - J^+ J) z``, where ``z`` pulls each joint
    towards the middle of its range (the gradient of sum ((q_i - mid_i) / half_i)^4),
-   scaled by the pen's speed relative to its peak so that it follows the time law;
-2. every joint has a box for this step: its velocity limit times dt, and at most a
-   fraction of its distance to each position limit (so it slows down as it nears one);
+   in proportion to the path's length covered by the step (so that the joint path
+   q(s) does not depend on the time law: at rest nothing is pulled);
+2. every joint has a box for this step: its velocity limit (an FR3's at its position)
+   times dt, and at most a fraction of its distance to each position limit (so it slows
+   down as it nears one);
 3. while a joint leaves its box, the one that leaves it most is held at its bound and the
    task is solved again with the others.
 
-If fewer than six joints remain free the task cannot be met within the limits; the step
-is then clipped to the boxes and the pen leaves the path, which the tracking check
-reports with the time and the reason.
+Each sample is then corrected onto the path by least-norm Newton steps (as the square
+tracker does) to 1e-10. If fewer joints remain free than the task has rows, the task
+cannot be met within the limits; the step is clipped to the boxes and the pen leaves the
+path, which the tracking check reports with the time, the joint and the reason.
+
+The pseudo-inverse is J^T (J J^T)^-1, from a Cholesky factor of the 5 x 5 (or 6 x 6)
+J J^T: a fraction of an SVD's cost, exact while J has full rank (the conditioning check
+stops the trace well before it loses it).
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray, nonnegative_float, positive_float
 from pandapen.errors import InvalidParameterError, TrackingError
@@ -39,14 +51,43 @@ from pandapen.tracking.square import (
 )
 from pandapen.tracking.trace import Trace
 
-__all__ = ["DEFAULT_NULL_SPACE_GAIN", "track_redundant"]
+__all__ = [
+    "DEFAULT_NULL_SPACE_GAIN",
+    "TILT_LENGTH_M",
+    "task_jacobian",
+    "track_redundant",
+]
 
-DEFAULT_NULL_SPACE_GAIN = 1.0
-"""Gain of the pull towards mid-range [1/s]: a joint at its limit is pulled back at
-1 rad/s per unit of half range, a joint halfway there at 1/8 of that."""
+DEFAULT_NULL_SPACE_GAIN = 20.0
+"""Gain of the pull towards mid-range per metre of path [1/m]: a joint at its limit is
+pulled back by 20 mrad (per unit of half range) for each millimetre the pen moves, a
+joint halfway there by 1/8 of that."""
 
 LIMIT_APPROACH = 0.2
 """Fraction of the distance to a position limit a joint may cover in one step."""
+
+TILT_LENGTH_M = 0.2
+"""The length that turns the pen's tilt into a distance, for the task's conditioning [m]:
+about the pen's reach from the wrist (the flange's 0.107 m and a 0.1 m pen). The task
+Jacobian's angular rows are scaled by it, so that all its rows are a speed of a point of
+the pen [m/s per rad/s] and its condition number does not depend on a choice of units."""
+
+
+def task_jacobian(jacobian: FloatArray, rotation: FloatArray, roll_free: bool) -> FloatArray:
+    """The pen's task rows of a world-aligned pen-tip Jacobian, angular rows scaled.
+
+    Args:
+        jacobian: The Jacobian (6, n), rows vx, vy, vz, wx, wy, wz in world axes.
+        rotation: The pen tip's orientation (3, 3), its axes as columns.
+        roll_free: Keep only the angular rates that tilt the pen (about its x and y
+            axes): five rows. Otherwise all six.
+
+    Returns:
+        (5, n) or (6, n): the tip's velocity rows, then ``TILT_LENGTH_M`` times the
+        angular rows (about the tip's x and y axes, or the world's three).
+    """
+    angular = rotation[:, :2].T @ jacobian[3:] if roll_free else jacobian[3:]
+    return np.vstack([jacobian[:3], TILT_LENGTH_M * angular])
 
 
 def track_redundant(
@@ -57,29 +98,33 @@ def track_redundant(
     null_space_gain: float = DEFAULT_NULL_SPACE_GAIN,
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+    correct: bool = True,
+    velocity_limited: bool = True,
 ) -> Trace:
     """Follow a pen path with all seven joints, within their position and velocity limits.
 
-    Each step is the least-norm joint motion for the pen's (closed-loop) pose step plus a
-    pull towards mid-range in the null space, every joint boxed by its velocity limit and
-    its distance to its position limits (saturation in the null space). Each sample is
-    then corrected onto the path by least-norm Newton steps, as in ``square.track_square``.
-
     Args:
         model: The model with no locked joint (``load_model(locked_joints={})``).
-        path: The pen path; its first pose must be the pen's pose at ``q_start``.
+        path: The pen path; its first pose must be the pen's pose at ``q_start`` (its
+            axis only, when the path leaves the pen's roll free).
         q_start: Full start configuration [rad]; defaults to the seed's start pose.
-        null_space_gain: Gain of the joint-limit term [1/s]; 0 gives pure least norm.
+        null_space_gain: Gain of the joint-limit term per metre of path [1/m]; 0 gives
+            pure least norm.
         max_position_error_m: Largest position error accepted before the correction [m].
-        max_condition_number: Largest condition number of the 6 x 7 Jacobian accepted.
+        max_condition_number: Largest condition number of the task Jacobian accepted.
+        correct: Correct each sample onto the path (False: the feedback alone, a quick
+            coarse trace within ``max_position_error_m``).
+        velocity_limited: Hold each step within the joint velocity limits times the
+            sample period (False for a path whose time is a mere index: a drawing
+            sampled on its arc length, whose time law comes after).
 
     Returns:
-        The trace; its Jacobians are 6 x 7.
+        The trace; its Jacobians are 6 x 7, its ``task_jacobian`` 5 x 7 or 6 x 7.
 
     Raises:
         InvalidParameterError: If a parameter is out of range or a joint is locked.
-        SingularityError: If the Jacobian loses rank along the path.
-        TrackingError: If the pen leaves the path.
+        SingularityError: If the task Jacobian loses rank along the path.
+        TrackingError: If the pen leaves the path (naming the joints held at a bound).
     """
     import pinocchio as pin
 
@@ -92,79 +137,97 @@ def track_redundant(
             "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
         )
     q = model.check_configuration(model.seed_start() if q_start is None else q_start).copy()
-    check_path_start(model, path, q)
+    roll_free = bool(path.roll_free)
+    check_path_start(model, path, q, axis_only=roll_free)
     check_reach(model, path)
     data = reduced.createData()
     frame, world_aligned = model.pen_frame_id, pin.LOCAL_WORLD_ALIGNED
     rotation_des = np.asarray(path.rotation_in_world, dtype=np.float64)
+    axis_des = rotation_des[:, 2]
+    rows = 5 if roll_free else 6
 
     n, dt = path.samples - 1, path.dt_s
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
     speed = model.velocity_limits_rad_s
+    unbounded = np.full(7, np.inf)
     varying = velocity_envelope(model.robot) is not None
-    # The pull follows the time law, so that with smooth timing it also starts from rest.
-    pen_speed = np.linalg.norm(path.velocity_in_world, axis=1)
-    pace = pen_speed / max(float(pen_speed.max()), 1e-300)
     x_des = path.position_in_world
-    step_des = np.zeros((n + 1, 6))
-    step_des[:-1, :3] = np.diff(x_des, axis=0)
-    step_des[-1, :3] = path.velocity_in_world[-1] * dt
+    step_des = np.zeros((n + 1, 3))
+    step_des[:-1] = np.diff(x_des, axis=0)
+    step_des[-1] = path.velocity_in_world[-1] * dt
+    travelled = np.linalg.norm(step_des, axis=1)  # the pull follows the path, not time
     q_out = np.empty((n + 1, 7))
     dq_out = np.empty((n + 1, 7))
-    tip = np.empty((n + 1, 3))
-    error = np.empty((n + 1, 6))
+    error = np.empty((n + 1, rows))
+    position_error = np.empty(n + 1)
+    orientation_error = np.empty(n + 1)
     jacobian = np.empty((n + 1, 6, 7))
-    compensation = np.zeros(6)
+    tasks = np.empty((n + 1, rows, 7))
+    compensation = np.zeros(rows)
     blocked: tuple[int, tuple[str, ...]] | None = None
     q_out[:] = np.nan
+    placement = data.oMf[frame]
 
-    def pose_error(e: FloatArray) -> None:
-        placement = pin.updateFramePlacement(reduced, data, frame)
+    def measure(k: int, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The Jacobian at ``q`` and the pose error there (``placement`` follows it)."""
+        jac = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
+        e = np.empty(rows)
         e[:3] = x_des[k] - placement.translation
-        e[3:] = pin.log3(rotation_des @ placement.rotation.T)
+        rotation = placement.rotation
+        if roll_free:
+            e[3:] = rotation[:, :2].T @ _cross(rotation[:, 2], axis_des)
+        else:
+            e[3:] = pin.log3(rotation_des @ rotation.T)
+        return jac, e
 
     with np.errstate(all="ignore"):
         for k in range(n + 1):
-            jac = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
-            e = error[k]
-            pose_error(e)
-            if not np.abs(e).max() > tolerance:  # on the path: correct to 1e-10
-                pseudo = np.linalg.pinv(jac)
+            jac, e = measure(k, q)
+            task = task_jacobian(jac, placement.rotation, roll_free)
+            if correct and not np.abs(e).max() > tolerance:  # on the path: correct to 1e-10
                 for _ in range(CORRECTION_ITERATIONS):
                     if not np.abs(e).max() > CORRECTION_TOLERANCE:
                         break
-                    q = np.clip(q + pseudo @ e, lower, upper)
-                    pin.forwardKinematics(reduced, data, q)
-                    pose_error(e)
-            jacobian[k], q_out[k] = jac, q
-            tip[k] = x_des[k] - e[:3]
+                    q = np.clip(q + _pseudo_solve(task, _in_task_rows(e)), lower, upper)
+                    jac, e = measure(k, q)
+                    task = task_jacobian(jac, placement.rotation, roll_free)
+            jacobian[k], tasks[k], q_out[k], error[k] = jac, task, q, e
+            position_error[k] = float(np.linalg.norm(e[:3]))
+            orientation_error[k] = _angle(placement.rotation, axis_des, e, roll_free)
             if k < n:
                 compensation += e
-                task = step_des[k] + e + compensation
+                goal = e + compensation
+                goal[:3] += step_des[k]
             else:
-                task = step_des[k]
-            pull = -gain * dt * pace[k] * (q - middle) ** 3 / half**4
-            if varying:  # the FR3's velocity limits at this position
+                goal = np.zeros(rows)
+                goal[:3] = step_des[k]
+            pull = -gain * travelled[k] * (q - middle) ** 3 / half**4
+            if not velocity_limited:
+                slowest, fastest = -unbounded, unbounded
+            elif varying:  # the FR3's velocity limits at this position
                 slowest, fastest = (bound[0] for bound in velocity_bounds(model, q[None, :]))
             else:
                 slowest, fastest = -speed, speed
             low = np.maximum(slowest * dt, LIMIT_APPROACH * (lower - q))
             high = np.minimum(fastest * dt, LIMIT_APPROACH * (upper - q))
             try:
-                dq, held = _saturated_step(jac, task, pull, low, high)
-            except np.linalg.LinAlgError:  # rank lost exactly: report it at this sample
-                jacobian[k + 1 :] = jac
-                error[k + 1 :] = e
-                break
+                dq, held = _saturated_step(task, _in_task_rows(goal), pull, low, high)
+            except np.linalg.LinAlgError:  # no least-squares step either (not finite)
+                raise TrackingError(
+                    float(path.t_s[k]),
+                    k,
+                    float(position_error[k]),
+                    "the task cannot be met: no finite joint step reaches it",
+                ) from None
             if held and blocked is None:
                 blocked = (k, held)
             dq_out[k] = dq
             q = q + dq
 
-    position_error = np.linalg.norm(error[:, :3], axis=1)
-    orientation_error = np.linalg.norm(error[:, 3:], axis=1)
-    off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= CORRECTED_ERROR))
+    tip = x_des - error[:, :3]
+    limit = CORRECTED_ERROR if correct else tolerance
+    off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= limit))
     if blocked is not None and off.size and off[0] >= blocked[0]:
         k = int(off[0])
         raise TrackingError(
@@ -176,8 +239,15 @@ def track_redundant(
             f"({', '.join(blocked[1])} held at a position or velocity bound)",
         )
     # Both within 1e-9 (m and rad), checked as one: the larger at each sample.
-    off = np.maximum(position_error, orientation_error)
-    check_tracking(path, True, jacobian, off, CORRECTED_ERROR, max_condition)
+    check_tracking(
+        path,
+        True,
+        tasks if roll_free else jacobian,
+        np.maximum(position_error, orientation_error),
+        limit,
+        max_condition,
+        joints_at_bounds=_at_bounds(q_out, lower, upper),
+    )
     dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
     return Trace(
         path=path,
@@ -190,7 +260,54 @@ def track_redundant(
         position_error_m=position_error,
         orientation_error_rad=orientation_error,
         jacobian=jacobian,
+        task_jacobian=tasks if roll_free else None,
     )
+
+
+def _in_task_rows(error: FloatArray) -> FloatArray:
+    """A task error (m, rad) in the units of the task Jacobian's rows (m, m)."""
+    scaled = error.copy()
+    scaled[3:] *= TILT_LENGTH_M
+    return scaled
+
+
+def _angle(rotation: FloatArray, axis: FloatArray, error: FloatArray, roll_free: bool) -> float:
+    """The orientation error [rad]: of the pen's axis alone when its roll is free.
+
+    From the sine and the cosine (atan2): an arccos of the cosine alone loses its last
+    eight digits near zero.
+    """
+    if not roll_free:
+        return float(np.linalg.norm(error[3:]))  # the rotation error's log
+    tilt = _cross(rotation[:, 2], axis)
+    return float(np.arctan2(np.sqrt(tilt @ tilt), rotation[:, 2] @ axis))
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """A x b for two 3-vectors (numpy's cross costs 40 times more on so few numbers)."""
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
+
+
+def _at_bounds(q: FloatArray, lower: FloatArray, upper: FloatArray) -> npt.NDArray[np.bool_]:
+    """Whether each joint is within 1 mrad of a position limit at each sample, (K, 7)."""
+    return np.asarray((q - lower < 1e-3) | (upper - q < 1e-3), dtype=bool)
+
+
+def _pseudo_solve(task: FloatArray, goal: FloatArray) -> FloatArray:
+    """The least-norm solution of ``task @ dq = goal``: J^T (J J^T)^-1 goal."""
+    llt = _llt(len(goal))
+    llt.compute(task @ task.T)
+    return np.asarray(task.T @ llt.solve(goal), dtype=np.float64)
+
+
+@functools.cache
+def _llt(size: int) -> Any:
+    """An Eigen Cholesky factorisation of this size (eigenpy), made once and reused."""
+    import eigenpy
+
+    return eigenpy.LLT(size)
 
 
 def _saturated_step(
@@ -199,8 +316,8 @@ def _saturated_step(
     """One SNS step: least norm plus ``pull`` in the null space, joints held in their boxes.
 
     Args:
-        jac: The 6 x 7 Jacobian.
-        task: The pen motion asked for this step, (6,).
+        jac: The task Jacobian (m x 7).
+        task: The pen motion asked for this step, (m,), in the Jacobian's rows.
         pull: The secondary joint motion, projected into the null space, (7,).
         low: Lower bound of each joint's step, (7,).
         high: Upper bound of each joint's step, (7,).
@@ -209,19 +326,29 @@ def _saturated_step(
         The joint step, (7,), inside ``[low, high]``, and the joints held at a bound
         when the task could not be met (empty when it was).
     """
+    import eigenpy
+
     free = np.ones(jac.shape[1], dtype=bool)
     held = np.zeros(jac.shape[1])
+    rows = jac.shape[0]
+    llt = _llt(rows)
     while True:
         active = jac * free
-        pseudo = np.linalg.pinv(active)
-        step = held + pseudo @ (task - jac @ held)
-        step += (pull - pseudo @ (active @ pull)) * free
+        residual = task - jac @ held
+        llt.compute(active @ active.T)
+        if llt.info() == eigenpy.ComputationInfo.Success:
+            step = held + active.T @ llt.solve(residual)
+            step += (pull - active.T @ llt.solve(active @ pull)) * free
+        else:  # the joints left free lose rank: the least-squares step, as far as it goes
+            pseudo = np.linalg.pinv(active)
+            step = held + pseudo @ residual
+            step += (pull - pseudo @ (active @ pull)) * free
         excess = np.maximum(low - step, step - high) / (high - low + 1e-12)
         excess[~free] = -np.inf
         worst = int(np.argmax(excess))
         if excess[worst] <= 1e-12:
             return step, ()
-        if free.sum() <= 6:  # the task cannot be met inside the boxes
+        if free.sum() <= rows:  # the task cannot be met inside the boxes
             names = tuple(JOINT_NAMES[j] for j in np.flatnonzero(~free))
             return np.asarray(np.clip(step, low, high), dtype=np.float64), names
         free[worst] = False

@@ -33,7 +33,12 @@ class Trace:
         position_error_m: Distance from the desired position, shape (N + 1,) [m].
         orientation_error_rad: Angle from the start orientation, shape (N + 1,) [rad].
         jacobian: The 6x6 pen-tip Jacobian at each sample, world axes at the tip
-            (``LOCAL_WORLD_ALIGNED``; rows vx, vy, vz, wx, wy, wz), (N + 1, 6, 6).
+            (``LOCAL_WORLD_ALIGNED``; rows vx, vy, vz, wx, wy, wz), (N + 1, 6, 6), or
+            6 x 7 for seven joints.
+        task_jacobian: The pen's task rows of it when the path leaves the roll free:
+            the tip's velocity and its tilt, the angular rows times
+            ``redundant.TILT_LENGTH_M`` so that every row is in m/s per rad/s,
+            (N + 1, 5, 7); None otherwise. Its condition number is scale-free.
     """
 
     path: PenPath
@@ -46,6 +51,7 @@ class Trace:
     position_error_m: FloatArray
     orientation_error_rad: FloatArray
     jacobian: FloatArray
+    task_jacobian: FloatArray | None = None
 
     @cached_property
     def singular_values(self) -> FloatArray:
@@ -72,6 +78,19 @@ class Trace:
     def condition_number(self) -> FloatArray:
         """Condition number of the pen-tip Jacobian at each sample."""
         return self.singular_values[:, 0] / self.singular_values[:, -1]
+
+    @cached_property
+    def task_singular_values(self) -> FloatArray:
+        """Singular values of the task Jacobian (or of the Jacobian), largest first."""
+        if self.task_jacobian is None:
+            return self.singular_values
+        return jacobian_singular_values(self.task_jacobian)
+
+    @property
+    def task_condition_number(self) -> FloatArray:
+        """Condition number of the task Jacobian at each sample (of the Jacobian without)."""
+        sigma = self.task_singular_values
+        return np.asarray(sigma[:, 0] / sigma[:, -1], dtype=np.float64)
 
     @property
     def max_position_error_m(self) -> float:

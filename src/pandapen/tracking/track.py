@@ -43,6 +43,7 @@ def track(
     null_space_gain: float = DEFAULT_NULL_SPACE_GAIN,
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+    velocity_limited: bool = True,
 ) -> Trace:
     """Follow a pen path from ``q_start``, every sample checked.
 
@@ -58,6 +59,8 @@ def track(
         null_space_gain: With seven joints, the gain of the pull to mid-range [1/s].
         max_position_error_m: Largest position error accepted before correction [m].
         max_condition_number: Largest Jacobian condition number accepted.
+        velocity_limited: With seven joints, hold each step within the velocity limits
+            times the sample period (False for a path sampled on its arc length).
 
     Returns:
         The trace.
@@ -94,6 +97,8 @@ def track(
         null_space_gain=null_space_gain,
         max_position_error_m=max_position_error_m,
         max_condition_number=max_condition_number,
+        correct=correct,
+        velocity_limited=velocity_limited,
     )
 
 

@@ -1,0 +1,139 @@
+"""The share of drawings that draw by default, over boards where people put boards.
+
+Every SVG in examples/svg and two lines of Hershey text, each 0.08 and 0.20 m wide, on
+each board of ``BOARDS``: the library's ``plan_drawing`` with its defaults (as ``pandapen
+draw`` plans them), its verdict and, when refused, what failed first. Prints one line per
+case, the share drawn per board and in all, and the kinds of refusal.
+
+    python benchmarks/drawable.py [--jobs N] [--quick] [--csv FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+import time
+from collections import Counter
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SVGS = sorted((ROOT / "examples" / "svg").glob("*.svg"))
+TEXTS = ("Hello", "pandapen\ndraws")
+WIDTHS_M = (0.08, 0.20)
+
+
+@dataclass(frozen=True)
+class BoardCase:
+    """A board as a user places it: a name, origin, normal (towards the robot), up."""
+
+    name: str
+    origin: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    up: tuple[float, float, float]
+
+
+def _tilted(name: str, x: float, z: float, degrees: float) -> BoardCase:
+    """A board in front of the robot leaning back by ``degrees`` from vertical (0: a wall)."""
+    a = math.radians(degrees)
+    return BoardCase(
+        name, (x, 0.0, z), (-math.cos(a), 0.0, math.sin(a)), (math.sin(a), 0.0, math.cos(a))
+    )
+
+
+BOARDS = (
+    BoardCase("seed board", (0.6735, 0.0, 0.7195), (-1, 0, 0), (0, 0, 1)),
+    BoardCase("wall x=0.55 z=0.5", (0.55, 0.0, 0.5), (-1, 0, 0), (0, 0, 1)),
+    BoardCase("wall x=0.7 z=0.6", (0.7, 0.0, 0.6), (-1, 0, 0), (0, 0, 1)),
+    BoardCase("wall x=0.8 z=0.4", (0.8, 0.0, 0.4), (-1, 0, 0), (0, 0, 1)),
+    BoardCase("wall x=0.5 z=0.3", (0.5, 0.0, 0.3), (-1, 0, 0), (0, 0, 1)),
+    _tilted("easel 20 deg x=0.6 z=0.5", 0.6, 0.5, 20.0),
+    _tilted("desk 45 deg x=0.5 z=0.3", 0.5, 0.3, 45.0),
+    _tilted("desk 45 deg x=0.45 z=0.15", 0.45, 0.15, 45.0),
+    _tilted("desk 70 deg x=0.5 z=0.2", 0.5, 0.2, 70.0),
+    BoardCase("table z=0.05", (0.5, 0.0, 0.05), (0, 0, 1), (1, 0, 0)),
+    BoardCase("table z=0.2", (0.45, 0.0, 0.2), (0, 0, 1), (1, 0, 0)),
+    BoardCase("beside, left y=0.45", (0.3, 0.45, 0.45), (0, -1, 0), (0, 0, 1)),
+    BoardCase("beside, right y=-0.45", (0.3, -0.45, 0.45), (0, 1, 0), (0, 0, 1)),
+)
+
+
+def drawings(quick: bool) -> list[tuple[str, str, float]]:
+    """(kind, what, width) of every drawing of the set."""
+    found = [("svg", str(path), width) for path in SVGS for width in WIDTHS_M]
+    found += [("text", text, width) for text in TEXTS for width in WIDTHS_M]
+    return found[::3] if quick else found
+
+
+def plan_case(
+    case: tuple[str, str, float, BoardCase],
+) -> tuple[str, str, float, str, bool, str, float]:
+    """Plan one drawing on one board with the defaults; its verdict and time."""
+    import pandapen as pp
+
+    kind, what, width, board_case = case
+    started = time.perf_counter()
+    board = pp.Board(board_case.origin, board_case.normal, board_case.up)
+    try:
+        if kind == "svg":
+            drawing = pp.svg_drawing(what, width_m=width)
+        else:
+            drawing = pp.text_drawing(what, width_m=width)
+        plan = pp.plan_drawing(drawing, board)
+        feasible, why = plan.feasible, plan.first_failure or ""
+    except pp.PandapenError as error:
+        feasible, why = False, str(error)
+    name = Path(what).name if kind == "svg" else repr(what)
+    return board_case.name, name, width, kind, feasible, why, time.perf_counter() - started
+
+
+def reason_kind(why: str) -> str:
+    """A refusal's kind, for the tally."""
+    for key in ("collision", "condition", "position", "velocity", "acceleration", "jerk",
+                "effort rate", "effort", "no start", "out of reach", "tracking failed",
+                "larger than", "within the board"):  # fmt: skip
+        if key in why:
+            return key
+    return why[:60]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--quick", action="store_true", help="a third of the drawings")
+    parser.add_argument("--csv", type=Path, help="write the cases to this CSV file")
+    args = parser.parse_args()
+    cases = [(*d, board) for board in BOARDS for d in drawings(args.quick)]
+    started = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        results = list(pool.map(plan_case, cases))
+    per_board: dict[str, list[bool]] = {}
+    kinds: Counter[str] = Counter()
+    for board, name, width, _, feasible, why, seconds in results:
+        per_board.setdefault(board, []).append(feasible)
+        if not feasible:
+            kinds[reason_kind(why)] += 1
+        verdict = "draws" if feasible else f"REFUSED: {why[:150]}"
+        print(f"{board:26s} {name:16s} {width:4.2f} m {seconds:5.1f} s  {verdict}")
+    print()
+    for board, verdicts in per_board.items():
+        print(f"{board:26s} {sum(verdicts):3d} / {len(verdicts)}")
+    drawn = sum(r[4] for r in results)
+    print(f"drawn by default: {drawn} / {len(results)} ({drawn / len(results):.0%}), "
+          f"{time.perf_counter() - started:.0f} s with {args.jobs} jobs")  # fmt: skip
+    print("refusals by kind: " + ", ".join(f"{k} {n}" for k, n in kinds.most_common()))
+    if args.csv:
+        with args.csv.open("w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(
+                ["board", "drawing", "width_m", "kind", "feasible", "first_failure", "seconds"]
+            )
+            writer.writerows(results)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,245 @@
+"""An SVG file's ink: what a browser shows as a line, as polylines true to the geometry.
+
+svgelements reads the file (its CSS, ``<use>``, transforms and inherited styles; it
+leaves out what ``display: none`` hides and what lives in ``<defs>``, masks and clip
+paths). A shape's stroke is ink when it shows: a colour (not ``none``, not white: a
+white line on a white board is no line), some opacity (its own, its stroke's, its
+groups'), a width, and not ``visibility: hidden``. A shape's fill is ink only as its
+outline and only when asked for (``fills``): ``"auto"`` (default) draws the outlines of
+visible fills when the file has no visible stroke at all (an icon or a logo made of fills
+alone), ``"outline"`` always, ``"none"`` never. Text elements are not drawn (they need
+converting to paths), and counted.
+
+Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
+flattened by bisection until every chord is within the tolerance of the curve, on the
+board. The content's extent is that of the ink alone, not the page's nor an invisible
+frame's.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.errors import InvalidParameterError, MissingDependencyError
+
+__all__ = ["FILLS", "SvgInk", "read_svg_ink"]
+
+FILLS = ("auto", "outline", "none")
+"""What a visible fill gives: its outline when the file has no visible stroke, always, never."""
+
+WHITE_LUMINANCE = 0.95
+"""A colour this bright (relative luminance) does not show on a whiteboard."""
+MAX_DEPTH = 16
+"""Bisections at most of one curve (2^16 chords): a bound on a degenerate curve's cost."""
+
+
+@dataclass(frozen=True)
+class SvgInk:
+    """The ink of an SVG file, in its own user units, y down.
+
+    Attributes:
+        polylines: One (n, 2) array per subpath, in the file's order.
+        strokes: How many shapes' strokes were taken.
+        outlines: How many visible fills' outlines were taken.
+        notes: What the file holds that is not drawn, in words.
+    """
+
+    polylines: tuple[FloatArray, ...]
+    strokes: int
+    outlines: int
+    notes: tuple[str, ...]
+
+
+def _svgelements() -> Any:
+    try:
+        import svgelements
+    except ImportError:
+        raise MissingDependencyError("svgelements", "draw", "drawing SVG files") from None
+    return svgelements
+
+
+def _shows(color: Any, *opacities: Any) -> bool:
+    """Whether a paint shows on a white board: a colour, not white, not transparent."""
+    if color is None or getattr(color, "value", None) is None:
+        return False
+    alpha = float(color.alpha) / 255.0
+    for opacity in opacities:
+        if opacity is not None:
+            try:
+                alpha *= float(opacity)
+            except (TypeError, ValueError):
+                continue
+    if alpha <= 0.0:
+        return False
+    red, green, blue = (float(c) / 255.0 for c in (color.red, color.green, color.blue))
+    luminance = 0.2126 * red + 0.7152 * green + 0.0722 * blue
+    return luminance < WHITE_LUMINANCE
+
+
+def read_svg_ink(
+    path: Path | str, *, tolerance_per_unit: float | None = None, fills: str = "auto"
+) -> SvgInk:
+    """The visible ink of an SVG file as polylines in its user units.
+
+    Args:
+        path: The SVG file.
+        tolerance_per_unit: Largest distance of a chord from its curve, in the file's
+            units; by default a thousandth of the ink's extent.
+        fills: ``"auto"``, ``"outline"`` or ``"none"`` (``FILLS``).
+
+    Raises:
+        InvalidParameterError: If the file cannot be read as SVG, ``fills`` is unknown,
+            or nothing in it shows.
+        MissingDependencyError: If svgelements (the draw extra) is not installed.
+    """
+    svgelements = _svgelements()
+    if fills not in FILLS:
+        raise InvalidParameterError("fills", fills, " or ".join(FILLS))
+    source = Path(path)
+    if not source.is_file():
+        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
+    try:
+        document = svgelements.SVG.parse(str(source))
+        elements = list(document.elements())
+    except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
+        raise InvalidParameterError(
+            "SVG file", str(source), f"a readable SVG file ({type(exc).__name__})"
+        ) from None
+    stroked, filled, texts, hidden, painted = [], [], 0, 0, 0
+    for element in elements:
+        if isinstance(element, svgelements.Text):
+            texts += 1
+            continue
+        if not isinstance(element, svgelements.Shape):
+            continue
+        values = getattr(element, "values", {})
+        if str(values.get("visibility", "visible")) in ("hidden", "collapse"):
+            hidden += 1
+            continue
+        opacity = values.get("opacity")
+        width = float(getattr(element, "stroke_width", 1.0) or 0.0)
+        fill = _shows(element.fill, opacity, values.get("fill-opacity"))
+        if width > 0.0 and _shows(element.stroke, opacity, values.get("stroke-opacity")):
+            stroked.append(element)
+            painted += fill
+        elif fill:
+            filled.append(element)
+        else:
+            hidden += 1
+    outline = fills == "outline" or (fills == "auto" and not stroked)
+    shapes = stroked + (filled if outline else [])
+    if not shapes:
+        raise InvalidParameterError(
+            "SVG file",
+            str(source),
+            "an SVG with a visible stroke or fill"
+            + (f" (its {texts} text elements need converting to paths)" if texts else ""),
+        )
+    tolerance = tolerance_per_unit
+    if tolerance is None:
+        tolerance = 1e-3 * max(_extent(shapes), 1e-12)
+    polylines = [line for shape in shapes for line in _flatten(svgelements, shape, tolerance)]
+    notes = []
+    if texts:
+        notes.append(
+            f"{texts} text element{'s' if texts > 1 else ''} not drawn: convert the text to "
+            "paths (in Inkscape: Path > Object to Path) to draw it"
+        )
+    if filled and not outline:
+        notes.append(
+            f"{len(filled)} filled shape{_s(len(filled))} without a stroke not drawn (--fills "
+            "outline draws their outlines)"
+        )
+    elif filled and not stroked:
+        notes.append(
+            f"the file has fills and no strokes: the outlines of its {len(filled)} filled "
+            f"shape{_s(len(filled))} are drawn"
+        )
+    interiors = painted + (len(filled) if outline and stroked else 0)
+    if interiors:
+        notes.append(
+            f"{interiors} filled shape{_s(interiors)}: "
+            + (
+                "its fill is not drawn, only its outline"
+                if interiors == 1
+                else "their fills are not drawn, only their outlines"
+            )
+        )
+    return SvgInk(tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes))
+
+
+def _s(count: int) -> str:
+    return "s" if count > 1 else ""
+
+
+def _extent(shapes: list[Any]) -> float:
+    """The largest side of the shapes' bounding box, in the file's units."""
+    boxes = np.array([box for box in (shape.bbox() for shape in shapes) if box is not None])
+    if not boxes.size:
+        return 0.0
+    return float(max(boxes[:, 2].max() - boxes[:, 0].min(), boxes[:, 3].max() - boxes[:, 1].min()))
+
+
+def _flatten(svgelements: Any, shape: Any, tolerance: float) -> list[FloatArray]:
+    """A shape's subpaths as polylines: lines exact, curves bisected to the tolerance."""
+    path = svgelements.Path(shape)
+    lines: list[FloatArray] = []
+    points: list[tuple[float, float]] = []
+    for segment in path:
+        if isinstance(segment, svgelements.Move):
+            if len(points) > 1:
+                lines.append(np.array(points))
+            points = [] if segment.end is None else [(segment.end.x, segment.end.y)]
+            continue
+        if segment.start is None or segment.end is None:
+            continue
+        if not points:
+            points.append((segment.start.x, segment.start.y))
+        if isinstance(segment, svgelements.Line | svgelements.Close):
+            points.append((segment.end.x, segment.end.y))
+        else:
+            points += _bisect(segment, 0.0, 1.0, tolerance, 0)[1:]
+    if len(points) > 1:
+        lines.append(np.array(points))
+    return [_drop_repeats(line) for line in lines if len(_drop_repeats(line)) > 1]
+
+
+def _bisect(
+    segment: Any, a: float, b: float, tolerance: float, depth: int
+) -> list[tuple[float, float]]:
+    """Points of a curve from t = a to t = b whose chords are within ``tolerance`` of it.
+
+    A chord is accepted when the curve's points at a quarter, half and three quarters
+    of it are within the tolerance of the chord.
+    """
+    start, end = segment.point(a), segment.point(b)
+    chord = (end.x - start.x, end.y - start.y)
+    length = math.hypot(*chord)
+    worst = 0.0
+    for share in (0.25, 0.5, 0.75):
+        point = segment.point(a + share * (b - a))
+        dx, dy = point.x - start.x, point.y - start.y
+        if length > 0.0:
+            worst = max(worst, abs(dx * chord[1] - dy * chord[0]) / length)
+        else:
+            worst = max(worst, math.hypot(dx, dy))
+    if worst <= tolerance or depth >= MAX_DEPTH:
+        return [(start.x, start.y), (end.x, end.y)]
+    middle = 0.5 * (a + b)
+    left = _bisect(segment, a, middle, tolerance, depth + 1)
+    return left + _bisect(segment, middle, b, tolerance, depth + 1)[1:]
+
+
+def _drop_repeats(line: FloatArray) -> FloatArray:
+    """The polyline without consecutive repeated points."""
+    if len(line) < 2:
+        return line
+    keep = np.ones(len(line), dtype=bool)
+    keep[1:] = np.linalg.norm(np.diff(line, axis=0), axis=1) > 1e-12
+    return line[keep]

@@ -1,0 +1,301 @@
+"""Where a seven-joint drawing starts: a search over the pen's roll and the arm's self-motion.
+
+With the pen's roll free and seven joints, the configurations that put the pen above the
+first stroke, pointing into the board, form a family two numbers wide: the pen's roll
+about its axis and the arm's self-motion (the elbow's swing about the shoulder-wrist
+line). The search samples both: rolls in steps of 45 degrees, and the self-motion by
+solving the pose with joint 3 held at values across its range, from several guesses
+(every inverse-kinematics branch it finds). From each distinct configuration it tracks
+the whole drawing on a coarse grid of its arc length with all seven joints, and ranks
+the starts by their worst margin over the drawing: to the position limits, to the
+velocity limits at the drawing's speeds (where the drawing is slowed instead, a start
+that needs it less is better) and to the conditioning's halt band, preferring, among
+starts whose margins are alike, one near the rest pose (a short approach). The best are
+confirmed on the fine grid; a start beyond the halt band is kept only when none below
+it exists.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.drawing.board import Board
+from pandapen.drawing.drawing import Drawing
+from pandapen.errors import (
+    InfeasibleError,
+    InvalidParameterError,
+    PandapenError,
+    TrackingError,
+)
+from pandapen.path.drawing_path import StrokeTiming, geometric_path, grid_count, segments
+from pandapen.path.pen_path import PenPath
+from pandapen.path.segments import Segment
+from pandapen.planning.start_search import StartChoice
+from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.velocity_limits import velocity_bounds
+from pandapen.tracking.start import solve_start
+from pandapen.tracking.trace import Trace
+from pandapen.tracking.track import track
+
+__all__ = ["COARSE_STEP_M", "FINE_STEP_M", "DrawingStart", "search_drawing_start"]
+
+COARSE_STEP_M = 0.004
+"""Arc length between the samples the search tracks every candidate on [m]."""
+FINE_STEP_M = 1e-3
+"""Arc length between the samples the chosen start is confirmed on [m]."""
+ROLLS_RAD = tuple(math.radians(d) for d in range(0, 360, 45))
+"""Pen rolls about its axis the search starts from [rad]."""
+LOCK_VALUES_RAD = tuple(float(v) for v in np.linspace(-2.7, 2.7, 10))
+"""Joint-3 values that sample the arm's self-motion [rad]."""
+GUESSES = 3
+"""Random inverse-kinematics guesses per roll and joint-3 value, besides the rest pose."""
+MARGIN_SCALE_RAD = 0.5
+"""A position margin this large counts as full: beyond it more margin does not rank [rad]."""
+NEAR_WEIGHT = 0.1
+"""How much each radian from the rest pose costs a start, against its margins."""
+CONFIRMED = 6
+"""Candidates confirmed on the fine grid, best first, before settling."""
+
+
+@dataclass(frozen=True)
+class DrawingStart:
+    """The chosen start of a seven-joint drawing.
+
+    Attributes:
+        q_rad: The start configuration [rad].
+        roll_rad: The pen's roll about its axis there [rad].
+        choice: How it was chosen, for the user.
+        geometric: The drawing tracked from it on the fine grid of its arc length
+            (``FINE_STEP_M``): the joint path q(s) the time laws use.
+        feasible: Whether it keeps the drawing inside the position limits and below
+            the halt band (False: the best found, which fails).
+    """
+
+    q_rad: FloatArray
+    roll_rad: float
+    choice: StartChoice
+    geometric: Trace
+    feasible: bool
+
+
+@dataclass(frozen=True)
+class _Score:
+    """What the search sees of a candidate's coarse or fine trace."""
+
+    margin_rad: float
+    margin_joint: str
+    speed_use: float
+    condition_max: float
+    distance_rad: float
+
+    def worst(self, halt: float) -> float:
+        """The worst of the normalised margins: position, velocity, conditioning."""
+        return min(
+            min(self.margin_rad, MARGIN_SCALE_RAD) / MARGIN_SCALE_RAD,
+            1.0 - self.speed_use,
+            1.0 - self.condition_max / halt,
+        )
+
+    def key(self, halt: float) -> tuple[bool, bool, float]:
+        """Best first when sorted in reverse: inside the limits, below halt, then margins."""
+        inside = self.margin_rad > 0.0
+        return (
+            inside,
+            self.condition_max < halt,
+            self.worst(halt) - NEAR_WEIGHT * self.distance_rad,
+        )
+
+
+def search_drawing_start(
+    model: PenModel,
+    board: Board,
+    drawing: Drawing,
+    timing: StrokeTiming,
+    *,
+    rest_rad: Sequence[float] | None,
+    halt_condition: float,
+    rolls_rad: Sequence[float] = ROLLS_RAD,
+    seed: int = 0,
+    moves: Callable[[FloatArray, FloatArray], str | None] | None = None,
+) -> DrawingStart:
+    """The start from which the drawing keeps the widest margins, all seven joints free.
+
+    Args:
+        model: The seven-joint model (no joint locked).
+        board: The board.
+        drawing: The drawing.
+        timing: Its lift and speeds (the pen's speeds decide the velocity margins).
+        rest_rad: Where the arm rests before (starts near it are preferred), or None.
+        halt_condition: The conditioning's halt band (starts below it are preferred).
+        rolls_rad: Pen rolls to start from [rad].
+        seed: Seed of the random guesses (the search is deterministic).
+        moves: What fails first on the moves to a start and from the drawing's end
+            (given the two configurations), or None when they hold: among starts whose
+            drawing holds, one whose moves hold too is preferred.
+
+    Returns:
+        The start: the best candidate confirmed on the fine grid, or, when none keeps
+        the limits, the best that fails (``feasible`` False).
+
+    Raises:
+        InvalidParameterError: If the model locks a joint.
+        InfeasibleError: If no configuration reaches the pen's first pose at all, or the
+            drawing cannot be tracked from any that does.
+    """
+    if len(model.free_indices) != len(JOINT_NAMES):
+        raise InvalidParameterError("model", repr(model), "a model with all seven joints free")
+    pieces = segments(board, drawing, timing)
+    coarse = geometric_path(board, drawing, timing, 0.0, COARSE_STEP_M, pieces)
+    rest = None if rest_rad is None else np.asarray(rest_rad, dtype=np.float64)
+    candidates = _candidates(model, board, coarse, rolls_rad, rest, seed)
+    if not candidates:
+        raise InfeasibleError(
+            "no configuration puts the pen above the first stroke pointing into the board: "
+            f"0 configurations reaching the pen pose found ({len(rolls_rad)} rolls, "
+            f"{len(LOCK_VALUES_RAD)} joint-3 values)"
+        )
+    scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
+    furthest: TrackingError | None = None
+    for q, roll in candidates:
+        trace = _trace(model, coarse, q, correct=False)
+        if isinstance(trace, TrackingError):
+            if furthest is None or trace.sample > furthest.sample:
+                furthest = trace
+            continue
+        if trace is not None:
+            score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
+            scored.append((score.key(halt_condition), q, roll))
+    if not scored:
+        where = ""
+        if furthest is not None:
+            uv, _ = board.to_board(coarse.position_in_world[furthest.sample])
+            where = (
+                f"; the one that goes furthest stops at (u, v) = ({uv[0] * 1e3:.0f}, "
+                f"{uv[1] * 1e3:.0f}) mm on the board: {furthest.reason}"
+            )
+        raise InfeasibleError(
+            f"no start keeps the drawing within the joint limits: it cannot be followed from "
+            f"any of the {len(candidates)} configurations that put the pen above its first "
+            f"stroke{where}"
+        )
+    scored.sort(key=lambda item: item[0], reverse=True)
+    fine_path = geometric_path(board, drawing, timing, 0.0, FINE_STEP_M, pieces)
+    best: tuple[tuple[bool, bool, bool, float], FloatArray, float, Trace, _Score] | None = None
+    for _, q, roll in scored[:CONFIRMED]:
+        trace = _trace(model, fine_path, q, correct=True)
+        if not isinstance(trace, Trace):
+            continue
+        score = _score(model, trace, pieces, FINE_STEP_M, timing, rest)
+        inside, below, margin = score.key(halt_condition)
+        clear = inside and below and (moves is None or moves(q, trace.q_rad[-1]) is None)
+        key = (inside, below, clear, margin)
+        if best is None or key > best[0]:
+            best = (key, q, roll, trace, score)
+        if clear:
+            break
+    if best is None:
+        raise InfeasibleError(
+            "the drawing cannot be followed to 1e-9 m from any of the best starts found"
+        )
+    key, q, roll, trace, score = best
+    feasible = key[0] and key[1]
+    holding = sum(1 for item in scored if item[0][0] and item[0][1])
+    reason = (
+        f"all seven joints, the pen's roll free: of {len(candidates)} configurations that put "
+        f"the pen above the first stroke pointing into the board ({len(rolls_rad)} rolls, "
+        f"the arm's self-motion), {holding} {'keeps' if holding == 1 else 'keep'} the drawing "
+        f"inside the position limits and below the halt band; this one has the widest "
+        f"margins: {score.margin_rad:.3f} rad to the position limits ({score.margin_joint}), "
+        f"peak speed {score.speed_use:.0%} of the limits, condition number at most "
+        f"{score.condition_max:.3g}"
+        + ("" if rest is None else f", {score.distance_rad:.2f} rad from the rest pose")
+    )
+    choice = StartChoice(
+        q, 0, score.margin_rad, score.margin_joint, score.speed_use, score.condition_max,
+        len(candidates), holding, reason,
+    )  # fmt: skip
+    return DrawingStart(q, roll, choice, trace, feasible)
+
+
+def _candidates(
+    model: PenModel,
+    board: Board,
+    path: PenPath,
+    rolls_rad: Sequence[float],
+    rest: FloatArray | None,
+    seed: int,
+) -> list[tuple[FloatArray, float]]:
+    """Distinct configurations that put the pen at the path's first point, each roll."""
+    rng = np.random.default_rng(seed)
+    q3 = JOINT_NAMES.index("q3")
+    found: list[tuple[FloatArray, float]] = []
+    position = path.position_in_world[0]
+    for value in LOCK_VALUES_RAD:
+        locked = load_model(
+            model.pen_length_m, model.pen_mass_kg, {"q3": value}, model.geometry, robot=model.robot
+        )
+        guesses = [locked.seed_start()] + [
+            rng.uniform(locked.lower_limits_rad, locked.upper_limits_rad) for _ in range(GUESSES)
+        ]
+        if rest is not None:
+            guesses.insert(0, rest.copy())
+        for roll in rolls_rad:
+            rotation = board.pen_rotation(roll)
+            for guess in guesses:
+                start = guess.copy()
+                start[q3] = value
+                q = solve_start(locked, start, position, rotation)
+                if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in found):
+                    continue
+                found.append((q, float(roll)))
+    return found
+
+
+def _trace(
+    model: PenModel, path: PenPath, q: FloatArray, *, correct: bool
+) -> Trace | TrackingError | None:
+    """The path tracked from ``q`` with seven joints, or why it cannot be (None: no why)."""
+    try:
+        return track(model, path, q_start=q, correct=correct, velocity_limited=False)
+    except TrackingError as error:
+        return error
+    except PandapenError:
+        return None
+
+
+def _score(
+    model: PenModel,
+    trace: Trace,
+    pieces: Sequence[Segment],
+    step_m: float,
+    timing: StrokeTiming,
+    rest: FloatArray | None,
+) -> _Score:
+    """Margins of a geometric trace: position, speed at the drawing's speeds, conditioning."""
+    q = trace.q_rad
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    gap = np.minimum(q - lower, upper - q).min(axis=0)
+    worst = int(np.argmin(gap))
+    use = 0.0
+    row = 0
+    for piece in pieces:
+        count = grid_count(piece, step_m)
+        part = q[row : row + count]
+        row += count - 1
+        speed = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
+        rate = np.abs(np.diff(part, axis=0)) / (piece.length_m / (count - 1)) * speed
+        low, high = velocity_bounds(model, part[:-1])
+        use = max(use, float((rate / np.maximum(high, -low)).max()))
+    distance = 0.0 if rest is None else float(np.abs(q[0] - rest).max())
+    return _Score(
+        float(gap[worst]),
+        JOINT_NAMES[worst],
+        use,
+        float(trace.task_condition_number.max()),
+        distance,
+    )
