@@ -68,6 +68,35 @@ def drawings(quick: bool) -> list[tuple[str, str, float]]:
     return found[::3] if quick else found
 
 
+def unreachable(board: object, drawing: object, tries: int = 150) -> str | None:
+    """A point of the drawing's box no arm pose reaches, pen into the board, or None.
+
+    Nine points (the box's corners, its sides' middles and its centre), each tried with
+    random joint-3 values, pen rolls and guesses: a refusal with such a point is real.
+    """
+    import numpy as np
+
+    import pandapen as pp
+    from pandapen.tracking.start import solve_start
+
+    rng = np.random.default_rng(0)
+    u0, v0, u1, v1 = drawing.bounds()  # type: ignore[attr-defined]
+    for u in (u0, 0.5 * (u0 + u1), u1):
+        for v in (v0, 0.5 * (v0 + v1), v1):
+            target = board.to_world(np.array([u, v]))  # type: ignore[attr-defined]
+            for _ in range(tries):
+                q3 = float(rng.uniform(-2.8, 2.8))
+                model = pp.load_model(locked_joints={"q3": q3})
+                guess = rng.uniform(model.lower_limits_rad, model.upper_limits_rad)
+                guess[2] = q3
+                rotation = board.pen_rotation(float(rng.uniform(-np.pi, np.pi)))  # type: ignore[attr-defined]
+                if solve_start(model, guess, target, rotation) is not None:
+                    break
+            else:
+                return f"({u * 1e3:.0f}, {v * 1e3:.0f}) mm"
+    return None
+
+
 def plan_case(
     case: tuple[str, str, float, BoardCase],
 ) -> tuple[str, str, float, str, bool, str, float]:
@@ -86,12 +115,18 @@ def plan_case(
         feasible, why = plan.feasible, plan.first_failure or ""
     except pp.PandapenError as error:
         feasible, why = False, str(error)
+    if not feasible and "drawing" in locals():
+        point = unreachable(board, drawing)
+        if point is not None:
+            why = f"[out of the arm's workspace at {point}] {why}"
     name = Path(what).name if kind == "svg" else repr(what)
     return board_case.name, name, width, kind, feasible, why, time.perf_counter() - started
 
 
 def reason_kind(why: str) -> str:
     """A refusal's kind, for the tally."""
+    if why.startswith("[out of the arm"):
+        return "out of the workspace"
     for key in ("collision", "condition", "position", "velocity", "acceleration", "jerk",
                 "effort rate", "effort", "no start", "out of reach", "tracking failed",
                 "larger than", "within the board"):  # fmt: skip
@@ -122,8 +157,12 @@ def main() -> int:
     for board, verdicts in per_board.items():
         print(f"{board:26s} {sum(verdicts):3d} / {len(verdicts)}")
     drawn = sum(r[4] for r in results)
+    real = sum(1 for r in results if not r[4] and r[5].startswith("[out of the arm"))
     print(f"drawn by default: {drawn} / {len(results)} ({drawn / len(results):.0%}), "
           f"{time.perf_counter() - started:.0f} s with {args.jobs} jobs")  # fmt: skip
+    print(f"refused with a point of the drawing no arm pose reaches: {real}; drawn where "
+          f"every point is reached: {drawn} / {len(results) - real} "
+          f"({drawn / max(len(results) - real, 1):.0%})")  # fmt: skip
     print("refusals by kind: " + ", ".join(f"{k} {n}" for k, n in kinds.most_common()))
     if args.csv:
         with args.csv.open("w", newline="") as handle:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import shlex
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -244,3 +246,18 @@ def test_an_infeasible_ros2_export_says_so_in_its_first_line(tmp_path: Path) -> 
     first = (tmp_path / "drawing.ros2.yaml").read_text().splitlines()[0]
     # The approach meets the raised floor first (the drawing would too).
     assert first.startswith("# NOT feasible on a real Panda: approach: floor collision")
+
+
+def test_the_readme_s_second_example_draws_as_written() -> None:
+    # pandapen draw examples/svg/logo.svg --width 0.12 --board-points "..." (README), from
+    # the repository's root: the logo ships in examples/, the board is touched at three
+    # corners of a whiteboard 0.6 m ahead.
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text()
+    line = next(x for x in readme.splitlines() if x.startswith("pandapen draw examples/svg/logo"))
+    words = shlex.split(line)[1:]  # draw, the file, the options
+    words[1] = str(root / words[1])  # the example's path, from the root
+    with tempfile.TemporaryDirectory() as out:
+        result = CliRunner().invoke(cli, [*words, "--no-plot", "--out", out])
+    assert result.exit_code == 0, result.stdout + result.stderr
+    assert "FEASIBLE on a real Panda" in result.stdout

@@ -124,7 +124,7 @@ def read_svg_ink(
             continue
         opacity = values.get("opacity")
         width = float(getattr(element, "stroke_width", 1.0) or 0.0)
-        fill = _shows(element.fill, opacity, values.get("fill-opacity"))
+        fill = _shows(element.fill, opacity, values.get("fill-opacity")) and _has_area(element)
         if width > 0.0 and _shows(element.stroke, opacity, values.get("stroke-opacity")):
             stroked.append(element)
             painted += fill
@@ -172,6 +172,12 @@ def read_svg_ink(
             )
         )
     return SvgInk(tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes))
+
+
+def _has_area(shape: Any) -> bool:
+    """Whether a shape's fill covers anything (a filled line shows nothing)."""
+    box = shape.bbox()
+    return box is not None and box[2] - box[0] > 0.0 and box[3] - box[1] > 0.0
 
 
 def _s(count: int) -> str:

@@ -168,7 +168,8 @@ def drawing_path(
     pen_down = np.zeros(count, dtype=bool)
     stroke = np.full(count, -1, dtype=np.int64)
     row = 0
-    for piece, law in zip(pieces, laws, strict=True):
+    piece_of = np.zeros(count, dtype=np.int64)
+    for index, (piece, law) in enumerate(zip(pieces, laws, strict=True)):
         rows = slice(row, row + len(law.s_m))
         point, tangent, curvature = piece.at(law.s_m)
         position[rows] = point
@@ -179,6 +180,7 @@ def drawing_path(
         # The shared sample at rest between two pieces belongs to the pen-down one.
         inner = slice(row + 1, row + len(law.s_m) - 1) if not piece.pen_down else rows
         pen_down[inner] = piece.pen_down
+        piece_of[rows] = index
         stroke[inner] = piece.stroke
         row += len(law.s_m) - 1
     return PenPath(
@@ -192,6 +194,7 @@ def drawing_path(
         board=board,
         contact=_contact(stroke, dwell),
         roll_free=True,
+        piece=piece_of,
     )
 
 

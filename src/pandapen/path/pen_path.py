@@ -38,6 +38,8 @@ class PenPath:
         roll_free: Whether the pen's roll about its own axis is free (a drawing's pen is
             round: only the tip and the axis are asked for, the roll is the tracker's to
             choose); ``rotation_in_world`` then gives the axis and the start's roll.
+        piece: The piece of the drawing (``segments``) each sample belongs to, the
+            sample shared by two pieces the later's, (N + 1,) (None for the circle).
     """
 
     t_s: FloatArray
@@ -51,6 +53,7 @@ class PenPath:
     contact: FloatArray
     circle: Circle | None = None
     roll_free: bool = False
+    piece: npt.NDArray[np.int64] | None = None
 
     @property
     def dt_s(self) -> float:

@@ -24,6 +24,7 @@ from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
 from pandapen.path.drawing_path import StrokeTiming, drawing_path, geometric_path, segments
 from pandapen.path.pen_path import PenPath
+from pandapen.path.segments import Segment
 from pandapen.planning.approach import (
     DEFAULT_HOVER_M,
     READY_POSE_RAD,
@@ -36,6 +37,7 @@ from pandapen.planning.locked_start import DEFAULT_ROLLS_RAD, given_drawing_star
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel, load_model
+from pandapen.timing.caps import PieceSpeed
 from pandapen.tracking.conditioning import (
     DEFAULT_HALT_CONDITION,
     DEFAULT_SLOWDOWN_CONDITION,
@@ -193,19 +195,19 @@ def plan_drawing(
         return track(model, path, q_start=q_start)
 
     bands = (floor, slowdown, halt)
-    if timing.law == "constant":
-        laws = None
-        if geometric is not None:
-            from pandapen.timing.caps import capped_laws, piece_speeds
+    if timing.law == "constant" and geometric is not None:
+        from pandapen.timing.caps import piece_speeds
 
-            speeds = piece_speeds(
-                model, pieces, geometric.q_rad, geometric.task_condition_number, timing,
-                FINE_STEP_M, (slowdown, halt),
-            )  # fmt: skip
-            laws = capped_laws(pieces, speeds, timing.rate_hz)
-        trace = _followed(
-            follow, drawing_path(board, drawing, timing, roll, laws, pieces=pieces), choice
+        speeds = piece_speeds(
+            model, pieces, geometric.q_rad, geometric.task_condition_number, timing,
+            FINE_STEP_M, (slowdown, halt),
+        )  # fmt: skip
+        plan = _capped_plan(
+            model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll, bands
         )
+    elif timing.law == "constant":
+        path = drawing_path(board, drawing, timing, roll, pieces=pieces)
+        trace = _followed(follow, path, choice)
         plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
     else:
         known = None if geometric is None else geometric.q_rad
@@ -246,6 +248,77 @@ def _followed(
             f"{choice.margin_joint}; condition number {choice.condition_max:.3g}) cannot "
             f"follow it at t = {error.time_s:.3f} s: {error.reason}"
         ) from None
+
+
+def _capped_plan(
+    model: PenModel,
+    pieces: Sequence[Segment],
+    speeds: Sequence[PieceSpeed],
+    follow: Callable[[PenPath], Trace],
+    choice: StartChoice | None,
+    wrench: Wrench,
+    drawing: Drawing,
+    board: Board,
+    timing: StrokeTiming,
+    roll: float,
+    bands: tuple[float, float, float],
+) -> Plan:
+    """The constant-speed law at the pieces' capped speeds, slowed where a rate still breaks.
+
+    Where the redundancy's resolution bends the joint path sharply (a joint nearing its
+    limit is held in its box), the joint rates at the path's sample rate can still break
+    a limit the 1 mm grid did not show: the pieces where one breaks are slowed by
+    ``SLOWDOWN`` and the drawing timed again, at most ``MAX_SLOWDOWNS`` times.
+    """
+    from pandapen.timing.caps import capped_laws, slowed
+
+    speeds = list(speeds)
+    plan: Plan | None = None
+    for _ in range(MAX_SLOWDOWNS + 1):
+        laws = capped_laws(pieces, speeds, timing.rate_hz)
+        path = drawing_path(board, drawing, timing, roll, laws, pieces=pieces)
+        trace = _followed(follow, path, choice)
+        plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
+        broken = _pieces_breaking_rates(plan)
+        if not broken:
+            return plan
+        speeds = [slowed(s, SLOWDOWN) if i in broken else s for i, s in enumerate(speeds)]
+    assert plan is not None
+    return plan
+
+
+RATES = frozenset({"velocity", "acceleration", "jerk", "effort rate"})
+"""The limits a slower time law helps."""
+
+
+def _pieces_breaking_rates(plan: Plan) -> set[int]:
+    """The pieces (``PenPath.piece``) where a joint rate limit breaks."""
+    report = plan.feasibility
+    if not any(v.quantity in RATES for v in report.violations):
+        return set()
+    from pandapen.robot.limits import published_limits
+    from pandapen.robot.velocity_limits import joint_velocity_limits
+
+    motion, model = report.motion, plan.model
+    limits = published_limits(model.robot)
+    low, high = joint_velocity_limits(model, motion.q_rad)
+    over = (motion.qd_rad_s < low) | (motion.qd_rad_s > high)
+    over |= np.abs(motion.qdd_rad_s2) > limits.qdd_max_rad_s2
+    over |= np.abs(motion.jerk_rad_s3) > limits.jerk_max_rad_s3
+    if report.torques is not None:
+        from pandapen.checks.limits import torque_rate_of
+
+        rate = torque_rate_of(motion.t_s, report.torques.full_dynamics_Nm)
+        over |= np.abs(rate) > limits.tau_rate_max_Nm_s
+    samples = np.flatnonzero(over.any(axis=1))
+    piece = plan.path.piece
+    if piece is None:
+        return set()
+    # A rate at a sample comes from its neighbours too: the pieces around each.
+    near = np.unique(
+        np.clip(np.concatenate([samples - 2, samples, samples + 2]), 0, len(piece) - 1)
+    )
+    return {int(p) for p in piece[near]}
 
 
 def _locked(

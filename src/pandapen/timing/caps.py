@@ -4,8 +4,10 @@ The pen's speed along a piece is the drawing's (``pen_speed`` on the strokes,
 ``travel_speed`` off them) unless a joint would then move faster than its velocity limit
 (an FR3's at its position) or accelerate harder than its acceleration limit: from the
 joint path q(s) tracked along the piece's arc length, the pen may go at most
-``share * limit / |dq/ds|`` anywhere on it, and its ramps accelerate at most
-``share * limit / |dq/ds|`` (the part of the joint acceleration that follows the pen's).
+``share * limit / |dq/ds|`` anywhere on it; a joint's acceleration, q' s'' + q'' s'^2,
+is given half its limit for each part: the pen goes at most
+``sqrt(share / 2 * limit / |d2q/ds2|)`` and its ramps accelerate at most
+``share / 2 * limit / |dq/ds|``.
 Where the task Jacobian's conditioning enters the slow-down band the piece is slowed in
 proportion to how deep in the band it goes (to a quarter of its speed at the halt). A
 piece is slowed as a whole: it keeps one cruise speed.
@@ -26,7 +28,14 @@ from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
 
-__all__ = ["LIMIT_SHARE", "SLOWEST_SHARE", "PieceSpeed", "capped_laws", "piece_speeds"]
+__all__ = [
+    "LIMIT_SHARE",
+    "SLOWEST_SHARE",
+    "PieceSpeed",
+    "capped_laws",
+    "piece_speeds",
+    "slowed",
+]
 
 LIMIT_SHARE = 0.8
 """Share of the joint velocity and acceleration limits a constant-speed piece may use."""
@@ -42,8 +51,9 @@ class PieceSpeed:
         speed_m_s: Its cruise speed [m/s].
         acceleration_m_s2: Its ramps' peak acceleration [m/s^2].
         nominal_m_s: The speed it was asked to go at [m/s].
-        bound_by: ``"pen speed"``, ``"joint velocity"``, ``"joint acceleration"`` or
-            ``"conditioning"``: what sets its speed.
+        bound_by: ``"pen speed"``, ``"joint velocity"``, ``"joint acceleration"``,
+            ``"conditioning"`` or ``"joint rates"`` (slowed where a rate broke at the
+            path's sample rate): what sets its speed.
     """
 
     speed_m_s: float
@@ -85,18 +95,24 @@ def piece_speeds(
         part, kappa = q_rad[row : row + count], condition[row : row + count]
         row += count - 1
         nominal = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
-        slope = np.abs(np.diff(part, axis=0)) / max(piece.length_m / (count - 1), 1e-12)
+        ds = max(piece.length_m / (count - 1), 1e-12)
+        slope = np.abs(np.diff(part, axis=0)) / ds
+        bend = np.abs(np.diff(part, n=2, axis=0)) / ds**2 if count > 2 else np.zeros((1, 7))
         low, high = velocity_bounds(model, part[:-1])
+        share = LIMIT_SHARE
         with np.errstate(divide="ignore", invalid="ignore"):
-            velocity = float(
-                np.nanmin(LIMIT_SHARE * np.minimum(high, -low) / slope, initial=np.inf)
+            velocity = float(np.nanmin(share * np.minimum(high, -low) / slope, initial=np.inf))
+            # A joint's acceleration is q' s'' + q'' s'^2: half the limit for each part.
+            turning = float(
+                np.nanmin(np.sqrt(0.5 * share * acceleration_limit / bend), initial=np.inf)
             )
-            accel = float(np.nanmin(LIMIT_SHARE * acceleration_limit / slope, initial=np.inf))
+            accel = float(np.nanmin(0.5 * share * acceleration_limit / slope, initial=np.inf))
         depth = (float(kappa.max()) - slowdown) / max(halt - slowdown, 1e-12)
         conditioned = nominal * (1.0 - (1.0 - SLOWEST_SHARE) * float(np.clip(depth, 0.0, 1.0)))
         options = [
             (nominal, "pen speed"),
             (velocity, "joint velocity"),
+            (turning, "joint acceleration"),
             (conditioned, "conditioning"),
         ]
         speed, bound = min(options, key=lambda option: option[0])
@@ -105,6 +121,13 @@ def piece_speeds(
             bound = "joint acceleration"
         speeds.append(PieceSpeed(max(speed, 1e-6), max(acceleration, 1e-6), nominal, bound))
     return speeds
+
+
+def slowed(speed: PieceSpeed, factor: float) -> PieceSpeed:
+    """A piece's speed and acceleration times ``factor`` (a rate broke at its speed)."""
+    return PieceSpeed(
+        speed.speed_m_s * factor, speed.acceleration_m_s2 * factor, speed.nominal_m_s, "joint rates"
+    )
 
 
 def capped_laws(

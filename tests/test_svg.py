@@ -1,0 +1,106 @@
+"""An SVG's ink is what a browser shows as a line, true to the file's geometry."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+from pandapen.drawing.svg import read_svg_ink
+
+DATA = Path(__file__).parent / "data"
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
+
+
+def write(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "drawing.svg"
+    path.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100" '
+        f'viewBox="0 0 100 100">{body}</svg>'
+    )
+    return path
+
+
+def test_only_what_shows_is_drawn_and_placed() -> None:
+    # A white background, invisible frames (opacity, stroke-opacity, white, none, hidden,
+    # display none, a transparent group) and a mask's rectangle: only the 40 x 20 box shows.
+    ink = read_svg_ink(DATA / "hidden.svg")
+    assert ink.strokes == 1
+    assert len(ink.polylines) == 1
+    box = ink.polylines[0]
+    np.testing.assert_allclose(box.min(axis=0), [50.0, 60.0])
+    np.testing.assert_allclose(box.max(axis=0), [90.0, 80.0])
+    assert any("1 text element not drawn" in note for note in ink.notes)
+    # The drawing is fitted to the visible box, not to the page or the frames.
+    drawing = pp.svg_drawing(DATA / "hidden.svg", width_m=0.1)
+    assert drawing.size_m == pytest.approx((0.1, 0.05), abs=1e-12)
+
+
+@pytest.mark.parametrize(("fills", "outlines"), [("auto", 1), ("outline", 1), ("none", 0)])
+def test_a_file_of_fills_alone_draws_their_outlines_unless_told_not(
+    tmp_path: Path, fills: str, outlines: int
+) -> None:
+    svg = write(tmp_path, '<path d="M10 10 H90 V90 H10 Z" fill="#124"/>')
+    if outlines:
+        ink = read_svg_ink(svg, fills=fills)
+        assert ink.outlines == 1
+        assert any("outline" in note for note in ink.notes)
+    else:
+        with pytest.raises(pp.InvalidParameterError, match="a visible stroke or fill"):
+            read_svg_ink(svg, fills=fills)
+
+
+def test_beside_strokes_fills_are_drawn_only_when_asked(tmp_path: Path) -> None:
+    body = '<path d="M10 10 H90" stroke="black"/><circle cx="50" cy="50" r="20" fill="#124"/>'
+    svg = write(tmp_path, body)
+    assert read_svg_ink(svg).outlines == 0
+    assert read_svg_ink(svg, fills="outline").outlines == 1
+    assert any("without a stroke not drawn" in note for note in read_svg_ink(svg).notes)
+
+
+def test_lines_stay_exact_and_arcs_are_flattened_within_the_tolerance(tmp_path: Path) -> None:
+    svg = write(
+        tmp_path, '<path d="M10 50 L40 50 A 20 20 0 0 1 80 50" fill="none" stroke="black"/>'
+    )
+    ink = read_svg_ink(svg, tolerance_per_unit=0.01)
+    line = ink.polylines[-1]
+    np.testing.assert_allclose(line[:2], [[10.0, 50.0], [40.0, 50.0]])  # the line: its ends
+    arc = line[1:]
+    radius = np.linalg.norm(arc - [60.0, 50.0], axis=1)
+    np.testing.assert_allclose(radius, 20.0, atol=1e-9)  # every vertex on the arc
+    chords = np.diff(arc, axis=0)
+    sagitta = 20.0 - np.sqrt(20.0**2 - (np.linalg.norm(chords, axis=1) / 2) ** 2)
+    assert sagitta.max() <= 0.01 + 1e-12
+
+
+@pytest.mark.parametrize("name", ["star.svg", "flowchart.svg", "logo.svg", "plot.svg"])
+def test_the_pen_draws_within_0_05_mm_of_the_svg_s_geometry(name: str) -> None:
+    # The pen's path on the board against the file's own geometry, sampled every 2 um:
+    # no bowing of the straight walls beside rounded corners (0.68 mm with a spline through
+    # the vertices alone), the shallow zigzag kept (0.94 mm), every curve followed.
+    from scipy.spatial import cKDTree
+
+    from pandapen.drawing.drawing import drawing_from_polylines, fit_drawing
+
+    source = EXAMPLES / name
+    fine = read_svg_ink(source, tolerance_per_unit=1e-4)
+    lines = [np.column_stack([line[:, 0], -line[:, 1]]) for line in fine.polylines]
+    truth = fit_drawing(drawing_from_polylines(lines), width_m=0.2)
+    dense = np.concatenate(
+        [
+            a + np.outer(np.linspace(0.0, 1.0, max(int(np.linalg.norm(b - a) / 2e-6), 2)), b - a)
+            for stroke in truth.strokes
+            for a, b in itertools.pairwise(stroke)
+        ]
+    )
+    board = pp.Board((0.5, 0.1, 0.45), (-1, 0, 1), (1, 0, 1))
+    plan = pp.plan_drawing(pp.svg_drawing(source, width_m=0.2), board, from_rad=None)
+    down = plan.path.pen_down
+    uv, _ = board.to_board(plan.trace.pen_tip_in_world[down])
+    off, _ = cKDTree(dense).query(uv)
+    assert off.max() < 5e-5
+    missed, _ = cKDTree(uv).query(dense)
+    assert missed.max() < 0.2e-3  # every part drawn (samples 0.25 mm apart at 200 Hz)
