@@ -99,7 +99,7 @@ def unreachable(board: object, drawing: object, tries: int = 150) -> str | None:
 
 def plan_case(
     case: tuple[str, str, float, BoardCase],
-) -> tuple[str, str, float, str, bool, str, float]:
+) -> tuple[str, str, float, str, bool, str, float, float]:
     """Plan one drawing on one board with the defaults; its verdict and time."""
     import pandapen as pp
 
@@ -113,14 +113,16 @@ def plan_case(
             drawing = pp.text_drawing(what, width_m=width)
         plan = pp.plan_drawing(drawing, board)
         feasible, why = plan.feasible, plan.first_failure or ""
+        condition = plan.feasibility.conditioning.condition_max
     except pp.PandapenError as error:
-        feasible, why = False, str(error)
+        feasible, why, condition = False, str(error), float("nan")
     if not feasible and "drawing" in locals():
         point = unreachable(board, drawing)
         if point is not None:
             why = f"[out of the arm's workspace at {point}] {why}"
     name = Path(what).name if kind == "svg" else repr(what)
-    return board_case.name, name, width, kind, feasible, why, time.perf_counter() - started
+    seconds = time.perf_counter() - started
+    return board_case.name, name, width, kind, feasible, why, seconds, condition
 
 
 def reason_kind(why: str) -> str:
@@ -147,7 +149,7 @@ def main() -> int:
         results = list(pool.map(plan_case, cases))
     per_board: dict[str, list[bool]] = {}
     kinds: Counter[str] = Counter()
-    for board, name, width, _, feasible, why, seconds in results:
+    for board, name, width, _, feasible, why, seconds, _ in results:
         per_board.setdefault(board, []).append(feasible)
         if not feasible:
             kinds[reason_kind(why)] += 1
@@ -164,6 +166,14 @@ def main() -> int:
           f"every point is reached: {drawn} / {len(results) - real} "
           f"({drawn / max(len(results) - real, 1):.0%})")  # fmt: skip
     print("refusals by kind: " + ", ".join(f"{k} {n}" for k, n in kinds.most_common()))
+    conditions = sorted(r[7] for r in results if r[4])
+    if conditions:
+        median = conditions[len(conditions) // 2]
+        ninety = conditions[int(0.9 * (len(conditions) - 1))]
+        print(
+            f"the task's condition number over the drawn cases: median {median:.1f}, "
+            f"90% below {ninety:.1f}, at most {conditions[-1]:.1f}"
+        )
     if args.csv:
         with args.csv.open("w", newline="") as handle:
             writer = csv.writer(handle)
