@@ -32,6 +32,7 @@ pytest: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
+	$(BIN)/python benchmarks/drawing_speed.py
 
 docs-figures: $(STAMP)
 	$(BIN)/pandapen trace --out docs/figures

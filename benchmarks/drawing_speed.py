@@ -1,0 +1,131 @@
+"""Robot time against its lower bound, and the CPU planning costs (``make bench``).
+
+The 16-character text "Sphinx of quartz" 30 mm high on the default board, time-optimal at
+speed factor 0.5: how long the drawing takes against a lower bound (its ink at the pen
+speed, plus each pen-up move, lift, travel and lower, from rest to rest at Franka's
+Cartesian limits 1.7 m/s and 13 m/s^2), whether every limit holds at 1 kHz, and how far
+the pen strays from the text's polylines; then the CPU ``pandapen draw`` costs (imports and
+figures included) for it and for a 64-character text in four lines. Medians of three.
+
+Run: ``python benchmarks/drawing_speed.py [--repeats N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import pandapen as pp
+
+TEXT = "Sphinx of quartz"
+FOUR_LINES = "Sphinx of quartz\njudge my vow, so\npack my box with\nfive dozen jugs."
+HEIGHT_M = 0.03
+CARTESIAN_SPEED_M_S = 1.7
+CARTESIAN_ACCELERATION_M_S2 = 13.0
+
+
+def rest_to_rest_s(distance_m: float) -> float:
+    """The fastest move over a distance from rest to rest at Franka's Cartesian limits [s]."""
+    v, a = CARTESIAN_SPEED_M_S, CARTESIAN_ACCELERATION_M_S2
+    if distance_m <= v * v / a:
+        return 2.0 * math.sqrt(distance_m / a)
+    return distance_m / v + v / a
+
+
+def lower_bound_s(drawing: pp.Drawing, pen_speed_m_s: float, lift_m: float) -> float:
+    """Ink at the pen speed, plus each lift, travel and lower at the Cartesian limits [s]."""
+    strokes = drawing.strokes
+    hops = sum(
+        rest_to_rest_s(float(np.linalg.norm(b[0] - a[-1])))
+        for a, b in zip(strokes[:-1], strokes[1:], strict=True)
+    )
+    return drawing.ink_length_m() / pen_speed_m_s + hops + 2 * len(strokes) * rest_to_rest_s(lift_m)
+
+
+def ink_error_m(plan: pp.Plan, drawing: pp.Drawing) -> float:
+    """Farthest a pen-down sample of the trace lies from the drawing's polylines [m]."""
+    path, board = plan.path, plan.board
+    down = path.pen_down
+    local, _ = board.to_board(plan.trace.pen_tip_in_world[down])
+    worst = 0.0
+    segments = [(s[:-1], s[1:]) for s in drawing.strokes]
+    a = np.concatenate([p for p, _ in segments])
+    b = np.concatenate([q for _, q in segments])
+    for chunk in np.array_split(local, max(1, len(local) // 500)):
+        d = b - a
+        t = np.clip(
+            np.einsum("kij,ij->ki", chunk[:, None, :] - a[None], d) / np.einsum("ij,ij->i", d, d),
+            0.0,
+            1.0,
+        )
+        nearest = a[None] + t[..., None] * d[None]
+        worst = max(
+            worst, float(np.linalg.norm(chunk[:, None, :] - nearest, axis=2).min(axis=1).max())
+        )
+    return worst
+
+
+def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> None:
+    """The drawing's time against the bound, its feasibility at 1 kHz and its ink error."""
+    drawing = pp.text_drawing(TEXT, height_m=HEIGHT_M)
+    timing = pp.StrokeTiming(
+        law="optimal", speed_factor=speed_factor, pen_speed_m_s=pen_speed_m_s, rate_hz=1000.0
+    )
+    cpu, plan = [], None
+    for _ in range(repeats):
+        start = time.process_time()
+        plan = pp.plan_drawing(drawing, timing=timing)
+        plan.feasibility  # noqa: B018 (the checks are part of planning)
+        cpu.append(time.process_time() - start)
+    assert plan is not None
+    bound = lower_bound_s(drawing, pen_speed_m_s, timing.lift_m)
+    duration = plan.path.duration_s
+    print(
+        f"'{TEXT}' pen {pen_speed_m_s:g} m/s, k={speed_factor:g}: {duration:6.2f} s against "
+        f"a bound of {bound:5.2f} s = {duration / bound:4.2f}x; every limit at 1 kHz "
+        f"{'holds' if plan.feasible else 'BROKEN: ' + str(plan.first_failure)}; ink within "
+        f"{ink_error_m(plan, drawing) * 1e3:.3f} mm; library planning {statistics.median(cpu):.2f} s CPU"
+    )
+
+
+def cli_cpu_s(arguments: list[str], repeats: int) -> float:
+    """Median CPU (user + system) of a ``pandapen`` process [s]."""
+    cli = str(Path(sys.executable).parent / "pandapen")
+    times = []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory() as out:
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            subprocess.run([cli, *arguments, "--out", out], check=True, capture_output=True)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        times.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--skip-drawing", action="store_true")
+    arguments = parser.parse_args()
+    repeats = arguments.repeats
+    if not arguments.skip_drawing:
+        for pen_speed in (0.05, 0.1):
+            drawing_figures(pen_speed, 0.5, repeats)
+        drawing_figures(0.1, 1.0, 1)
+    single = ["draw", "--text", TEXT, "--height", str(HEIGHT_M), "--timing", "optimal"]
+    width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
+    four = ["draw", "--text", FOUR_LINES, "--width", f"{width:.4f}", "--timing", "optimal"]
+    print(f"pandapen draw, 16 characters: {cli_cpu_s(single, repeats):5.2f} s CPU")
+    print(f"pandapen draw, 64 characters: {cli_cpu_s(four, repeats):5.2f} s CPU")
+
+
+if __name__ == "__main__":
+    main()
