@@ -13,6 +13,7 @@ Run: ``python benchmarks/drawing_speed.py [--repeats N]``.
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import resource
 import statistics
@@ -45,8 +46,7 @@ def lower_bound_s(drawing: pp.Drawing, pen_speed_m_s: float, lift_m: float) -> f
     """Ink at the pen speed, plus each lift, travel and lower at the Cartesian limits [s]."""
     strokes = drawing.strokes
     hops = sum(
-        rest_to_rest_s(float(np.linalg.norm(b[0] - a[-1])))
-        for a, b in zip(strokes[:-1], strokes[1:], strict=True)
+        rest_to_rest_s(float(np.linalg.norm(b[0] - a[-1]))) for a, b in itertools.pairwise(strokes)
     )
     return drawing.ink_length_m() / pen_speed_m_s + hops + 2 * len(strokes) * rest_to_rest_s(lift_m)
 
@@ -93,7 +93,8 @@ def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> 
         f"'{TEXT}' pen {pen_speed_m_s:g} m/s, k={speed_factor:g}: {duration:6.2f} s against "
         f"a bound of {bound:5.2f} s = {duration / bound:4.2f}x; every limit at 1 kHz "
         f"{'holds' if plan.feasible else 'BROKEN: ' + str(plan.first_failure)}; ink within "
-        f"{ink_error_m(plan, drawing) * 1e3:.3f} mm; library planning {statistics.median(cpu):.2f} s CPU"
+        f"{ink_error_m(plan, drawing) * 1e3:.3f} mm; "
+        f"library planning {statistics.median(cpu):.2f} s CPU"
     )
 
 
