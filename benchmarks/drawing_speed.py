@@ -98,6 +98,49 @@ def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> 
     )
 
 
+def vpype_order(drawing: pp.Drawing, two_opt: bool) -> list[np.ndarray]:
+    """The drawing's strokes merged and sorted by vpype's own linesort (with --two-opt)."""
+    import vpype
+    import vpype_cli  # type: ignore[import-untyped]
+
+    lines = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in drawing.strokes])
+    pipeline = "linemerge --tolerance 0.0001 linesort" + (" --two-opt" if two_opt else "")
+    document = vpype_cli.execute(pipeline, vpype.Document(lines))
+    return [np.column_stack([line.real, line.imag]) for line in document.layers[1]]
+
+
+def order_figures() -> None:
+    """Pen-up hops' length and time cost: pandapen's order against vpype's linesort."""
+    from pandapen.drawing import order_strokes
+    from pandapen.drawing.order import order_time_s
+
+    examples = Path(__file__).parent.parent / "examples" / "svg"
+    drawings = [
+        ("16 characters", pp.text_drawing(TEXT, height_m=HEIGHT_M)),
+        ("64 characters", pp.text_drawing(FOUR_LINES, height_m=4 * HEIGHT_M)),
+    ] + [(svg.stem, pp.svg_drawing(svg, width_m=0.2)) for svg in sorted(examples.glob("*.svg"))]
+
+    def figures(strokes: list[np.ndarray]) -> str:
+        hops = sum(float(np.linalg.norm(b[0] - a[-1])) for a, b in itertools.pairwise(strokes))
+        return f"{hops * 1e3:7.1f} mm {order_time_s(strokes):6.2f} s"
+
+    print(
+        "stroke order from the strokes shuffled and flipped (seed 0): the hops' length and "
+        "time cost (pandapen.drawing.order.hop_time_s)"
+    )
+    print(f"  {'drawing':16s} {'vpype linesort':>18s} {'--two-opt':>18s} {'pandapen':>18s}")
+    rng = np.random.default_rng(0)
+    for name, drawing in drawings:
+        strokes = [drawing.strokes[i] for i in rng.permutation(len(drawing.strokes))]
+        strokes = [np.flip(s, axis=0) if rng.random() < 0.5 else s for s in strokes]
+        shuffled = pp.drawing_from_polylines(strokes, drawing.source)
+        ours = list(order_strokes(shuffled).strokes)
+        print(
+            f"  {name:16s} {figures(vpype_order(shuffled, False)):>18s} "
+            f"{figures(vpype_order(shuffled, True)):>18s} {figures(ours):>18s}"
+        )
+
+
 def cli_cpu_s(arguments: list[str], repeats: int) -> float:
     """Median CPU (user + system) of a ``pandapen`` process [s]."""
     cli = str(Path(sys.executable).parent / "pandapen")
@@ -117,6 +160,7 @@ def main() -> None:
     parser.add_argument("--skip-drawing", action="store_true")
     arguments = parser.parse_args()
     repeats = arguments.repeats
+    order_figures()
     if not arguments.skip_drawing:
         for pen_speed in (0.05, 0.1):
             drawing_figures(pen_speed, 0.5, repeats)

@@ -72,12 +72,12 @@ def test_a_normal_pointing_away_from_the_robot_says_to_flip_it(tmp_path: Path) -
 
 
 def test_a_refusal_names_the_first_failure_and_what_helps(tmp_path: Path) -> None:
-    # The README's word pressed with 150 N: its force ramps up in 50 ms at each stroke.
+    # The README's word pressed with 200 N: the wrist cannot hold J^T F.
     code, stdout, _ = run("draw", "--text", "pandapen", "--height", "0.04", *TILTED,
-                          "--pen-force", "150", *FAST, "--out", str(tmp_path))  # fmt: skip
+                          "--pen-force", "200", *FAST, "--out", str(tmp_path))  # fmt: skip
     assert code == 3
-    assert "nothing written: drawing: q2 effort rate leaves" in stdout
-    assert "what helps: a joint's torque changes too fast: a lower --speed-factor" in stdout
+    assert "nothing written: drawing: q6 effort leaves [-12, 12] Nm" in stdout
+    assert "what helps: a joint's torque is too high: a lower --pen-force" in stdout
     assert "--pen-force" in stdout
     assert list(tmp_path.iterdir()) == []
 

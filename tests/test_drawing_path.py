@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -39,17 +41,30 @@ def test_pen_down_samples_lie_on_the_strokes_and_the_board(path: pp.PenPath) -> 
     assert set(np.unique(path.stroke[~down])) == {-1}
 
 
-def test_lifts_reach_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
-    _, height = TILTED.to_board(path.position_in_world)
+def test_hops_cross_above_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
+    uv, height = TILTED.to_board(path.position_in_world)
     assert height.min() >= -1e-15
-    assert height.max() == pytest.approx(0.01, abs=1e-12)
+    # The quintic hop's top is 0.9375 of its control height, 1 / 0.6495 of the lift.
+    assert height.max() == pytest.approx(0.01 * 0.9375 / 0.6494830929553118, rel=1e-3)
     np.testing.assert_allclose(height[[0, -1]], 0.01, atol=1e-12)  # starts and ends above
-    # Up and down moves go along the normal: the in-plane point does not move while the
-    # pen is off the board and below the lift height.
-    uv, _ = TILTED.to_board(path.position_in_world)
-    vertical = (height > 1e-9) & (height < 0.01 - 1e-9)
-    steps = np.linalg.norm(np.diff(uv, axis=0), axis=1)
-    assert steps[vertical[1:] & vertical[:-1]].max() < 1e-12
+    ends = [(s[-1], t[0]) for s, t in itertools.pairwise(SQUARE_AND_LINE.strokes)]
+    hop = np.flatnonzero(~path.pen_down)
+    for a, b in ends:
+        # The samples of this hop: off the board, between the two strokes' ends.
+        jump = float(np.linalg.norm(b - a))
+        progress = (uv[hop] - a) @ (b - a) / jump**2
+        lateral = np.linalg.norm(uv[hop] - a - np.outer(progress, b - a), axis=1)
+        mine = hop[(lateral < 1e-6) & (progress > -1e-9) & (progress < 1 + 1e-9)]
+        share = (uv[mine] - a) @ (b - a) / jump**2
+        crossing = (share > 0.05) & (share < 0.95)
+        assert crossing.any()
+        # At least the lift height over the middle 90% of the way across...
+        assert height[mine][crossing].min() >= 0.01 - 1e-6
+        # ...and it leaves and meets the board along the normal: below 1 mm, the pen
+        # has moved less than 0.01 mm across.
+        low = height[mine] < 1e-3
+        near = np.minimum(share[low], 1.0 - share[low]) * jump
+        assert near.max(initial=0.0) < 1e-5
 
 
 def test_the_path_is_at_rest_at_both_ends_and_its_velocity_is_its_rate(path: pp.PenPath) -> None:

@@ -70,6 +70,10 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     assert (np.diff(phase) >= 0).all()
     # The measured joints follow the command within a fraction of a second.
     assert 0.0 <= report["lag_s"] < 0.2
+    # The run takes the plan's time by the robot's clock, within 5%.
+    planned = report["planned_duration_s"]
+    assert planned == pytest.approx((report["stream_samples"] - 1) / 1000.0)
+    assert report["measured_duration_s"] == pytest.approx(planned, rel=0.05)
 
 
 def test_the_pen_never_goes_behind_the_board_but_where_it_draws(fr3_drawing: Path) -> None:

@@ -75,8 +75,9 @@ def test_the_speed_factor_scales_the_duration() -> None:
     assert fast.timing is not None
     assert slow.timing is not None
     ratio = slow.path.duration_s / fast.path.duration_s
-    # Velocity-bound motion scales as 1/k, acceleration-bound as 1/sqrt(k) (dwells excepted).
-    assert 1.5 < ratio < 4.2
+    # Velocity-bound motion scales as 1/k, acceleration-bound as 1/sqrt(k); the dwells and
+    # what the torque rate (not scaled by k) binds through the corners do not scale.
+    assert 1.3 < ratio < 4.2
     assert slow.feasibility.feasible
 
 

@@ -106,7 +106,7 @@ def test_toppra_keeps_an_fr3_stroke_within_the_envelope(fr3: pp.PenModel) -> Non
     q = np.tile(fr3.seed_start(), (s.size, 1))
     q[:, 0] = 2.40 + 6.0 * s
     law, _ = toppra_law(
-        fr3, 0.05, "the test stroke", q, scaled_limits(fr3, 1.0), np.zeros(6), 1.0, 1000.0
+        fr3, s, "the test stroke", q, scaled_limits(fr3, 1.0), np.zeros(6), 1.0, 1000.0
     )
     q1 = np.interp(law.s_m, s, q[:, 0])
     qd1 = 6.0 * law.rate_m_s

@@ -18,7 +18,8 @@ REMEDIES: dict[str, str] = {
     "effort": "a joint's torque is too high: a lower --pen-force, a lighter pen, the board lower",
     "effort rate": (
         "a joint's torque changes too fast: a lower --speed-factor, or a lower --pen-force "
-        "(the force ramps up and down in 50 ms at each stroke's ends)"
+        "(the force ramps up and down at each stroke's ends, 20 ms, or 2 ms per newton "
+        "beyond 10 N)"
     ),
     "conditioning": (
         "the arm is near a singular pose: the board nearer (not at the edge of the arm's "

@@ -79,6 +79,7 @@ def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | N
         lift_m=options["lift"],
         pen_speed_m_s=options["pen_speed"],
         travel_speed_m_s=options["travel_speed"],
+        corner_tolerance_m=options["corner_tolerance"] * 1e-3,
         rate_hz=options["rate"],
         law=options["timing"],
         speed_factor=options["speed_factor"],
@@ -264,11 +265,14 @@ def _duration_lines(plan: pp.Plan, metadata: dict[str, Any]) -> list[str]:
     slowed = (
         "" if factor == requested.speed_factor else f" (slowed from {requested.speed_factor:g})"
     )
-    return [
+    lines = [
         f"  time-optimal: {plan.path.duration_s:.2f} s against "
         f"{metadata['constant_duration_s']:.2f} s at constant pen speed; strokes "
         f"{metadata['stroke_duration_s']:.2f} s (TOPP-RA alone "
         f"{metadata['toppra_stroke_duration_s']:.2f} s, then smoothed for the jerk), "
-        f"pen-up moves {metadata['travel_duration_s']:.2f} s (ruckig), speed factor "
+        f"pen-up moves {metadata['travel_duration_s']:.2f} s, speed factor "
         f"{factor:g}{slowed}"
     ]
+    if plan.binding is not None and plan.binding.moving_s > 0.0:
+        lines.append(f"  what binds while moving: {plan.binding.describe()}")
+    return lines

@@ -77,6 +77,7 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
+    started = time.monotonic()
     record = play(
         robot,
         stream,
@@ -84,6 +85,9 @@ def run_execute(options: dict[str, Any]) -> Job:
         playback=options["playback"],
         press=options["press"],
     )
+    wall_s = time.monotonic() - started
+    planned_s = (len(stream.q_rad) - 1) / 1000.0
+    measured_s = float(record.t_s[-1]) if len(record.t_s) else 0.0
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
     result = compare_execution(
@@ -120,6 +124,9 @@ def run_execute(options: dict[str, Any]) -> Job:
         "robot": robot_name,
         "reported_arm": reported,
         "approach_duration_s": approach.duration_s,
+        "planned_duration_s": planned_s,
+        "measured_duration_s": measured_s,
+        "wall_duration_s": wall_s,
         "stream_samples": len(stream.q_rad),
         "drawing_start_sample": stream.drawing_start,
         "cycles": result.cycles,
@@ -142,6 +149,8 @@ def run_execute(options: dict[str, Any]) -> Job:
         f"{result.cycles} control cycles for {result.planned_samples} planned samples "
         f"(approach {approach.duration_s:.2f} s from where the arm was, the drawing, the "
         "retreat)",
+        f"  took {measured_s:.2f} s by the robot's clock ({wall_s:.2f} s here) against the "
+        f"plan's {planned_s:.2f} s ({measured_s / max(planned_s, 1e-9) - 1.0:+.1%})",
         f"  commanded against the plan ({options['playback']}): at the same instant at most "
         f"{result.commanded_deviation_rad:.2g} rad apart, within "
         f"{result.commanded_path_deviation_rad:.2g} rad of its path",

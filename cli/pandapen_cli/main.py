@@ -265,7 +265,13 @@ def compare(**options: Any) -> None:
 )  # fmt: skip
 @click.option(
     "--pen-speed", type=POSITIVE_FLOAT, default=0.05, show_default=True,
-    help="Pen speed along the strokes [m/s] (it stops at sharp corners).",
+    help="Pen speed along the strokes [m/s] (it slows through rounded corners and stops "
+    "at those too sharp to round within --corner-tolerance).",
+)  # fmt: skip
+@click.option(
+    "--corner-tolerance", type=NONNEGATIVE_FLOAT, default=0.05, show_default=True,
+    help="How far the pen may cut a corner of a stroke [mm] so that it keeps moving "
+    "through it (the ink stays this close to the drawing); 0 stops at every corner.",
 )  # fmt: skip
 @click.option(
     "--travel-speed", type=POSITIVE_FLOAT, default=0.1, show_default=True,
@@ -283,8 +289,9 @@ def compare(**options: Any) -> None:
     "--timing", type=click.Choice(["constant", "optimal"]), default="constant",
     show_default=True,
     help="constant: the pen at --pen-speed with smooth ramps. optimal: the fastest time "
-    "law within the joint velocity, acceleration and torque limits (TOPP-RA, jerk bounded "
-    "by smoothing) and the pen-speed cap; pen-up moves jerk-limited (ruckig).",
+    "law within the joint velocity, acceleration, jerk, torque and torque-rate limits "
+    "(TOPP-RA, jerk bounded by smoothing) and the pen-speed cap, each hop between strokes "
+    "one smooth motion.",
 )  # fmt: skip
 @click.option(
     "--speed-factor", type=POSITIVE_FLOAT, default=0.5, show_default=True,

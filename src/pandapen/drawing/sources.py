@@ -18,6 +18,7 @@ import numpy as np
 
 from pandapen._validation import FloatArray, finite_float, positive_float
 from pandapen.drawing.drawing import Drawing, drawing_from_polylines, fit_drawing, fit_scale
+from pandapen.drawing.order import order_time_s, two_opt
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 
 __all__ = [
@@ -204,8 +205,9 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
 
     vpype's ``LineCollection.merge`` joins strokes (reversing them where that helps); the
     order is vpype's greedy nearest-neighbour sort over its ``LineIndex`` (its
-    ``linesort``), from the stroke that starts nearest the top left, and kept only if it
-    shortens the travel.
+    ``linesort``), from the stroke that starts nearest the top left, then improved by
+    2-opt on the time the robot's hops take (``order.two_opt``); the merged strokes' own
+    order is improved likewise, and the order whose hops take less time is kept.
 
     Args:
         drawing: The placed drawing [m].
@@ -227,12 +229,9 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
             line = index.pop(found)
             if line is not None:
                 ordered.append(np.flip(line) if reverse else line)
-    candidate = drawing_from_polylines(
-        [np.column_stack([line.real, line.imag]) for line in ordered], drawing.source
-    )
-    merged = drawing_from_polylines(
-        [np.column_stack([line.real, line.imag]) for line in collection], drawing.source
-    )
-    if merged.travel_length_m() < candidate.travel_length_m():
-        return merged
-    return candidate
+    merged = [np.column_stack([line.real, line.imag]) for line in collection]
+    # 2-opt from the greedy order and from the merged strokes' own: the better of the two.
+    candidates = [two_opt([np.column_stack([line.real, line.imag]) for line in ordered])]
+    candidates.append(two_opt(merged))
+    best = min(candidates, key=order_time_s)
+    return drawing_from_polylines(best, drawing.source)

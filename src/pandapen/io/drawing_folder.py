@@ -70,6 +70,8 @@ def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict
         "stroke_duration_s": None if optimal is None else optimal.stroke_duration_s,
         "toppra_stroke_duration_s": None if optimal is None else optimal.toppra_duration_s,
         "travel_duration_s": None if optimal is None else optimal.travel_duration_s,
+        "corner_tolerance_m": timing.corner_tolerance_m,
+        "binding_limits": None if plan.binding is None else plan.binding.as_dict(),
         "ink_length_m": drawing.ink_length_m(),
         "travel_length_m": drawing.travel_length_m(),
         "max_position_error_m": trace.max_position_error_m,

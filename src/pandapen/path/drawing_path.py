@@ -1,14 +1,14 @@
 """From a drawing on a board to a pen path: strokes, lifts and travel, with their time law.
 
 The pen starts at rest ``lift_m`` above the first stroke's start, comes down along the
-board's normal, draws the stroke, goes up along the normal, travels ``lift_m`` above the
-board to the next stroke, comes down, and so on; it ends at rest above the last stroke
-(``segments``). Every piece is followed from rest to rest with its own time law, sampled
-at the path's rate: the constant-speed law here (the speed ramps up and down with a
-quintic smoothstep, continuous acceleration, finite jerk, and cruises in between), or the
-time-optimal one of ``pandapen.timing.optimal``. A stroke keeps its speed through gentle bends
-and stops at corners sharper than ``corner_deg``, where the pen would otherwise turn
-instantly.
+board's normal, draws the stroke, hops to the next one (up along the normal, across at
+least ``lift_m`` above the board, down along the normal, in one smooth motion), and so
+on; it ends at rest above the last stroke (``segments``). Every piece is followed from
+rest to rest with its own time law, sampled at the path's rate: the constant-speed law
+here (the speed ramps up and down with a quintic smoothstep, continuous acceleration,
+finite jerk, and cruises in between), or the time-optimal one of
+``pandapen.timing.optimal``. A stroke keeps moving through its corners, rounded within
+``corner_tolerance_m``, and stops only where a corner is too sharp to round.
 """
 
 from __future__ import annotations
@@ -25,22 +25,27 @@ from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError
 from pandapen.path.pen_path import PenPath
-from pandapen.path.segments import Segment, drawing_segments
+from pandapen.path.segments import DEFAULT_CORNER_TOLERANCE_M, Segment, drawing_segments
 
 __all__ = [
     "TIME_LAWS",
     "SegmentLaw",
     "StrokeTiming",
     "drawing_path",
+    "force_ramp_s",
     "geometric_path",
     "grid_count",
     "ramp_law",
     "segments",
 ]
 
-FORCE_RAMP_S = 0.05
-"""The pen rests this long on the board at each stroke's start and end while its force
-ramps up or down: a step of force in one sample would be a torque-rate spike [s]."""
+FORCE_RAMP_S = 0.02
+"""The pen rests at least this long on the board at each stroke's start and end while its
+force ramps up or down: a step of force in one sample would be a torque-rate spike [s]."""
+FORCE_RAMP_S_PER_N = 0.002
+"""And this long per newton of the pen's force [s/N]: the torque J^T F it ramps is at most
+the force times the pen's reach (under 1 m), so the torque rate stays under 500 Nm/s,
+half Franka's limit."""
 
 TIME_LAWS = ("constant", "optimal")
 """A drawing's time laws: constant pen speed with smooth ramps, or time-optimal."""
@@ -56,7 +61,11 @@ class StrokeTiming:
             law, the cap of the optimal one.
         travel_speed_m_s: Cruise speed of pen-up moves with the constant law [m/s].
         acceleration_m_s2: Peak pen-tip acceleration of the constant law's ramps [m/s^2].
-        corner_deg: A stroke stops at a vertex that turns by more than this [deg].
+        corner_deg: A stroke's vertex that turns by more than this is a corner [deg]:
+            rounded within ``corner_tolerance_m`` where the rounding is not too tight,
+            else a stop.
+        corner_tolerance_m: How far a rounded corner may pass from its vertex [m]; 0
+            for a stop at every corner.
         rate_hz: Samples per second [Hz] (1000 for a Franka arm's control loop).
         law: ``"constant"`` or ``"optimal"`` (TOPP-RA on the strokes, jerk-limited ruckig
             moves off them, within the joint limits scaled by ``speed_factor``).
@@ -69,6 +78,7 @@ class StrokeTiming:
     travel_speed_m_s: float = 0.1
     acceleration_m_s2: float = 0.5
     corner_deg: float = 15.0
+    corner_tolerance_m: float = DEFAULT_CORNER_TOLERANCE_M
     rate_hz: float = 200.0
     law: str = "constant"
     speed_factor: float = 0.5
@@ -80,6 +90,10 @@ class StrokeTiming:
         positive_float("acceleration", self.acceleration_m_s2)
         if not 0.0 <= nonnegative_float("corner_deg", self.corner_deg) <= 180.0:
             raise InvalidParameterError("corner_deg", self.corner_deg, "0 to 180 [deg]")
+        if not nonnegative_float("corner_tolerance", self.corner_tolerance_m) <= 1e-3:
+            raise InvalidParameterError(
+                "corner_tolerance", self.corner_tolerance_m, "0 to 0.001 [m]"
+            )
         if not 1.0 <= positive_float("rate", self.rate_hz) <= 10_000.0:
             raise InvalidParameterError("rate", self.rate_hz, "1 to 10000 [Hz]")
         if self.law not in TIME_LAWS:
@@ -103,16 +117,30 @@ class SegmentLaw:
     acceleration_m_s2: FloatArray
 
 
+_LAST_SEGMENTS: list[tuple[Board, Drawing, StrokeTiming, list[Segment]]] = []
+"""The last pieces made, and what they were made of: planning asks for them many times."""
+
+
 def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segment]:
-    """The drawing's pieces (``segments.drawing_segments``) with the timing's speeds."""
-    return drawing_segments(
+    """The drawing's pieces (``segments.drawing_segments``) with the timing's speeds.
+
+    The last ones made are kept: the same board, drawing and timing (the same objects)
+    give them again.
+    """
+    for known_board, known_drawing, known_timing, pieces in _LAST_SEGMENTS:
+        if known_board is board and known_drawing is drawing and known_timing == timing:
+            return list(pieces)
+    pieces = drawing_segments(
         board,
         drawing,
         lift_m=timing.lift_m,
         pen_speed_m_s=timing.pen_speed_m_s,
         travel_speed_m_s=timing.travel_speed_m_s,
         corner_deg=timing.corner_deg,
+        corner_tolerance_m=timing.corner_tolerance_m,
     )
+    _LAST_SEGMENTS[:] = [(board, drawing, timing, pieces)]
+    return list(pieces)
 
 
 def drawing_path(
@@ -198,9 +226,14 @@ def drawing_path(
     )
 
 
+def force_ramp_s(pen_force_N: float) -> float:
+    """How long the pen rests at a stroke's ends while a force of ``pen_force_N`` ramps [s]."""
+    return max(FORCE_RAMP_S, FORCE_RAMP_S_PER_N * abs(pen_force_N))
+
+
 def grid_count(piece: Segment, step_m: float) -> int:
-    """Samples of a piece on a grid of at most ``step_m`` of arc length (at least 5)."""
-    return max(math.ceil(piece.length_m / step_m), 4) + 1
+    """Samples of a piece on its grid of at most ``step_m`` of arc length (``Segment.grid``)."""
+    return len(piece.grid(step_m))
 
 
 def geometric_path(
@@ -213,13 +246,14 @@ def geometric_path(
 ) -> PenPath:
     """The whole drawing sampled every ``step_m`` of arc length (time is a mere index).
 
-    Each piece has ``grid_count`` samples, the last shared with the next piece's first:
+    Each piece is sampled on its grid (``Segment.grid``: at most ``step_m`` apart, closer
+    where it bends tightly), the last sample shared with the next piece's first:
     a tracked joint path q(s) for the time laws and the start search.
     """
     pieces = segments(board, drawing, timing) if pieces is None else pieces
     laws = []
     for piece in pieces:
-        s = np.linspace(0.0, piece.length_m, grid_count(piece, step_m))
+        s = piece.grid(step_m)
         laws.append(SegmentLaw(s, np.zeros_like(s), np.zeros_like(s)))
     return drawing_path(board, drawing, timing, roll_rad, laws, force_ramp_s=0.0, pieces=pieces)
 

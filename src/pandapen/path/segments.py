@@ -1,11 +1,18 @@
-"""The pieces of a drawing's path: lowering, stroke pieces, lifting and travel.
+"""The pieces of a drawing's path: lowering, stroke pieces, hops between strokes, lifting.
 
-Each piece is a curve the pen follows from rest to rest. Pen-up pieces are straight
-lines (along the board's normal, or parallel to the board at the lift height). A stroke
-is cut at every vertex sharper than the corner angle, where the pen must stop; each piece
-between is a C2 cubic spline through its vertices (natural ends), parametrised by arc
-length, so that the pen's velocity and acceleration are continuous along it and a
-flattened curve is drawn as the curve it flattens. A piece of two vertices is the line.
+Each piece is a curve the pen follows from rest to rest. The pen comes down onto the
+first stroke and goes up from the last along the board's normal (straight lines). Between
+two strokes it hops: one smooth curve that leaves the board along its normal, crosses
+above the lift height and comes down along the normal onto the next stroke's start (a
+quintic Bezier curve, ``_hop``), so that the arm never stops in the air. A stroke's
+vertex sharper than the corner angle is rounded by a circular arc that passes within the
+corner tolerance of it (``_blended``), so that the pen keeps moving through it; where
+that arc would be tighter than ``BLEND_MIN_RADIUS_M`` the stroke is cut there instead and
+the pen stops. Each piece is a C2 cubic spline through its vertices (natural ends),
+parametrised by arc length, so that the pen's velocity and acceleration are continuous
+along it and a flattened curve is drawn as the curve it flattens. A piece of two
+vertices is the line. ``Segment.grid`` samples a piece for the time laws: every step,
+and closer where it bends tightly.
 """
 
 from __future__ import annotations
@@ -29,6 +36,36 @@ DENSE_STEP_M = 2e-3
 PATH_TOLERANCE_M = 2.5e-5
 """Farthest the pen's path may stray from a stroke's polyline [m]: with the curves'
 flattening tolerance (``drawing.sources``), 0.05 mm from the drawing's true geometry."""
+
+HOP_STEP_M = 5e-4
+"""Spacing of the points a hop's spline is fitted through [m]."""
+HOP_CLEAR_SHARE = 0.05
+"""A hop is at least the lift height above the board for all its way across but this
+share of it at each end (where it leaves and meets the board along the normal)."""
+HOP_SHORTEST = 0.2
+"""A jump shorter than this share of the lift goes straight up and down instead."""
+_HOP_PEAK = 1.0 / 0.6494830929553118
+"""The hop's control height over the lift: the quintic's height where it has crossed 5% of
+its way is 0.6495 of its control height (``_hop``)."""
+
+DEFAULT_CORNER_TOLERANCE_M = 5e-5
+"""How far a rounded corner may pass from its vertex, the spline's own stray included
+[m] (0.05 mm, the pen plotters' convention)."""
+BLEND_MIN_RADIUS_M = 2e-4
+"""A corner whose rounding within the tolerance would be tighter than this is a stop [m]."""
+BLEND_CHORD_SHARE = 0.45
+"""A rounding takes at most this share of each chord beside its vertex."""
+GRID_RADIUS_SHARE = 0.1
+"""``Segment.grid`` spaces its points at most this share of the radius of curvature..."""
+GRID_FINEST_M = 2e-5
+"""...and at least this far apart [m]..."""
+REFINED_STEP_M = 1e-3
+"""...on grids of at most this step (coarser ones, for screening, are even) [m]."""
+
+_BLEND_POINTS = 41
+"""Points a rounding is sampled at (its spline follows it within micrometres)."""
+_BEND_STEP_M = 1e-5
+"""Spacing at which ``Segment.grid`` reads a curve's bend [m]."""
 
 _TABLE_STEPS = 16
 """Arc-length table entries per chord of a spline piece."""
@@ -107,6 +144,40 @@ class Segment:
         normal = second - np.einsum("ij,ij->i", second, tangent)[:, None] * tangent
         return spline(u), tangent, normal / speed**2
 
+    def grid(self, step_m: float) -> FloatArray:
+        """Arc lengths that sample the curve for a time law [m].
+
+        At most ``step_m`` apart, from 0 to the length, at least 5 points; for a grid of at
+        most ``REFINED_STEP_M`` (the time laws'), also at most ``GRID_RADIUS_SHARE`` of the
+        radius of curvature apart where it bends (not closer than ``GRID_FINEST_M``).
+        """
+        key = f"grid {step_m!r}"
+        if key not in self._curve:
+            length = self.length_m
+            _, _, s_table = self._table()
+            if len(self.points) == 2 or step_m > REFINED_STEP_M:
+                spacing = np.full(2, step_m)
+                s_table = np.array([0.0, length])
+            else:
+                from scipy.ndimage import maximum_filter1d
+
+                s_table = np.linspace(0.0, length, max(math.ceil(length / _BEND_STEP_M), 2) + 1)
+                bend = np.linalg.norm(self.at(s_table)[2], axis=1)
+                # The tightest bend within half a step either side sets the spacing there.
+                width = 2 * math.ceil(0.5 * step_m / _BEND_STEP_M) + 1
+                bend = maximum_filter1d(bend, width, mode="nearest")
+                radius = 1.0 / np.maximum(bend, 1e-300)
+                spacing = np.clip(GRID_RADIUS_SHARE * radius, GRID_FINEST_M, step_m)
+            # Points evenly spaced in the integral of 1 / spacing: where it is finer, closer.
+            density = np.concatenate(
+                [[0.0], np.cumsum(np.diff(s_table) / np.minimum(spacing[:-1], spacing[1:]))]
+            )
+            count = max(math.ceil(density[-1] - 1e-9), 4) + 1
+            grid = np.interp(np.linspace(0.0, density[-1], count), density, s_table)
+            grid[0], grid[-1] = 0.0, length
+            self._curve[key] = grid
+        return np.asarray(self._curve[key], dtype=np.float64)
+
 
 def drawing_segments(
     board: Board,
@@ -116,37 +187,62 @@ def drawing_segments(
     pen_speed_m_s: float,
     travel_speed_m_s: float,
     corner_deg: float,
+    corner_tolerance_m: float = DEFAULT_CORNER_TOLERANCE_M,
 ) -> list[Segment]:
-    """Lower, stroke pieces, lift and travel, in drawing order.
+    """Lower, stroke pieces, a hop between each two strokes, and lift, in drawing order.
 
     Args:
         board: Where the drawing is.
         drawing: Strokes in board coordinates [m].
-        lift_m: Height of pen-up travel above the board [m].
+        lift_m: Height of pen-up travel above the board [m]: the least height of a hop
+            across (``HOP_CLEAR_SHARE``) and the height of the first lowering and the last
+            lift.
         pen_speed_m_s: Cruise speed of the stroke pieces [m/s].
         travel_speed_m_s: Cruise speed of the pen-up moves [m/s].
-        corner_deg: Strokes are cut at vertices that turn by more than this [deg].
+        corner_deg: A stroke's vertex that turns by more than this is a corner [deg]:
+            rounded within ``corner_tolerance_m``, or a stop.
+        corner_tolerance_m: How far a rounded corner may pass from its vertex [m]; 0 for
+            a stop at every corner.
     """
     segments: list[Segment] = []
     for index, stroke in enumerate(drawing.strokes):
-        start = board.to_world(stroke[0])
-        above_start = board.to_world(stroke[0], lift_m)
-        if index > 0:
-            previous_end = board.to_world(drawing.strokes[index - 1][-1], lift_m)
-            segments.append(
-                Segment(np.stack([previous_end, above_start]), travel_speed_m_s, False, -1)
-            )
-        segments.append(Segment(np.stack([above_start, start]), travel_speed_m_s, False, -1))
-        for piece in _split_at_corners(stroke, corner_deg):
+        if index == 0:
+            lower = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([lift_m, 0.0]))
+            segments.append(Segment(lower, travel_speed_m_s, False, -1))
+        else:
+            for hop in _hop(board, drawing.strokes[index - 1][-1], stroke[0], lift_m):
+                segments.append(Segment(hop, travel_speed_m_s, False, -1))
+        for piece in _split_at_corners(stroke, corner_deg, corner_tolerance_m):
             for part in _faithful(piece):
                 segments.append(Segment(board.to_world(part), pen_speed_m_s, True, index))
-        end = board.to_world(stroke[-1])
-        segments.append(
-            Segment(
-                np.stack([end, board.to_world(stroke[-1], lift_m)]), travel_speed_m_s, False, -1
-            )
-        )
+    last = drawing.strokes[-1][-1]
+    lift = board.to_world(np.stack([last, last]), np.array([0.0, lift_m]))
+    segments.append(Segment(lift, travel_speed_m_s, False, -1))
     return [s for s in segments if s.length_m > 0.0]
+
+
+def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) -> list[FloatArray]:
+    """The pen's way between two strokes, in the world: one curve, or up and down.
+
+    The quintic Bezier curve with control points ``a, a + h n, a + h n, b + h n, b + h n,
+    b`` (``a``, ``b`` on the board, ``n`` its normal, ``h`` the control height) leaves
+    ``a`` and meets ``b`` along the normal, is smooth (its curvature continuous), and is at
+    least ``lift_m`` above the board wherever it has crossed more than 5% and less than 95%
+    of its way (``_HOP_PEAK``); at most 1.44 ``lift_m`` at its top. A jump shorter than
+    ``HOP_SHORTEST`` of the lift goes straight up and straight down (the pen stops above).
+    """
+    a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
+    jump = float(np.linalg.norm(b - a))
+    if jump < HOP_SHORTEST * lift_m:
+        up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
+        down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
+        return [up] if jump == 0.0 else [up, np.stack([up[1], down[0]]), down]
+    height = _HOP_PEAK * lift_m
+    count = max(math.ceil((2.0 * 1.44 * lift_m + jump) / HOP_STEP_M), 16) + 1
+    u = np.linspace(0.0, 1.0, count)
+    across = 10.0 * u**3 * (1.0 - u) ** 2 + 5.0 * u**4 * (1.0 - u) + u**5
+    up = height * (1.0 - (1.0 - u) ** 5 - u**5)
+    return [board.to_world(a + across[:, None] * (b - a), up)]
 
 
 def _faithful(piece: FloatArray) -> list[FloatArray]:
@@ -187,11 +283,83 @@ def _densified(piece: FloatArray) -> FloatArray:
     return np.concatenate(parts)
 
 
-def _split_at_corners(stroke: FloatArray, corner_deg: float) -> list[FloatArray]:
-    """The stroke cut at every vertex where its direction turns by more than the angle."""
+def _split_at_corners(
+    stroke: FloatArray, corner_deg: float, tolerance_m: float
+) -> list[FloatArray]:
+    """The stroke cut at every corner that cannot be rounded, the others rounded.
+
+    A corner is a vertex where the stroke's direction turns by more than the angle.
+    """
     steps = np.diff(stroke, axis=0)
-    heading = steps / np.linalg.norm(steps, axis=1, keepdims=True)
-    cosine = np.einsum("ij,ij->i", heading[:-1], heading[1:])
+    chords = np.linalg.norm(steps, axis=1)
+    heading = steps / chords[:, None]
+    cosine = np.clip(np.einsum("ij,ij->i", heading[:-1], heading[1:]), -1.0, 1.0)
     corners = np.flatnonzero(cosine < math.cos(math.radians(corner_deg))) + 1
-    bounds = [0, *corners.tolist(), len(stroke) - 1]
-    return [stroke[a : b + 1] for a, b in itertools.pairwise(bounds)]
+    budget = tolerance_m - PATH_TOLERANCE_M  # the spline's own stray is the rest
+    parts: list[FloatArray] = []
+    current: list[FloatArray] = []
+    corner = set(corners.tolist())
+    for k in range(len(stroke)):
+        if k not in corner:
+            current.append(stroke[k][None, :])
+            continue
+        arc = _blended(stroke[k], heading[k - 1], heading[k], chords[k - 1], chords[k], budget)
+        if arc is None:  # a stop: the stroke is cut here
+            current.append(stroke[k][None, :])
+            parts.append(np.concatenate(current))
+            current = [stroke[k][None, :]]
+        else:
+            current.append(arc)
+    parts.append(np.concatenate(current))
+    return parts
+
+
+def _blended(
+    vertex: FloatArray,
+    heading_in: FloatArray,
+    heading_out: FloatArray,
+    chord_in: float,
+    chord_out: float,
+    deviation_m: float,
+) -> FloatArray | None:
+    """Points of a smooth rounding of a corner within ``deviation_m`` of its vertex.
+
+    The quintic Bezier curve with control points ``v - L (1 - i / 3) h_in`` (i = 0, 1, 2)
+    and ``v + L j / 3 h_out`` (j = 1, 2, 3) leaves the incoming chord and meets the
+    outgoing one tangentially with zero curvature, so that the pen's acceleration builds up
+    and dies away smoothly; it passes 0.2396 L |h_out - h_in| from the vertex at its middle
+    (its nearest), and takes L of each chord, at most ``BLEND_CHORD_SHARE`` of it (it then
+    passes nearer). None where its tightest radius would be under ``BLEND_MIN_RADIUS_M``
+    or the turn is over 135 deg.
+    """
+    if deviation_m <= 0.0:
+        return None
+    gap = float(np.linalg.norm(heading_out - heading_in))  # 2 sin(a / 2)
+    if gap < 1e-6:  # no corner to round
+        return np.asarray(vertex[None, :], dtype=np.float64)
+    reach = min(deviation_m / (0.2396 * gap), BLEND_CHORD_SHARE * min(chord_in, chord_out))
+    if gap > 2.0 * math.sin(math.radians(67.5)):
+        return None
+    control = np.array(
+        [vertex - reach * (1.0 - i / 3.0) * heading_in for i in range(3)]
+        + [vertex + reach * j / 3.0 * heading_out for j in range(1, 4)]
+    )
+    t = np.linspace(0.0, 1.0, 41)
+    first = _bernstein(4, t) @ (5.0 * np.diff(control, axis=0))
+    second = _bernstein(3, t) @ (20.0 * np.diff(control, n=2, axis=0))
+    speed = np.linalg.norm(first, axis=1)
+    dot = np.einsum("ij,ij->i", first, second)
+    area = np.sqrt(np.maximum(speed**2 * np.einsum("ij,ij->i", second, second) - dot**2, 0.0))
+    bend = area / speed**3  # |x' x x''| / |x'|^3, in the plane or in space
+    if 1.0 / bend.max() < BLEND_MIN_RADIUS_M:
+        return None
+    return np.asarray(
+        _bernstein(5, np.linspace(0.0, 1.0, _BLEND_POINTS)) @ control, dtype=np.float64
+    )
+
+
+def _bernstein(degree: int, t: FloatArray) -> FloatArray:
+    """The Bernstein polynomials of a degree at parameters ``t``, (len(t), degree + 1)."""
+    return np.column_stack(
+        [math.comb(degree, i) * t**i * (1.0 - t) ** (degree - i) for i in range(degree + 1)]
+    )

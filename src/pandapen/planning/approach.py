@@ -111,6 +111,11 @@ class Move:
         return None if failure is None else f"{self.name}: {failure}"
 
 
+SAMPLED_MARGIN = 0.95
+"""Share of the (scaled) acceleration and jerk limits a joint move is planned to: at
+speed factor 1 its samples at 1 kHz must keep within the limits themselves."""
+
+
 def joint_move(
     model: PenModel,
     q_from_rad: Sequence[float] | FloatArray,
@@ -146,8 +151,9 @@ def joint_move(
     # One law s(t) from 0 to 1 along the line q = start + s (end - start): each joint's
     # limit divided by its share of the line bounds s's rate, acceleration and jerk.
     velocity = k * np.asarray(model.velocity_limits_rad_s)
-    acceleration = k * np.asarray(published.qdd_max_rad_s2)
-    jerk = k * np.asarray(published.jerk_max_rad_s3)
+    # ruckig's law reaches its limits exactly; sampled, its finite differences overshoot.
+    acceleration = SAMPLED_MARGIN * k * np.asarray(published.qdd_max_rad_s2)
+    jerk = SAMPLED_MARGIN * k * np.asarray(published.jerk_max_rad_s3)
     q = np.vstack([start, end])
     for _ in range(MAX_ATTEMPTS):
         law = rest_to_rest_1d(

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_float, nonnegative_float
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
@@ -22,7 +24,13 @@ from pandapen.checks.statics import Wrench
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
-from pandapen.path.drawing_path import StrokeTiming, drawing_path, geometric_path, segments
+from pandapen.path.drawing_path import (
+    StrokeTiming,
+    drawing_path,
+    force_ramp_s,
+    geometric_path,
+    segments,
+)
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
 from pandapen.planning.approach import (
@@ -38,6 +46,10 @@ from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel, load_model
 from pandapen.timing.caps import PieceSpeed
+
+if TYPE_CHECKING:
+    from pandapen.timing.optimal import OptimalTiming
+    from pandapen.timing.prediction import RateBreak
 from pandapen.tracking.conditioning import (
     DEFAULT_HALT_CONDITION,
     DEFAULT_SLOWDOWN_CONDITION,
@@ -52,7 +64,12 @@ __all__ = ["DEFAULT_ROLLS_RAD", "LOCK_SEARCH", "plan_drawing"]
 
 MAX_SLOWDOWNS = 4
 SLOWDOWN = 0.75
-"""The optimal law is slowed down at most 4 times, by this factor of its speed factor."""
+"""A piece where a rate breaks is slowed down by this factor, at most 4 times."""
+MAX_PREDICTED_SLOWDOWNS = 8
+"""The optimal law is slowed down where its joint path predicts a rate breaks, at most 8
+times (``timing.prediction``)..."""
+MAX_LOCAL_SLOWDOWNS = 3
+"""...and where the tracked path's samples break one, at most 3 times."""
 
 LOCK_SEARCH = "search"
 """``lock_joint3`` value for joint 3 locked where the search finds best."""
@@ -206,7 +223,9 @@ def plan_drawing(
             model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll, bands
         )
     elif timing.law == "constant":
-        path = drawing_path(board, drawing, timing, roll, pieces=pieces)
+        path = drawing_path(
+            board, drawing, timing, roll, pieces=pieces, force_ramp_s=force_ramp_s(force)
+        )
         trace = _followed(follow, path, choice)
         plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
     else:
@@ -276,7 +295,8 @@ def _capped_plan(
     plan: Plan | None = None
     for _ in range(MAX_SLOWDOWNS + 1):
         laws = capped_laws(pieces, speeds, timing.rate_hz)
-        path = drawing_path(board, drawing, timing, roll, laws, pieces=pieces)
+        ramp = force_ramp_s(float(wrench.force_in_world_N @ board.normal_in_world))
+        path = drawing_path(board, drawing, timing, roll, laws, pieces=pieces, force_ramp_s=ramp)
         trace = _followed(follow, path, choice)
         plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
         broken = _pieces_breaking_rates(plan)
@@ -287,15 +307,24 @@ def _capped_plan(
     return plan
 
 
-RATES = frozenset({"velocity", "acceleration", "jerk", "effort rate"})
-"""The limits a slower time law helps."""
-
-
 def _pieces_breaking_rates(plan: Plan) -> set[int]:
     """The pieces (``PenPath.piece``) where a joint rate limit breaks."""
+    samples = _samples_breaking_rates(plan)
+    piece = plan.path.piece
+    if piece is None or not samples.size:
+        return set()
+    # A rate at a sample comes from its neighbours too: the pieces around each.
+    near = np.unique(
+        np.clip(np.concatenate([samples - 2, samples, samples + 2]), 0, len(piece) - 1)
+    )
+    return {int(p) for p in piece[near]}
+
+
+def _samples_breaking_rates(plan: Plan) -> npt.NDArray[np.int64]:
+    """The samples where a joint rate limit breaks, and their neighbours."""
     report = plan.feasibility
     if not any(v.quantity in RATES for v in report.violations):
-        return set()
+        return np.zeros(0, dtype=np.int64)
     from pandapen.robot.limits import published_limits
     from pandapen.robot.velocity_limits import joint_velocity_limits
 
@@ -311,14 +340,7 @@ def _pieces_breaking_rates(plan: Plan) -> set[int]:
         rate = torque_rate_of(motion.t_s, report.torques.full_dynamics_Nm)
         over |= np.abs(rate) > limits.tau_rate_max_Nm_s
     samples = np.flatnonzero(over.any(axis=1))
-    piece = plan.path.piece
-    if piece is None:
-        return set()
-    # A rate at a sample comes from its neighbours too: the pieces around each.
-    near = np.unique(
-        np.clip(np.concatenate([samples - 2, samples, samples + 2]), 0, len(piece) - 1)
-    )
-    return {int(p) for p in piece[near]}
+    return np.asarray(samples, dtype=np.int64)
 
 
 def _locked(
@@ -359,12 +381,18 @@ def _optimal_plan(
     bands: tuple[float, float, float],
     geometric_q: FloatArray | None,
 ) -> Plan:
-    """The time-optimal law, slowed down while a joint rate limit is broken at the rate.
+    """The time-optimal law, its pieces slowed down where a joint rate breaks at the rate.
+
+    Where the 1 kHz samples still break a rate limit (a velocity, acceleration, jerk or
+    torque rate the grid did not show), the pieces around them get ``SLOWDOWN`` of their
+    speed caps and acceleration limits and only they are timed again, at most
+    ``MAX_LOCAL_SLOWDOWNS`` times; the others keep their laws.
 
     ``geometric_q``: the joint path already tracked on the drawing's 1 mm grid (the
     start search's), reused rather than tracked again.
     """
-    from pandapen.timing.optimal import GRID_STEP_M, optimal_laws
+    from pandapen.timing.optimal import CARTESIAN_SPEED_M_S, GRID_STEP_M, optimal_laws
+    from pandapen.timing.prediction import predicted_breaks
 
     force = float(wrench.force_in_world_N @ board.normal_in_world)
     reuse = geometric_q is not None and abs(GRID_STEP_M - FINE_STEP_M) < 1e-15
@@ -378,15 +406,97 @@ def _optimal_plan(
             return track_path(model, path, q_start=q_start, velocity_limited=False).q_rad
         return track(path).q_rad
 
-    effective = timing
-    slowdowns = 0
-    while True:
-        optimal = optimal_laws(model, q_start, board, drawing, effective, roll, force, joint_path)
-        trace = track(drawing_path(board, drawing, effective, roll, optimal.laws))
-        plan = Plan(model, trace, choice, wrench, drawing, effective, optimal, timing, *bands)
-        rates = {"velocity", "acceleration", "jerk", "effort rate"}
-        broken = [v for v in plan.feasibility.violations if v.quantity in rates]
-        if not broken or slowdowns == MAX_SLOWDOWNS:
+    pieces = segments(board, drawing, timing)
+    grids = [piece.grid(GRID_STEP_M) for piece in pieces]
+    scales = [np.ones(len(g)) for g in grids]
+    caps = [
+        timing.pen_speed_m_s if p.pen_down else CARTESIAN_SPEED_M_S * timing.speed_factor
+        for p in pieces
+    ]
+    pushed = np.concatenate([wrench.force_in_world_N, np.zeros(3)])
+    optimal = None
+    for _ in range(MAX_PREDICTED_SLOWDOWNS + 1):
+        optimal = optimal_laws(
+            model, q_start, board, drawing, timing, roll, force, joint_path, scales, optimal
+        )
+        assert optimal.q_grid_rad is not None
+        breaks = predicted_breaks(
+            model, pieces, grids, optimal.q_grid_rad, optimal.laws, timing.rate_hz, pushed
+        )
+        if not breaks:
+            break
+        scales = _slowed_near(grids, scales, breaks, optimal, caps)
+    for slowdowns in range(MAX_LOCAL_SLOWDOWNS + 1):
+        if slowdowns:
+            optimal = optimal_laws(
+                model, q_start, board, drawing, timing, roll, force, joint_path, scales, optimal
+            )
+        assert optimal is not None
+        path = drawing_path(
+            board, drawing, timing, roll, optimal.laws, force_ramp_s=force_ramp_s(force),
+            pieces=pieces,
+        )  # fmt: skip
+        plan = Plan(model, track(path), choice, wrench, drawing, timing, optimal, timing, *bands)
+        samples = _samples_breaking_rates(plan)
+        if not samples.size or slowdowns == MAX_LOCAL_SLOWDOWNS:
             return plan
-        slowdowns += 1
-        effective = dataclasses.replace(effective, speed_factor=SLOWDOWN * effective.speed_factor)
+        found = _breaks_at(plan.path, pieces, grids, samples)
+        scales = _slowed_near(grids, scales, found, optimal, caps)
+    raise AssertionError("unreachable")  # pragma: no cover
+
+
+SLOW_REACH_M = 2e-3
+"""A piece is slowed down this far along it either side of a sample that broke a rate [m]."""
+
+
+def _breaks_at(
+    path: PenPath,
+    pieces: Sequence[Segment],
+    grids: Sequence[FloatArray],
+    samples: npt.NDArray[np.int64],
+) -> list[RateBreak]:
+    """The pieces and arc lengths of a path's samples (the nearest grid points)."""
+    from pandapen.timing.prediction import RateBreak
+
+    piece = path.piece
+    if piece is None:
+        return []
+    found = []
+    for index in np.unique(piece[samples]).tolist():
+        grid = grids[index]
+        points = pieces[index].at(grid)[0]
+        at = [
+            grid[int(np.argmin(np.linalg.norm(points - path.position_in_world[k], axis=1)))]
+            for k in samples[piece[samples] == index].tolist()
+        ]
+        found.append(RateBreak(index, np.asarray(at, dtype=np.float64)))
+    return found
+
+
+def _slowed_near(
+    grids: Sequence[FloatArray],
+    scales: Sequence[FloatArray],
+    breaks: Sequence[RateBreak],
+    optimal: OptimalTiming,
+    caps_m_s: Sequence[float],
+) -> list[FloatArray]:
+    """The pieces' speed-cap shares near where a rate broke, slowed down.
+
+    Within ``SLOW_REACH_M`` of each, the cap becomes ``SLOWDOWN`` of the speed the law
+    had there (the law may have gone slower than its cap, held by the acceleration).
+    """
+    scaled = [v.copy() for v in scales]
+    for found in breaks:
+        index, grid = found.piece, grids[found.piece]
+        near = np.zeros(len(grid), dtype=bool)
+        for s in found.s_m.tolist():
+            near |= np.abs(grid - s) <= SLOW_REACH_M
+        law = optimal.laws[index]
+        speed = np.interp(grid, law.s_m, law.rate_m_s) / caps_m_s[index]
+        slower = np.maximum(SLOWDOWN * np.minimum(scaled[index], speed), 1e-3)
+        scaled[index][near] = slower[near]
+    return scaled
+
+
+RATES = frozenset({"velocity", "acceleration", "jerk", "effort rate"})
+"""The limits a slower time law helps."""

@@ -288,7 +288,8 @@ def _score(
         part = q[row : row + count]
         row += count - 1
         speed = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
-        rate = np.abs(np.diff(part, axis=0)) / (piece.length_m / (count - 1)) * speed
+        ds = np.maximum(np.diff(piece.grid(step_m)), 1e-12)[:, None]
+        rate = np.abs(np.diff(part, axis=0)) / ds * speed
         low, high = velocity_bounds(model, part[:-1])
         use = max(use, float((rate / np.maximum(high, -low)).max()))
     distance = 0.0 if rest is None else float(np.abs(q[0] - rest).max())

@@ -5,6 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
+
+from pandapen.checks.binding import BindingShares
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
 from pandapen.checks.feasibility import FeasibilityReport, check_feasibility
 from pandapen.checks.statics import TorqueProfile, Wrench, torque_profile
@@ -88,6 +91,34 @@ class Plan:
             halt_condition=self.halt_condition,
             floor_z_m=self.floor_z_m,
         )
+
+    @cached_property
+    def binding(self) -> BindingShares | None:
+        """Which limit binds the drawing for what share of its moving time.
+
+        The pen's speed of its cap (``pen_speed_m_s`` on the strokes; off them the travel
+        speed, or Franka's Cartesian limit times the speed factor for the optimal law),
+        the joints' rates (of their limits times the speed factor, for the optimal law)
+        and torques of their limits. None for the circle.
+        """
+        from pandapen.checks.binding import binding_shares
+        from pandapen.timing.optimal import CARTESIAN_SPEED_M_S
+
+        timing = self.timing
+        if timing is None:
+            return None
+        report = self.feasibility
+        off = (
+            CARTESIAN_SPEED_M_S * timing.speed_factor
+            if self.optimal is not None
+            else timing.travel_speed_m_s
+        )
+        path = self.path
+        cap = np.where(path.pen_down, timing.pen_speed_m_s, off)
+        speed = np.linalg.norm(path.velocity_in_world, axis=1)
+        torques = None if report.torques is None else report.torques.full_dynamics_Nm
+        k = timing.speed_factor if self.optimal is not None else 1.0
+        return binding_shares(self.model, report.motion, torques, speed, cap, k)
 
     @property
     def moves(self) -> tuple[Move, ...]:

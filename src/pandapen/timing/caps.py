@@ -95,9 +95,10 @@ def piece_speeds(
         part, kappa = q_rad[row : row + count], condition[row : row + count]
         row += count - 1
         nominal = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
-        ds = max(piece.length_m / (count - 1), 1e-12)
+        ds = np.maximum(np.diff(piece.grid(step_m)), 1e-12)[:, None]
         slope = np.abs(np.diff(part, axis=0)) / ds
-        bend = np.abs(np.diff(part, n=2, axis=0)) / ds**2 if count > 2 else np.zeros((1, 7))
+        mid = 0.5 * (ds[1:] + ds[:-1])
+        bend = np.abs(np.diff(np.diff(part, axis=0) / ds, axis=0)) / mid
         low, high = velocity_bounds(model, part[:-1])
         share = LIMIT_SHARE
         with np.errstate(divide="ignore", invalid="ignore"):

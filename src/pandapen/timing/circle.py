@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from pandapen._validation import FloatArray
 from pandapen.checks.statics import Wrench
 from pandapen.path.circle import circle_path
@@ -53,7 +55,7 @@ def optimal_circle(
     geometric = trace_circle(model, grid, q_start=q0)
     law, _ = toppra_law(
         model,
-        length,
+        np.linspace(0.0, length, len(geometric.q_rad)),
         "the circle",
         geometric.q_rad,
         scaled_limits(model, speed_factor),

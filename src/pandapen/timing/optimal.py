@@ -1,22 +1,22 @@
-"""The time-optimal drawing: TOPP-RA on the strokes, jerk-limited ruckig moves off them.
+"""The time-optimal drawing: TOPP-RA on every piece, strokes and hops alike.
 
-Each pen-down piece is a geometric path q(s) in joint space (the pen-tip curve tracked at
-every millimetre of arc length, through a cubic spline) to which the ``toppra`` package
-gives the fastest time law within the joint velocity, acceleration and torque limits
-(the torque with the pen's force, ``rnea - J^T F``) and the pen speed cap, from rest to
-rest. TOPP-RA's acceleration is piecewise constant, so its jerk is unbounded: the time
+Each piece is a geometric path q(s) in joint space (the pen-tip curve tracked at every
+millimetre of arc length, through a cubic spline) to which the ``toppra`` package gives
+the fastest time law within the joint velocity, acceleration and torque limits (the
+torque with the pen's force on the strokes, ``rnea - J^T F``) and a speed cap (the pen
+speed on the strokes, Franka's Cartesian speed limit times the speed factor off them),
+from rest to rest. TOPP-RA's acceleration is piecewise constant, so its jerk is unbounded: the time
 law s(t) is then smoothed by a moving average as long as the acceleration's largest jump
 needs to keep the jerk within Franka's limits (which also makes both ends rest with zero
 acceleration), and the acceleration limits given to TOPP-RA keep a margin for it.
-Pen-up moves (down, up, travel at the lift height) are straight lines timed by the
-``ruckig`` package, jerk-limited from rest to rest. Pieces whose samples still break a
-limit at the final rate are slowed down and timed again.
+A hop between two strokes is one piece: the arm does not stop in the air. Pieces whose
+samples still break a limit at the final rate are slowed down and timed again.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -25,7 +25,7 @@ import numpy as np
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
-from pandapen.errors import InfeasibleError, MissingDependencyError
+from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
 from pandapen.path.drawing_path import (
     SegmentLaw,
     StrokeTiming,
@@ -37,16 +37,18 @@ from pandapen.path.pen_path import PenPath
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
-from pandapen.timing.travel import travel_law
 
 __all__ = ["OptimalTiming", "optimal_laws", "scaled_limits", "toppra_law"]
 
 GRID_STEP_M = 1e-3
 """Arc length between the gridpoints TOPP-RA works on [m]."""
-ACCELERATION_MARGIN = 0.8
+ACCELERATION_MARGIN = 0.95
 """Share of the (scaled) acceleration limits TOPP-RA may use; the rest absorbs smoothing."""
 JERK_MARGIN = 1.0
 """Share of the (scaled) jerk limits the smoothing is sized for."""
+CARTESIAN_SPEED_M_S = 1.7
+"""Franka's Cartesian speed limit [m/s]: off the board, the pen goes at most this times
+the speed factor."""
 
 
 @dataclass(frozen=True)
@@ -57,13 +59,21 @@ class OptimalTiming:
         laws: One time law per segment.
         stroke_duration_s: Time on the strokes after smoothing [s].
         toppra_duration_s: TOPP-RA's own time on the strokes, before smoothing [s].
-        travel_duration_s: Time of the pen-up moves [s].
+        travel_duration_s: Time of the pen-up moves (lowering, hops, lifting) [s].
+        scales: Each piece's slow-down: the share of its speed cap kept at each point of
+            its grid (1 where nothing broke).
+        toppra_s: TOPP-RA's own time on each piece [s].
+        q_grid_rad: The joint path the laws were found on, the pieces' grids one after
+            the other, (K, 7) [rad].
     """
 
     laws: tuple[SegmentLaw, ...]
     stroke_duration_s: float
     toppra_duration_s: float
     travel_duration_s: float
+    scales: tuple[FloatArray, ...] = ()
+    toppra_s: tuple[float, ...] = ()
+    q_grid_rad: FloatArray | None = None
 
 
 def optimal_laws(
@@ -75,6 +85,8 @@ def optimal_laws(
     roll_rad: float,
     pen_force_N: float,
     track: Callable[[PenPath], FloatArray],
+    scales: Sequence[FloatArray] | None = None,
+    previous: OptimalTiming | None = None,
 ) -> OptimalTiming:
     """The time-optimal law of every segment of a drawing.
 
@@ -87,6 +99,11 @@ def optimal_laws(
         roll_rad: The pen's roll [rad].
         pen_force_N: The pen's push on the board while down [N].
         track: Joint positions (N + 1, 7) [rad] of a pen path tracked from ``q_start``.
+        scales: Each piece's slow-down, one share 0 < share <= 1 per point of its grid:
+            its speed cap there times it (where a limit broke at the sample rate); 1 by
+            default.
+        previous: The laws found before for the same drawing and timing: the pieces whose
+            scale has not changed keep theirs, and the joint path is reused.
 
     Returns:
         The laws and their durations.
@@ -96,36 +113,56 @@ def optimal_laws(
         InfeasibleError: If TOPP-RA finds no time law within the limits for a stroke.
     """
     pieces = segments(board, drawing, timing)
-    geometric = geometric_path(board, drawing, timing, roll_rad, GRID_STEP_M, pieces)
-    q = track(geometric)
+    grids = [piece.grid(GRID_STEP_M) for piece in pieces]
+    shares = [np.ones(len(g)) for g in grids] if scales is None else list(scales)
+    if [len(v) for v in shares] != [len(g) for g in grids] or not all(
+        np.all((v > 0.0) & (v <= 1.0)) for v in shares
+    ):
+        raise InvalidParameterError("scales", len(shares), "a share in (0, 1] per grid point")
+    if previous is not None and previous.q_grid_rad is not None:
+        q = previous.q_grid_rad
+    else:
+        q = track(geometric_path(board, drawing, timing, roll_rad, GRID_STEP_M, pieces))
     velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
     wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
+    free = np.zeros(6)
+    travel_cap = CARTESIAN_SPEED_M_S * timing.speed_factor
     laws: list[SegmentLaw] = []
-    toppra_s = 0.0
+    raws: list[float] = []
     row = 0
-    for piece in pieces:
+    for index, piece in enumerate(pieces):
         count = grid_count(piece, GRID_STEP_M)
         q_piece = q[row : row + count]
         row += count - 1
-        if piece.pen_down:
-            law, raw = toppra_law(
-                model,
-                piece.length_m,
-                f"stroke {piece.stroke}",
-                q_piece,
-                (velocity, acceleration, jerk),
-                wrench,
-                timing.pen_speed_m_s,
-                timing.rate_hz,
-            )
-            toppra_s += raw
-        else:
-            law = travel_law(model, piece, q_piece, (velocity, acceleration, jerk), timing.rate_hz)
+        share = shares[index]
+        if (
+            previous is not None
+            and previous.scales
+            and np.array_equal(previous.scales[index], share)
+        ):
+            laws.append(previous.laws[index])
+            raws.append(previous.toppra_s[index])
+            continue
+        law, raw = toppra_law(
+            model,
+            grids[index],
+            f"stroke {piece.stroke}" if piece.pen_down else "a pen-up move",
+            q_piece,
+            (velocity, acceleration, jerk),
+            wrench if piece.pen_down else free,
+            share * (timing.pen_speed_m_s if piece.pen_down else travel_cap),
+            timing.rate_hz,
+        )
         laws.append(law)
+        raws.append(raw)
     rate = timing.rate_hz
-    strokes = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if p.pen_down)
-    travel = sum(len(w.s_m) - 1 for w, p in zip(laws, pieces, strict=True) if not p.pen_down)
-    return OptimalTiming(tuple(laws), strokes / rate, toppra_s, travel / rate)
+    down = [p.pen_down for p in pieces]
+    strokes = sum(len(w.s_m) - 1 for w, d in zip(laws, down, strict=True) if d)
+    travel = sum(len(w.s_m) - 1 for w, d in zip(laws, down, strict=True) if not d)
+    toppra_s = sum(r for r, d in zip(raws, down, strict=True) if d)
+    return OptimalTiming(
+        tuple(laws), strokes / rate, toppra_s, travel / rate, tuple(shares), tuple(raws), q
+    )
 
 
 def scaled_limits(
@@ -142,24 +179,24 @@ def scaled_limits(
 
 def toppra_law(
     model: PenModel,
-    length_m: float,
+    s_grid: FloatArray,
     what: str,
     q: FloatArray,
     limits_k: tuple[FloatArray, FloatArray, FloatArray],
     wrench: FloatArray,
-    speed_cap_m_s: float,
+    speed_cap_m_s: float | FloatArray,
     rate_hz: float,
 ) -> tuple[SegmentLaw, float]:
-    """TOPP-RA on a pen-down curve from rest to rest, then the smoothing.
+    """TOPP-RA on a piece's curve from rest to rest, then the smoothing.
 
     Args:
         model: The model.
-        length_m: The curve's arc length [m].
+        s_grid: Arc lengths along the curve from 0 to its length, increasing, (n,) [m].
         what: Its name, for the messages.
-        q: Full joint configurations at uniform arc-length steps along it, (n, 7) [rad].
+        q: Full joint configurations at those arc lengths, (n, 7) [rad].
         limits_k: Joint velocity, acceleration and jerk limits, already scaled.
-        wrench: The board's wrench on the pen, (6,) [N, Nm].
-        speed_cap_m_s: Largest pen speed [m/s].
+        wrench: The board's wrench on the pen, (6,) [N, Nm] (zeros off the board).
+        speed_cap_m_s: Largest pen speed, or one at each grid point [m/s].
         rate_hz: Sample rate of the law [Hz].
 
     Returns:
@@ -175,7 +212,8 @@ def toppra_law(
     except ImportError:
         raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
     toppra.setup_logging("CRITICAL")
-    s_grid = np.linspace(0.0, length_m, len(q))
+    s_grid = np.asarray(s_grid, dtype=np.float64)
+    length_m = float(s_grid[-1])
     # The path's last coordinate is s itself: its velocity limit is the pen speed cap.
     path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
     full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
@@ -188,8 +226,9 @@ def toppra_law(
         return np.concatenate([tau - jac.T @ wrench, [0.0]])
 
     big = 1e9
+    caps = _bend_caps(model, q, s_grid, path, jerk, speed_cap_m_s)
     limits = [
-        _velocity_constraint(constraint, model, q, s_grid, velocity, speed_cap_m_s),
+        _velocity_constraint(constraint, model, q, s_grid, velocity, caps),
         constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
         constraint.JointTorqueConstraint(
             inverse_dynamics,
@@ -252,24 +291,64 @@ def _smoothed(
     return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
 
 
+BEND_SHARE = 0.5
+"""Share of the (scaled) jerk and torque-rate limits a bend of the path may take at speed:
+the rest is the time law's."""
+
+
+def _bend_caps(
+    model: PenModel,
+    q: FloatArray,
+    s_grid: FloatArray,
+    path: Any,
+    jerk: FloatArray,
+    speed_cap_m_s: float | FloatArray,
+) -> FloatArray:
+    """The pen's speed cap at each grid point, where the path's bend changes fast [m/s].
+
+    At a speed v along the path the joints' acceleration q_ss v^2 changes at the rate
+    q_sss v^3 (a tight corner's rounding passed at speed): a jerk, and through the mass
+    matrix M a torque rate M q_sss v^3. Each is held within ``BEND_SHARE`` of its limit,
+    v <= cbrt(share limit / |q_sss|) and cbrt(share rate / |M q_sss|), with q_sss the
+    third derivative of the path's spline along s.
+    """
+    import pinocchio as pin
+
+    q_ss = path(s_grid, 2)[:, :7]
+    third = np.abs(np.diff(q_ss, axis=0) / np.maximum(np.diff(s_grid), 1e-12)[:, None])
+    third = np.vstack([third[:1], np.maximum(third[1:], third[:-1]), third[-1:]])  # (K, 7)
+    full, data = model.full, model.full.createData()
+    mass = np.array([pin.crba(full, data, joints) for joints in q])
+    mass = np.triu(mass) + np.transpose(np.triu(mass, 1), (0, 2, 1))  # crba fills the top
+    torque = np.abs(np.einsum("kij,kj->ki", mass, third))
+    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
+    tiny = 1e-300
+    caps = np.minimum(
+        np.cbrt(BEND_SHARE * jerk / np.maximum(third, tiny)).min(axis=1),
+        np.cbrt(BEND_SHARE * torque_rate / np.maximum(torque, tiny)).min(axis=1),
+    )
+    return np.asarray(np.minimum(caps, speed_cap_m_s), dtype=np.float64)
+
+
 def _velocity_constraint(
     constraint: Any,
     model: PenModel,
     q: FloatArray,
     s_grid: FloatArray,
     velocity: FloatArray,
-    speed_cap_m_s: float,
+    caps: FloatArray,
 ) -> Any:
     """TOPP-RA's joint velocity constraint: the scaled limits, and an FR3's envelope.
 
     Where the robot's velocity limits depend on the position (``velocity_limits``), the
     bounds at each grid point are those at the joints' positions there, within the
-    scaled limits; the last coordinate is the arc length, capped at the pen speed.
+    scaled limits; the last coordinate is the arc length, capped at ``caps`` there [m/s].
     """
     if velocity_envelope(model.robot) is None:
-        return constraint.JointVelocityConstraint(np.r_[velocity, speed_cap_m_s])
-    lower, upper = velocity_bounds(model, q, velocity)
-    cap = np.full((len(q), 1), speed_cap_m_s)
+        lower, upper = np.tile(-velocity, (len(q), 1)), np.tile(velocity, (len(q), 1))
+    else:
+        lower, upper = velocity_bounds(model, q, velocity)
+    cap = np.asarray(caps, dtype=np.float64)[:, None]
     bounds = np.stack([np.hstack([lower, -cap]), np.hstack([upper, cap])], axis=-1)  # (K, 8, 2)
 
     def at(s: float) -> FloatArray:

@@ -90,21 +90,31 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
 
     errors = figure.add_subplot(grid[0, 3])
     floor = 1e-16
-    dots = {"linestyle": "none", "marker": ".", "markersize": 1.5}
-    errors.semilogy(
-        trace.t_s, np.maximum(trace.position_error_m, floor), label="position [m]", **dots
-    )
-    errors.semilogy(
-        trace.t_s, np.maximum(trace.orientation_error_rad, floor), label="orientation [rad]",
-        **dots,
-    )  # fmt: skip
+    for values, label in (
+        (trace.position_error_m, "position [m]"),
+        (trace.orientation_error_rad, "orientation [rad]"),
+    ):
+        t_bin, worst = _binned_max(trace.t_s, values, ERROR_BINS)
+        errors.semilogy(t_bin, np.maximum(worst, floor), label=label, linewidth=0.9)
     errors.axhline(1e-9, label="accepted (1e-9)", **LIMIT)
-    errors.set(xlabel="t [s]", title="Tracking error, each sample")
-    errors.legend(fontsize="small", markerscale=6, loc="lower right")
+    errors.set(xlabel="t [s]", title=f"Tracking error, worst of {ERROR_BINS} spans")
+    errors.legend(fontsize="small", loc="lower right")
     errors.grid(True, which="major", alpha=0.3)
 
     joint_panels(figure, grid, model, trace)
     return save(figure, path)
+
+
+ERROR_BINS = 300
+"""The tracking-error panel shows the worst sample of each of this many spans of time."""
+
+
+def _binned_max(t: np.ndarray, values: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """The largest value in each of ``bins`` equal spans of samples, at the spans' middles."""
+    edges = np.linspace(0, len(values), min(bins, len(values)) + 1).astype(int)
+    worst = np.maximum.reduceat(np.asarray(values, dtype=np.float64), edges[:-1])
+    middle = t[np.minimum((edges[:-1] + edges[1:]) // 2, len(t) - 1)]
+    return middle, worst
 
 
 def _rectangle(u: float, v: float, width: float, height: float) -> object:

@@ -1,0 +1,158 @@
+"""A stroke order for the robot's time: 2-opt on what each pen-up hop costs it.
+
+Between two strokes the pen hops: up, across, down. The ups and downs cost the same
+whatever the order; what the order changes is how far it goes across, and an arm pays
+for a distance as a rest-to-rest move: a short hop's time grows with the square root of
+its length, a long one's with its length (``hop_time_s``). The order is improved by
+2-opt moves (reverse a run of strokes, each stroke drawn the other way round) while one
+shortens the summed hop time, as vpype's ``linesort --two-opt`` does on the summed
+length, and by moving one stroke elsewhere (Or-opt: either way round) while that does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from pandapen._validation import FloatArray
+
+__all__ = ["HOP_ACCELERATION_M_S2", "HOP_SPEED_M_S", "hop_time_s", "order_time_s", "two_opt"]
+
+HOP_SPEED_M_S = 0.5
+"""The pen's top speed across a hop, for the cost [m/s] (about what a Panda's joints give
+it at speed factor 0.5)."""
+HOP_ACCELERATION_M_S2 = 1.5
+"""Its acceleration across a hop, for the cost [m/s^2] (likewise)."""
+MAX_PASSES = 50
+"""2-opt passes at most."""
+
+
+def hop_time_s(distance_m: FloatArray) -> FloatArray:
+    """The time to cross distances from rest to rest [s].
+
+    At ``HOP_SPEED_M_S`` and ``HOP_ACCELERATION_M_S2``: 2 sqrt(d / a) up to v^2 / a, then
+    d / v + v / a.
+    """
+    d = np.asarray(distance_m, dtype=np.float64)
+    v, a = HOP_SPEED_M_S, HOP_ACCELERATION_M_S2
+    return np.where(d <= v * v / a, 2.0 * np.sqrt(np.maximum(d, 0.0) / a), d / v + v / a)
+
+
+def order_time_s(strokes: Sequence[FloatArray]) -> float:
+    """The summed cost of the hops between consecutive strokes [s]."""
+    if len(strokes) < 2:
+        return 0.0
+    ends = np.array([s[-1] for s in strokes[:-1]])
+    starts = np.array([s[0] for s in strokes[1:]])
+    return float(hop_time_s(np.linalg.norm(starts - ends, axis=1)).sum())
+
+
+def two_opt(strokes: Sequence[FloatArray]) -> list[FloatArray]:
+    """The strokes reordered (and some reversed) while a move shortens the hops' time.
+
+    A move reverses the run of strokes i..j: the hop into it then goes to stroke j's end
+    and the hop out of it leaves from stroke i's start; the hops inside keep their
+    lengths. Each pass tries every i with every j at once (numpy) and applies the best
+    move for each i; then every stroke is tried at every other place, either way round
+    (``_relocated``); at most ``MAX_PASSES`` passes of both.
+
+    Args:
+        strokes: Polylines (n_i, 2) [m], in order.
+
+    Returns:
+        The polylines in the new order, those in reversed runs flipped.
+    """
+    count = len(strokes)
+    if count < 3:
+        return [np.asarray(s) for s in strokes]
+    start = np.array([s[0] for s in strokes], dtype=np.float64)
+    end = np.array([s[-1] for s in strokes], dtype=np.float64)
+    order = np.arange(count)
+    flipped = np.zeros(count, dtype=bool)
+
+    def cost(a: FloatArray, b: FloatArray) -> FloatArray:
+        return hop_time_s(np.linalg.norm(a - b, axis=-1))
+
+    for _ in range(MAX_PASSES):
+        improved = False
+        for i in range(count):
+            j = np.arange(i, count)
+            if i == 0:  # a prefix: no hop into it
+                old_in, new_in = np.zeros(j.size), np.zeros(j.size)
+            else:
+                old_in = cost(end[i - 1], start[i])[None].repeat(j.size)
+                new_in = cost(end[i - 1][None, :], end[j])
+            inner = j < count - 1
+            old_out, new_out = np.zeros(j.size), np.zeros(j.size)
+            nxt = np.minimum(j + 1, count - 1)
+            old_out[inner] = cost(end[j[inner]], start[nxt[inner]])
+            new_out[inner] = cost(start[i][None, :], start[nxt[inner]])
+            gain = old_in + old_out - new_in - new_out
+            best = int(np.argmax(gain))
+            if gain[best] <= 1e-12:  # not on rounding errors
+                continue
+            k = int(j[best])
+            # Reverse the run i..k: the order, and each stroke's direction.
+            order[i : k + 1] = order[i : k + 1][::-1].copy()
+            flipped[i : k + 1] = ~flipped[i : k + 1][::-1]
+            start[i : k + 1], end[i : k + 1] = (
+                end[i : k + 1][::-1].copy(),
+                start[i : k + 1][::-1].copy(),
+            )
+            improved = True
+        relocated = _relocated(start, end, order, flipped, cost)
+        if not (improved or relocated):
+            break
+    return [
+        np.flip(np.asarray(strokes[o]), axis=0) if f else np.asarray(strokes[o])
+        for o, f in zip(order.tolist(), flipped.tolist(), strict=True)
+    ]
+
+
+def _relocated(
+    start: FloatArray,
+    end: FloatArray,
+    order: npt.NDArray[np.int64],
+    flipped: npt.NDArray[np.bool_],
+    cost: Callable[[FloatArray, FloatArray], FloatArray],
+) -> bool:
+    """Move single strokes to where they cost least (in place); whether one moved."""
+    moved = False
+    for m in range(len(order)):
+        count = len(order)
+        before = cost(end[m - 1], start[m]) if m > 0 else 0.0
+        after = cost(end[m], start[m + 1]) if m < count - 1 else 0.0
+        bridge = cost(end[m - 1], start[m + 1]) if 0 < m < count - 1 else 0.0
+        saved = float(before + after - bridge)
+        # The others, without m: the stroke goes between k - 1 and k (k = 0: first).
+        rest = np.delete(np.arange(count), m)
+        s_rest, e_rest = start[rest], end[rest]
+        places = len(rest) + 1
+        best_gain, best = 1e-12, None
+        for reverse in (False, True):
+            head, tail = (end[m], start[m]) if reverse else (start[m], end[m])
+            into = np.zeros(places)
+            out = np.zeros(places)
+            old = np.zeros(places)
+            into[1:] = cost(e_rest, head[None, :])
+            out[:-1] = cost(tail[None, :], s_rest)
+            old[1:-1] = cost(e_rest[:-1], s_rest[1:])
+            gain = saved - (into + out - old)
+            k = int(np.argmax(gain))
+            if gain[k] > best_gain:
+                best_gain, best = float(gain[k]), (k, reverse)
+        if best is None:
+            continue
+        k, reverse = best
+        keep = [np.delete(a, m, axis=0) for a in (start, end, order, flipped)]
+        head, tail = (
+            (end[m].copy(), start[m].copy()) if reverse else (start[m].copy(), end[m].copy())
+        )
+        start[:] = np.insert(keep[0], k, head, axis=0)
+        end[:] = np.insert(keep[1], k, tail, axis=0)
+        order[:] = np.insert(keep[2], k, order[m])
+        flipped[:] = np.insert(keep[3], k, flipped[m] ^ reverse)
+        moved = True
+    return moved
