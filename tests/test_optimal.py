@@ -121,3 +121,57 @@ def test_a_move_on_a_ruckig_profile_boundary_is_planned_anyway() -> None:
     assert np.abs(states[:, 1]).max() <= speed * (1 + 1e-9)
     assert np.abs(states[:, 2]).max() <= acceleration * (1 + 1e-9)
     assert trajectory.duration == pytest.approx(0.2, rel=1e-4)
+
+
+def test_the_ink_stays_within_the_corner_tolerance_of_the_drawing() -> None:
+    # Text: many gentle corners rounded, the ink within 0.05 mm of its polylines.
+    text = pp.text_drawing("as", height_m=0.03)
+    timing = pp.StrokeTiming(law="optimal", rate_hz=1000.0)
+    plan = pp.plan_drawing(text, BOARD, timing, from_rad=None)
+    assert plan.feasible, plan.first_failure
+    uv, _ = BOARD.to_board(plan.trace.pen_tip_in_world[plan.path.pen_down])
+    a = np.concatenate([s[:-1] for s in text.strokes])
+    b = np.concatenate([s[1:] for s in text.strokes])
+    d = b - a
+    t = np.clip(np.einsum("kij,ij->ki", uv[:, None] - a[None], d) / (d * d).sum(1), 0.0, 1.0)
+    distance = np.linalg.norm(uv[:, None] - (a[None] + t[..., None] * d[None]), axis=2).min(1)
+    assert distance.max() <= timing.corner_tolerance_m + 1e-6
+    # Fewer stops than corners: rounded ones are passed at speed.
+    speed = np.linalg.norm(plan.path.velocity_in_world, axis=1)
+    stops = np.flatnonzero((speed[1:-1] < 1e-9) & plan.path.pen_down[1:-1])
+    corners = sum(len(s) - 2 for s in text.strokes)
+    assert len(np.unique(plan.path.piece[stops + 1])) < corners
+
+
+def test_the_prediction_finds_the_breaks_of_a_law_played_too_fast(optimal: pp.Plan) -> None:
+    from pandapen.path.drawing_path import SegmentLaw, segments
+    from pandapen.timing.optimal import GRID_STEP_M
+    from pandapen.timing.prediction import predicted_breaks
+
+    assert optimal.optimal is not None
+    assert optimal.timing is not None
+    assert optimal.optimal.q_grid_rad is not None
+    pieces = segments(BOARD, DRAWING, optimal.timing)
+    grids = [p.grid(GRID_STEP_M) for p in pieces]
+    laws = optimal.optimal.laws
+    wrench = np.concatenate([5.0 * BOARD.normal_in_world, np.zeros(3)])
+    q = optimal.optimal.q_grid_rad
+    assert predicted_breaks(optimal.model, pieces, grids, q, laws, 1000.0, wrench) == []
+    # Every law played three times faster: the same samples 1 ms apart.
+    fast = [SegmentLaw(w.s_m[::3], 3.0 * w.rate_m_s[::3], 9.0 * w.acceleration_m_s2[::3])
+            for w in laws]  # fmt: skip
+    found = predicted_breaks(optimal.model, pieces, grids, q, fast, 1000.0, wrench)
+    assert found
+    assert all(0.0 <= s <= pieces[b.piece].length_m for b in found for s in b.s_m)
+
+
+def test_what_binds_sums_to_one_and_is_near_a_limit(optimal: pp.Plan) -> None:
+    from pandapen.checks.binding import LIMITS
+
+    binding = optimal.binding
+    assert binding is not None
+    assert sum(binding.shares) == pytest.approx(1.0, abs=1e-12)
+    assert binding.moving_s == pytest.approx(optimal.path.duration_s, rel=0.2)
+    assert set(binding.as_dict()) == set(LIMITS)
+    # A time-optimal law: on average the binding limit is used by most of its bound.
+    assert 0.5 < binding.mean_use <= 1.0 + 1e-6

@@ -1,0 +1,105 @@
+"""The pieces of a drawing: rounded corners within the tolerance, hops, the timing grid."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import pandapen as pp
+from pandapen.path.segments import (
+    BLEND_MIN_RADIUS_M,
+    DEFAULT_CORNER_TOLERANCE_M,
+    PATH_TOLERANCE_M,
+    _blended,
+    drawing_segments,
+)
+
+BOARD = pp.Board()
+
+
+def _distance_to_polyline(points: np.ndarray, polyline: np.ndarray) -> np.ndarray:
+    """Each point's distance to the nearest chord of the polyline [m]."""
+    a, b = polyline[:-1], polyline[1:]
+    d = b - a
+    t = np.clip(np.einsum("kij,ij->ki", points[:, None] - a[None], d) / (d * d).sum(1), 0, 1)
+    nearest = a[None] + t[..., None] * d[None]
+    return np.asarray(np.linalg.norm(points[:, None] - nearest, axis=2).min(axis=1))
+
+
+def _pieces(stroke: np.ndarray, tolerance_m: float) -> list[pp.Segment]:
+    drawing = pp.drawing_from_polylines([stroke], "test")
+    return drawing_segments(
+        BOARD, drawing, lift_m=0.01, pen_speed_m_s=0.05, travel_speed_m_s=0.1,
+        corner_deg=15.0, corner_tolerance_m=tolerance_m,
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("turn_deg", [20.0, 30.0, 45.0, 60.0, 90.0])
+def test_a_rounding_passes_as_near_its_vertex_as_the_closed_form_says(turn_deg: float) -> None:
+    turn = math.radians(turn_deg)
+    heading_in, heading_out = np.array([1.0, 0.0]), np.array([math.cos(turn), math.sin(turn)])
+    arc = _blended(np.zeros(2), heading_in, heading_out, 0.01, 0.01, 2.5e-5)
+    if arc is None:  # too tight to round within the tolerance: a stop
+        return
+    # A dense evaluation of the same quintic: its nearest point to the vertex.
+    np.testing.assert_allclose(np.linalg.norm(arc, axis=1).min(), 2.5e-5, rtol=2e-3)
+    # It leaves and meets the chords tangentially: its ends lie on them.
+    np.testing.assert_allclose(arc[0, 1], 0.0, atol=1e-15)
+    np.testing.assert_allclose(arc[-1] @ np.array([-heading_out[1], heading_out[0]]), 0.0,
+                               atol=1e-15)  # fmt: skip
+
+
+def test_a_cusp_is_a_stop_and_no_tolerance_rounds_nothing() -> None:
+    back = _blended(np.zeros(2), np.array([1.0, 0.0]), np.array([-1.0, 1e-3]), 0.01, 0.01, 2.5e-5)
+    assert back is None
+    assert (
+        _blended(np.zeros(2), np.array([1.0, 0.0]), np.array([0.0, 1.0]), 0.01, 0.01, 0.0) is None
+    )
+
+
+def test_gentle_corners_are_rounded_and_sharp_ones_stop() -> None:
+    # A polygon of 30 deg turns (a Hershey glyph's curve) with one 150 deg spike.
+    angles = np.radians(np.arange(0, 181, 30))
+    arc = 0.01 * np.column_stack([np.cos(angles), np.sin(angles)])
+    stroke = np.vstack([arc, arc[-1] + [0.005, -0.0005]])
+    rounded = [p for p in _pieces(stroke, DEFAULT_CORNER_TOLERANCE_M) if p.pen_down]
+    stopped = [p for p in _pieces(stroke, 0.0) if p.pen_down]
+    assert len(stopped) == len(stroke) - 1  # a stop at every corner
+    assert len(rounded) == 2  # only at the spike
+
+
+@pytest.mark.parametrize("tolerance_mm", [0.05, 0.2])
+def test_the_pen_path_stays_within_the_tolerance_of_the_polyline(tolerance_mm: float) -> None:
+    rng = np.random.default_rng(3)
+    stroke = np.cumsum(rng.uniform(-0.004, 0.004, (40, 2)), axis=0)
+    pieces = _pieces(stroke, tolerance_mm * 1e-3)
+    down = [p for p in pieces if p.pen_down]
+    points = np.vstack([p.at(np.linspace(0.0, p.length_m, 2000))[0] for p in down])
+    uv, height = BOARD.to_board(points)
+    np.testing.assert_allclose(height, 0.0, atol=1e-12)
+    assert _distance_to_polyline(uv, stroke).max() <= tolerance_mm * 1e-3 + 1e-7
+    # And fewer stops than corners where it could round them.
+    assert len(down) < len(stroke) - 1
+
+
+def test_the_timing_grid_is_finer_where_the_path_bends() -> None:
+    stroke = np.array(
+        [[0.0, 0.0], [0.02, 0.0], [0.02 + 0.02 * math.cos(0.5), 0.02 * math.sin(0.5)]]
+    )
+    (piece,) = [p for p in _pieces(stroke, DEFAULT_CORNER_TOLERANCE_M) if p.pen_down]
+    grid = piece.grid(1e-3)
+    assert grid[0] == 0.0
+    assert grid[-1] == pytest.approx(piece.length_m, abs=1e-15)
+    steps = np.diff(grid)
+    assert steps.max() <= 1e-3 + 1e-12
+    assert steps.min() < 0.1 * steps.max()  # around the rounded corner
+    # Coarse grids (the search's) stay even.
+    coarse = np.diff(piece.grid(4e-3))
+    np.testing.assert_allclose(coarse, coarse[0], rtol=1e-9)
+
+
+def test_the_tolerance_leaves_room_for_the_spline_s_own_stray() -> None:
+    assert DEFAULT_CORNER_TOLERANCE_M > PATH_TOLERANCE_M
+    assert BLEND_MIN_RADIUS_M > 0.0
