@@ -140,7 +140,9 @@ def test_the_ink_stays_within_the_corner_tolerance_of_the_drawing() -> None:
     speed = np.linalg.norm(plan.path.velocity_in_world, axis=1)
     stops = np.flatnonzero((speed[1:-1] < 1e-9) & plan.path.pen_down[1:-1])
     corners = sum(len(s) - 2 for s in text.strokes)
-    assert len(np.unique(plan.path.piece[stops + 1])) < corners
+    piece = plan.path.piece
+    assert piece is not None
+    assert len(np.unique(piece[stops + 1])) < corners
 
 
 def test_the_prediction_finds_the_breaks_of_a_law_played_too_fast(optimal: pp.Plan) -> None:

@@ -12,6 +12,7 @@ from pandapen.path.segments import (
     BLEND_MIN_RADIUS_M,
     DEFAULT_CORNER_TOLERANCE_M,
     PATH_TOLERANCE_M,
+    Segment,
     _blended,
     drawing_segments,
 )
@@ -28,7 +29,7 @@ def _distance_to_polyline(points: np.ndarray, polyline: np.ndarray) -> np.ndarra
     return np.asarray(np.linalg.norm(points[:, None] - nearest, axis=2).min(axis=1))
 
 
-def _pieces(stroke: np.ndarray, tolerance_m: float) -> list[pp.Segment]:
+def _pieces(stroke: np.ndarray, tolerance_m: float) -> list[Segment]:
     drawing = pp.drawing_from_polylines([stroke], "test")
     return drawing_segments(
         BOARD, drawing, lift_m=0.01, pen_speed_m_s=0.05, travel_speed_m_s=0.1,
