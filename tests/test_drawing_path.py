@@ -41,30 +41,29 @@ def test_pen_down_samples_lie_on_the_strokes_and_the_board(path: pp.PenPath) -> 
     assert set(np.unique(path.stroke[~down])) == {-1}
 
 
-def test_hops_cross_above_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
+def test_hops_cross_at_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
+    from pandapen.path.segments import HOP_CORNER_SHARE
+
     uv, height = TILTED.to_board(path.position_in_world)
     assert height.min() >= -1e-15
-    # The quintic hop's top is 0.9375 of its control height, 1 / 0.6495 of the lift.
-    assert height.max() == pytest.approx(0.01 * 0.9375 / 0.6494830929553118, rel=1e-3)
+    assert height.max() == pytest.approx(0.01, abs=1e-6)  # never above the lift
     np.testing.assert_allclose(height[[0, -1]], 0.01, atol=1e-12)  # starts and ends above
-    ends = [(s[-1], t[0]) for s, t in itertools.pairwise(SQUARE_AND_LINE.strokes)]
     hop = np.flatnonzero(~path.pen_down)
-    for a, b in ends:
-        # The samples of this hop: off the board, between the two strokes' ends.
+    for a, b in [(s[-1], t[0]) for s, t in itertools.pairwise(SQUARE_AND_LINE.strokes)]:
         jump = float(np.linalg.norm(b - a))
+        reach = HOP_CORNER_SHARE * min(0.01, jump)
         progress = (uv[hop] - a) @ (b - a) / jump**2
         lateral = np.linalg.norm(uv[hop] - a - np.outer(progress, b - a), axis=1)
-        mine = hop[(lateral < 1e-6) & (progress > -1e-9) & (progress < 1 + 1e-9)]
-        share = (uv[mine] - a) @ (b - a) / jump**2
-        crossing = (share > 0.05) & (share < 0.95)
-        assert crossing.any()
-        # At least the lift height over the middle 90% of the way across...
-        assert height[mine][crossing].min() >= 0.01 - 1e-6
-        # ...and it leaves and meets the board along the normal: below 1 mm, the pen
-        # has moved less than 0.01 mm across.
-        low = height[mine] < 1e-3
-        near = np.minimum(share[low], 1.0 - share[low]) * jump
-        assert near.max(initial=0.0) < 1e-5
+        mine = hop[(lateral < 1e-5) & (progress > -1e-6) & (progress < 1 + 1e-6)]
+        across = ((uv[mine] - a) @ (b - a)) / jump  # [m] along the jump
+        # At the lift height between the roundings of its corners...
+        middle = (across > reach + 1e-4) & (across < jump - reach - 1e-4)
+        assert middle.any()
+        np.testing.assert_allclose(height[mine][middle], 0.01, atol=2e-5)
+        # ...and straight along the normal below them: no sideways motion near the board.
+        low = height[mine] < 0.01 - reach - 1e-4
+        near = np.minimum(across[low], jump - across[low])
+        assert near.max(initial=0.0) < 2e-5
 
 
 def test_the_path_is_at_rest_at_both_ends_and_its_velocity_is_its_rate(path: pp.PenPath) -> None:

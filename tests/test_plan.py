@@ -31,7 +31,7 @@ def test_the_pen_tip_is_on_the_board_along_its_normal_while_down(plan: pp.Plan) 
         if path.pen_down[k]:
             assert abs(height) < 1e-9
         else:
-            assert -1e-9 < height < 0.0145  # a hop's top: 1.44 times the lift
+            assert -1e-9 < height < 0.01 + 1e-5
     assert trace.max_position_error_m < 1e-9
     assert trace.max_orientation_error_rad < 1e-9
 

@@ -96,9 +96,10 @@ def test_the_timing_grid_is_finer_where_the_path_bends() -> None:
     steps = np.diff(grid)
     assert steps.max() <= 1e-3 + 1e-12
     assert steps.min() < 0.1 * steps.max()  # around the rounded corner
-    # Coarse grids (the search's) stay even.
+    # A coarse grid (a search's) is refined less: never closer than a quarter of its step.
     coarse = np.diff(piece.grid(4e-3))
-    np.testing.assert_allclose(coarse, coarse[0], rtol=1e-9)
+    assert coarse.min() >= 0.9e-3  # (the count of points rounds up)
+    assert coarse.max() <= 4e-3 + 1e-12
 
 
 def test_the_tolerance_leaves_room_for_the_spline_s_own_stray() -> None:

@@ -17,7 +17,13 @@ from pandapen_cli.advice import what_helps
 from pandapen_cli.check import collision_lines, feasibility_summary
 from pandapen_cli.output import Job, fmt, replaced_lines
 
-__all__ = ["board_from_options", "run_draw"]
+__all__ = [
+    "board_from_options",
+    "drawing_from_options",
+    "plan_options",
+    "run_draw",
+    "timing_from_options",
+]
 
 DEFAULT_BOARD_SIZE_M = (0.6, 0.4)
 """The board's size when neither --board-size nor touched points give it [m]."""
@@ -44,7 +50,8 @@ def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit |
     return board, None
 
 
-def _drawing(options: dict[str, Any]) -> pp.Drawing:
+def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
+    """The SVG's or the text's drawing, placed as the options ask."""
     place = {
         "width_m": options["width"],
         "height_m": options["height"],
@@ -74,8 +81,22 @@ def _lock(value: str | None) -> float | str | None:
 def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | None]:
     """The drawing's plan, as ``draw``'s options ask for it."""
     board, fit = board_from_options(options)
-    drawing = _drawing(options)
-    timing = pp.StrokeTiming(
+    drawing = drawing_from_options(options)
+    plan = pp.plan(
+        drawing,
+        board,
+        timing_from_options(options),
+        start=options["start"],
+        lock_joint3=_lock(options["lock_joint3"]),
+        free_joint3=options["free_joint3"] or options["lock_joint3"] is None,
+        **plan_options(options),
+    )
+    return plan, fit
+
+
+def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
+    """The drawing's lift, speeds, corners, rate and time law, as the options ask."""
+    return pp.StrokeTiming(
         lift_m=options["lift"],
         pen_speed_m_s=options["pen_speed"],
         travel_speed_m_s=options["travel_speed"],
@@ -84,24 +105,21 @@ def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | N
         law=options["timing"],
         speed_factor=options["speed_factor"],
     )
-    plan = pp.plan(
-        drawing,
-        board,
-        timing,
-        pen_force_N=options["pen_force"],
-        start=options["start"],
-        lock_joint3=_lock(options["lock_joint3"]),
-        free_joint3=options["free_joint3"] or options["lock_joint3"] is None,
-        pen_length_m=options["pen_length"],
-        pen_mass_kg=options["pen_mass"],
-        floor_z_m=options["floor_z"],
-        robot=options["robot"],
-        slowdown_condition=options["slowdown_condition"],
-        halt_condition=options["halt_condition"],
-        from_rad=options["from_q"],
-        hover_m=options["hover"],
-    )
-    return plan, fit
+
+
+def plan_options(options: dict[str, Any]) -> dict[str, Any]:
+    """``plan_drawing``'s pen, arm and move options, as the options ask."""
+    return {
+        "pen_force_N": options["pen_force"],
+        "pen_length_m": options["pen_length"],
+        "pen_mass_kg": options["pen_mass"],
+        "floor_z_m": options["floor_z"],
+        "robot": options["robot"],
+        "slowdown_condition": options["slowdown_condition"],
+        "halt_condition": options["halt_condition"],
+        "from_rad": options["from_q"],
+        "hover_m": options["hover"],
+    }
 
 
 def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:

@@ -87,7 +87,10 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     wall_s = time.monotonic() - started
     planned_s = (len(stream.q_rad) - 1) / 1000.0
-    measured_s = float(record.t_s[-1]) if len(record.t_s) else 0.0
+    # The robot's time when it was commanded the stream's last sample (it then holds it).
+    reached = np.flatnonzero(record.sample >= len(stream.q_rad) - 1)
+    last = reached[0] if reached.size else len(record.t_s) - 1  # stopped early: so far
+    measured_s = float(record.t_s[last]) if len(record.t_s) else 0.0
     time.sleep(SETTLE_S)
     final = np.asarray(robot.state.q, dtype=np.float64)
     result = compare_execution(

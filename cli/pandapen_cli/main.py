@@ -29,6 +29,7 @@ from pandapen_cli.params import (
     PAIR,
     POINTS,
     POSITIVE_FLOAT,
+    RANGE,
     VECTOR3,
     OutputPath,
 )
@@ -392,6 +393,70 @@ def draw(**options: Any) -> int:
     return 0 if feasible else EXIT_INFEASIBLE
 
 
+PLACE_SHARES = (
+    "svg", "text", "font", "width", "height", "rotate", "fills", "board_size", "lift",
+    "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
+    "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
+    "slowdown_condition", "halt_condition",
+)  # fmt: skip
+"""The options ``place`` takes from ``draw``: the drawing, its timing, the pen and arm."""
+
+
+@cli.command()
+@click.option(
+    "--kind", type=click.Choice(["vertical", "table", "free"]), default="vertical",
+    show_default=True,
+    help="vertical: boards facing the robot's base, their up vertical; table: flat, facing "
+    "up; free: tilted anywhere between (--tilt 0:90 by default).",
+)  # fmt: skip
+@click.option("--x", "x", type=RANGE, default="0.4:0.8", show_default=True,
+              help="Range of the board origin's x [m].")  # fmt: skip
+@click.option("--y", "y", type=RANGE, default="0", show_default=True,
+              help="Range of the board origin's y [m].")  # fmt: skip
+@click.option("--z", "z", type=RANGE, default="0.1:0.8", show_default=True,
+              help="Range of the board origin's z [m].")  # fmt: skip
+@click.option("--step", type=POSITIVE_FLOAT, default=0.05, show_default=True,
+              help="Grid step of the origins [m].")  # fmt: skip
+@click.option(
+    "--tilt", type=RANGE,
+    help="Range of tilts [deg] about the board's right axis, 0 vertical, 90 flat (the "
+    "kind's by default: 0, 90, or 0:90).",
+)  # fmt: skip
+@click.option("--tilt-step", type=POSITIVE_FLOAT, default=15.0, show_default=True,
+              help="Grid step of the tilts [deg].")  # fmt: skip
+@click.option(
+    "--full", type=click.IntRange(0), default=6, show_default=True,
+    help="How many of the best screened boards to plan fully, as draw does.",
+)  # fmt: skip
+@click.option(
+    "--jobs", type=click.IntRange(1), default=None,
+    help="Local processes [default: all cores].",
+)  # fmt: skip
+@click.option(
+    "--scheduler", metavar="tcp://HOST:PORT",
+    help="Run the candidates on this Dask cluster (distributed; the place extra) instead.",
+)  # fmt: skip
+@click.option(
+    "--out", type=OutputPath(path_type=Path), default=Path("out"), show_default=True,
+    help="Folder for place.csv and place.png.",
+)  # fmt: skip
+@click.option("--no-plot", is_flag=True, help="Write place.csv only, no PNG.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def place(**options: Any) -> None:
+    """Map where a drawing can go: a region of boards screened, the best planned fully.
+
+    Takes draw's drawing, timing and arm options. Every board of the region (origins on a
+    grid, tilts) is screened cheaply (the pen reaches the drawing's corners within the
+    position limits, one coarse trace follows it); the --full most promising are planned
+    as draw plans them. Prints the best placement as draw's --board-* options; writes
+    place.csv (one row a board) and place.png (the map).
+    """
+    from pandapen_cli.output import emit
+    from pandapen_cli.place import run_place
+
+    emit(run_place(options), options["as_json"])
+
+
 @cli.command()
 @click.argument("out_dir", type=click.Path(path_type=Path, file_okay=False, exists=True))
 @click.option("--friction", is_flag=True, help="Give the pen-board contact friction (mu 0.1).")
@@ -471,6 +536,9 @@ def execute(**options: Any) -> None:
     from pandapen_cli.output import emit
 
     emit(run_execute(options), options["as_json"])
+
+
+place.params = [*[param for param in draw.params if param.name in PLACE_SHARES], *place.params]
 
 
 def main() -> None:

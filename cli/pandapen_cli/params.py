@@ -194,6 +194,30 @@ class Pair(click.ParamType[tuple[float, float]]):
         return width, height
 
 
+class Range(click.ParamType[tuple[float, float]]):
+    """A range of finite numbers ``LOW:HIGH`` (LOW <= HIGH), or one number."""
+
+    name = "LOW:HIGH"
+
+    def convert(
+        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
+    ) -> tuple[float, float]:
+        """Parse ``value`` or fail with a message naming the option."""
+        if isinstance(value, tuple):
+            return value
+        parts = str(value).split(":")
+        try:
+            numbers = [float(part) for part in parts]
+        except ValueError:
+            numbers = []
+        if len(numbers) not in (1, 2) or not all(math.isfinite(v) for v in numbers):
+            self.fail(f"{_cut(value)!r} is not LOW:HIGH or one number", param, ctx)
+        low, high = numbers[0], numbers[-1]
+        if low > high:
+            self.fail(f"{_cut(value)!r}: LOW is above HIGH", param, ctx)
+        return low, high
+
+
 class OutputPath(click.Path):
     """A file or folder path that is not empty (an empty one would mean the current folder)."""
 
@@ -216,6 +240,7 @@ POSITIVE_FLOAT = FiniteFloat()
 FINITE_FLOAT = FiniteFloat(allow_negative=True)
 POINTS = Points()
 PAIR = Pair()
+RANGE = Range()
 NONNEGATIVE_FLOAT = FiniteFloat(allow_zero=True)
 POSITIVE_INT = PositiveInt()
 VECTOR3 = Vector3()

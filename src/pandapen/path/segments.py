@@ -2,12 +2,12 @@
 
 Each piece is a curve the pen follows from rest to rest. The pen comes down onto the
 first stroke and goes up from the last along the board's normal (straight lines). Between
-two strokes it hops: one smooth curve that leaves the board along its normal, crosses
-above the lift height and comes down along the normal onto the next stroke's start (a
-quintic Bezier curve, ``_hop``), so that the arm never stops in the air. A stroke's
-vertex sharper than the corner angle is rounded by a circular arc that passes within the
-corner tolerance of it (``_blended``), so that the pen keeps moving through it; where
-that arc would be tighter than ``BLEND_MIN_RADIUS_M`` the stroke is cut there instead and
+two strokes it hops: one smooth curve that leaves the board along its normal, crosses at
+the lift height and comes down along the normal onto the next stroke's start (its two
+corners rounded, ``_hop``), so that the arm never stops in the air. A stroke's vertex
+sharper than the corner angle is rounded by a smooth curve that passes within the corner
+tolerance of it (``_blended``), so that the pen keeps moving through it; where that
+rounding would be tighter than ``BLEND_MIN_RADIUS_M`` the stroke is cut there instead and
 the pen stops. Each piece is a C2 cubic spline through its vertices (natural ends),
 parametrised by arc length, so that the pen's velocity and acceleration are continuous
 along it and a flattened curve is drawn as the curve it flattens. A piece of two
@@ -39,14 +39,10 @@ flattening tolerance (``drawing.sources``), 0.05 mm from the drawing's true geom
 
 HOP_STEP_M = 5e-4
 """Spacing of the points a hop's spline is fitted through [m]."""
-HOP_CLEAR_SHARE = 0.05
-"""A hop is at least the lift height above the board for all its way across but this
-share of it at each end (where it leaves and meets the board along the normal)."""
+HOP_CORNER_SHARE = 0.45
+"""A hop's corners are rounded over this share of the shorter of the lift and the jump."""
 HOP_SHORTEST = 0.2
 """A jump shorter than this share of the lift goes straight up and down instead."""
-_HOP_PEAK = 1.0 / 0.6494830929553118
-"""The hop's control height over the lift: the quintic's height where it has crossed 5% of
-its way is 0.6495 of its control height (``_hop``)."""
 
 DEFAULT_CORNER_TOLERANCE_M = 5e-5
 """How far a rounded corner may pass from its vertex, the spline's own stray included
@@ -60,7 +56,9 @@ GRID_RADIUS_SHARE = 0.1
 GRID_FINEST_M = 2e-5
 """...and at least this far apart [m]..."""
 REFINED_STEP_M = 1e-3
-"""...on grids of at most this step (coarser ones, for screening, are even) [m]."""
+"""...on grids of at most this step [m]; on coarser ones (a search's), at most..."""
+COARSE_RADIUS_SHARE = 0.5
+"""...this share of the radius of curvature apart."""
 
 _BLEND_POINTS = 41
 """Points a rounding is sampled at (its spline follows it within micrometres)."""
@@ -147,15 +145,17 @@ class Segment:
     def grid(self, step_m: float) -> FloatArray:
         """Arc lengths that sample the curve for a time law [m].
 
-        At most ``step_m`` apart, from 0 to the length, at least 5 points; for a grid of at
-        most ``REFINED_STEP_M`` (the time laws'), also at most ``GRID_RADIUS_SHARE`` of the
-        radius of curvature apart where it bends (not closer than ``GRID_FINEST_M``).
+        At most ``step_m`` apart, from 0 to the length, at least 5 points, and closer where
+        it bends: for a grid of at most ``REFINED_STEP_M`` (the time laws') at most
+        ``GRID_RADIUS_SHARE`` of the radius of curvature apart (not closer than
+        ``GRID_FINEST_M``); for a coarser one (a search's) at most ``COARSE_RADIUS_SHARE``
+        of it (not closer than a quarter of the step).
         """
         key = f"grid {step_m!r}"
         if key not in self._curve:
             length = self.length_m
             _, _, s_table = self._table()
-            if len(self.points) == 2 or step_m > REFINED_STEP_M:
+            if len(self.points) == 2:
                 spacing = np.full(2, step_m)
                 s_table = np.array([0.0, length])
             else:
@@ -167,7 +167,13 @@ class Segment:
                 width = 2 * math.ceil(0.5 * step_m / _BEND_STEP_M) + 1
                 bend = maximum_filter1d(bend, width, mode="nearest")
                 radius = 1.0 / np.maximum(bend, 1e-300)
-                spacing = np.clip(GRID_RADIUS_SHARE * radius, GRID_FINEST_M, step_m)
+                fine = step_m <= REFINED_STEP_M
+                share, finest = (
+                    (GRID_RADIUS_SHARE, GRID_FINEST_M)
+                    if fine
+                    else (COARSE_RADIUS_SHARE, 0.25 * step_m)
+                )
+                spacing = np.clip(share * radius, finest, step_m)
             # Points evenly spaced in the integral of 1 / spacing: where it is finer, closer.
             density = np.concatenate(
                 [[0.0], np.cumsum(np.diff(s_table) / np.minimum(spacing[:-1], spacing[1:]))]
@@ -194,9 +200,8 @@ def drawing_segments(
     Args:
         board: Where the drawing is.
         drawing: Strokes in board coordinates [m].
-        lift_m: Height of pen-up travel above the board [m]: the least height of a hop
-            across (``HOP_CLEAR_SHARE``) and the height of the first lowering and the last
-            lift.
+        lift_m: Height of pen-up travel above the board [m]: a hop's height across, and
+            the height of the first lowering and the last lift.
         pen_speed_m_s: Cruise speed of the stroke pieces [m/s].
         travel_speed_m_s: Cruise speed of the pen-up moves [m/s].
         corner_deg: A stroke's vertex that turns by more than this is a corner [deg]:
@@ -224,25 +229,40 @@ def drawing_segments(
 def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) -> list[FloatArray]:
     """The pen's way between two strokes, in the world: one curve, or up and down.
 
-    The quintic Bezier curve with control points ``a, a + h n, a + h n, b + h n, b + h n,
-    b`` (``a``, ``b`` on the board, ``n`` its normal, ``h`` the control height) leaves
-    ``a`` and meets ``b`` along the normal, is smooth (its curvature continuous), and is at
-    least ``lift_m`` above the board wherever it has crossed more than 5% and less than 95%
-    of its way (``_HOP_PEAK``); at most 1.44 ``lift_m`` at its top. A jump shorter than
-    ``HOP_SHORTEST`` of the lift goes straight up and straight down (the pen stops above).
+    Straight up the normal to ``lift_m``, across at that height, straight down, its two
+    corners rounded (``_blended``, each taking ``HOP_CORNER_SHARE`` of the shorter of the
+    lift and the jump): the pen never goes higher than the lift, crosses at the lift
+    height but within the roundings, and moves only along the normal below them. A jump
+    shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
+    stops above).
     """
     a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
     jump = float(np.linalg.norm(b - a))
+    up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
+    down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
     if jump < HOP_SHORTEST * lift_m:
-        up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
-        down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
         return [up] if jump == 0.0 else [up, np.stack([up[1], down[0]]), down]
-    height = _HOP_PEAK * lift_m
-    count = max(math.ceil((2.0 * 1.44 * lift_m + jump) / HOP_STEP_M), 16) + 1
-    u = np.linspace(0.0, 1.0, count)
-    across = 10.0 * u**3 * (1.0 - u) ** 2 + 5.0 * u**4 * (1.0 - u) + u**5
-    up = height * (1.0 - (1.0 - u) ** 5 - u**5)
-    return [board.to_world(a + across[:, None] * (b - a), up)]
+    corners = [up[0], up[1], down[0], down[1]]
+    reach = HOP_CORNER_SHARE * min(lift_m, jump)
+    points: list[FloatArray] = [corners[0][None, :]]
+    for k in (1, 2):
+        before, vertex, after = corners[k - 1], corners[k], corners[k + 1]
+        h_in = (vertex - before) / np.linalg.norm(vertex - before)
+        h_out = (after - vertex) / np.linalg.norm(after - vertex)
+        arc = _blended(vertex, h_in, h_out, reach / BLEND_CHORD_SHARE,
+                       reach / BLEND_CHORD_SHARE, math.inf, min_radius_m=0.0)  # fmt: skip
+        if arc is None:  # not for a right angle with room: the corner itself then
+            arc = vertex[None, :]
+        points.append(_line(points[-1][-1], arc[0]))
+        points.append(arc[1:])
+    points.append(_line(points[-1][-1], corners[3]))
+    return [np.concatenate(points)]
+
+
+def _line(start: FloatArray, end: FloatArray) -> FloatArray:
+    """Points from ``start`` (excluded) to ``end`` at most ``HOP_STEP_M`` apart."""
+    count = max(math.ceil(float(np.linalg.norm(end - start)) / HOP_STEP_M), 1)
+    return np.asarray(start + np.outer(np.arange(1, count + 1) / count, end - start))
 
 
 def _faithful(piece: FloatArray) -> list[FloatArray]:
@@ -321,6 +341,7 @@ def _blended(
     chord_in: float,
     chord_out: float,
     deviation_m: float,
+    min_radius_m: float = BLEND_MIN_RADIUS_M,
 ) -> FloatArray | None:
     """Points of a smooth rounding of a corner within ``deviation_m`` of its vertex.
 
@@ -329,8 +350,8 @@ def _blended(
     outgoing one tangentially with zero curvature, so that the pen's acceleration builds up
     and dies away smoothly; it passes 0.2396 L |h_out - h_in| from the vertex at its middle
     (its nearest), and takes L of each chord, at most ``BLEND_CHORD_SHARE`` of it (it then
-    passes nearer). None where its tightest radius would be under ``BLEND_MIN_RADIUS_M``
-    or the turn is over 135 deg.
+    passes nearer). None where its tightest radius would be under ``min_radius_m`` or the
+    turn is over 135 deg.
     """
     if deviation_m <= 0.0:
         return None
@@ -351,7 +372,7 @@ def _blended(
     dot = np.einsum("ij,ij->i", first, second)
     area = np.sqrt(np.maximum(speed**2 * np.einsum("ij,ij->i", second, second) - dot**2, 0.0))
     bend = area / speed**3  # |x' x x''| / |x'|^3, in the plane or in space
-    if 1.0 / bend.max() < BLEND_MIN_RADIUS_M:
+    if 1.0 / bend.max() < min_radius_m:
         return None
     return np.asarray(
         _bernstein(5, np.linspace(0.0, 1.0, _BLEND_POINTS)) @ control, dtype=np.float64

@@ -38,6 +38,7 @@ from pandapen.path.segments import Segment
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 from pandapen.robot.velocity_limits import velocity_bounds
+from pandapen.tracking.square import DEFAULT_MAX_POSITION_ERROR_M
 from pandapen.tracking.start import solve_start
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import track
@@ -46,6 +47,8 @@ __all__ = ["COARSE_STEP_M", "FINE_STEP_M", "DrawingStart", "search_drawing_start
 
 COARSE_STEP_M = 0.004
 """Arc length between the samples the search tracks every candidate on [m]."""
+COARSE_ERROR_M = 3e-3
+"""How far the pen may stray from the path on the coarse grid, uncorrected [m]."""
 FINE_STEP_M = 1e-3
 """Arc length between the samples the chosen start is confirmed on [m]."""
 ROLLS_RAD = tuple(math.radians(d) for d in range(0, 360, 45))
@@ -259,9 +262,17 @@ def _candidates(
 def _trace(
     model: PenModel, path: PenPath, q: FloatArray, *, correct: bool
 ) -> Trace | TrackingError | None:
-    """The path tracked from ``q`` with seven joints, or why it cannot be (None: no why)."""
+    """The path tracked from ``q`` with seven joints, or why it cannot be (None: no why).
+
+    Uncorrected (a coarse screening trace), the pen may stray ``COARSE_ERROR_M`` from the
+    path: its feedback alone lags through a tight bend at a coarse step.
+    """
+    error_m = DEFAULT_MAX_POSITION_ERROR_M if correct else COARSE_ERROR_M
     try:
-        return track(model, path, q_start=q, correct=correct, velocity_limited=False)
+        return track(
+            model, path, q_start=q, correct=correct, velocity_limited=False,
+            max_position_error_m=error_m,
+        )  # fmt: skip
     except TrackingError as error:
         return error
     except PandapenError:
