@@ -33,6 +33,7 @@ pytest: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 	$(BIN)/python benchmarks/drawing_speed.py
+	$(BIN)/python benchmarks/placement.py
 
 docs-figures: $(STAMP)
 	$(BIN)/pandapen trace --out docs/figures
@@ -49,6 +50,8 @@ docs-figures: $(STAMP)
 	$(BIN)/pandapen draw --text pandapen --height 0.04 $(TILTED_BOARD) --out $(OUT) \
 		--snapshot docs/figures/drawing-snapshot.png
 	cp $(OUT)/drawing.png docs/figures/drawing.png
+	$(BIN)/pandapen place examples/svg/logo.svg --width 0.12 --out $(OUT)
+	cp $(OUT)/place.png docs/figures/place.png
 	rm -f docs/figures/*.csv
 
 clean:

@@ -136,7 +136,10 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     try:
         plan, fit = plan_from_options(options)
     except pp.InfeasibleError as error:
-        return _refusal(str(error)), False
+        job = _refusal(str(error))
+        board, _ = board_from_options(options)
+        _add_nearby(job, options, drawing_from_options(options), board)
+        return job, False
     drawing, board, timing = plan.drawing, plan.board, plan.timing
     if drawing is None or timing is None:
         raise pp.InvalidParameterError("plan", "the circle's", "a drawing's plan")
@@ -175,7 +178,9 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
             "anyway)",
         ]
         payload["files"] = []
-        return Job(payload, summary, warnings), False
+        job = Job(payload, summary, warnings)
+        _add_nearby(job, options, drawing, board)
+        return job, False
     out = prepare_output_dir(options["out"])
     with OutputSet(replaces=files_replaced_by("drawing")) as outputs:
         header, table = stage_drawing_folder(plan, outputs, out, metadata=metadata)
@@ -203,6 +208,32 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     summary.append("  wrote " + ", ".join(str(f) for f in files))
     summary += replaced_lines(outputs.replaced)
     return Job(payload, summary, warnings), feasible
+
+
+def _add_nearby(job: Job, options: dict[str, Any], drawing: pp.Drawing, board: pp.Board) -> None:
+    """Name the smallest change of the board that works (planned), or say none nearby does."""
+    from pandapen_cli.place import board_arguments
+
+    change = pp.nearest_board(
+        drawing, board, timing_from_options(options), max_plans=NEARBY_PLANS,
+        start="auto", **plan_options(options),
+    )  # fmt: skip
+    if change is None:
+        job.summary.append(
+            "  nothing near this board works (moves up to 0.15 m, tilts up to 90 deg, "
+            f"{NEARBY_PLANS} planned): pandapen place maps where the drawing goes"
+        )
+        job.payload["nearby"] = None
+        return
+    arguments = board_arguments(change.board)
+    job.summary.append(
+        f"  what works nearby (planned): {change.description}; draw it with {arguments}"
+    )
+    job.payload["nearby"] = {"change": change.description, "draw_arguments": arguments}
+
+
+NEARBY_PLANS = 3
+"""A refusal plans at most this many changes of the board fully."""
 
 
 def _refusal(reason: str) -> Job:

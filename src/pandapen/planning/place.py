@@ -21,7 +21,7 @@ from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError
 from pandapen.path.drawing_path import StrokeTiming
 from pandapen.planning.placement import Candidate, PlacementRegion, PlacementRow, candidates
-from pandapen.planning.sweep import run_jobs
+from pandapen.planning.sweep import Sweep
 
 __all__ = ["BoardChange", "PlacementTable", "nearest_board", "place"]
 
@@ -91,20 +91,17 @@ def place(
     if not found:
         raise InvalidParameterError("region", "no candidate", "a region of one board at least")
     tell = progress or (lambda stage, done, total: None)
-    screened = run_jobs(
-        [("screen", drawing, c, timing, options) for c in found],
-        workers=jobs,
-        scheduler=scheduler,
-        progress=lambda done, total: tell("screening", done, total),
-    )
-    ranked = sorted((r for r in screened if r.screened), key=lambda r: r.rank, reverse=True)
-    chosen = [r.candidate for r in ranked[:full]]
-    planned = run_jobs(
-        [("plan", drawing, c, timing, options) for c in chosen],
-        workers=jobs,
-        scheduler=scheduler,
-        progress=lambda done, total: tell("planning", done, total),
-    )
+    with Sweep(jobs, scheduler) as sweep:
+        screened = sweep.map(
+            [("screen", drawing, c, timing, options) for c in found],
+            lambda done, total: tell("screening", done, total),
+        )
+        ranked = sorted((r for r in screened if r.screened), key=lambda r: r.rank, reverse=True)
+        chosen = [r.candidate for r in ranked[:full]]
+        planned = sweep.map(
+            [("plan", drawing, c, timing, options) for c in chosen],
+            lambda done, total: tell("planning", done, total),
+        )
     rows = list(screened)
     for row in planned:
         rows[row.candidate.index] = row
@@ -127,34 +124,57 @@ class BoardChange:
 
 
 def _changes(board: Board) -> list[tuple[float, Board, str]]:
-    """Small changes of a board, with their size (metres, or 0.2 m per 45 deg)."""
+    """Small changes of a board, with their size (metres; a tilt 0.2 m per 45 deg).
+
+    Moves of 0.05 to 0.15 m along its normal, its up and its right axes; tilts of 15 to
+    90 deg about its right axis (its face up or down); and a tilt of 30 deg with a move of
+    0.1 m up or down.
+    """
     origin, normal, up = board.origin_in_world, board.normal_in_world, board.up_in_world
+    right = board.right_in_world
     out: list[tuple[float, Board, str]] = []
+
+    def moved(offset: np.ndarray, n: np.ndarray, u: np.ndarray) -> Board:
+        return Board(origin + offset, n, u, board.size_m)
+
     for distance in (0.05, 0.1, 0.15):
-        for sign, word in ((-1.0, "further"), (1.0, "nearer")):
-            moved = origin + sign * distance * normal
-            out.append((distance, Board(moved, normal, up, board.size_m),
-                        f"move it {distance:.2f} m {word} (along its normal), to origin "
-                        f"{_xyz(moved)}"))  # fmt: skip
-        for sign, word in ((1.0, "higher"), (-1.0, "lower")):
-            moved = origin + sign * distance * up
-            out.append((distance, Board(moved, normal, up, board.size_m),
-                        f"move it {distance:.2f} m {word} (along its up), to origin "
-                        f"{_xyz(moved)}"))  # fmt: skip
-    for degrees in (15.0, -15.0, 30.0, -30.0):
-        angle = math.radians(degrees)
-        # A turn about the board's right axis: the normal towards the up axis.
-        turned_normal = math.cos(angle) * normal + math.sin(angle) * up
-        turned_up = -math.sin(angle) * normal + math.cos(angle) * up
-        tilted = Board(origin, turned_normal, turned_up, board.size_m)
+        for axis, words in (
+            (normal, ("nearer", "further")),
+            (up, ("higher", "lower")),
+            (right, ("to its right", "to its left")),
+        ):
+            for sign, word in zip((1.0, -1.0), words, strict=True):
+                changed = moved(sign * distance * axis, normal, up)
+                out.append((distance, changed, f"move it {distance:.2f} m {word}, to origin "
+                            f"{_xyz(changed.origin_in_world)}"))  # fmt: skip
+    for degrees in (15.0, -15.0, 30.0, -30.0, 45.0, -45.0, 60.0, 90.0):
+        n, u = _tilted(normal, up, degrees)
         way = "its face up" if degrees > 0 else "its face down"
-        words = f"tilt it {abs(degrees):.0f} deg ({way}), normal {_xyz(turned_normal, 3)}"
-        out.append((0.2 * abs(degrees) / 45.0, tilted, words))
+        tilt = f"tilt it {abs(degrees):.0f} deg ({way}), normal {_xyz(n, 3)}"
+        out.append((0.2 * abs(degrees) / 45.0, moved(np.zeros(3), n, u), tilt))
+        if abs(degrees) == 30.0:
+            for sign, word in ((1.0, "higher"), (-1.0, "lower")):
+                changed = moved(sign * 0.1 * up, n, u)
+                out.append((0.23, changed, f"{tilt}, and 0.10 m {word}, to origin "
+                            f"{_xyz(changed.origin_in_world)}"))  # fmt: skip
     return sorted(out, key=lambda item: item[0])
+
+
+def _tilted(normal: np.ndarray, up: np.ndarray, degrees: float) -> tuple[np.ndarray, np.ndarray]:
+    """The normal and up axis turned about the right axis, the normal towards the up."""
+    angle = math.radians(degrees)
+    return (
+        math.cos(angle) * normal + math.sin(angle) * up,
+        -math.sin(angle) * normal + math.cos(angle) * up,
+    )
 
 
 def _xyz(vector: np.ndarray, digits: int = 2) -> str:
     return ",".join(f"{v:.{digits}f}" for v in vector)
+
+
+WIDE_MARGIN_RAD = 0.1
+"""A screened change whose worst margin is at least this is planned before the others."""
 
 
 def nearest_board(
@@ -168,9 +188,10 @@ def nearest_board(
 ) -> BoardChange | None:
     """The smallest change of a board that makes the drawing hold every limit, or None.
 
-    The changes (``_changes``: along the normal, along the up axis, tilts) are screened,
-    and the screened ones planned fully in the order of their size, at most
-    ``max_plans``; the first that holds every limit is returned.
+    The changes (``_changes``) are screened; those whose coarse trace follows the drawing
+    are planned fully, at most ``max_plans``: first those with a worst margin of at least
+    ``WIDE_MARGIN_RAD``, each group in the order of the change's size. The first that holds
+    every limit is returned.
     """
     timing = StrokeTiming() if timing is None else timing
     changes = _changes(board)
@@ -178,11 +199,13 @@ def nearest_board(
     for k, (_, changed, _) in enumerate(changes):
         x, y, z = (float(v) for v in changed.origin_in_world)
         tried.append(Candidate(k, (x, y, z), 0.0, changed))
-    screened = run_jobs([("screen", drawing, c, timing, options) for c in tried], workers=jobs)
-    hopeful = [row for row in screened if row.screened and row.traced]
-    for row in hopeful[:max_plans]:
-        (planned,) = run_jobs([("plan", drawing, row.candidate, timing, options)], workers=1)
-        if planned.feasible:
-            _, changed, words = changes[row.candidate.index]
-            return BoardChange(changed, words, planned)
+    with Sweep(jobs) as sweep:
+        screened = sweep.map([("screen", drawing, c, timing, options) for c in tried])
+        hopeful = [row for row in screened if row.screened and row.traced]
+        hopeful.sort(key=lambda row: row.worst_margin_rad < WIDE_MARGIN_RAD)  # stable: by size
+        for row in hopeful[:max_plans]:
+            (planned,) = sweep.map([("plan", drawing, row.candidate, timing, options)])
+            if planned.feasible:
+                _, changed, words = changes[row.candidate.index]
+                return BoardChange(changed, words, planned)
     return None

@@ -1,0 +1,134 @@
+"""Placement: boards of a region, screening, full plans, a process pool and a Dask cluster."""
+
+from __future__ import annotations
+
+import csv
+import math
+import shlex
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen.planning.placement import candidates, evaluate
+from pandapen_cli.main import cli
+
+SMALL = pp.text_drawing("o", height_m=0.02)
+TIMING = pp.StrokeTiming(rate_hz=50.0)
+REGION = pp.PlacementRegion(x_m=(0.5, 0.55), z_m=(0.6, 0.6), step_m=0.05)
+
+
+def _key(table: pp.PlacementTable) -> list[tuple[object, ...]]:
+    return [
+        (r.candidate.index, r.screened, r.traced, r.planned, r.feasible,
+         round(r.worst_margin_rad, 6) if math.isfinite(r.worst_margin_rad) else None,
+         None if r.duration_s is None else round(r.duration_s, 6))
+        for r in table.rows
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize("tilt_deg", [0.0, 30.0, 45.0, 90.0])
+def test_a_board_faces_the_base_and_tilts_about_its_right_axis(tilt_deg: float) -> None:
+    board = pp.board_at((0.3, 0.4, 0.5), tilt_deg)
+    towards = -np.array([0.3, 0.4, 0.0]) / 0.5
+    t = math.radians(tilt_deg)
+    np.testing.assert_allclose(
+        board.normal_in_world,
+        math.cos(t) * towards + math.sin(t) * np.array([0, 0, 1.0]),
+        atol=1e-12,
+    )
+    # Its right stays horizontal whatever the tilt, and the board's frame is orthonormal.
+    np.testing.assert_allclose(board.right_in_world[2], 0.0, atol=1e-12)
+    np.testing.assert_allclose(board.up_in_world @ board.normal_in_world, 0.0, atol=1e-12)
+
+
+def test_a_region_holds_every_origin_and_tilt_of_its_grid() -> None:
+    region = pp.PlacementRegion(kind="free", x_m=(0.4, 0.6), z_m=(0.2, 0.5), step_m=0.1,
+                                tilt_step_deg=30.0)  # fmt: skip
+    found = candidates(region)
+    assert len(found) == 3 * 4 * 4  # x 0.4..0.6, z 0.2..0.5, tilts 0, 30, 60, 90
+    assert [c.index for c in found] == list(range(len(found)))
+    with pytest.raises(pp.InvalidParameterError, match="tilt"):
+        pp.PlacementRegion(tilt_deg=(0.0, 120.0))
+    with pytest.raises(pp.InvalidParameterError, match="kind"):
+        pp.PlacementRegion(kind="wall")
+
+
+def test_the_screening_refuses_a_board_out_of_reach_and_passes_one_that_draws() -> None:
+    far, near = pp.board_at((1.4, 0.0, 0.5), 0.0), pp.board_at((0.55, 0.0, 0.5), 0.0)
+    rows = [
+        evaluate(("screen", SMALL, pp.planning.placement.Candidate(k, (0, 0, 0), 0, b),
+                  TIMING, {}))
+        for k, b in enumerate((far, near))
+    ]  # fmt: skip
+    assert not rows[0].screened
+    assert "reach" in rows[0].reason
+    assert rows[1].screened
+    assert rows[1].traced
+    # The screening's margin is an independent measure: a full plan keeps within it too.
+    assert 0.0 < rows[1].worst_margin_rad < 1.5
+
+
+def test_place_plans_the_best_and_a_process_pool_gives_the_same_table() -> None:
+    alone = pp.place(SMALL, REGION, TIMING, full=2, jobs=1, from_rad=None)
+    pooled = pp.place(SMALL, REGION, TIMING, full=2, jobs=2, from_rad=None)
+    assert _key(alone) == _key(pooled)
+    assert alone.planned == 2
+    best = alone.best
+    assert best is not None
+    assert best.feasible
+    # The best placement is what plan_drawing itself accepts.
+    plan = pp.plan_drawing(SMALL, best.candidate.board, TIMING, from_rad=None)
+    assert plan.feasible
+
+
+def test_a_dask_cluster_gives_the_same_table_as_the_local_pool() -> None:
+    distributed = pytest.importorskip("distributed")
+    local = pp.place(SMALL, REGION, TIMING, full=1, jobs=1, from_rad=None)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        remote = pp.place(
+            SMALL, REGION, TIMING, full=1, scheduler=cluster.scheduler_address, from_rad=None
+        )
+    assert _key(local) == _key(remote)
+
+
+def test_the_cli_prints_a_placement_that_draw_then_accepts(tmp_path: Path) -> None:
+    runner = CliRunner()
+    common = ["--text", "o", "--height", "0.02", "--rate", "50"]
+    placed = runner.invoke(
+        cli,
+        ["place", *common, "--x", "0.5:0.55", "--z", "0.6", "--step", "0.05", "--full", "1",
+         "--jobs", "1", "--out", str(tmp_path / "place")],
+    )  # fmt: skip
+    assert placed.exit_code == 0, placed.output
+    with (tmp_path / "place" / "place.csv").open() as stream:
+        rows = list(csv.DictReader(stream))
+    assert len(rows) == 2
+    assert {"x", "z", "tilt_deg", "feasible", "first_limit", "worst_margin_rad"} <= set(rows[0])
+    assert (tmp_path / "place" / "place.png").stat().st_size > 10_000
+    line = next(x for x in placed.output.splitlines() if "draw it with:" in x)
+    arguments = shlex.split(line.split("draw it with:")[1])
+    drawn = runner.invoke(
+        cli, ["draw", *common, *arguments, "--no-plot", "--out", str(tmp_path / "draw")]
+    )
+    assert drawn.exit_code == 0, drawn.output
+    assert "FEASIBLE" in drawn.output
+
+
+def test_a_refusal_names_a_nearby_board_that_then_draws(tmp_path: Path) -> None:
+    # Too low for the arm to point the pen into the board: 0.1 m lower works.
+    runner = CliRunner()
+    logo = str(Path(__file__).parent.parent / "examples" / "svg" / "logo.svg")
+    common = [logo, "--width", "0.12", "--rate", "50", "--no-plot"]
+    asked = ["--board-origin", "0.45,0,0.3", "--board-normal", "-1,0,0", "--board-up", "0,0,1"]
+    refused = runner.invoke(cli, ["draw", *common, *asked, "--out", str(tmp_path / "a")])
+    assert refused.exit_code == 3
+    line = next(x for x in refused.output.splitlines() if "what works nearby" in x)
+    arguments = shlex.split(line.split("draw it with")[1])
+    drawn = runner.invoke(cli, ["draw", *common, *arguments, "--out", str(tmp_path / "b")])
+    assert drawn.exit_code == 0, drawn.output
+    assert not (tmp_path / "a" / "drawing.csv").exists()
