@@ -133,13 +133,21 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     for extra in ("animate", "snapshot"):
         if options.get(extra) is not None:
             prepare_output_dir(options[extra].parent)
+    from pandapen_cli.progress import Progress, shown
+
+    steps = Progress(2, "  planning", shown(options["as_json"]))
     try:
         plan, fit = plan_from_options(options)
     except pp.InfeasibleError as error:
+        steps.close()
         job = _refusal(str(error))
         board, _ = board_from_options(options)
         _add_nearby(job, options, drawing_from_options(options), board)
         return job, False
+    steps.to(1)
+    plan.feasibility  # noqa: B018 (checked here, while the bar shows)
+    steps.to(2)
+    steps.close()
     drawing, board, timing = plan.drawing, plan.board, plan.timing
     if drawing is None or timing is None:
         raise pp.InvalidParameterError("plan", "the circle's", "a drawing's plan")

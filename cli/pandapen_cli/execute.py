@@ -56,14 +56,20 @@ def run_execute(options: dict[str, Any]) -> Job:
         )
     q_now = np.asarray(robot.state.q, dtype=np.float64)
     check_for_robot(plan, robot_name, q_now, allow_infeasible=allowed)
-    approach = approach_from(plan, q_now, speed_factor=factor)
+    start = _start_sample(options, plan)
+    if start is None:
+        approach = approach_from(plan, q_now, speed_factor=factor)
+        stream = run_stream(plan, approach)
+    else:
+        from pandapen.run.resume import resumed_stream
+
+        stream, approach = resumed_stream(plan, q_now, start, speed_factor=factor)
     if not approach.feasible and not allowed:
         raise pp.InfeasibleError(
             f"nothing moved: the {approach.first_failure} (planned from the arm's "
             "configuration now; move the arm nearer the drawing's rest pose, or plan the "
             "drawing with --from the arm's configuration)"
         )
-    stream = run_stream(plan, approach)
     retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1000.0
     arm = (
         f"the {_arm(robot_name)} at {options['host']} (franky reports an {_arm(reported)})"
@@ -71,20 +77,25 @@ def run_execute(options: dict[str, Any]) -> Job:
         else f"the arm at {options['host']}: franky cannot tell a Panda from an FR3, the "
         f"drawing is for an {_arm(robot_name)}; is it one"
     )
+    drawing_s = float(np.count_nonzero(stream.phase == 1)) / 1000.0
+    going_on = "" if start is None else f" from the drawing's sample {start}"
     question = (
         f"{arm}: approach {approach.duration_s:.1f} s from where it is, draw for "
-        f"{plan.t_s[-1] - plan.t_s[0]:.1f} s, retreat {retreat_s:.1f} s?"
+        f"{drawing_s:.1f} s{going_on}, retreat {retreat_s:.1f} s?"
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
     started = time.monotonic()
-    record = play(
-        robot,
-        stream,
-        pen_force_N=plan.pen_force_N,
-        playback=options["playback"],
-        press=options["press"],
-    )
+    with _journal(folder, plan, stream, start) as journal, _shown(options, plan, journal):
+        record = play(
+            robot,
+            stream,
+            pen_force_N=plan.pen_force_N,
+            playback=options["playback"],
+            press=options["press"],
+            on_cycle=journal.at,
+        )
+        journal.finish(record.stopped)
     wall_s = time.monotonic() - started
     planned_s = (len(stream.q_rad) - 1) / 1000.0
     # The robot's time when it was commanded the stream's last sample (it then holds it).
@@ -127,6 +138,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         "robot": robot_name,
         "reported_arm": reported,
         "approach_duration_s": approach.duration_s,
+        "resumed_from_sample": start,
         "planned_duration_s": planned_s,
         "measured_duration_s": measured_s,
         "wall_duration_s": wall_s,
@@ -174,6 +186,62 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"{folder / 'executed.csv'}",
         )
     return Job(payload, lines)
+
+
+def _start_sample(options: dict[str, Any], plan: Any) -> int | None:
+    """Where the drawing goes on from: the journal's (--resume), a stroke's, or its start."""
+    from pandapen.run.journal import along_strokes, drawing_hash, read_journal, resume_sample
+    from pandapen.run.resume import stroke_start
+
+    if options["from_stroke"] is not None:
+        if options["resume"]:
+            raise pp.InvalidParameterError("--from-stroke", "with --resume", "one or the other")
+        return stroke_start(plan, options["from_stroke"])
+    if not options["resume"]:
+        return None
+    folder = options["out_dir"]
+    record = read_journal(folder)
+    if record.drawing_sha256 != drawing_hash(folder):
+        raise pp.InvalidParameterError(
+            "--resume",
+            "a drawing changed since it ran",
+            "the drawing the journal recorded (plan it again and run it whole, or --from-stroke N)",
+        )
+    if record.status == "finished":
+        raise pp.InvalidParameterError("--resume", "a finished drawing", "a stopped one")
+    if plan.stroke is None or plan.tip_in_world is None:
+        raise pp.InvalidParameterError("--resume", "a folder without strokes", "pandapen draw's")
+    along = along_strokes(plan.tip_in_world, plan.stroke)
+    return resume_sample(record, plan.stroke, along, options["resume_overlap"] * 1e-3)
+
+
+def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:
+    """The run's progress on a terminal: stroke k of N, the share drawn, the time left."""
+    from pandapen_cli.progress import shown, watched
+
+    strokes = 0 if plan.stroke is None else int(plan.stroke.max()) + 1
+
+    def stroke() -> str:
+        k = journal.drawn
+        now = int(plan.stroke[k]) if plan.stroke is not None and k >= 0 else -1
+        return f"stroke {now + 1} of {strokes}" if now >= 0 else "pen up"
+
+    return watched(
+        len(plan.q_rad), "  drawing", shown(options["as_json"]),
+        lambda: max(journal.drawn + 1, 0), stroke,
+    )  # fmt: skip
+
+
+def _journal(folder: Any, plan: Any, stream: Any, start: int | None) -> Any:
+    """The journal of this run, in the drawing folder."""
+    from pandapen.run.journal import Journal, along_strokes
+
+    stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
+    tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
+    return Journal(
+        folder, plan.q_rad, stroke, along_strokes(tip, stroke), stream.plan_sample,
+        0 if start is None else start,
+    )  # fmt: skip
 
 
 def _arm(robot: str | None) -> str:

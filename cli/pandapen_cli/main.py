@@ -517,6 +517,17 @@ def simulate(**options: Any) -> None:
     "simulated robot (franky-sim) or a trial. Off by default: libfranka then refuses a "
     "machine whose kernel cannot keep its 1 kHz loop, where missed cycles stop a real arm.",
 )  # fmt: skip
+@click.option(
+    "--resume", is_flag=True,
+    help="Go on where the last run stopped (its journal, execute.journal.json): a checked "
+    "move to above where the ink stopped, --resume-overlap back along the stroke, down "
+    "onto it, and on to the end; refused if the drawing changed since.",
+)  # fmt: skip
+@click.option(
+    "--resume-overlap", type=NONNEGATIVE_FLOAT, default=2.0, show_default=True,
+    help="How far back along the stroke a resume starts [mm].",
+)  # fmt: skip
+@click.option("--from-stroke", type=click.IntRange(0), help="Start at this stroke (0 first).")
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:

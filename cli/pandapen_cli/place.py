@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import math
-import sys
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import click
 import numpy as np
 
 import pandapen as pp
@@ -16,6 +13,7 @@ from pandapen.io.export import prepare_output_dir
 from pandapen.io.outputs import OutputSet
 from pandapen_cli.draw import drawing_from_options, plan_options, timing_from_options
 from pandapen_cli.output import Job
+from pandapen_cli.progress import shown, stage_progress
 
 __all__ = ["board_arguments", "run_place"]
 
@@ -38,11 +36,6 @@ def board_arguments(board: pp.Board) -> str:
     )
 
 
-def _progress(stage: str, done: int, total: int) -> None:
-    """One line on a terminal's stderr, rewritten as the jobs come in."""
-    click.echo(f"\r  {stage}: {done}/{total}", err=True, nl=done == total)
-
-
 def run_place(options: dict[str, Any]) -> Job:
     """Screen and plan the region's boards, write place.csv and place.png."""
     drawing = drawing_from_options(options)
@@ -57,8 +50,7 @@ def run_place(options: dict[str, Any]) -> Job:
         size_m=options["board_size"] or (0.6, 0.4),
     )
     plan = plan_options(options)
-    tty = sys.stderr.isatty() and not options["as_json"]
-    progress: Callable[[str, int, int], None] | None = _progress if tty else None
+    progress = stage_progress(shown(options["as_json"]))
     table = pp.place(
         drawing, region, timing_from_options(options), full=options["full"],
         jobs=options["jobs"], scheduler=options["scheduler"], progress=progress, **plan,

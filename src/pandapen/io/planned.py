@@ -64,6 +64,8 @@ class PlannedTrajectory:
         board: The board (None when the folder does not give it).
         pen_mass_kg: The pen's mass [kg].
         floor_z_m: Height of the floor [m].
+        stroke: Each sample's stroke (-1 off the board), (N + 1,), when the folder has it.
+        tip_in_world: The pen tip planned at each sample, (N + 1, 3) [m].
     """
 
     t_s: FloatArray
@@ -83,6 +85,8 @@ class PlannedTrajectory:
     board: Board | None = None
     pen_mass_kg: float = 0.0
     floor_z_m: float = 0.0
+    stroke: FloatArray | None = None
+    tip_in_world: FloatArray | None = None
 
     @property
     def rate_hz(self) -> float:
@@ -165,6 +169,8 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         board=_board(board),
         pen_mass_kg=float(metadata.get("pen_mass_kg", 0.0)),
         floor_z_m=float(metadata.get("floor_z_m", 0.0)),
+        stroke=table[:, header.index("stroke")] if "stroke" in header else None,
+        tip_in_world=table[:, [header.index(c) for c in ("x", "y", "z")]],
     )
 
 

@@ -15,6 +15,7 @@ stops the arm, and the recording so far is kept.
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -122,6 +123,7 @@ def play(
     stride_ms: int = DEFAULT_STRIDE_MS,
     contact_allowance_N: float = 10.0,
     press: bool = False,
+    on_cycle: Callable[[int, Any], None] | None = None,
 ) -> ExecutionRecord:
     """Play the whole run, approach, drawing and retreat; record every control cycle.
 
@@ -143,6 +145,8 @@ def play(
         press: Add the planned contact torque -J^T F to each reference as feed-forward
             (``references`` playback only), so that the pen pushes on the board with the
             planned force; without a board there, the arm gives way by its compliance.
+        on_cycle: Called at each control cycle with the stream's row commanded and the
+            measured joints (``journal.Journal.at``); it must return at once.
 
     Returns:
         The record; ``stopped`` says why when a reflex, a lost connection or an
@@ -165,9 +169,11 @@ def play(
     rows: list[tuple[float, int, list[float], list[float], list[float]]] = []
     if playback == "references":
         feedforward = stream.contact_torque_Nm if press else None
-        stopped = _play_references(franky, robot, stream.q_rad, velocity, feedforward, rows)
+        stopped = _play_references(
+            franky, robot, stream.q_rad, velocity, feedforward, rows, on_cycle
+        )
     else:
-        stopped = _play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows)
+        stopped = _play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows, on_cycle)
     if stopped is not None:
         # The connection may be gone; the record is what matters now.
         with contextlib.suppress(Exception):
@@ -195,6 +201,7 @@ def _play_references(
     velocity: FloatArray,
     feedforward: FloatArray | None,
     rows: list[tuple[float, int, list[float], list[float], list[float]]],
+    on_cycle: Callable[[int, Any], None] | None = None,
 ) -> str | None:
     """Stream the references cycle by cycle as the joint impedance controller's reference.
 
@@ -212,6 +219,8 @@ def _play_references(
         tau = None if feedforward is None else feedforward[k]
         motion.set_reference(franky.JointReference(q=q_rad[k], dq=velocity[k], tau_ff=tau))
         rows.append((relative.to_sec(), k, list(state.q), list(q_rad[k]), list(state.tau_J)))
+        if on_cycle is not None:
+            on_cycle(k, rows[-1][2])
 
     motion.register_callback(next_reference)
     # When the run and the settling time are over, a graceful torque stop ends it.
@@ -228,6 +237,7 @@ def _play_waypoints(
     velocity: FloatArray,
     stride_ms: int,
     rows: list[tuple[float, int, list[float], list[float], list[float]]],
+    on_cycle: Callable[[int, Any], None] | None = None,
 ) -> str | None:
     """The stream as a waypoint motion: a waypoint every ``stride_ms`` with its velocity."""
     dt = 1.0 / ROBOT_RATE_HZ
@@ -249,6 +259,8 @@ def _play_waypoints(
         start.append(absolute.to_sec()) if not start else None
         k = min(round((absolute.to_sec() - start[0]) * ROBOT_RATE_HZ), len(q_rad) - 1)
         rows.append((absolute.to_sec(), k, list(state.q), list(command.q), list(state.tau_J)))
+        if on_cycle is not None:
+            on_cycle(k, rows[-1][2])
 
     motion.register_callback(record)
     return _move(robot, motion)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_vector
 from pandapen.checks.move import check_move
@@ -90,6 +91,8 @@ class RunStream:
         contact_torque_Nm: The planned contact torque at each row, zero off the drawing,
             (M, 7) [Nm] (None when the plan has none).
         contact: The share of the pen's force at each row, zero off the drawing, (M,).
+        plan_sample: The drawing's sample each row plays (-1 before the drawing, its last
+            after it), (M,).
     """
 
     q_rad: FloatArray
@@ -97,6 +100,7 @@ class RunStream:
     drawing_start: int
     contact_torque_Nm: FloatArray | None
     contact: FloatArray
+    plan_sample: npt.NDArray[np.int64] | None = None
 
 
 def run_stream(plan: PlannedTrajectory, approach: Move) -> RunStream:
@@ -116,4 +120,7 @@ def run_stream(plan: PlannedTrajectory, approach: Move) -> RunStream:
     if plan.contact_torque_Nm is not None:
         torque = np.zeros_like(q)
         torque[rows] = plan.contact_torque_Nm
-    return RunStream(q, np.concatenate(phases), start, torque, contact)
+    sample = np.full(len(q), len(plan.q_rad) - 1, dtype=np.int64)
+    sample[:start] = -1
+    sample[rows] = np.arange(len(plan.q_rad))
+    return RunStream(q, np.concatenate(phases), start, torque, contact, sample)

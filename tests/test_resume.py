@@ -1,0 +1,106 @@
+"""Going on after a stop: the journal, killed outright, and --resume on franky-sim."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from conftest import TILTED
+from pandapen.io.planned import read_planned
+from pandapen.run.journal import (
+    JournalRecord,
+    along_strokes,
+    drawing_hash,
+    read_journal,
+    resume_sample,
+)
+from pandapen_cli.main import cli
+from test_execute import SIM, simulated_robot
+
+
+@pytest.fixture(scope="module")
+def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("word")
+    result = CliRunner().invoke(
+        cli,
+        ["draw", "--robot", "fr3", "--text", "Hi", "--height", "0.03", *TILTED,
+         "--rate", "1000", "--no-plot", "--out", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    return out
+
+
+def test_a_resume_starts_the_overlap_back_along_the_stroke(word: Path) -> None:
+    plan = read_planned(word)
+    assert plan.stroke is not None
+    assert plan.tip_in_world is not None
+    along = along_strokes(plan.tip_in_world, plan.stroke)
+    middle = int(np.flatnonzero(plan.stroke == 1)[200])
+    record = JournalRecord(drawing_hash(word), middle, 1, float(along[middle]), "running", 1.0)
+    back = resume_sample(record, plan.stroke, along, 0.002)
+    assert plan.stroke[back] == 1
+    np.testing.assert_allclose(along[middle] - along[back], 0.002, atol=1e-4)
+    # Off the board (a hop), it goes on from the next stroke's first sample.
+    hop = int(np.flatnonzero(plan.stroke < 0)[len(plan.stroke) // 3])
+    off = JournalRecord(record.drawing_sha256, hop, -1, 0.0, "running", 1.0)
+    nxt = resume_sample(off, plan.stroke, along, 0.002)
+    assert plan.stroke[nxt] >= 0
+    assert plan.stroke[nxt - 1] < 0
+
+
+def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
+    host = simulated_robot()
+    env = dict(os.environ)
+    command = [sys.executable, "-m", "pandapen", "execute", str(word), "--host", host, *SIM]
+    meta = json.loads((word / "drawing.json").read_text())
+    process = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    # Wait until the journal says the drawing is 40% through, then kill it outright.
+    plan = read_planned(word)
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline:
+        try:
+            if read_journal(word).drawn_sample > 0.4 * len(plan.q_rad):
+                break
+        except Exception:  # not written yet
+            pass
+        time.sleep(0.01)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    record = read_journal(word)  # consistent on disk: the last complete record
+    assert record.status == "running"
+    assert 0.35 * len(plan.q_rad) < record.drawn_sample < 0.7 * len(plan.q_rad)
+    assert record.drawing_sha256 == drawing_hash(word)
+    assert meta["rate_hz"] == 1000.0
+    resumed = CliRunner().invoke(
+        cli, ["execute", str(word), "--host", host, *SIM, "--resume", "--json"]
+    )
+    assert resumed.exit_code == 0, resumed.output
+    report = json.loads(resumed.stdout)
+    assert report["stopped"] is None
+    assert report["final_deviation_rad"] < 0.01
+    start = report["resumed_from_sample"]
+    assert plan.stroke is not None
+    # Every planned pen-down sample drawn by one run or the other: none between where the
+    # first stopped and where the second starts (a hop's, if any)...
+    assert not (plan.stroke[record.drawn_sample + 1 : start] >= 0).any()
+    # ...and the ink drawn twice at most 3 mm: from the resume's start to where the first
+    # run's journal says it had reached (the journal is at most 20 ms behind the arm).
+    assert plan.tip_in_world is not None
+    along = along_strokes(plan.tip_in_world, plan.stroke)
+    twice = along[record.drawn_sample] - along[start] if plan.stroke[start] >= 0 else 0.0
+    assert twice <= 0.003
+    assert read_journal(word).status == "finished"
+    # A changed drawing is refused.
+    (word / "drawing.json").write_text((word / "drawing.json").read_text() + " ")
+    refused = CliRunner().invoke(cli, ["execute", str(word), "--host", host, *SIM, "--resume"])
+    assert refused.exit_code == 2
+    assert "changed since it ran" in refused.output
