@@ -104,3 +104,37 @@ def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
     refused = CliRunner().invoke(cli, ["execute", str(word), "--host", host, *SIM, "--resume"])
     assert refused.exit_code == 2
     assert "changed since it ran" in refused.output
+
+
+def test_a_dry_run_raises_every_sample_along_the_normal(word: Path) -> None:
+    from pandapen.robot.model import load_model
+    from pandapen.run.dry_run import raised_plan
+
+    plan = read_planned(word)
+    raised = raised_plan(plan, 0.01)
+    assert plan.board is not None
+    model = load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
+    before, after = model.pen_tip_positions(plan.q_rad), model.pen_tip_positions(raised.q_rad)
+    np.testing.assert_allclose(after - before, np.tile(0.01 * plan.board.normal_in_world,
+                                                       (len(before), 1)), atol=1e-8)  # fmt: skip
+    # The pen still points into the board at every sample (its axis is kept).
+    axis = [model.pen_tip_pose(q)[1][:, 2] for q in raised.q_rad[::500]]
+    np.testing.assert_allclose(axis, np.tile(-plan.board.normal_in_world, (len(axis), 1)),
+                               atol=1e-8)  # fmt: skip
+    assert raised.contact is not None
+    assert not raised.contact.any()
+    # A smooth shift: the joints move as little more than the plan's own steps.
+    steps = np.abs(np.diff(raised.q_rad, axis=0)).max()
+    assert steps < 2.0 * np.abs(np.diff(plan.q_rad, axis=0)).max() + 1e-6
+
+
+def test_a_dry_run_plays_on_franky_sim_with_the_pen_above_the_board(word: Path) -> None:
+    host = simulated_robot()
+    result = CliRunner().invoke(
+        cli, ["execute", str(word), "--host", host, *SIM, "--dry-run", "0.01", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["stopped"] is None
+    assert report["dry_run_m"] == 0.01
+    assert report["final_deviation_rad"] < 0.01

@@ -35,6 +35,14 @@ def run_execute(options: dict[str, Any]) -> Job:
 
     folder = options["out_dir"]
     plan = read_planned(folder)
+    if options["dry_run"] is not None:
+        from pandapen.run.dry_run import raised_plan
+
+        if options["press"] or options["resume"]:
+            raise pp.InvalidParameterError(
+                "--dry-run", "with --press or --resume", "a whole drawing, the pen in the air"
+            )
+        plan = raised_plan(plan, options["dry_run"])
     robot_name = options["robot"] or plan.robot
     allowed = options["allow_infeasible"]
     check_for_robot(plan, robot_name, None, allow_infeasible=allowed)
@@ -86,7 +94,8 @@ def run_execute(options: dict[str, Any]) -> Job:
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
     started = time.monotonic()
-    with _journal(folder, plan, stream, start) as journal, _shown(options, plan, journal):
+    dry = options["dry_run"] is not None
+    with _journal(folder, plan, stream, start, dry) as journal, _shown(options, plan, journal):
         record = play(
             robot,
             stream,
@@ -139,6 +148,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         "reported_arm": reported,
         "approach_duration_s": approach.duration_s,
         "resumed_from_sample": start,
+        "dry_run_m": options["dry_run"],
         "planned_duration_s": planned_s,
         "measured_duration_s": measured_s,
         "wall_duration_s": wall_s,
@@ -232,15 +242,15 @@ def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:
     )  # fmt: skip
 
 
-def _journal(folder: Any, plan: Any, stream: Any, start: int | None) -> Any:
-    """The journal of this run, in the drawing folder."""
+def _journal(folder: Any, plan: Any, stream: Any, start: int | None, dry: bool) -> Any:
+    """The journal of this run, in the drawing folder (a dry run's is not kept)."""
     from pandapen.run.journal import Journal, along_strokes
 
     stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
     tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
     return Journal(
         folder, plan.q_rad, stroke, along_strokes(tip, stroke), stream.plan_sample,
-        0 if start is None else start,
+        0 if start is None else start, keep=not dry,
     )  # fmt: skip
 
 

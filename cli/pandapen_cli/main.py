@@ -528,6 +528,11 @@ def simulate(**options: Any) -> None:
     help="How far back along the stroke a resume starts [mm].",
 )  # fmt: skip
 @click.option("--from-stroke", type=click.IntRange(0), help="Start at this stroke (0 first).")
+@click.option(
+    "--dry-run", type=POSITIVE_FLOAT, metavar="HEIGHT",
+    help="Rehearse: the whole drawing with the pen HEIGHT [m] above the board (the plan "
+    "raised along the normal and checked again); nothing presses, no journal is kept.",
+)  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:

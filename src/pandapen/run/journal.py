@@ -119,6 +119,7 @@ class Journal:
         plan_sample: The drawing's sample each row of the stream plays (-1 before it);
             ``at`` takes the stream's rows.
         first_sample: The drawing's sample the stream starts drawing from (a resume's).
+        keep: Write the journal (False: follow the run for its progress only).
     """
 
     def __init__(
@@ -129,8 +130,10 @@ class Journal:
         along_stroke_m: FloatArray,
         plan_sample: Any,
         first_sample: int = 0,
+        keep: bool = True,
     ) -> None:
         self.path = Path(folder) / JOURNAL_NAME
+        self.keep = keep
         self.sha256 = drawing_hash(folder)
         self.q_plan, self.stroke, self.along = q_plan_rad, stroke, along_stroke_m
         self.plan_sample, self.first = np.asarray(plan_sample), first_sample
@@ -179,6 +182,8 @@ class Journal:
         self.drawn = max(self.drawn, reached)
 
     def _write(self, status: str) -> None:
+        if not self.keep:
+            return
         k = self.drawn
         record = {
             "drawing_sha256": self.sha256,
