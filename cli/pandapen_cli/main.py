@@ -464,6 +464,21 @@ def place(**options: Any) -> None:
     "--normal-feedback", is_flag=True,
     help="Let the joint feedback also act along the board's normal while the pen is down.",
 )  # fmt: skip
+@click.option(
+    "--board-offset", type=FINITE_FLOAT, default=0.0, show_default=True, metavar="MM",
+    help="The real board this far from the planned one along its normal, towards the "
+    "robot [mm] (a board measured wrong).",
+)  # fmt: skip
+@click.option(
+    "--board-tilt-error", type=FINITE_FLOAT, default=0.0, show_default=True, metavar="DEG",
+    help="The real board tilted this much about its right axis [deg].",
+)  # fmt: skip
+@click.option(
+    "--force-law/--plan-force", default=None,
+    help="Run the pen-force law (touch down where the board is, push the planned force, "
+    "lift from it) or the plan's force schedule; the law by default on a misplaced board, "
+    "and the summary gives the other too.",
+)  # fmt: skip
 @click.option("--no-plot", is_flag=True, help="Write simulated.csv only, no simulated.png.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def simulate(**options: Any) -> None:

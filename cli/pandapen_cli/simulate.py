@@ -14,10 +14,31 @@ from pandapen_cli.output import Job
 __all__ = ["run_simulate"]
 
 
+def _misplaced_lines(options: dict[str, Any], law: bool, s: Any, other: Any) -> list[str]:
+    """The board's error, the ink in its plane, and the replay with(out) the force law."""
+    if other is None:
+        return []
+
+    def said(x: Any) -> str:
+        return (
+            f"median {x.force_median_N:.2f} N, in contact {x.drawing_contact_share:.1%}, off "
+            f"the board {x.travel_free_share:.1%} of the travel, ink at most "
+            f"{x.ink_in_plane_max_m * 1e3:.2f} mm off in the board's plane"
+        )
+
+    return [
+        f"  the real board {options['board_offset']:+g} mm along the normal, tilted "
+        f"{options['board_tilt_error']:+g} deg from the planned one",
+        f"  {'with' if law else 'without'} the pen-force law: {said(s)}",
+        f"  {'without' if law else 'with'} it: {said(other)}",
+    ]
+
+
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
     from pandapen.io import read_drawing_folder
     from pandapen.run import SimulationSettings, contact_summary, simulate
+    from pandapen.run.pen_force import PenForceLaw, misplaced_board
     from pandapen.viz import plot_simulation
 
     folder = options["out_dir"]
@@ -44,11 +65,20 @@ def run_simulate(options: dict[str, Any]) -> Job:
     settings = SimulationSettings(
         friction=options["friction"], normal_feedback=options["normal_feedback"]
     )
-    result = simulate(
-        model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings
-    )
+    real = misplaced_board(board, options["board_offset"] * 1e-3, options["board_tilt_error"])
+    misplaced = real is not board
+    law = options["force_law"] if options["force_law"] is not None else misplaced
     planned_tip = table[:, [column["x"], column["y"], column["z"]]]
-    summary_data = contact_summary(result, q, planned_tip, contact, force)
+
+    def run(with_law: bool) -> Any:
+        result = simulate(
+            model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings,
+            real_board=real, law=PenForceLaw() if with_law else None,
+        )  # fmt: skip
+        return result, contact_summary(result, q, planned_tip, contact, force, board)
+
+    result, summary_data = run(law)
+    other = run(not law)[1] if misplaced else None
     simulated = np.column_stack(
         [result.t_s, result.q_rad, result.pen_tip_in_world, result.contact_force_N]
     )
@@ -72,6 +102,10 @@ def run_simulate(options: dict[str, Any]) -> Job:
     ]
     payload = {
         **asdict(s),
+        "force_law": law,
+        "board_offset_mm": options["board_offset"],
+        "board_tilt_error_deg": options["board_tilt_error"],
+        "with_the_other": None if other is None else asdict(other),
         "settings": asdict(settings),
         "why_the_force_differs": why,
         "files": [str(f) for f in files],
@@ -84,6 +118,7 @@ def run_simulate(options: dict[str, Any]) -> Job:
         f"{s.travel_free_share:.1%} of the travel time",
         f"  pen tip at most {s.max_tip_deviation_m * 1e3:.3f} mm from the plan; joints at most "
         f"{s.max_joint_deviation_rad:.2g} rad",
+        *_misplaced_lines(options, law, s, other),
         "  why the force differs from the plan's:",
         *(f"    - {reason}" for reason in why),
         "  wrote " + ", ".join(str(f) for f in files),

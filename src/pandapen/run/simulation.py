@@ -29,6 +29,7 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.errors import MissingDependencyError
 from pandapen.robot.model import JOINT_NAMES, PenModel
+from pandapen.run.pen_force import PenForceLaw, PenForceState
 
 __all__ = [
     "SimulationResult",
@@ -236,6 +237,8 @@ def simulate(
     *,
     floor_z_m: float = 0.0,
     settings: SimulationSettings | None = None,
+    real_board: Board | None = None,
+    law: PenForceLaw | None = None,
 ) -> SimulationResult:
     """Replay a planned joint trajectory in MuJoCo and measure the pen's force.
 
@@ -247,6 +250,10 @@ def simulate(
         board: The board.
         floor_z_m: Height of the floor [m].
         settings: Gains and contact parameters.
+        real_board: Where the board really is (the plan's ``board`` by default): a board
+            moved or tilted from the planned one.
+        law: Run the pen-force law (``pen_force``) rather than the plan's schedule: touch
+            down where the board is, push the planned force wherever it is, lift from it.
 
     Returns:
         The measured motion and force, one row per plan sample.
@@ -255,7 +262,9 @@ def simulate(
 
     mujoco = _mujoco()
     settings = SimulationSettings() if settings is None else settings
-    sim = build_mujoco_model(model, board, floor_z_m, settings)
+    sim = build_mujoco_model(
+        model, board if real_board is None else real_board, floor_z_m, settings
+    )
     data = mujoco.MjData(sim)
     steps = max(round(dt_s / settings.timestep_s), 1)
     q = np.asarray(q_rad, dtype=np.float64)
@@ -267,10 +276,14 @@ def simulate(
     # the planned speed, so that the feedback only acts on the tracking error.
     damping = settings.kv_ratio * np.asarray(settings.kp_Nm_rad)
     feed_forward = np.empty_like(q)
+    free_motion = np.empty_like(q)
+    push = np.empty_like(q)  # -J^T n: the torques of a unit push into the board
     for k in range(len(q)):
         jac = pin.computeFrameJacobian(full, pin_data, q[k], frame, pin.LOCAL_WORLD_ALIGNED)
         tau = pin.rnea(full, pin_data, q[k], velocity[k], acceleration[k])
         feed_forward[k] = tau - jac.T @ wrench_in_world[k] + damping * velocity[k]
+        free_motion[k] = tau + damping * velocity[k]
+        push[k] = -jac[:3].T @ board.normal_in_world
     planned_tip = np.array([model.pen_tip_pose(row)[0] for row in q])
     pressed = np.abs(wrench_in_world[:, :3]).sum(axis=1) > 0.0
     normal = board.normal_in_world
@@ -292,11 +305,37 @@ def simulate(
                 total += force[0]
         return total
 
+    share = np.abs(wrench_in_world[:, :3] @ normal)
+    planned_force = float(share.max()) if share.size else 0.0
+    share = share / planned_force if planned_force > 0.0 else share
+    height_planned = (planned_tip - board.origin_in_world) @ normal
+    state = None if law is None else PenForceState(law)
+    last = 0.0
     for k in range(len(q)):
         data.qfrc_applied[:] = feed_forward[k]
         pushed = 0.0
         for _ in range(steps):
             target = q[k]
+            if state is not None:
+                tip = data.site_xpos[tip_site]
+                height = float(normal @ (tip - board.origin_in_world))
+                force_N, free = state.step(
+                    float(share[k]), planned_force, height, float(height_planned[k]), last,
+                    settings.timestep_s,
+                )  # fmt: skip
+                data.qfrc_applied[:] = free_motion[k] + force_N * push[k]
+                if free:  # the normal left to the force: the target at the pen's height
+                    offset = normal * float(normal @ (tip - planned_tip[k]))
+                else:  # the plan, moved along the normal as the law says
+                    offset = normal * state.offset_m
+                if np.abs(offset).max() > 0.0:
+                    mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
+                    target = q[k] + np.linalg.pinv(position_jacobian) @ offset
+                data.ctrl[:] = target
+                mujoco.mj_step(sim, data)
+                last = pen_on_board()
+                pushed += last
+                continue
             if pressed[k] and not settings.normal_feedback:
                 # Move the target along the normal to where the pen is: no normal feedback.
                 offset = normal * float(normal @ (data.site_xpos[tip_site] - planned_tip[k]))

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.board import Board
 from pandapen.run.simulation import SimulationResult
 
 __all__ = ["ContactSummary", "contact_summary"]
@@ -25,6 +27,8 @@ class ContactSummary:
         travel_free_share: Share of the pen-up samples with the pen off the board.
         max_tip_deviation_m: Largest distance of the tip from the plan's [m].
         max_joint_deviation_rad: Largest joint error against the plan [rad].
+        ink_in_plane_max_m: Largest distance, in the board's plane, of the pen tip from
+            the plan's while the plan draws [m].
     """
 
     force_median_N: float
@@ -35,6 +39,7 @@ class ContactSummary:
     travel_free_share: float
     max_tip_deviation_m: float
     max_joint_deviation_rad: float
+    ink_in_plane_max_m: float = 0.0
 
 
 def contact_summary(
@@ -43,6 +48,7 @@ def contact_summary(
     planned_tip_in_world: FloatArray,
     contact: FloatArray,
     pen_force_N: float,
+    board: Board | None = None,
 ) -> ContactSummary:
     """Compare a replay with its plan.
 
@@ -52,6 +58,7 @@ def contact_summary(
         planned_tip_in_world: The plan's pen tip, (N + 1, 3) [m].
         contact: The plan's share of the pen force at each sample (1 while drawing).
         pen_force_N: The plan's force [N].
+        board: The planned board, for the ink's error in its plane (0 without).
     """
     drawing = np.asarray(contact) >= 1.0
     travel = np.asarray(contact) <= 0.0
@@ -68,4 +75,16 @@ def contact_summary(
             np.linalg.norm(result.pen_tip_in_world - planned_tip_in_world, axis=1).max()
         ),
         max_joint_deviation_rad=float(np.abs(result.q_rad - planned_q_rad).max()),
+        ink_in_plane_max_m=_in_plane(result, planned_tip_in_world, drawing, board),
     )
+
+
+def _in_plane(
+    result: SimulationResult, planned: FloatArray, drawing: Any, board: Board | None
+) -> float:
+    """The largest in-plane distance of the drawn tip from the plan's [m]."""
+    if board is None or not np.any(drawing):
+        return 0.0
+    measured, _ = board.to_board(result.pen_tip_in_world[drawing])
+    wanted, _ = board.to_board(np.asarray(planned)[drawing])
+    return float(np.linalg.norm(measured - wanted, axis=1).max())

@@ -1,0 +1,107 @@
+"""The pen-force law: its steps, a misplaced board, and MuJoCo replays on one."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen.run.pen_force import PenForceLaw, PenForceState, misplaced_board
+from pandapen_cli.main import cli
+
+BOARD = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
+
+
+def test_a_misplaced_board_is_moved_along_its_normal_and_tilted_about_its_right() -> None:
+    moved = misplaced_board(BOARD, 0.002, 2.0)
+    np.testing.assert_allclose(
+        moved.origin_in_world - BOARD.origin_in_world, 0.002 * BOARD.normal_in_world, atol=1e-15
+    )
+    angle = math.degrees(math.acos(float(moved.normal_in_world @ BOARD.normal_in_world)))
+    np.testing.assert_allclose(angle, 2.0, atol=1e-9)
+    np.testing.assert_allclose(moved.right_in_world, BOARD.right_in_world, atol=1e-12)
+    assert misplaced_board(BOARD, 0.0, 0.0) is BOARD
+
+
+def test_in_the_air_the_law_follows_the_plan_then_lands_where_the_board_is() -> None:
+    state = PenForceState(PenForceLaw())
+    # In the air, nothing touched: the plan itself, no force.
+    assert state.step(0.0, 5.0, 0.01, 0.01, 0.0, 1e-3) == (0.0, False)
+    assert state.offset_m == 0.0
+    # A touch 2 mm above the planned board: that is the surface now.
+    state.step(0.0, 5.0, 0.002, 0.002, 3.0, 1e-3)
+    assert state.surface_m == pytest.approx(0.002)
+    # The plan presses and the pen touches: the normal is left free, the force fed forward.
+    force, free = state.step(1.0, 5.0, 0.002, 0.0, 5.0, 1e-3)
+    assert free
+    assert force == pytest.approx(5.0)
+
+
+def test_in_contact_the_law_integrates_the_force_error_within_its_bounds() -> None:
+    law = PenForceLaw(gain_per_s=20.0)
+    state = PenForceState(law)
+    dt, steps = 1e-3, 30
+    for _ in range(steps):  # the pen pushes 1 N short of the plan's 5 N
+        force, _ = state.step(1.0, 5.0, 0.0, 0.0, 4.0, dt)
+    np.testing.assert_allclose(state.correction_N, law.gain_per_s * 1.0 * steps * dt, rtol=1e-9)
+    np.testing.assert_allclose(force, 5.0 + state.correction_N, rtol=1e-12)
+    for _ in range(10_000):  # never more than the planned force again
+        state.step(1.0, 5.0, 0.0, 0.0, 2.0, dt)
+    assert state.correction_N == pytest.approx(5.0)
+    # Beyond its band the integral is dropped: back to the planned push.
+    force, _ = state.step(1.0, 5.0, 0.0, 0.0, 16.0, dt)
+    assert force == pytest.approx(5.0)
+
+
+def test_pressed_but_touching_nothing_the_law_goes_to_find_the_board() -> None:
+    state = PenForceState(PenForceLaw(search_m_s=0.05))
+    for _ in range(100):
+        force, free = state.step(1.0, 5.0, 0.0, 0.0, 0.0, 1e-3)
+    assert not free
+    assert force == pytest.approx(5.0)
+    np.testing.assert_allclose(state.offset_m, -0.005, rtol=1e-9)  # 0.1 s at 50 mm/s
+
+
+@pytest.fixture(scope="module")
+def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("misplaced")
+    result = CliRunner().invoke(
+        cli,
+        ["draw", "--text", "Hi", "--height", "0.03", "--board-origin", "0.5,0.1,0.45",
+         "--board-normal", "-1,0,1", "--board-up", "1,0,1", "--rate", "1000", "--no-plot",
+         "--out", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    return out
+
+
+@pytest.mark.parametrize(("offset_mm", "tilt_deg"), [(-5, 0), (-2, 0), (2, 0), (0, 2)])
+def test_the_law_presses_the_planned_force_on_a_misplaced_board(
+    word: Path, offset_mm: float, tilt_deg: float
+) -> None:
+    pytest.importorskip("mujoco")
+    result = CliRunner().invoke(
+        cli,
+        ["simulate", str(word), "--board-offset", str(offset_mm), "--board-tilt-error",
+         str(tilt_deg), "--no-plot", "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["force_law"] is True
+    assert report["force_median_N"] == pytest.approx(5.0, abs=0.5)
+    assert report["drawing_contact_share"] >= 0.95
+    assert report["travel_free_share"] >= 0.95
+    assert report["ink_in_plane_max_m"] <= 0.5e-3
+    # Without the law the same board is far off: the pen floats, or drags on the board.
+    without = report["with_the_other"]
+    assert (
+        without["drawing_contact_share"] < 0.5
+        or without["travel_free_share"] < 0.95
+        or abs(without["force_median_N"] - 5.0) > 0.5
+        or without["ink_in_plane_max_m"] > 0.5e-3
+    )
