@@ -28,7 +28,9 @@ __all__ = ["RateBreak", "predicted_breaks"]
 
 MARGIN = 0.9
 """Share of each limit the prediction holds the law to: the tracked path differs from the
-spline by a little."""
+spline by a little..."""
+TORQUE_RATE_MARGIN = 0.9
+"""...and the torque rate more: the force's ramps at the strokes' ends add to it there."""
 
 
 @dataclass(frozen=True)
@@ -105,7 +107,7 @@ def predicted_breaks(
                     ]
                 )
             rate = np.diff(torque, axis=0, append=torque[-1:]) / dt
-            over |= np.abs(rate) > MARGIN * limits.tau_rate_max_Nm_s
+            over |= np.abs(rate) > TORQUE_RATE_MARGIN * limits.tau_rate_max_Nm_s
         samples = np.flatnonzero(over.any(axis=1))
         if samples.size:
             found.append(RateBreak(index, np.asarray(law.s_m[samples], dtype=np.float64)))
