@@ -138,3 +138,19 @@ def test_a_dry_run_plays_on_franky_sim_with_the_pen_above_the_board(word: Path) 
     assert report["stopped"] is None
     assert report["dry_run_m"] == 0.01
     assert report["final_deviation_rad"] < 0.01
+
+
+def test_force_control_runs_on_franky_sim_and_bounds_its_search(word: Path) -> None:
+    # franky-sim has no board: the law presses on nothing, searches at most 10 mm beyond
+    # where the board was planned, and the run goes on to its end. What it cannot show:
+    # the force on a real board (simulate shows it in MuJoCo).
+    host = simulated_robot()
+    result = CliRunner().invoke(
+        cli, ["execute", str(word), "--host", host, *SIM, "--force-control", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["stopped"] is None
+    assert report["final_deviation_rad"] < 0.01
+    law = report["force_control"]
+    assert -0.0101 <= law["deepest_offset_m"] <= -0.005

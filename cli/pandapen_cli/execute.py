@@ -93,6 +93,7 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
+    controller = _force_controller(options, plan)
     started = time.monotonic()
     dry = options["dry_run"] is not None
     with _journal(folder, plan, stream, start, dry) as journal, _shown(options, plan, journal):
@@ -103,6 +104,7 @@ def run_execute(options: dict[str, Any]) -> Job:
             playback=options["playback"],
             press=options["press"],
             on_cycle=journal.at,
+            force_control=controller,
         )
         journal.finish(record.stopped)
     wall_s = time.monotonic() - started
@@ -149,6 +151,12 @@ def run_execute(options: dict[str, Any]) -> Job:
         "approach_duration_s": approach.duration_s,
         "resumed_from_sample": start,
         "dry_run_m": options["dry_run"],
+        "force_control": None
+        if controller is None
+        else {
+            "touching_cycles": controller.touching,
+            "deepest_offset_m": controller.deepest_m,
+        },
         "planned_duration_s": planned_s,
         "measured_duration_s": measured_s,
         "wall_duration_s": wall_s,
@@ -196,6 +204,22 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"{folder / 'executed.csv'}",
         )
     return Job(payload, lines)
+
+
+def _force_controller(options: dict[str, Any], plan: Any) -> Any:
+    """The pen-force law for this run (``--force-control``), or None."""
+    if not options["force_control"]:
+        return None
+    from pandapen.run.pen_force import ForceController
+
+    if options["playback"] != "references" or options["dry_run"] is not None:
+        raise pp.InvalidParameterError(
+            "--force-control", "with this playback", "the references playback, no dry run"
+        )
+    if plan.board is None or plan.contact is None:
+        raise pp.InvalidParameterError("--force-control", "no board", "a drawing folder's")
+    model = pp.load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
+    return ForceController(model, plan.board, plan.q_rad, plan.contact, plan.pen_force_N)
 
 
 def _start_sample(options: dict[str, Any], plan: Any) -> int | None:

@@ -544,6 +544,11 @@ def simulate(**options: Any) -> None:
 )  # fmt: skip
 @click.option("--from-stroke", type=click.IntRange(0), help="Start at this stroke (0 first).")
 @click.option(
+    "--force-control", is_flag=True,
+    help="Run the pen-force law (simulate's) on the arm: touch down where the board is, "
+    "push the planned force from the external force the arm estimates, lift from it.",
+)  # fmt: skip
+@click.option(
     "--dry-run", type=POSITIVE_FLOAT, metavar="HEIGHT",
     help="Rehearse: the whole drawing with the pen HEIGHT [m] above the board (the plan "
     "raised along the normal and checked again); nothing presses, no journal is kept.",

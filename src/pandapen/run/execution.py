@@ -124,6 +124,7 @@ def play(
     contact_allowance_N: float = 10.0,
     press: bool = False,
     on_cycle: Callable[[int, Any], None] | None = None,
+    force_control: Any = None,
 ) -> ExecutionRecord:
     """Play the whole run, approach, drawing and retreat; record every control cycle.
 
@@ -147,6 +148,8 @@ def play(
             planned force; without a board there, the arm gives way by its compliance.
         on_cycle: Called at each control cycle with the stream's row commanded and the
             measured joints (``journal.Journal.at``); it must return at once.
+        force_control: A ``pen_force.ForceController`` run on the drawing's rows (the
+            references playback): its offset and torque replace the planned push.
 
     Returns:
         The record; ``stopped`` says why when a reflex, a lost connection or an
@@ -169,8 +172,18 @@ def play(
     rows: list[tuple[float, int, list[float], list[float], list[float]]] = []
     if playback == "references":
         feedforward = stream.contact_torque_Nm if press else None
+        law = None
+        if force_control is not None and stream.plan_sample is not None:
+            drawing = (stream.phase == 1) & (stream.plan_sample >= 0)
+
+            def law(k: int, state: Any) -> tuple[Any, Any] | None:
+                if not drawing[k]:
+                    return None
+                sample = int(stream.plan_sample[k])  # type: ignore[index]
+                return force_control(sample, state.q, state.O_F_ext_hat_K)  # type: ignore[no-any-return]
+
         stopped = _play_references(
-            franky, robot, stream.q_rad, velocity, feedforward, rows, on_cycle
+            franky, robot, stream.q_rad, velocity, feedforward, rows, on_cycle, law
         )
     else:
         stopped = _play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows, on_cycle)
@@ -202,6 +215,7 @@ def _play_references(
     feedforward: FloatArray | None,
     rows: list[tuple[float, int, list[float], list[float], list[float]]],
     on_cycle: Callable[[int, Any], None] | None = None,
+    law: Callable[[int, Any], tuple[Any, Any] | None] | None = None,
 ) -> str | None:
     """Stream the references cycle by cycle as the joint impedance controller's reference.
 
@@ -217,8 +231,12 @@ def _play_references(
     def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
         k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
         tau = None if feedforward is None else feedforward[k]
-        motion.set_reference(franky.JointReference(q=q_rad[k], dq=velocity[k], tau_ff=tau))
-        rows.append((relative.to_sec(), k, list(state.q), list(q_rad[k]), list(state.tau_J)))
+        reference = q_rad[k]
+        step = None if law is None else law(k, state)
+        if step is not None:  # the pen-force law's offset and push
+            reference, tau = q_rad[k] + step[0], step[1]
+        motion.set_reference(franky.JointReference(q=reference, dq=velocity[k], tau_ff=tau))
+        rows.append((relative.to_sec(), k, list(state.q), list(reference), list(state.tau_J)))
         if on_cycle is not None:
             on_cycle(k, rows[-1][2])
 

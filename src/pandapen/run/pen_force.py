@@ -27,10 +27,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 from pandapen.drawing.board import Board
 
-__all__ = ["RAISE_RATIO", "PenForceLaw", "PenForceState", "misplaced_board"]
+__all__ = ["RAISE_RATIO", "ForceController", "PenForceLaw", "PenForceState", "misplaced_board"]
 
 RAISE_RATIO = 4.0
 """The reference moves away from the board this many times faster than towards it."""
@@ -52,6 +53,8 @@ class PenForceLaw:
         guard_m: Before the board is first found, the pen comes down from this height
             above the planned board at ``landing_m_s`` at most [m].
         landing_m_s: The speed of that first landing [m/s].
+        max_search_m: The search goes at most this far beyond the planned board [m]
+            (no board there: the pen waits there, pressing on nothing).
     """
 
     touch_N: float = 0.5
@@ -61,6 +64,7 @@ class PenForceLaw:
     search_m_s: float = 0.05
     offset_rate_m_s: float = 0.05
     guard_m: float = 0.006
+    max_search_m: float = 0.01
     landing_m_s: float = 0.05
 
 
@@ -131,7 +135,7 @@ class PenForceState:
             # Pressed by the plan, touching nothing: go and find the board.
             self.correction_N = 0.0
             self.offset_m = min(self.offset_m, height_m - planned_height_m)
-            self.offset_m -= law.search_m_s * dt_s
+            self.offset_m = max(self.offset_m - law.search_m_s * dt_s, -law.max_search_m)
             self.reference_m = planned_height_m + self.offset_m
             return wanted, False
         self.offset_m = height_m - planned_height_m  # free along the normal: it is where it is
@@ -166,3 +170,67 @@ def misplaced_board(board: Board, offset_m: float, tilt_deg: float) -> Board:
         -math.sin(angle) * normal + math.cos(angle) * up,
         board.size_m,
     )
+
+
+class ForceController:
+    """The law as a controller's step: joints measured in, reference offset and torque out.
+
+    For ``execute``: at each control cycle of the drawing, the measured joints and the
+    external force the arm estimates give the offset to add to the planned joints (the
+    pen's offset along the normal through the position Jacobian's pseudo-inverse) and the
+    torque to feed forward (the law's force, -J^T n f).
+
+    Args:
+        model: The model the drawing was planned with.
+        board: The planned board.
+        q_plan_rad: The drawing's planned joints, (N, 7) [rad].
+        contact: The plan's share of the force at each sample, (N,).
+        pen_force_N: The planned force [N].
+        law: The law's constants.
+        dt_s: The control period [s].
+    """
+
+    def __init__(
+        self,
+        model: Any,
+        board: Board,
+        q_plan_rad: Any,
+        contact: Any,
+        pen_force_N: float,
+        law: PenForceLaw | None = None,
+        dt_s: float = 1e-3,
+    ) -> None:
+        import numpy as np
+
+        self.model, self.board, self.q_plan = model, board, np.asarray(q_plan_rad)
+        self.contact, self.force_N, self.dt = np.asarray(contact), float(pen_force_N), dt_s
+        self.state = PenForceState(law or PenForceLaw())
+        tips = model.pen_tip_positions(self.q_plan)
+        self.planned_height = (tips - board.origin_in_world) @ board.normal_in_world
+        self.data = model.full.createData()
+        self.touching = 0
+        self.deepest_m = 0.0
+
+    def __call__(self, k: int, q_measured: Any, external_force_in_world: Any) -> tuple[Any, Any]:
+        """The reference's joint offset and the feed-forward torque at the plan's sample k."""
+        import numpy as np
+        import pinocchio as pin
+
+        model, n = self.model, self.board.normal_in_world
+        full, data, frame = model.full, self.data, model.full_pen_frame_id
+        q = np.asarray(q_measured, dtype=np.float64)
+        pin.framesForwardKinematics(full, data, q)
+        height = float(n @ (data.oMf[frame].translation - self.board.origin_in_world))
+        measured = max(float(n @ np.asarray(external_force_in_world)[:3]), 0.0)
+        force, free = self.state.step(
+            float(self.contact[k]), self.force_N, height, float(self.planned_height[k]),
+            measured, self.dt,
+        )  # fmt: skip
+        self.touching += int(self.state.in_contact)
+        offset = (height - float(self.planned_height[k])) if free else self.state.offset_m
+        self.deepest_m = min(self.deepest_m, offset)
+        jacobian = pin.computeFrameJacobian(
+            full, data, self.q_plan[k], frame, pin.LOCAL_WORLD_ALIGNED
+        )
+        dq = np.linalg.pinv(jacobian[:3]) @ (offset * n)
+        return dq, -force * (jacobian[:3].T @ n)
