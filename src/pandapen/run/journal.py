@@ -53,7 +53,7 @@ class JournalRecord:
         drawn_sample: The drawing's last sample the arm reached (-1 before it started).
         stroke: That sample's stroke (-1 off the board).
         along_stroke_m: How far along the stroke the pen was there [m].
-        status: ``"running"``, ``"finished"`` or ``"stopped: <why>"``.
+        status: ``"started"``, ``"running"``, ``"finished"`` or ``"stopped: <why>"``.
         time_s: Seconds since the run began.
     """
 
@@ -73,18 +73,25 @@ def drawing_hash(folder: Path | str) -> str:
     return digest.hexdigest()
 
 
-def _write_atomically(path: Path, text: str) -> None:
+def _write_atomically(path: Path, text: str, sync_directory: bool = False) -> None:
+    """Write ``text`` to a temporary file, flush it to the disk, rename it over ``path``.
+
+    A kill at any point leaves the old record or the new one. ``sync_directory`` also
+    flushes the directory (the rename itself survives a power cut then): for the first
+    and the last records, not the ones in between (the control loop shares the process).
+    """
     temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     with temporary.open("w") as stream:
         stream.write(text)
         stream.flush()
         os.fsync(stream.fileno())
     os.replace(temporary, path)
-    directory = os.open(path.parent, os.O_RDONLY)
-    try:
-        os.fsync(directory)
-    finally:
-        os.close(directory)
+    if sync_directory:
+        directory = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(directory)
+        finally:
+            os.close(directory)
 
 
 def read_journal(folder: Path | str) -> JournalRecord:
@@ -145,7 +152,7 @@ class Journal:
         self._thread = threading.Thread(target=self._run, name="pandapen-journal", daemon=True)
 
     def __enter__(self) -> Journal:
-        self._write("running")
+        self._write("started")
         self._thread.start()
         return self
 
@@ -194,7 +201,7 @@ class Journal:
             "time_s": time.monotonic() - self._started,
         }
         with self._lock:
-            _write_atomically(self.path, json.dumps(record, indent=1) + "\n")
+            _write_atomically(self.path, json.dumps(record) + "\n", status != "running")
 
     def _run(self) -> None:
         while not self._stop.wait(JOURNAL_PERIOD_S):
