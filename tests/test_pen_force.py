@@ -80,7 +80,9 @@ def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
-@pytest.mark.parametrize(("offset_mm", "tilt_deg"), [(-5, 0), (-2, 0), (2, 0), (0, 2)])
+@pytest.mark.parametrize(
+    ("offset_mm", "tilt_deg"), [(-5, 0), (-2, 0), (0, 0), (2, 0), (5, 0), (0, 2)]
+)
 def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     word: Path, offset_mm: float, tilt_deg: float
 ) -> None:
@@ -88,7 +90,7 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     result = CliRunner().invoke(
         cli,
         ["simulate", str(word), "--board-offset", str(offset_mm), "--board-tilt-error",
-         str(tilt_deg), "--no-plot", "--json"],
+         str(tilt_deg), "--force-law", "--no-plot", "--json"],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
@@ -99,6 +101,8 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     assert report["ink_in_plane_max_m"] <= 0.5e-3
     # Without the law the same board is far off: the pen floats, or drags on the board.
     without = report["with_the_other"]
+    if offset_mm == 0 and tilt_deg == 0:
+        return  # the board where it was planned: both hold
     assert (
         without["drawing_contact_share"] < 0.5
         or without["travel_free_share"] < 0.95

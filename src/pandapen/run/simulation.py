@@ -311,6 +311,7 @@ def simulate(
     height_planned = (planned_tip - board.origin_in_world) @ normal
     state = None if law is None else PenForceState(law)
     last = 0.0
+    joint_offset = np.zeros(7)
     for k in range(len(q)):
         data.qfrc_applied[:] = feed_forward[k]
         pushed = 0.0
@@ -323,7 +324,6 @@ def simulate(
                     float(share[k]), planned_force, height, float(height_planned[k]), last,
                     settings.timestep_s,
                 )  # fmt: skip
-                data.qfrc_applied[:] = free_motion[k] + force_N * push[k]
                 if free:  # the normal left to the force: the target at the pen's height
                     offset = normal * float(normal @ (tip - planned_tip[k]))
                 else:  # the plan, moved along the normal as the law says
@@ -331,6 +331,14 @@ def simulate(
                 if np.abs(offset).max() > 0.0:
                     mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
                     target = q[k] + np.linalg.pinv(position_jacobian) @ offset
+                # In the air the damping's compensation is at the reference's speed, not the
+                # plan's: a pen held off the board while the plan goes on is not pushed on.
+                moved_offset = (target - q[k]) - joint_offset
+                joint_offset = target - q[k]
+                reference_speed = moved_offset / settings.timestep_s if not free else 0.0
+                data.qfrc_applied[:] = (
+                    free_motion[k] + damping * reference_speed + force_N * push[k]
+                )
                 data.ctrl[:] = target
                 mujoco.mj_step(sim, data)
                 last = pen_on_board()
