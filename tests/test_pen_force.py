@@ -109,3 +109,23 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
         or abs(without["force_median_N"] - 5.0) > 0.5
         or without["ink_in_plane_max_m"] > 0.5e-3
     )
+
+
+def test_a_compliant_pen_is_simulated_and_softens_the_push(word: Path) -> None:
+    # A spring-loaded holder (1000 N/m): the arm must travel the spring's compression
+    # to build the force; what the law does with it is reported, not yet good (see docs).
+    pytest.importorskip("mujoco")
+    runner = CliRunner()
+    rigid = json.loads(runner.invoke(
+        cli, ["simulate", str(word), "--board-offset", "2", "--plan-force", "--no-plot", "--json"]
+    ).stdout)  # fmt: skip
+    soft = runner.invoke(
+        cli, ["simulate", str(word), "--board-offset", "2", "--plan-force", "--pen-spring",
+              "1000", "--no-plot", "--json"],
+    )  # fmt: skip
+    assert soft.exit_code == 0, soft.output
+    report = json.loads(soft.stdout)
+    assert report["pen_spring_N_m"] == 1000.0
+    # The drag on a nearer board is far smaller through the spring than through the rigid pen.
+    assert report["force_max_N"] < rigid["force_max_N"]
+    assert report["drawing_contact_share"] > 0.9

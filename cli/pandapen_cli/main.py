@@ -474,6 +474,14 @@ def place(**options: Any) -> None:
     help="The real board tilted this much about its right axis [deg].",
 )  # fmt: skip
 @click.option(
+    "--pen-spring", type=POSITIVE_FLOAT, metavar="N_PER_M",
+    help="A compliant pen: a spring-loaded holder of this stiffness along the pen [N/m].",
+)  # fmt: skip
+@click.option(
+    "--pen-travel", type=POSITIVE_FLOAT, default=10.0, show_default=True, metavar="MM",
+    help="How far the compliant pen can slide back into its holder [mm].",
+)  # fmt: skip
+@click.option(
     "--force-law/--plan-force", default=None,
     help="Run the pen-force law (touch down where the board is, push the planned force, "
     "lift from it) or the plan's force schedule; the law by default on a misplaced board, "

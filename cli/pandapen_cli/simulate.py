@@ -63,7 +63,10 @@ def run_simulate(options: dict[str, Any]) -> Job:
     wrench = np.zeros((len(q), 6))
     wrench[:, :3] = (contact * force)[:, None] * board.normal_in_world
     settings = SimulationSettings(
-        friction=options["friction"], normal_feedback=options["normal_feedback"]
+        friction=options["friction"],
+        normal_feedback=options["normal_feedback"],
+        pen_spring_N_m=options["pen_spring"],
+        pen_travel_m=options["pen_travel"] * 1e-3,
     )
     real = misplaced_board(board, options["board_offset"] * 1e-3, options["board_tilt_error"])
     misplaced = real is not board
@@ -103,6 +106,7 @@ def run_simulate(options: dict[str, Any]) -> Job:
     payload = {
         **asdict(s),
         "force_law": law,
+        "pen_spring_N_m": options["pen_spring"],
         "board_offset_mm": options["board_offset"],
         "board_tilt_error_deg": options["board_tilt_error"],
         "with_the_other": None if other is None else asdict(other),

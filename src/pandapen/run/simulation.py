@@ -59,6 +59,9 @@ class SimulationSettings:
             across it); True: plain joint feedback on the plan, which resists every
             micrometre the pen sinks into the contact and takes up part of the push.
         timestep_s: MuJoCo's step [s]; the plan's samples are held for their period.
+        pen_spring_N_m: A compliant pen: its holder's spring along the pen's axis [N/m]
+            (None: a rigid pen); the pen slides back into it when pressed.
+        pen_travel_m: How far the compliant pen can slide back [m].
     """
 
     kp_Nm_rad: tuple[float, ...] = (4500.0, 4500.0, 3500.0, 3500.0, 2000.0, 2000.0, 2000.0)
@@ -68,6 +71,8 @@ class SimulationSettings:
     friction: bool = False
     normal_feedback: bool = False
     timestep_s: float = 2.5e-4
+    pen_spring_N_m: float | None = None
+    pen_travel_m: float = 0.01
 
 
 @dataclass(frozen=True)
@@ -180,8 +185,15 @@ def build_mujoco_model(
         "solref": [settings.contact_time_constant_s, settings.contact_damping_ratio],
     }
     pen = flange.add_body(name="pen")
-    if model.pen_mass_kg > 0.0:
-        mass = model.pen_mass_kg
+    if settings.pen_spring_N_m is not None:
+        # A spring-loaded holder: the pen slides back along its axis, against the spring.
+        pen.add_joint(
+            name="pen_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0],
+            stiffness=settings.pen_spring_N_m, damping=0.05 * settings.pen_spring_N_m**0.5,
+            range=[-settings.pen_travel_m, 0.0], limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        )  # fmt: skip
+    if model.pen_mass_kg > 0.0 or settings.pen_spring_N_m is not None:
+        mass = max(model.pen_mass_kg, 0.01)
         pen.mass = mass
         pen.ipos = [0.0, 0.0, 0.5 * length]
         pen.inertia = [mass * length**2 / 12.0, mass * length**2 / 12.0, 1e-9]
@@ -287,7 +299,8 @@ def simulate(
     planned_tip = np.array([model.pen_tip_pose(row)[0] for row in q])
     pressed = np.abs(wrench_in_world[:, :3]).sum(axis=1) > 0.0
     normal = board.normal_in_world
-    data.qpos[:] = q[0]
+    arm = slice(0, 7)  # a compliant pen's slide is the eighth
+    data.qpos[arm] = q[0]
     data.ctrl[:] = q[0]
     mujoco.mj_forward(sim, data)
     pen, plate = sim.geom("pen").id, sim.geom("board").id
@@ -313,7 +326,7 @@ def simulate(
     last = 0.0
     joint_offset = np.zeros(7)
     for k in range(len(q)):
-        data.qfrc_applied[:] = feed_forward[k]
+        data.qfrc_applied[arm] = feed_forward[k]
         pushed = 0.0
         for _ in range(steps):
             target = q[k]
@@ -330,13 +343,13 @@ def simulate(
                     offset = normal * state.offset_m
                 if np.abs(offset).max() > 0.0:
                     mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
-                    target = q[k] + np.linalg.pinv(position_jacobian) @ offset
+                    target = q[k] + np.linalg.pinv(position_jacobian[:, arm]) @ offset
                 # In the air the damping's compensation is at the reference's speed, not the
                 # plan's: a pen held off the board while the plan goes on is not pushed on.
                 moved_offset = (target - q[k]) - joint_offset
                 joint_offset = target - q[k]
                 reference_speed = moved_offset / settings.timestep_s if not free else 0.0
-                data.qfrc_applied[:] = (
+                data.qfrc_applied[arm] = (
                     free_motion[k] + damping * reference_speed + force_N * push[k]
                 )
                 data.ctrl[:] = target
@@ -348,11 +361,11 @@ def simulate(
                 # Move the target along the normal to where the pen is: no normal feedback.
                 offset = normal * float(normal @ (data.site_xpos[tip_site] - planned_tip[k]))
                 mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
-                target = q[k] + np.linalg.pinv(position_jacobian) @ offset
+                target = q[k] + np.linalg.pinv(position_jacobian[:, arm]) @ offset
             data.ctrl[:] = target
             mujoco.mj_step(sim, data)
             pushed += pen_on_board()
-        measured[k] = data.qpos
+        measured[k] = data.qpos[arm]
         tips[k] = data.site_xpos[tip_site]
         # The mean over the sample period (the impulse over dt), not one instant's: the
         # stiff contact rings at a few steps' period, which one instant per sample aliases.
