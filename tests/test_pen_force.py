@@ -53,9 +53,11 @@ def test_in_contact_the_law_integrates_the_force_error_within_its_bounds() -> No
     for _ in range(10_000):  # never more than the planned force again
         state.step(1.0, 5.0, 0.0, 0.0, 2.0, dt)
     assert state.correction_N == pytest.approx(5.0)
-    # Beyond its band the integral is dropped: back to the planned push.
-    force, _ = state.step(1.0, 5.0, 0.0, 0.0, 16.0, dt)
-    assert force == pytest.approx(5.0)
+    # Beyond its band the integral is dropped and nothing pushes: the pen yields.
+    force, free = state.step(1.0, 5.0, 0.0, 0.0, 16.0, dt)
+    assert force == 0.0
+    assert free
+    assert state.correction_N == 0.0
 
 
 def test_pressed_but_touching_nothing_the_law_goes_to_find_the_board() -> None:

@@ -17,7 +17,8 @@ feed-forward, and a slow loop on the measured contact force.
   that touches nothing (the board further than planned) is pushed towards it by the
   planned force until it touches.
 - **Safe lift**: where the force leaves its band (above ``band_ratio`` times the planned),
-  the integral is reset and the feed-forward held at the planned force.
+  the integral is reset and nothing pushes: free along the normal, the pen yields to the
+  board until the force is back in the band.
 
 ``offset_along_normal_m`` is what the controller adds to the plan's tip along the normal
 (positive away from the board).
@@ -141,7 +142,10 @@ class PenForceState:
         self.offset_m = height_m - planned_height_m  # free along the normal: it is where it is
         self.reference_m = height_m
         if measured_N > law.band_ratio * max(planned_force_N, 1e-9):
-            self.correction_N = 0.0  # out of its band: back to the planned push
+            # Out of its band (an impact, a bump): no push at all, free along the normal,
+            # so that the board pushes the pen back (a safe lift) until the force is back.
+            self.correction_N = 0.0
+            return 0.0, True
         else:
             self.correction_N += law.gain_per_s * (wanted - measured_N) * dt_s
             self.correction_N = max(-wanted, min(self.correction_N, wanted))
