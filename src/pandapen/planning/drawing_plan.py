@@ -391,7 +391,7 @@ def _optimal_plan(
     ``geometric_q``: the joint path already tracked on the drawing's 1 mm grid (the
     start search's), reused rather than tracked again.
     """
-    from pandapen.timing.optimal import CARTESIAN_SPEED_M_S, GRID_STEP_M, optimal_laws
+    from pandapen.timing.optimal import GRID_STEP_M, optimal_laws, speed_cap_m_s
     from pandapen.timing.prediction import predicted_breaks
 
     force = float(wrench.force_in_world_N @ board.normal_in_world)
@@ -409,10 +409,7 @@ def _optimal_plan(
     pieces = segments(board, drawing, timing)
     grids = [piece.grid(GRID_STEP_M) for piece in pieces]
     scales = [np.ones(len(g)) for g in grids]
-    caps = [
-        timing.pen_speed_m_s if p.pen_down else CARTESIAN_SPEED_M_S * timing.speed_factor
-        for p in pieces
-    ]
+    caps = [speed_cap_m_s(p.pen_down, timing) for p in pieces]
     pushed = np.concatenate([wrench.force_in_world_N, np.zeros(3)])
     optimal = None
     for _ in range(MAX_PREDICTED_SLOWDOWNS + 1):

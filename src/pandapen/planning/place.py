@@ -97,9 +97,8 @@ def place(
             lambda done, total: tell("screening", done, total),
         )
         ranked = sorted((r for r in screened if r.screened), key=lambda r: r.rank, reverse=True)
-        chosen = [r.candidate for r in ranked[:full]]
         planned = sweep.map(
-            [("plan", drawing, c, timing, options) for c in chosen],
+            [("plan", drawing, row, timing, options) for row in ranked[:full]],
             lambda done, total: tell("planning", done, total),
         )
     rows = list(screened)
@@ -204,7 +203,7 @@ def nearest_board(
         hopeful = [row for row in screened if row.screened and row.traced]
         hopeful.sort(key=lambda row: row.worst_margin_rad < WIDE_MARGIN_RAD)  # stable: by size
         for row in hopeful[:max_plans]:
-            (planned,) = sweep.map([("plan", drawing, row.candidate, timing, options)])
+            (planned,) = sweep.map([("plan", drawing, row, timing, options)])
             if planned.feasible:
                 _, changed, words = changes[row.candidate.index]
                 return BoardChange(changed, words, planned)

@@ -36,6 +36,7 @@ from pandapen.path.drawing_path import StrokeTiming
 __all__ = [
     "BOARD_KINDS",
     "Candidate",
+    "Job",
     "PlacementRegion",
     "PlacementRow",
     "board_at",
@@ -246,25 +247,33 @@ def screen(
     return PlacementRow(candidate, True, "", min(worst, along), traced=True)
 
 
-def evaluate(job: tuple[str, Drawing, Candidate, StrokeTiming, dict[str, Any]]) -> PlacementRow:
-    """One job, on whichever process runs it: ``("screen" | "plan", drawing, ...)``.
+Job = tuple[str, Drawing, "Candidate | PlacementRow", StrokeTiming, dict[str, Any]]
+"""``("screen", drawing, candidate, timing, options)``, or ``("plan", drawing, the
+candidate's screened row, timing, options)``."""
+
+
+def evaluate(job: Job) -> PlacementRow:
+    """One job, on whichever process runs it: a candidate screened, or a screened one planned.
 
     The options are ``plan_drawing``'s (pen, robot, floor, rest pose, hover).
     """
-    stage, drawing, candidate, timing, options = job
-    arm = (
-        float(options.get("pen_length_m", 0.1)),
-        float(options.get("pen_mass_kg", 0.0)),
-        str(options.get("geometry", "urdf")),
-        str(options.get("robot", "panda")),
-    )
-    row = screen(drawing, candidate, timing, arm)
+    stage, drawing, subject, timing, options = job
+    if isinstance(subject, Candidate):
+        arm = (
+            float(options.get("pen_length_m", 0.1)),
+            float(options.get("pen_mass_kg", 0.0)),
+            str(options.get("geometry", "urdf")),
+            str(options.get("robot", "panda")),
+        )
+        row = screen(drawing, subject, timing, arm)
+    else:
+        row = subject
     if stage == "screen" or not row.screened:
         return row
     from pandapen.planning.drawing_plan import plan_drawing
 
     try:
-        plan = plan_drawing(drawing, candidate.board, timing, **options)
+        plan = plan_drawing(drawing, row.candidate.board, timing, **options)
     except PandapenError as error:
         return replace(row, reason=str(error)[:160], planned=True, feasible=False)
     q, model = plan.trace.q_rad, plan.model

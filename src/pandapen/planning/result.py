@@ -102,17 +102,13 @@ class Plan:
         and torques of their limits. None for the circle.
         """
         from pandapen.checks.binding import binding_shares
-        from pandapen.timing.optimal import CARTESIAN_SPEED_M_S
+        from pandapen.timing.optimal import speed_cap_m_s
 
         timing = self.timing
         if timing is None:
             return None
         report = self.feasibility
-        off = (
-            CARTESIAN_SPEED_M_S * timing.speed_factor
-            if self.optimal is not None
-            else timing.travel_speed_m_s
-        )
+        off = speed_cap_m_s(False, timing) if self.optimal is not None else timing.travel_speed_m_s
         path = self.path
         cap = np.where(path.pen_down, timing.pen_speed_m_s, off)
         speed = np.linalg.norm(path.velocity_in_world, axis=1)

@@ -18,7 +18,7 @@ from typing import Any
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 from pandapen.planning.placement import PlacementRow, evaluate
 
-__all__ = ["Sweep", "run_jobs"]
+__all__ = ["Sweep"]
 
 
 class Sweep:
@@ -95,15 +95,3 @@ class Sweep:
                 results[done - 1] = evaluate(job)
                 tell(done, total)
         return [row for row in results if row is not None]
-
-
-def run_jobs(
-    jobs: Sequence[Any],
-    *,
-    workers: int | None = None,
-    scheduler: str | None = None,
-    progress: Callable[[int, int], None] | None = None,
-) -> list[PlacementRow]:
-    """Evaluate the jobs on a ``Sweep`` of their own, in their order."""
-    with Sweep(workers, scheduler) as sweep:
-        return sweep.map(jobs, progress)

@@ -38,7 +38,13 @@ from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
 
-__all__ = ["OptimalTiming", "optimal_laws", "scaled_limits", "toppra_law"]
+__all__ = [
+    "OptimalTiming",
+    "optimal_laws",
+    "scaled_limits",
+    "speed_cap_m_s",
+    "toppra_law",
+]
 
 GRID_STEP_M = 1e-3
 """Arc length between the gridpoints TOPP-RA works on [m]."""
@@ -126,7 +132,6 @@ def optimal_laws(
     velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
     wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
     free = np.zeros(6)
-    travel_cap = CARTESIAN_SPEED_M_S * timing.speed_factor
     laws: list[SegmentLaw] = []
     raws: list[float] = []
     row = 0
@@ -150,7 +155,7 @@ def optimal_laws(
             q_piece,
             (velocity, acceleration, jerk),
             wrench if piece.pen_down else free,
-            share * (timing.pen_speed_m_s if piece.pen_down else travel_cap),
+            share * speed_cap_m_s(piece.pen_down, timing),
             timing.rate_hz,
         )
         laws.append(law)
@@ -163,6 +168,14 @@ def optimal_laws(
     return OptimalTiming(
         tuple(laws), strokes / rate, toppra_s, travel / rate, tuple(shares), tuple(raws), q
     )
+
+
+def speed_cap_m_s(pen_down: bool, timing: StrokeTiming) -> float:
+    """The pen's speed cap of the optimal law [m/s].
+
+    The pen speed on the board; off it, Franka's Cartesian limit times the speed factor.
+    """
+    return timing.pen_speed_m_s if pen_down else CARTESIAN_SPEED_M_S * timing.speed_factor
 
 
 def scaled_limits(
