@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -37,6 +38,17 @@ def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
     )  # fmt: skip
     assert result.exit_code == 0, result.stderr
     return out
+
+
+def _run_to_its_end(word: Path, *flags: str) -> dict[str, Any]:
+    """``execute`` on franky-sim with these flags: it ends, unstopped, at the plan's end."""
+    host = simulated_robot()
+    result = CliRunner().invoke(cli, ["execute", str(word), "--host", host, *SIM, *flags, "--json"])
+    assert result.exit_code == 0, result.output
+    report: dict[str, Any] = json.loads(result.stdout)
+    assert report["stopped"] is None
+    assert report["final_deviation_rad"] < 0.01
+    return report
 
 
 def test_a_resume_starts_the_overlap_back_along_the_stroke(word: Path) -> None:
@@ -80,13 +92,7 @@ def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
     assert 0.35 * len(plan.q_rad) < record.drawn_sample < 0.7 * len(plan.q_rad)
     assert record.drawing_sha256 == drawing_hash(word)
     assert meta["rate_hz"] == 1000.0
-    resumed = CliRunner().invoke(
-        cli, ["execute", str(word), "--host", host, *SIM, "--resume", "--json"]
-    )
-    assert resumed.exit_code == 0, resumed.output
-    report = json.loads(resumed.stdout)
-    assert report["stopped"] is None
-    assert report["final_deviation_rad"] < 0.01
+    report = _run_to_its_end(word, "--resume")
     start = report["resumed_from_sample"]
     assert plan.stroke is not None
     # Every planned pen-down sample drawn by one run or the other: none between where the
@@ -129,28 +135,13 @@ def test_a_dry_run_raises_every_sample_along_the_normal(word: Path) -> None:
 
 
 def test_a_dry_run_plays_on_franky_sim_with_the_pen_above_the_board(word: Path) -> None:
-    host = simulated_robot()
-    result = CliRunner().invoke(
-        cli, ["execute", str(word), "--host", host, *SIM, "--dry-run", "0.01", "--json"]
-    )
-    assert result.exit_code == 0, result.output
-    report = json.loads(result.stdout)
-    assert report["stopped"] is None
+    report = _run_to_its_end(word, "--dry-run", "0.01")
     assert report["dry_run_m"] == 0.01
-    assert report["final_deviation_rad"] < 0.01
 
 
 def test_force_control_runs_on_franky_sim_and_bounds_its_search(word: Path) -> None:
     # franky-sim has no board: the law presses on nothing, searches at most 10 mm beyond
     # where the board was planned, and the run goes on to its end. What it cannot show:
     # the force on a real board (simulate shows it in MuJoCo).
-    host = simulated_robot()
-    result = CliRunner().invoke(
-        cli, ["execute", str(word), "--host", host, *SIM, "--force-control", "--json"]
-    )
-    assert result.exit_code == 0, result.output
-    report = json.loads(result.stdout)
-    assert report["stopped"] is None
-    assert report["final_deviation_rad"] < 0.01
-    law = report["force_control"]
+    law = _run_to_its_end(word, "--force-control")["force_control"]
     assert -0.0101 <= law["deepest_offset_m"] <= -0.005
