@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import pandapen as pp
@@ -61,9 +62,31 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
         raise pp.InvalidParameterError(
             "drawing", "both or neither", "an SVG file or --text TEXT, one of them"
         )
+    layers = bool(options.get("pause_between_layers"))
     if options["text"] is not None:
-        return pp.text_drawing(options["text"], font=options["font"], **place)
-    return pp.svg_drawing(options["svg"], fills=options.get("fills", "auto"), **place)
+        drawing = pp.text_drawing(options["text"], font=options["font"], **place)
+    else:
+        drawing = pp.svg_drawing(
+            options["svg"], fills=options.get("fills", "auto"), by_layer=layers, **place
+        )
+    drawing = pp.with_pauses(
+        drawing, between_layers=layers, split_every_m=options.get("split_every")
+    )
+    if layers and len(drawing.layers) < 2:
+        note = "--pause-between-layers: the drawing has one layer, no pen change"
+        drawing = dataclasses.replace(drawing, notes=(*drawing.notes, note))
+    return drawing
+
+
+def _pause_lines(pauses: list[dict[str, Any]]) -> list[str]:
+    """The drawing's pauses, each where the plan rests for it (execute waits there)."""
+    if not pauses:
+        return []
+    lines = [f"  pauses: {len(pauses)}, the pen up {'at' if len(pauses) == 1 else 'at each'} "
+             "the lift height above the next stroke's start (execute waits there)"]  # fmt: skip
+    for pause in pauses:
+        lines.append(f"    before stroke {pause['before_stroke']}: {pause['text']}")
+    return lines
 
 
 def _lock(value: str | None) -> float | str | None:
@@ -167,6 +190,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
         *_duration_lines(plan, metadata),
+        *_pause_lines(metadata["pauses"]),
         *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
         f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
         f"  max error: position {trace.max_position_error_m:.3g} m, "

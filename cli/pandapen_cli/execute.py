@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 import time
 from typing import Any
 
@@ -32,6 +33,7 @@ def run_execute(options: dict[str, Any]) -> Job:
         play,
         run_stream,
     )
+    from pandapen.run.pauses import AT_A_PAUSE, play_with_pauses, stream_pauses
 
     folder = options["out_dir"]
     plan = read_planned(folder)
@@ -87,24 +89,31 @@ def run_execute(options: dict[str, Any]) -> Job:
     )
     drawing_s = float(np.count_nonzero(stream.phase == 1)) / 1000.0
     going_on = "" if start is None else f" from the drawing's sample {start}"
+    planned_pauses = stream_pauses(stream, plan)
+    waits = ""
+    if planned_pauses:
+        count = len(planned_pauses)
+        waits = f" with {count} pause{'s' if count > 1 else ''} (it waits for you at each)"
     question = (
         f"{arm}: approach {approach.duration_s:.1f} s from where it is, draw for "
-        f"{drawing_s:.1f} s{going_on}, retreat {retreat_s:.1f} s?"
+        f"{drawing_s:.1f} s{going_on}{waits}, retreat {retreat_s:.1f} s?"
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
     controller = _force_controller(options, plan)
     started = time.monotonic()
     dry = options["dry_run"] is not None
+    pauses = planned_pauses
+
+    def play_part(part: Any, follow: Any) -> Any:
+        return play(
+            robot, part, pen_force_N=plan.pen_force_N, playback=options["playback"],
+            press=options["press"], on_cycle=follow, force_control=controller,
+        )  # fmt: skip
+
     with _journal(folder, plan, stream, start, dry) as journal, _shown(options, plan, journal):
-        record = play(
-            robot,
-            stream,
-            pen_force_N=plan.pen_force_N,
-            playback=options["playback"],
-            press=options["press"],
-            on_cycle=journal.at,
-            force_control=controller,
+        record, waited = play_with_pauses(
+            robot, stream, pauses, play_part, _asker(options, plan, journal), journal.at
         )
         journal.finish(record.stopped)
     wall_s = time.monotonic() - started
@@ -157,6 +166,7 @@ def run_execute(options: dict[str, Any]) -> Job:
             "touching_cycles": controller.touching,
             "deepest_offset_m": controller.deepest_m,
         },
+        "pauses": _pause_payload(pauses, waited),
         "planned_duration_s": planned_s,
         "measured_duration_s": measured_s,
         "wall_duration_s": wall_s,
@@ -192,9 +202,15 @@ def run_execute(options: dict[str, Any]) -> Job:
         f"({result.measured_deviation_rad:.2g} rad without)",
         f"  settled {SETTLE_S:g} s after the end: {result.final_deviation_rad:.2g} rad from "
         "the plan's end",
+        *_pause_lines(pauses, waited),
         *_depth_lines(depth, options["press"]),
         "  wrote " + ", ".join(str(f) for f in files),
     ]
+    if record.stopped is not None and record.stopped.startswith(AT_A_PAUSE):
+        raise pp.PandapenError(
+            f"the drawing stopped {record.stopped}; the recording so far is in "
+            f"{folder / 'executed.csv'}, and 'pandapen execute {folder} --resume' goes on"
+        )
     if record.stopped is not None:
         raise pp.TrackingError(
             float(record.t_s[-1]) if len(record.t_s) else 0.0,
@@ -204,6 +220,68 @@ def run_execute(options: dict[str, Any]) -> Job:
             f"{folder / 'executed.csv'}",
         )
     return Job(payload, lines)
+
+
+def _asker(options: dict[str, Any], plan: Any, journal: Any) -> Any:
+    """What a pause asks the user on the terminal: go on (Enter) or stop here (q)."""
+    from pandapen_cli.progress import shown
+
+    lift_mm = 1e3 * _lift_m(plan)
+
+    def ask(pause: Any) -> bool:
+        text = pause.planned.pause.describe()
+        journal.hold(f"before stroke {pause.planned.pause.before_stroke}: {text}")
+        if shown(options["as_json"]):
+            click.echo("", err=True)  # below the progress bar
+        try:
+            answer = click.prompt(
+                f"  paused, the pen {lift_mm:.0f} mm above the board. {text[0].upper()}"
+                f"{text[1:]}. Enter goes on, q stops here (execute --resume goes on later)",
+                default="", show_default=False, err=True,
+            )  # fmt: skip
+        except click.Abort:  # end of input, Ctrl-C
+            answer = "q"
+        if not sys.stdin.isatty():
+            click.echo("", err=True)  # the answer was not echoed: the report's own line
+        journal.hold(None)
+        return str(answer).strip().lower() not in ("q", "quit", "stop")
+
+    return ask
+
+
+def _pause_payload(pauses: Any, waited: list[float]) -> list[dict[str, Any]]:
+    """The planned pauses, each with how long it waited (None: the run stopped before)."""
+    return [
+        {
+            "sample": p.planned.sample,
+            "before_stroke": p.planned.pause.before_stroke,
+            "reason": p.planned.pause.reason,
+            "text": p.planned.pause.describe(),
+            "waited_s": waited[k] if k < len(waited) else None,
+        }
+        for k, p in enumerate(pauses)
+    ]
+
+
+def _pause_lines(pauses: Any, waited: list[float]) -> list[str]:
+    """The pauses the run made, and how long each waited."""
+    if not pauses:
+        return []
+    made = "; ".join(
+        f"before stroke {p.planned.pause.before_stroke} ({p.planned.pause.reason}), "
+        f"waited {w:.1f} s"
+        for p, w in zip(pauses, waited, strict=False)
+    )
+    times = {1: "once"}.get(len(waited), f"{len(waited)} times")
+    return [f"  paused {times} of {len(pauses)} (the waits not in the time): {made}"]
+
+
+def _lift_m(plan: Any) -> float:
+    """How far above the board the pen rests at the first pause [m]."""
+    if not plan.pauses or plan.board is None or plan.tip_in_world is None:
+        return 0.0
+    tip = plan.tip_in_world[plan.pauses[0].sample]
+    return float(plan.board.to_board(tip[None, :])[1][0])
 
 
 def _force_controller(options: dict[str, Any], plan: Any) -> Any:

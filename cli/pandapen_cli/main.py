@@ -335,6 +335,17 @@ def compare(**options: Any) -> None:
     "stroke; outline always; none never. Strokes that show are always drawn.",
 )  # fmt: skip
 @click.option(
+    "--pause-between-layers", is_flag=True,
+    help="Draw an SVG's layers (vpype's: its top-level groups, by their numbers) one after "
+    "the other, and pause before each but the first with the pen up above the board, to "
+    "change the pen: execute waits there and names the layer and its colour.",
+)  # fmt: skip
+@click.option(
+    "--split-every", type=POSITIVE_FLOAT, metavar="METRES",
+    help="Pause for a refill, the pen up, before the stroke that would take the ink drawn "
+    "since the last pause past METRES [m] (a longer stroke is drawn whole).",
+)  # fmt: skip
+@click.option(
     "--pen-length", type=POSITIVE_FLOAT, default=0.1, show_default=True,
     help="Pen length beyond the flange [m].",
 )  # fmt: skip
@@ -394,7 +405,8 @@ def draw(**options: Any) -> int:
 
 
 PLACE_SHARES = (
-    "svg", "text", "font", "width", "height", "rotate", "fills", "board_size", "lift",
+    "svg", "text", "font", "width", "height", "rotate", "fills", "pause_between_layers",
+    "split_every", "board_size", "lift",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
     "slowdown_condition", "halt_condition",

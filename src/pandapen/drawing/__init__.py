@@ -13,6 +13,8 @@ from pandapen.drawing.drawing import (
     drawing_from_polylines,
     fit_drawing,
 )
+from pandapen.drawing.layers import Layer, Pause
+from pandapen.drawing.pauses import with_pauses
 from pandapen.drawing.sources import (
     DEFAULT_FONT,
     circle_drawing,
@@ -29,6 +31,8 @@ __all__ = [
     "Board",
     "BoardFit",
     "Drawing",
+    "Layer",
+    "Pause",
     "board_from_points",
     "circle_drawing",
     "drawing_from_polylines",
@@ -37,4 +41,5 @@ __all__ = [
     "order_strokes",
     "svg_drawing",
     "text_drawing",
+    "with_pauses",
 ]

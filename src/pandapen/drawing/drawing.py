@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._validation import FloatArray, positive_float
+from pandapen.drawing.layers import Layer, Pause
 from pandapen.errors import InvalidParameterError
 
 __all__ = [
@@ -41,15 +42,37 @@ class Drawing:
         source: Where the drawing came from, for reports (a file name, the text).
         notes: What the source holds that is not drawn, in words (SVG text elements,
             fills), for the user to know.
+        layers: Its layers (one pen each), drawn in this order; none for one pen.
+        layer_of: Each stroke's layer, an index into ``layers`` that never decreases
+            (empty when there are no layers).
+        pauses: Where the drawing stops for the user, pen up (``drawing.pauses``).
     """
 
     strokes: tuple[FloatArray, ...]
     source: str = "polylines"
     notes: tuple[str, ...] = ()
+    layers: tuple[Layer, ...] = ()
+    layer_of: tuple[int, ...] = ()
+    pauses: tuple[Pause, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.strokes:
             raise InvalidParameterError("drawing", self.source, "at least one stroke to draw")
+        if self.layers or self.layer_of:
+            steps = np.diff(np.asarray((0, *self.layer_of)))
+            if (
+                len(self.layer_of) != len(self.strokes)
+                or (steps < 0).any()
+                or max(self.layer_of) >= len(self.layers)
+            ):
+                raise InvalidParameterError(
+                    "drawing layers", self.source, "one layer per stroke, in the layers' order"
+                )
+        for pause in self.pauses:
+            if not 0 < pause.before_stroke < len(self.strokes):
+                raise InvalidParameterError(
+                    "pause", pause.before_stroke, f"a stroke 1 to {len(self.strokes) - 1}"
+                )
         total = sum(len(s) for s in self.strokes)
         if total > MAX_STROKE_POINTS:
             raise InvalidParameterError(
@@ -87,8 +110,9 @@ class Drawing:
         cos, sin = math.cos(rotate_rad), math.sin(rotate_rad)
         matrix = scale * np.array([[cos, -sin], [sin, cos]])
         return Drawing(
-            tuple(s @ matrix.T + offset_m for s in self.strokes), self.source, self.notes
-        )
+            tuple(s @ matrix.T + offset_m for s in self.strokes), self.source, self.notes,
+            self.layers, self.layer_of, self.pauses,
+        )  # fmt: skip
 
     def __repr__(self) -> str:
         width, height = self.size_m
@@ -99,7 +123,11 @@ class Drawing:
 
 
 def drawing_from_polylines(
-    polylines: Iterable[Sequence[Sequence[float]] | FloatArray], source: str = "polylines"
+    polylines: Iterable[Sequence[Sequence[float]] | FloatArray],
+    source: str = "polylines",
+    *,
+    layers: Sequence[Layer] = (),
+    layer_of: Sequence[int] = (),
 ) -> Drawing:
     """A drawing from polylines in board coordinates, kept as given (no placement).
 
@@ -107,12 +135,14 @@ def drawing_from_polylines(
         polylines: Each an (n, 2) sequence of (u, v) [m], n >= 2; consecutive repeated
             points are dropped.
         source: A name for reports.
+        layers: The drawing's layers, in drawing order (none for one pen).
+        layer_of: Each polyline's layer, an index into ``layers``, never decreasing.
 
     Raises:
         InvalidParameterError: If a polyline is not (n, 2) finite numbers, or none has
             any length.
     """
-    strokes = []
+    strokes, kept = [], []
     for index, line in enumerate(polylines):
         points = np.asarray(line, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] != 2:
@@ -127,9 +157,19 @@ def drawing_from_polylines(
             points = points[keep]
         if len(points) >= 2:
             strokes.append(points)
+            kept.append(index)
     if not strokes:
         raise InvalidParameterError(source, "nothing to draw", "at least one stroke with length")
-    return Drawing(tuple(strokes), source)
+    if not layers:
+        return Drawing(tuple(strokes), source)
+    if len(layer_of) <= max(kept):
+        raise InvalidParameterError("layer_of", len(layer_of), "one layer per polyline")
+    used = sorted({layer_of[k] for k in kept})
+    renumber = {old: new for new, old in enumerate(used)}
+    return Drawing(
+        tuple(strokes), source, layers=tuple(layers[k] for k in used),
+        layer_of=tuple(renumber[layer_of[k]] for k in kept),
+    )  # fmt: skip
 
 
 def fit_scale(drawing: Drawing, width_m: float | None, height_m: float | None) -> float:

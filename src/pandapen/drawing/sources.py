@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +70,7 @@ def svg_drawing(
     rotate_deg: float = 0.0,
     tolerance_m: float = DEFAULT_TOLERANCE_M,
     fills: str = "auto",
+    by_layer: bool = False,
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
@@ -86,6 +88,9 @@ def svg_drawing(
         tolerance_m: Curve flattening tolerance on the board [m].
         fills: ``"auto"`` (the outlines of fills when nothing is stroked), ``"outline"``
             or ``"none"``.
+        by_layer: Draw the file's layers (vpype's: ``drawing.layers``) one after the
+            other, each ordered on its own, and keep them in the drawing (for a pen
+            change between them); by default all the ink is ordered as one.
 
     Returns:
         The drawing, centred on the board origin, strokes merged and ordered; its notes
@@ -105,13 +110,22 @@ def svg_drawing(
     turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
     scale = fit_scale(turned, width_m, height_m)
     ink = read_svg_ink(source, tolerance_per_unit=tolerance / scale, fills=fills)
-    placed = fit_drawing(
-        drawing_from_polylines(_down_to_up(ink.polylines), source.name),
-        width_m=width_m,
-        height_m=height_m,
-        rotate_deg=rotate_deg,
-    )
-    return dataclasses.replace(order_strokes(placed), notes=ink.notes)
+    notes = ink.notes
+    if by_layer:
+        index = {layer.number: k for k, layer in enumerate(ink.layers)}
+        order = sorted(range(len(ink.polylines)), key=lambda k: index[ink.layer_of[k]])
+        lines = _down_to_up(tuple(ink.polylines[k] for k in order))
+        layer_of = [index[ink.layer_of[k]] for k in order]
+        read = drawing_from_polylines(lines, source.name, layers=ink.layers, layer_of=layer_of)
+    else:
+        read = drawing_from_polylines(_down_to_up(ink.polylines), source.name)
+        if len(ink.layers) > 1:
+            notes += (
+                f"the file has {len(ink.layers)} layers, drawn as one (--pause-between-layers "
+                "draws them one after the other, with a pause to change the pen)",
+            )
+    placed = fit_drawing(read, width_m=width_m, height_m=height_m, rotate_deg=rotate_deg)
+    return dataclasses.replace(order_strokes(placed), notes=notes)
 
 
 def _down_to_up(lines: tuple[FloatArray, ...]) -> list[FloatArray]:
@@ -207,7 +221,8 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
     order is vpype's greedy nearest-neighbour sort over its ``LineIndex`` (its
     ``linesort``), from the stroke that starts nearest the top left, then improved by
     2-opt on the time the robot's hops take (``order.two_opt``); the merged strokes' own
-    order is improved likewise, and the order whose hops take less time is kept.
+    order is improved likewise, and the order whose hops take less time is kept. A
+    drawing with layers is ordered layer by layer, the layers kept in their order.
 
     Args:
         drawing: The placed drawing [m].
@@ -216,9 +231,24 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
     Returns:
         The drawing with merged, ordered strokes.
     """
+    tolerance = positive_float("merge_tolerance", merge_tolerance_m)
+    if not drawing.layers:
+        return drawing_from_polylines(_ordered(drawing.strokes, tolerance), drawing.source)
+    lines: list[FloatArray] = []
+    layer_of: list[int] = []
+    for layer in range(len(drawing.layers)):
+        own = [s for s, k in zip(drawing.strokes, drawing.layer_of, strict=True) if k == layer]
+        ordered = _ordered(own, tolerance) if own else []
+        lines += ordered
+        layer_of += [layer] * len(ordered)
+    return drawing_from_polylines(lines, drawing.source, layers=drawing.layers, layer_of=layer_of)
+
+
+def _ordered(strokes: Sequence[FloatArray], tolerance_m: float) -> list[FloatArray]:
+    """Strokes merged where their ends touch and ordered (``order_strokes``)."""
     vpype = _vpype()
-    collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in drawing.strokes])
-    collection.merge(tolerance=positive_float("merge_tolerance", merge_tolerance_m), flip=True)
+    collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in strokes])
+    collection.merge(tolerance=tolerance_m, flip=True)
     lines = list(collection)
     first = min(range(len(lines)), key=lambda i: lines[i][0].real - lines[i][0].imag)
     ordered = [lines.pop(first)]
@@ -233,5 +263,4 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
     # 2-opt from the greedy order and from the merged strokes' own: the better of the two.
     candidates = [two_opt([np.column_stack([line.real, line.imag]) for line in ordered])]
     candidates.append(two_opt(merged))
-    best = min(candidates, key=order_time_s)
-    return drawing_from_polylines(best, drawing.source)
+    return min(candidates, key=order_time_s)

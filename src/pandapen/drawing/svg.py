@@ -13,7 +13,8 @@ converting to paths), and counted.
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
 flattened by bisection until every chord is within the tolerance of the curve, on the
 board. The content's extent is that of the ink alone, not the page's nor an invisible
-frame's.
+frame's. Each polyline belongs to a layer, numbered as vpype numbers them
+(``layers``: top-level groups; the shapes outside any group are layer 1).
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.layers import Layer, layer_number
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 
 __all__ = ["FILLS", "SvgInk", "read_svg_ink"]
@@ -48,12 +50,16 @@ class SvgInk:
         strokes: How many shapes' strokes were taken.
         outlines: How many visible fills' outlines were taken.
         notes: What the file holds that is not drawn, in words.
+        layer_of: Each polyline's layer number.
+        layers: The layers that have ink, by number.
     """
 
     polylines: tuple[FloatArray, ...]
     strokes: int
     outlines: int
     notes: tuple[str, ...]
+    layer_of: tuple[int, ...] = ()
+    layers: tuple[Layer, ...] = ()
 
 
 def _svgelements() -> Any:
@@ -144,7 +150,26 @@ def read_svg_ink(
     tolerance = tolerance_per_unit
     if tolerance is None:
         tolerance = 1e-3 * max(_extent(shapes), 1e-12)
-    polylines = [line for shape in shapes for line in _flatten(svgelements, shape, tolerance)]
+    groups = _top_level_layers(svgelements, document)
+    by_stroke = {id(shape) for shape in stroked}
+    polylines: list[FloatArray] = []
+    layer_of: list[int] = []
+    inked: dict[int, dict[str, float]] = {}
+    for shape in shapes:
+        number = groups.get(id(shape), (1, None))[0]
+        colour = _hex(shape.stroke if id(shape) in by_stroke else shape.fill)
+        for line in _flatten(svgelements, shape, tolerance):
+            polylines.append(line)
+            layer_of.append(number)
+            ink = inked.setdefault(number, {})
+            ink[colour] = ink.get(colour, 0.0) + float(
+                np.linalg.norm(np.diff(line, axis=0), axis=1).sum()
+            )
+    names = {number: name for number, name in groups.values()}
+    layers = tuple(
+        Layer(number, names.get(number), tuple(sorted(ink, key=lambda c: -ink[c])))
+        for number, ink in sorted(inked.items())
+    )
     notes = []
     if texts:
         notes.append(
@@ -171,7 +196,37 @@ def read_svg_ink(
                 else "their fills are not drawn, only their outlines"
             )
         )
-    return SvgInk(tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes))
+    return SvgInk(
+        tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
+        tuple(layer_of), layers,
+    )  # fmt: skip
+
+
+def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, str | None]]:
+    """Each shape's layer number and name (by ``id()``), for the shapes in top-level groups.
+
+    vpype's rule (``layers.layer_number``): a group's number from its label, its id or its
+    place; the name its label (else its id).
+    """
+    found: dict[int, tuple[int, str | None]] = {}
+    place = 0
+    for child in document:
+        if not isinstance(child, svgelements.Group):
+            continue
+        place += 1
+        values = getattr(child, "values", {})
+        label = values.get("{http://www.inkscape.org/namespaces/inkscape}label")
+        element_id = values.get("id")
+        number = layer_number(label, element_id, place)
+        name = label or element_id
+        for element in child.select():
+            found[id(element)] = (number, None if name is None else str(name))
+    return found
+
+
+def _hex(color: Any) -> str:
+    """A paint's colour as ``#rrggbb``."""
+    return "#{:02x}{:02x}{:02x}".format(*(int(c) for c in (color.red, color.green, color.blue)))
 
 
 def _has_area(shape: Any) -> bool:

@@ -27,6 +27,7 @@ from pandapen.io.outputs import RUN_FILES, OutputSet, check_replaceable, files_r
 from pandapen.io.payloads import collision_payload, feasibility_payload, listed, move_payload
 from pandapen.io.planned import (
     ROBOT_RATE_HZ,
+    PlannedPause,
     PlannedTrajectory,
     check_for_robot,
     read_drawing_folder,
@@ -39,6 +40,7 @@ __all__ = [
     "ROBOT_RATE_HZ",
     "RUN_FILES",
     "OutputSet",
+    "PlannedPause",
     "PlannedTrajectory",
     "atomic_path",
     "check_for_robot",

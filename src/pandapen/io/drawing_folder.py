@@ -20,7 +20,7 @@ from pandapen.errors import InvalidParameterError
 from pandapen.io.export import drawing_table, write_csv
 from pandapen.io.outputs import OutputSet
 from pandapen.io.payloads import feasibility_payload, listed, move_payload
-from pandapen.path.drawing_path import drawing_path
+from pandapen.path.drawing_path import drawing_path, pause_samples, segments
 from pandapen.planning.approach import Move
 from pandapen.planning.result import Plan
 from pandapen.robot.model import PenModel
@@ -71,6 +71,7 @@ def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict
         "toppra_stroke_duration_s": None if optimal is None else optimal.toppra_duration_s,
         "travel_duration_s": None if optimal is None else optimal.travel_duration_s,
         "corner_tolerance_m": timing.corner_tolerance_m,
+        "pauses": _pauses(plan),
         "binding_limits": None if plan.binding is None else plan.binding.as_dict(),
         "ink_length_m": drawing.ink_length_m(),
         "travel_length_m": drawing.travel_length_m(),
@@ -101,6 +102,29 @@ def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict
         "floor_z_m": plan.floor_z_m,
         "robot": model.robot,
     }
+
+
+def _pauses(plan: Plan) -> list[dict[str, Any]]:
+    """The drawing's pauses with the samples where the pen rests for them."""
+    drawing, timing = plan.drawing, plan.timing
+    if drawing is None or timing is None or not drawing.pauses:
+        return []
+    samples = pause_samples(plan.path, segments(plan.board, drawing, timing))
+    return [
+        {
+            "sample": sample,
+            "before_stroke": pause.before_stroke,
+            "reason": pause.reason,
+            "layer": {
+                "number": pause.layer.number,
+                "name": pause.layer.name,
+                "colours": list(pause.layer.colours),
+            },
+            "ink_before_m": pause.ink_before_m,
+            "text": pause.describe(),
+        }
+        for sample, pause in zip(samples, drawing.pauses, strict=True)
+    ]
 
 
 def _rest(move: Move | None, index: int) -> FloatArray | None:

@@ -19,12 +19,14 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
+from pandapen.drawing.layers import Layer, Pause
 from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.robot.limits import published_limits
 from pandapen.robot.velocity_limits import robot_velocity_bounds
 
 __all__ = [
     "ROBOT_RATE_HZ",
+    "PlannedPause",
     "PlannedTrajectory",
     "check_for_robot",
     "check_samples_for_robot",
@@ -34,6 +36,19 @@ __all__ = [
 
 ROBOT_RATE_HZ = 1000.0
 """The Franka control loop's rate: a trajectory for the robot is sampled at it [Hz]."""
+
+
+@dataclass(frozen=True)
+class PlannedPause:
+    """A pause of a planned drawing.
+
+    Attributes:
+        sample: The drawing's sample where the pen rests for it, up above the board.
+        pause: What it is for, and with which layer the drawing goes on.
+    """
+
+    sample: int
+    pause: Pause
 
 
 @dataclass(frozen=True)
@@ -66,6 +81,7 @@ class PlannedTrajectory:
         floor_z_m: Height of the floor [m].
         stroke: Each sample's stroke (-1 off the board), (N + 1,), when the folder has it.
         tip_in_world: The pen tip planned at each sample, (N + 1, 3) [m].
+        pauses: Where the pen rests, up, until the user goes on (a pen change, a refill).
     """
 
     t_s: FloatArray
@@ -87,6 +103,7 @@ class PlannedTrajectory:
     floor_z_m: float = 0.0
     stroke: FloatArray | None = None
     tip_in_world: FloatArray | None = None
+    pauses: tuple[PlannedPause, ...] = ()
 
     @property
     def rate_hz(self) -> float:
@@ -171,7 +188,39 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         floor_z_m=float(metadata.get("floor_z_m", 0.0)),
         stroke=table[:, header.index("stroke")] if "stroke" in header else None,
         tip_in_world=table[:, [header.index(c) for c in ("x", "y", "z")]],
+        pauses=_pauses(metadata.get("pauses"), len(table)),
     )
+
+
+def _pause(item: Any) -> PlannedPause:
+    """One of drawing.json's pauses."""
+    layer = item["layer"]
+    name = None if layer["name"] is None else str(layer["name"])
+    colours = tuple(str(c) for c in layer["colours"])
+    pause = Pause(
+        int(item["before_stroke"]),
+        str(item["reason"]),
+        Layer(int(layer["number"]), name, colours),
+        float(item["ink_before_m"]),
+    )
+    return PlannedPause(int(item["sample"]), pause)
+
+
+def _pauses(data: Any, samples: int) -> tuple[PlannedPause, ...]:
+    """drawing.json's pauses (none when it has none).
+
+    Raises:
+        InvalidParameterError: If they are not the pauses ``pandapen draw`` writes.
+    """
+    if not data:
+        return ()
+    try:
+        found = [_pause(item) for item in data]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InvalidParameterError("drawing.json pauses", repr(exc), "pandapen draw's") from None
+    if any(not 0 < p.sample < samples - 1 for p in found):
+        raise InvalidParameterError("drawing.json pauses", "a sample", f"1 to {samples - 2}")
+    return tuple(found)
 
 
 def _verdict(metadata: dict[str, Any], drawing: dict[str, Any]) -> bool | None:

@@ -35,6 +35,7 @@ __all__ = [
     "force_ramp_s",
     "geometric_path",
     "grid_count",
+    "pause_samples",
     "ramp_law",
     "segments",
 ]
@@ -224,6 +225,22 @@ def drawing_path(
         roll_free=True,
         piece=piece_of,
     )
+
+
+def pause_samples(path: PenPath, pieces: Sequence[Segment]) -> list[int]:
+    """The path's samples where the pen rests for the drawing's pauses, in order.
+
+    Each is the sample at rest at the end of a pausing piece (``Segment.pause``): the
+    first of the piece after it.
+    """
+    if path.piece is None:
+        return []
+    found = []
+    for index, piece in enumerate(pieces):
+        if piece.pause:
+            rows = np.flatnonzero(path.piece == index + 1)
+            found.append(int(rows[0]) if rows.size else len(path.t_s) - 1)
+    return found
 
 
 def force_ramp_s(pen_force_N: float) -> float:

@@ -1,18 +1,19 @@
 """The pieces of a drawing's path: lowering, stroke pieces, hops between strokes, lifting.
 
 Each piece is a curve the pen follows from rest to rest. The pen comes down onto the
-first stroke and goes up from the last along the board's normal (straight lines). Between
-two strokes it hops: one smooth curve that leaves the board along its normal, crosses at
-the lift height and comes down along the normal onto the next stroke's start (its two
-corners rounded, ``_hop``), so that the arm never stops in the air. A stroke's vertex
-sharper than the corner angle is rounded by a smooth curve that passes within the corner
-tolerance of it (``_blended``), so that the pen keeps moving through it; where that
-rounding would be tighter than ``BLEND_MIN_RADIUS_M`` the stroke is cut there instead and
-the pen stops. Each piece is a C2 cubic spline through its vertices (natural ends),
-parametrised by arc length, so that the pen's velocity and acceleration are continuous
-along it and a flattened curve is drawn as the curve it flattens. A piece of two
-vertices is the line. ``Segment.grid`` samples a piece for the time laws: every step,
-and closer where it bends tightly.
+first stroke and goes up from the last along the board's normal (straight lines).
+Between two strokes it hops: one smooth curve that leaves the board along its normal,
+crosses at the lift height and comes down along the normal onto the next stroke's start
+(its two corners rounded, ``_hop``), so that the arm never stops in the air; before a
+stroke the drawing pauses at, it goes up, across, rests above its start (the pause),
+then down. A stroke's vertex sharper than the corner angle is rounded by a smooth curve
+that passes within the corner tolerance of it (``_blended``), so that the pen keeps
+moving through it; where that rounding would be tighter than ``BLEND_MIN_RADIUS_M`` the
+stroke is cut there instead and the pen stops. Each piece is a C2 cubic spline through
+its vertices (natural ends), parametrised by arc length, so that the pen's velocity and
+acceleration are continuous along it and a flattened curve is drawn as the curve it
+flattens. A piece of two vertices is the line. ``Segment.grid`` samples a piece for the
+time laws: every step, and closer where it bends tightly.
 """
 
 from __future__ import annotations
@@ -78,12 +79,15 @@ class Segment:
         speed: Its cruise speed [m/s].
         pen_down: Whether the pen is on the board along it.
         stroke: The stroke it belongs to, -1 for pen-up moves.
+        pause: Whether the pen rests at its end, up, until the user goes on
+            (``Drawing.pauses``).
     """
 
     points: FloatArray
     speed: float
     pen_down: bool
     stroke: int
+    pause: bool = False
     _curve: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def _table(self) -> tuple[Any, FloatArray, FloatArray]:
@@ -210,10 +214,21 @@ def drawing_segments(
             a stop at every corner.
     """
     segments: list[Segment] = []
+    paused = {pause.before_stroke for pause in drawing.pauses}
     for index, stroke in enumerate(drawing.strokes):
         if index == 0:
             lower = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([lift_m, 0.0]))
             segments.append(Segment(lower, travel_speed_m_s, False, -1))
+        elif index in paused:
+            up, across, down = _up_across_down(
+                board, drawing.strokes[index - 1][-1], stroke[0], lift_m
+            )
+            if across is not None:
+                segments.append(Segment(up, travel_speed_m_s, False, -1))
+            segments.append(
+                Segment(up if across is None else across, travel_speed_m_s, False, -1, pause=True)
+            )
+            segments.append(Segment(down, travel_speed_m_s, False, -1))
         else:
             for hop in _hop(board, drawing.strokes[index - 1][-1], stroke[0], lift_m):
                 segments.append(Segment(hop, travel_speed_m_s, False, -1))
@@ -226,6 +241,17 @@ def drawing_segments(
     return [s for s in segments if s.length_m > 0.0]
 
 
+def _up_across_down(
+    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float
+) -> tuple[FloatArray, FloatArray | None, FloatArray]:
+    """Straight up the normal to ``lift_m``, across at that height (None for no jump), down."""
+    a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
+    up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
+    down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
+    across = None if np.linalg.norm(b - a) == 0.0 else np.stack([up[1], down[0]])
+    return up, across, down
+
+
 def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) -> list[FloatArray]:
     """The pen's way between two strokes, in the world: one curve, or up and down.
 
@@ -236,12 +262,12 @@ def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) ->
     shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
     stops above).
     """
-    a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
-    jump = float(np.linalg.norm(b - a))
-    up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
-    down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
+    jump = float(np.linalg.norm(np.asarray(to_uv) - np.asarray(from_uv)))
+    up, across, down = _up_across_down(board, from_uv, to_uv, lift_m)
+    if across is None:
+        return [up, down]
     if jump < HOP_SHORTEST * lift_m:
-        return [up] if jump == 0.0 else [up, np.stack([up[1], down[0]]), down]
+        return [up, across, down]
     corners = [up[0], up[1], down[0], down[1]]
     reach = HOP_CORNER_SHARE * min(lift_m, jump)
     points: list[FloatArray] = [corners[0][None, :]]

@@ -53,7 +53,8 @@ class JournalRecord:
         drawn_sample: The drawing's last sample the arm reached (-1 before it started).
         stroke: That sample's stroke (-1 off the board).
         along_stroke_m: How far along the stroke the pen was there [m].
-        status: ``"started"``, ``"running"``, ``"finished"`` or ``"stopped: <why>"``.
+        status: ``"started"``, ``"running"``, ``"paused: <why>"``, ``"finished"`` or
+            ``"stopped: <why>"``.
         time_s: Seconds since the run began.
     """
 
@@ -145,6 +146,7 @@ class Journal:
         self.q_plan, self.stroke, self.along = q_plan_rad, stroke, along_stroke_m
         self.plan_sample, self.first = np.asarray(plan_sample), first_sample
         self.drawn = first_sample - 1
+        self.status = "running"
         self._latest: tuple[int, Any] | None = None
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -163,6 +165,12 @@ class Journal:
     def at(self, stream_sample: int, q_measured: Any) -> None:
         """The latest cycle: the stream's sample commanded and the joints measured."""
         self._latest = (stream_sample, q_measured)
+
+    def hold(self, why: str | None) -> None:
+        """Record a pause (``"paused: <why>"``) until ``hold(None)`` goes on."""
+        self.status = "running" if why is None else f"paused: {why}"
+        self._update()
+        self._write(self.status)
 
     def finish(self, stopped: str | None) -> None:
         """The last record: finished, or stopped and why."""
@@ -206,7 +214,7 @@ class Journal:
     def _run(self) -> None:
         while not self._stop.wait(JOURNAL_PERIOD_S):
             self._update()
-            self._write("running")
+            self._write(self.status)
 
 
 def along_strokes(tip_in_world: FloatArray, stroke: FloatArray) -> FloatArray:
