@@ -54,3 +54,31 @@ def fr3_drawing(tmp_path_factory: pytest.TempPathFactory) -> Path:
     )  # fmt: skip
     assert result.exit_code == 0, result.stderr
     return out
+
+
+def on_a_terminal(arguments: list[str]) -> tuple[str, str]:
+    """Run pandapen with stderr on a pseudo-terminal: (stdout, what the terminal showed)."""
+    import os
+    import pty
+    import subprocess
+    import sys
+
+    leader, follower = pty.openpty()
+    process = subprocess.Popen(
+        [sys.executable, "-m", "pandapen", *arguments], stdout=subprocess.PIPE,
+        stderr=follower, text=True,
+    )  # fmt: skip
+    os.close(follower)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:  # the terminal closed: the process is done with it
+            break
+        if not chunk:
+            break
+        shown += chunk
+    stdout, _ = process.communicate()
+    os.close(leader)
+    assert process.returncode == 0, shown.decode(errors="replace")
+    return stdout, shown.decode(errors="replace")

@@ -13,6 +13,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from conftest import on_a_terminal
 from pandapen.planning.placement import candidates, evaluate
 from pandapen_cli.main import cli
 
@@ -135,42 +136,14 @@ def test_a_refusal_names_a_nearby_board_that_then_draws(tmp_path: Path) -> None:
     assert not (tmp_path / "a" / "drawing.csv").exists()
 
 
-def _on_a_terminal(arguments: list[str]) -> tuple[str, str]:
-    """Run pandapen with stderr on a pseudo-terminal: (stdout, what the terminal showed)."""
-    import os
-    import pty
-    import subprocess
-    import sys
-
-    leader, follower = pty.openpty()
-    process = subprocess.Popen(
-        [sys.executable, "-m", "pandapen", *arguments], stdout=subprocess.PIPE,
-        stderr=follower, text=True,
-    )  # fmt: skip
-    os.close(follower)
-    shown = b""
-    while True:
-        try:
-            chunk = os.read(leader, 4096)
-        except OSError:  # the terminal closed: the process is done with it
-            break
-        if not chunk:
-            break
-        shown += chunk
-    stdout, _ = process.communicate()
-    os.close(leader)
-    assert process.returncode == 0, shown.decode(errors="replace")
-    return stdout, shown.decode(errors="replace")
-
-
 def test_progress_shows_on_a_terminal_and_never_in_json(tmp_path: Path) -> None:
     arguments = ["place", "--text", "o", "--height", "0.02", "--rate", "50", "--x", "0.5:0.55",
                  "--z", "0.6", "--step", "0.05", "--full", "1", "--jobs", "1", "--no-plot",
                  "--out", str(tmp_path)]  # fmt: skip
-    stdout, shown = _on_a_terminal(arguments)
+    stdout, shown = on_a_terminal(arguments)
     assert "screening" in shown
     assert "planning" in shown
     assert "screening" not in stdout
-    stdout, shown = _on_a_terminal([*arguments, "--json"])
+    stdout, shown = on_a_terminal([*arguments, "--json"])
     assert "screening" not in shown
     assert json.loads(stdout)["candidates"] == 2

@@ -10,6 +10,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from conftest import on_a_terminal
 from pandapen_cli.main import cli
 
 mujoco = pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
@@ -97,6 +98,9 @@ def test_simulate_a_drawing_presses_about_5_n_and_leaves_the_board_in_travel(
     assert report["max_tip_deviation_m"] < 2e-3
     table = np.loadtxt(tmp_path / "simulated.csv", delimiter=",", skiprows=1)
     assert table.shape[1] == 12
+    # On a terminal it shows what it is doing (and --json above showed none of it).
+    _, shown = on_a_terminal(["simulate", str(tmp_path), "--no-plot"])
+    assert "simulating" in shown
 
 
 def test_simulate_refuses_a_folder_without_a_drawing(tmp_path: Path) -> None:

@@ -20,7 +20,19 @@ SETTLE_S = 1.0
 
 
 def run_execute(options: dict[str, Any]) -> Job:
-    """Check, connect, plan the approach from where the arm is, confirm, play, record."""
+    """Check, connect, plan the approach from where the arm is, confirm, play, record.
+
+    An error leaves without the frames that hold the robot: franky's connection closes
+    when its ``Robot`` goes, and a traceback kept (a test's, a notebook's last one) would
+    keep the arm's only connection open.
+    """
+    try:
+        return _run_execute(options)
+    except pp.PandapenError as error:
+        raise error.with_traceback(None) from None
+
+
+def _run_execute(options: dict[str, Any]) -> Job:
     from pandapen.io import check_for_robot, read_planned
     from pandapen.run import (
         approach_from,

@@ -40,6 +40,7 @@ def run_simulate(options: dict[str, Any]) -> Job:
     from pandapen.run import SimulationSettings, contact_summary, simulate
     from pandapen.run.pen_force import PenForceLaw, misplaced_board
     from pandapen.viz import plot_simulation
+    from pandapen_cli.progress import shown, stage_progress
 
     folder = options["out_dir"]
     metadata, header, table = read_drawing_folder(folder)
@@ -73,10 +74,14 @@ def run_simulate(options: dict[str, Any]) -> Job:
     law = options["force_law"] if options["force_law"] is not None else misplaced
     planned_tip = table[:, [column["x"], column["y"], column["z"]]]
 
+    report = stage_progress(shown(options["as_json"]))
+
     def run(with_law: bool) -> Any:
+        stage = "simulating" + (" with the pen-force law" if with_law else "")
         result = simulate(
             model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings,
             real_board=real, law=PenForceLaw() if with_law else None,
+            progress=None if report is None else lambda k, n: report(stage, k, n),
         )  # fmt: skip
         return result, contact_summary(result, q, planned_tip, contact, force, board)
 

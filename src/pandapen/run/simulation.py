@@ -20,6 +20,7 @@ Panda, the damping a tenth of the stiffness.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ElementTree
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,6 +40,8 @@ __all__ = [
 ]
 
 PEN_RADIUS_M = 0.005
+PROGRESS_EVERY = 100
+"""``simulate`` reports its progress every this many samples."""
 BOARD_THICKNESS_M = 0.02
 
 
@@ -251,6 +254,7 @@ def simulate(
     settings: SimulationSettings | None = None,
     real_board: Board | None = None,
     law: PenForceLaw | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> SimulationResult:
     """Replay a planned joint trajectory in MuJoCo and measure the pen's force.
 
@@ -266,6 +270,7 @@ def simulate(
             moved or tilted from the planned one.
         law: Run the pen-force law (``pen_force``) rather than the plan's schedule: touch
             down where the board is, push the planned force wherever it is, lift from it.
+        progress: Called now and then with the samples simulated and their number.
 
     Returns:
         The measured motion and force, one row per plan sample.
@@ -326,6 +331,8 @@ def simulate(
     last = 0.0
     joint_offset = np.zeros(7)
     for k in range(len(q)):
+        if progress is not None and k % PROGRESS_EVERY == 0:
+            progress(k, len(q))
         data.qfrc_applied[arm] = feed_forward[k]
         pushed = 0.0
         for _ in range(steps):
@@ -370,6 +377,8 @@ def simulate(
         # The mean over the sample period (the impulse over dt), not one instant's: the
         # stiff contact rings at a few steps' period, which one instant per sample aliases.
         forces[k] = pushed / steps
+    if progress is not None:
+        progress(len(q), len(q))
     return SimulationResult(
         t_s=np.arange(len(q), dtype=np.float64) * dt_s,
         q_rad=measured,
