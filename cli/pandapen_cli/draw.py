@@ -82,8 +82,10 @@ def _pause_lines(pauses: list[dict[str, Any]]) -> list[str]:
     """The drawing's pauses, each where the plan rests for it (execute waits there)."""
     if not pauses:
         return []
-    lines = [f"  pauses: {len(pauses)}, the pen up {'at' if len(pauses) == 1 else 'at each'} "
-             "the lift height above the next stroke's start (execute waits there)"]  # fmt: skip
+    lines = [
+        f"  pauses: {len(pauses)}, the pen resting up at the lift height above the next "
+        "stroke's start (execute waits there)"
+    ]
     for pause in pauses:
         lines.append(f"    before stroke {pause['before_stroke']}: {pause['text']}")
     return lines
