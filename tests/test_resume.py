@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import TILTED
+from conftest import TILTED, on_a_terminal
 from pandapen.io.planned import read_planned
 from pandapen.run.journal import (
     JournalRecord,
@@ -145,3 +145,18 @@ def test_force_control_runs_on_franky_sim_and_bounds_its_search(word: Path) -> N
     # the force on a real board (simulate shows it in MuJoCo).
     law = _run_to_its_end(word, "--force-control")["force_control"]
     assert -0.0101 <= law["deepest_offset_m"] <= -0.005
+
+
+def test_execute_shows_its_progress_on_a_terminal_and_never_in_json(word: Path) -> None:
+    host = simulated_robot()
+    command = ["execute", str(word), "--host", host, *SIM]
+    _, shown = on_a_terminal(command)
+    plan = read_planned(word)
+    assert plan.stroke is not None
+    count = int(plan.stroke.max()) + 1
+    assert "drawing" in shown
+    assert f"stroke 1 of {count}" in shown  # what it is drawing, as it goes
+    assert f"stroke {count} of {count}" in shown
+    stdout, shown = on_a_terminal([*command, "--json"])
+    assert "stroke" not in shown
+    assert json.loads(stdout)["stopped"] is None
