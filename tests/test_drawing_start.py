@@ -64,3 +64,58 @@ def test_a_board_no_arm_pose_reaches_is_refused_saying_where_it_stops() -> None:
     board = pp.Board((0.55, 0, 0.5), (-1, 0, 0), (0, 0, 1))
     with pytest.raises(pp.InfeasibleError, match=r"stops at \(u, v\) = \(-?\d+, -\d+\) mm"):
         pp.plan_drawing(pp.svg_drawing(LOGO, width_m=0.2), board)
+
+
+def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts() -> None:
+    from pandapen.path.drawing_path import geometric_path, segments
+    from pandapen.planning import drawing_start as search
+
+    model = pp.load_model(locked_joints={})
+    board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
+    drawing = pp.text_drawing("Sphinx of quartz", height_m=0.03)
+    pieces = segments(board, drawing, timing)
+    coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
+    rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
+    candidates = search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0)
+    args = (model, coarse, candidates, pieces, timing, rest, 100.0)
+    stopped, _, held = search._screen(*args, True)
+    whole, _, _ = search._screen(*args, False)
+    assert held  # some starts run into a joint's bound, and are not followed further
+    best = sorted(whole, key=lambda item: item[0], reverse=True)[: search.CONFIRMED]
+    kept = sorted(stopped, key=lambda item: item[0], reverse=True)[: search.CONFIRMED]
+    assert [item[0] for item in kept] == [item[0] for item in best]
+    for (_, q_kept, _), (_, q_best, _) in zip(kept, best, strict=True):
+        np.testing.assert_array_equal(q_kept, q_best)
+
+
+def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome() -> None:
+    from pandapen.path.drawing_path import geometric_path, segments
+    from pandapen.planning import drawing_start as search
+
+    model = pp.load_model(locked_joints={})
+    board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
+    drawing = pp.text_drawing("Sphinx of quartz", height_m=0.03)
+    pieces = segments(board, drawing, timing)
+    coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
+    rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
+    outcomes = {"traced": 0, "failed alike": 0, "held": 0}
+    for q, _ in search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0):
+        whole = search._trace(model, coarse, q, correct=False)
+        early = search._trace(model, coarse, q, correct=False, stop_early=True)
+        if isinstance(early, pp.BoundHeldError):
+            outcomes["held"] += 1
+            assert early.joints
+            assert all(name in pp.JOINT_NAMES for name in early.joints)
+            if isinstance(whole, pp.Trace):  # it got through, but at a joint's bound
+                gap = np.minimum(whole.q_rad - model.lower_limits_rad,
+                                 model.upper_limits_rad - whole.q_rad)  # fmt: skip
+                assert gap.min() < 0.05
+        elif isinstance(whole, pp.Trace):
+            assert isinstance(early, pp.Trace)
+            np.testing.assert_array_equal(early.q_rad, whole.q_rad)
+            outcomes["traced"] += 1
+        else:  # the same error, raised where the pen left the path
+            assert type(early) is type(whole)
+            assert str(early) == str(whole)
+            outcomes["failed alike"] += 1
+    assert all(count > 0 for count in outcomes.values()), outcomes

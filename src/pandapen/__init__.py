@@ -65,6 +65,7 @@ from pandapen.drawing import (
     with_pauses,
 )
 from pandapen.errors import (
+    BoundHeldError,
     InfeasibleError,
     InvalidParameterError,
     MissingDependencyError,
@@ -134,6 +135,7 @@ __all__ = [
     "Board",
     "BoardChange",
     "BoardFit",
+    "BoundHeldError",
     "Circle",
     "CirclePath",
     "CircleSpec",

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = [
+    "BoundHeldError",
     "InfeasibleError",
     "InvalidParameterError",
     "MissingDependencyError",
@@ -51,6 +52,21 @@ class TrackingError(PandapenError):
         self.position_error_m = position_error_m
         self.reason = reason
         super().__init__(f"tracking failed at t = {time_s:.3f} s (sample {sample}): {reason}")
+
+
+class BoundHeldError(TrackingError):
+    """The path asks for more than the joints can give within their bounds, at a sample.
+
+    Attributes:
+        joints: The joints held at a position or velocity bound there.
+    """
+
+    def __init__(
+        self, time_s: float, sample: int, position_error_m: float, joints: tuple[str, ...]
+    ) -> None:
+        self.joints = joints
+        reason = f"the task cannot be met within the joint limits ({', '.join(joints)} held)"
+        super().__init__(time_s, sample, position_error_m, reason)
 
 
 class SingularityError(TrackingError):

@@ -27,6 +27,7 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import (
+    BoundHeldError,
     InfeasibleError,
     InvalidParameterError,
     PandapenError,
@@ -162,17 +163,17 @@ def search_drawing_start(
             f"0 configurations reaching the pen pose found ({len(rolls_rad)} rolls, "
             f"{len(LOCK_VALUES_RAD)} joint-3 values)"
         )
-    scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
-    furthest: TrackingError | None = None
-    for q, roll in candidates:
-        trace = _trace(model, coarse, q, correct=False)
-        if isinstance(trace, TrackingError):
-            if furthest is None or trace.sample > furthest.sample:
-                furthest = trace
-            continue
-        if trace is not None:
-            score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
-            scored.append((score.key(halt_condition), q, roll))
+    # Screened first with traces that stop where the path runs into a joint's bound (no
+    # margin there: such a start ranks below any that keeps inside); those are followed
+    # to the end only when no other start keeps inside the limits and below the halt band.
+    scored, furthest, held = _screen(
+        model, coarse, candidates, pieces, timing, rest, halt_condition, True
+    )
+    if not any(key[0] and key[1] for key, _, _ in scored):
+        more, further, _ = _screen(model, coarse, held, pieces, timing, rest, halt_condition, False)
+        scored += more
+        if further is not None and (furthest is None or further.sample > furthest.sample):
+            furthest = further
     if not scored:
         where = ""
         if furthest is not None:
@@ -225,6 +226,45 @@ def search_drawing_start(
     return DrawingStart(q, roll, choice, trace, feasible)
 
 
+def _screen(
+    model: PenModel,
+    coarse: PenPath,
+    candidates: Sequence[tuple[FloatArray, float]],
+    pieces: Sequence[Segment],
+    timing: StrokeTiming,
+    rest: FloatArray | None,
+    halt: float,
+    stop_early: bool,
+) -> tuple[
+    list[tuple[tuple[bool, bool, float], FloatArray, float]],
+    TrackingError | None,
+    list[tuple[FloatArray, float]],
+]:
+    """The candidates' coarse traces scored, the furthest failure, the starts held.
+
+    Returns:
+        Each candidate whose trace holds, scored; of those that failed, the trace that
+        went furthest; and the candidates stopped where they ran into a joint's bound
+        (``stop_early``).
+    """
+    scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
+    furthest: TrackingError | None = None
+    held: list[tuple[FloatArray, float]] = []
+    for q, roll in candidates:
+        trace = _trace(model, coarse, q, correct=False, stop_early=stop_early)
+        if isinstance(trace, BoundHeldError):
+            held.append((q, roll))
+            continue
+        if isinstance(trace, TrackingError):
+            if furthest is None or trace.sample > furthest.sample:
+                furthest = trace
+            continue
+        if trace is not None:
+            score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
+            scored.append((score.key(halt), q, roll))
+    return scored, furthest, held
+
+
 def _candidates(
     model: PenModel,
     board: Board,
@@ -260,7 +300,7 @@ def _candidates(
 
 
 def _trace(
-    model: PenModel, path: PenPath, q: FloatArray, *, correct: bool
+    model: PenModel, path: PenPath, q: FloatArray, *, correct: bool, stop_early: bool = False
 ) -> Trace | TrackingError | None:
     """The path tracked from ``q`` with seven joints, or why it cannot be (None: no why).
 
@@ -271,7 +311,7 @@ def _trace(
     try:
         return track(
             model, path, q_start=q, correct=correct, velocity_limited=False,
-            max_position_error_m=error_m,
+            max_position_error_m=error_m, stop_early=stop_early,
         )  # fmt: skip
     except TrackingError as error:
         return error

@@ -30,6 +30,7 @@ stops the trace well before it loses it).
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -37,7 +38,7 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray, nonnegative_float, positive_float
-from pandapen.errors import InvalidParameterError, TrackingError
+from pandapen.errors import BoundHeldError, InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
 from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
@@ -86,8 +87,15 @@ def task_jacobian(jacobian: FloatArray, rotation: FloatArray, roll_free: bool) -
         (5, n) or (6, n): the tip's velocity rows, then ``TILT_LENGTH_M`` times the
         angular rows (about the tip's x and y axes, or the world's three).
     """
-    angular = rotation[:, :2].T @ jacobian[3:] if roll_free else jacobian[3:]
-    return np.vstack([jacobian[:3], TILT_LENGTH_M * angular])
+    rows = 5 if roll_free else 6
+    task = np.empty((rows, jacobian.shape[1]))
+    task[:3] = jacobian[:3]
+    if roll_free:
+        np.matmul(rotation[:, :2].T, jacobian[3:], out=task[3:])
+        task[3:] *= TILT_LENGTH_M
+    else:
+        np.multiply(jacobian[3:], TILT_LENGTH_M, out=task[3:])
+    return task
 
 
 def track_redundant(
@@ -100,6 +108,7 @@ def track_redundant(
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
     correct: bool = True,
     velocity_limited: bool = True,
+    stop_early: bool = False,
 ) -> Trace:
     """Follow a pen path with all seven joints, within their position and velocity limits.
 
@@ -117,6 +126,11 @@ def track_redundant(
         velocity_limited: Hold each step within the joint velocity limits times the
             sample period (False for a path whose time is a mere index: a drawing
             sampled on its arc length, whose time law comes after).
+        stop_early: A screening trace: stop at the first step whose task cannot be met
+            within the joint bounds (``BoundHeldError``: a start whose path runs into a
+            joint's bound has no margin there), and at the first sample the pen is off
+            the path by more than ``max_position_error_m`` (the error the whole trace
+            would raise, raised there).
 
     Returns:
         The trace; its Jacobians are 6 x 7, its ``task_jacobian`` 5 x 7 or 6 x 7.
@@ -149,6 +163,7 @@ def track_redundant(
     n, dt = path.samples - 1, path.dt_s
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
+    half4 = half**4
     speed = model.velocity_limits_rad_s
     unbounded = np.full(7, np.inf)
     varying = velocity_envelope(model.robot) is not None
@@ -162,6 +177,7 @@ def track_redundant(
     error = np.empty((n + 1, rows))
     position_error = np.empty(n + 1)
     orientation_error = np.empty(n + 1)
+    pen_axis = np.empty((n + 1, 3))
     jacobian = np.empty((n + 1, 6, 7))
     tasks = np.empty((n + 1, rows, 7))
     compensation = np.zeros(rows)
@@ -181,6 +197,7 @@ def track_redundant(
             e[3:] = pin.log3(rotation_des @ rotation.T)
         return jac, e
 
+    stray: int | None = None
     with np.errstate(all="ignore"):
         for k in range(n + 1):
             jac, e = measure(k, q)
@@ -193,8 +210,11 @@ def track_redundant(
                     jac, e = measure(k, q)
                     task = task_jacobian(jac, placement.rotation, roll_free)
             jacobian[k], tasks[k], q_out[k], error[k] = jac, task, q, e
-            position_error[k] = float(np.linalg.norm(e[:3]))
-            orientation_error[k] = _angle(placement.rotation, axis_des, e, roll_free)
+            position_error[k] = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+            pen_axis[k] = placement.rotation[:, 2]
+            if stop_early and not position_error[k] <= tolerance:
+                stray = k  # off the path: the checks below fail at k or before it
+                break
             if k < n:
                 compensation += e
                 goal = e + compensation
@@ -202,7 +222,7 @@ def track_redundant(
             else:
                 goal = np.zeros(rows)
                 goal[:3] = step_des[k]
-            pull = -gain * travelled[k] * (q - middle) ** 3 / half**4
+            pull = (-gain * travelled[k]) * (q - middle) ** 3 / half4
             if not velocity_limited:
                 slowest, fastest = -unbounded, unbounded
             elif varying:  # the FR3's velocity limits at this position
@@ -222,9 +242,15 @@ def track_redundant(
                 ) from None
             if held and blocked is None:
                 blocked = (k, held)
+                if stop_early:
+                    raise BoundHeldError(float(path.t_s[k]), k, float(position_error[k]), held)
             dq_out[k] = dq
             q = q + dq
 
+    if stray is not None:  # the rest as sample ``stray`` (off the path) for the checks
+        for array in (jacobian, tasks, q_out, error, position_error, pen_axis):
+            array[stray + 1 :] = array[stray]
+    orientation_error[:] = _angles(pen_axis, axis_des, error, roll_free)
     tip = x_des - error[:, :3]
     limit = CORRECTED_ERROR if correct else tolerance
     off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= limit))
@@ -271,16 +297,21 @@ def _in_task_rows(error: FloatArray) -> FloatArray:
     return scaled
 
 
-def _angle(rotation: FloatArray, axis: FloatArray, error: FloatArray, roll_free: bool) -> float:
-    """The orientation error [rad]: of the pen's axis alone when its roll is free.
+def _angles(
+    pen_axis: FloatArray, axis: FloatArray, error: FloatArray, roll_free: bool
+) -> FloatArray:
+    """The orientation error at each sample [rad].
+
+    Of the pen's axis alone when its roll is free (the pen's axes (K, 3) against the
+    path's), else the rotation error's log.
 
     From the sine and the cosine (atan2): an arccos of the cosine alone loses its last
     eight digits near zero.
     """
     if not roll_free:
-        return float(np.linalg.norm(error[3:]))  # the rotation error's log
-    tilt = _cross(rotation[:, 2], axis)
-    return float(np.arctan2(np.sqrt(tilt @ tilt), rotation[:, 2] @ axis))
+        return np.asarray(np.linalg.norm(error[:, 3:], axis=1), dtype=np.float64)
+    tilt = np.cross(pen_axis, axis)
+    return np.asarray(np.arctan2(np.linalg.norm(tilt, axis=1), pen_axis @ axis), dtype=np.float64)
 
 
 def _cross(a: FloatArray, b: FloatArray) -> FloatArray:

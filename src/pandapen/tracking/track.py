@@ -44,6 +44,7 @@ def track(
     max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
     velocity_limited: bool = True,
+    stop_early: bool = False,
 ) -> Trace:
     """Follow a pen path from ``q_start``, every sample checked.
 
@@ -61,6 +62,8 @@ def track(
         max_condition_number: Largest Jacobian condition number accepted.
         velocity_limited: With seven joints, hold each step within the velocity limits
             times the sample period (False for a path sampled on its arc length).
+        stop_early: With seven joints, a screening trace: stop where the task cannot be
+            met within the joint bounds (``BoundHeldError``) or the pen leaves the path.
 
     Returns:
         The trace.
@@ -99,6 +102,7 @@ def track(
         max_condition_number=max_condition_number,
         correct=correct,
         velocity_limited=velocity_limited,
+        stop_early=stop_early,
     )
 
 
