@@ -118,18 +118,27 @@ class SegmentLaw:
     acceleration_m_s2: FloatArray
 
 
-_LAST_SEGMENTS: list[tuple[Board, Drawing, StrokeTiming, list[Segment]]] = []
+_LAST_SEGMENTS: list[tuple[Board, Drawing, tuple[float, ...], list[Segment]]] = []
 """The last pieces made, and what they were made of: planning asks for them many times."""
+
+
+def _shape_of(timing: StrokeTiming) -> tuple[float, ...]:
+    """What of the timing the pieces depend on (not the time law, rate or speed factor)."""
+    return (
+        timing.lift_m, timing.pen_speed_m_s, timing.travel_speed_m_s, timing.corner_deg,
+        timing.corner_tolerance_m,
+    )  # fmt: skip
 
 
 def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segment]:
     """The drawing's pieces (``segments.drawing_segments``) with the timing's speeds.
 
-    The last ones made are kept: the same board, drawing and timing (the same objects)
-    give them again.
+    The last ones made are kept: the same board and drawing (the same objects) and the
+    same lift, speeds and corners give them again, whatever the time law and rate.
     """
-    for known_board, known_drawing, known_timing, pieces in _LAST_SEGMENTS:
-        if known_board is board and known_drawing is drawing and known_timing == timing:
+    shape = _shape_of(timing)
+    for known_board, known_drawing, known_shape, pieces in _LAST_SEGMENTS:
+        if known_board is board and known_drawing is drawing and known_shape == shape:
             return list(pieces)
     pieces = drawing_segments(
         board,
@@ -140,7 +149,7 @@ def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segme
         corner_deg=timing.corner_deg,
         corner_tolerance_m=timing.corner_tolerance_m,
     )
-    _LAST_SEGMENTS[:] = [(board, drawing, timing, pieces)]
+    _LAST_SEGMENTS[:] = [(board, drawing, shape, pieces)]
     return list(pieces)
 
 
