@@ -261,3 +261,15 @@ def test_the_readme_s_second_example_draws_as_written() -> None:
         result = CliRunner().invoke(cli, [*words, "--no-plot", "--out", out])
     assert result.exit_code == 0, result.stdout + result.stderr
     assert "FEASIBLE on a real Panda" in result.stdout
+
+
+def test_draw_shows_its_progress_on_a_terminal_and_never_in_json(tmp_path: Path) -> None:
+    from conftest import on_a_terminal
+
+    arguments = ["draw", "--text", "o", "--height", "0.02", "--rate", "50", "--no-plot",
+                 "--out", str(tmp_path)]  # fmt: skip
+    _, shown = on_a_terminal(arguments)
+    assert "planning" in shown
+    stdout, shown = on_a_terminal([*arguments, "--json"])
+    assert "planning" not in shown
+    assert json.loads(stdout)["feasible"] is True
