@@ -141,6 +141,32 @@ def order_figures() -> None:
         )
 
 
+def screening_figures(repeats: int) -> None:
+    """The start search's screening of the 16 characters: whole traces against early stops."""
+    from pandapen.path.drawing_path import geometric_path, segments
+    from pandapen.planning import drawing_start as search
+
+    model = pp.load_model(locked_joints={})
+    board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
+    drawing = pp.text_drawing(TEXT, height_m=HEIGHT_M)
+    pieces = segments(board, drawing, timing)
+    coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
+    rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
+    starts = search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0)
+    arguments = (model, coarse, starts, pieces, timing, rest, 100.0)
+    times: dict[bool, list[float]] = {False: [], True: []}
+    for _ in range(repeats):
+        for early in (False, True):  # alternating, so that both see the same load
+            start = time.process_time()
+            scored, _, held = search._screen(*arguments, early)
+            times[early].append(time.process_time() - start)
+    print(
+        f"start screening, 16 characters, {len(starts)} starts ({len(scored)} hold, "
+        f"{len(held)} run into a bound): whole traces {statistics.median(times[False]):.2f} s "
+        f"CPU, stopped early {statistics.median(times[True]):.2f} s"
+    )
+
+
 def cli_cpu_s(arguments: list[str], repeats: int) -> float:
     """Median CPU (user + system) of a ``pandapen`` process [s]."""
     cli = str(Path(sys.executable).parent / "pandapen")
@@ -165,6 +191,7 @@ def main() -> None:
         for pen_speed in (0.05, 0.1):
             drawing_figures(pen_speed, 0.5, repeats)
         drawing_figures(0.1, 1.0, 1)
+    screening_figures(repeats)
     single = ["draw", "--text", TEXT, "--height", str(HEIGHT_M), "--timing", "optimal"]
     width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
     four = ["draw", "--text", FOUR_LINES, "--width", f"{width:.4f}", "--timing", "optimal"]
