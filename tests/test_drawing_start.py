@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
 import pandapen as pp
+from pandapen.planning import drawing_start as search
 from pandapen.planning.drawing_start import _Score
 
 LOGO = Path(__file__).resolve().parents[1] / "examples" / "svg" / "logo.svg"
@@ -66,9 +68,10 @@ def test_a_board_no_arm_pose_reaches_is_refused_saying_where_it_stops() -> None:
         pp.plan_drawing(pp.svg_drawing(LOGO, width_m=0.2), board)
 
 
-def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts() -> None:
+@pytest.fixture(scope="module")
+def screening() -> tuple[Any, ...]:
+    """The start search's screening of a 16-character text: its arguments, every start."""
     from pandapen.path.drawing_path import geometric_path, segments
-    from pandapen.planning import drawing_start as search
 
     model = pp.load_model(locked_joints={})
     board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
@@ -77,9 +80,16 @@ def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts() -> N
     coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
     rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
     candidates = search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0)
-    args = (model, coarse, candidates, pieces, timing, rest, 100.0)
-    stopped, _, held = search._screen(*args, True)
-    whole, _, _ = search._screen(*args, False)
+    return (model, coarse, candidates, pieces, timing, rest, 100.0)
+
+
+def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts(
+    screening: tuple[Any, ...],
+) -> None:
+    model, coarse, candidates, pieces, timing, rest, halt = screening
+    args = (model, coarse, candidates, pieces, timing, rest, halt)
+    stopped, _, held = search._screen(*args, stop_early=True)
+    whole, _, _ = search._screen(*args, stop_early=False)
     assert held  # some starts run into a joint's bound, and are not followed further
     best = sorted(whole, key=lambda item: item[0], reverse=True)[: search.CONFIRMED]
     kept = sorted(stopped, key=lambda item: item[0], reverse=True)[: search.CONFIRMED]
@@ -88,18 +98,12 @@ def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts() -> N
         np.testing.assert_array_equal(q_kept, q_best)
 
 
-def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome() -> None:
-    from pandapen.path.drawing_path import geometric_path, segments
-    from pandapen.planning import drawing_start as search
-
-    model = pp.load_model(locked_joints={})
-    board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
-    drawing = pp.text_drawing("Sphinx of quartz", height_m=0.03)
-    pieces = segments(board, drawing, timing)
-    coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
-    rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
+def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome(
+    screening: tuple[Any, ...],
+) -> None:
+    model, coarse, candidates = screening[:3]
     outcomes = {"traced": 0, "failed alike": 0, "held": 0}
-    for q, _ in search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0):
+    for q, _ in candidates:
         whole = search._trace(model, coarse, q, correct=False)
         early = search._trace(model, coarse, q, correct=False, stop_early=True)
         if isinstance(early, pp.BoundHeldError):
