@@ -246,7 +246,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
 
 def _add_nearby(job: Job, options: dict[str, Any], drawing: pp.Drawing, board: pp.Board) -> None:
     """Name the smallest change of the board that works (planned), or say none nearby does."""
-    from pandapen_cli.place import board_arguments
+    from pandapen_cli.output import board_arguments
 
     change = pp.nearest_board(
         drawing, board, timing_from_options(options), max_plans=NEARBY_PLANS,

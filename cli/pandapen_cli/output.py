@@ -10,7 +10,7 @@ from typing import Any
 import click
 import numpy as np
 
-__all__ = ["Job", "emit", "fmt", "listed", "replaced_lines"]
+__all__ = ["Job", "board_arguments", "emit", "fmt", "listed", "replaced_lines"]
 
 
 @dataclass
@@ -76,3 +76,15 @@ def replaced_lines(replaced: list[Any]) -> list[str]:
         return []
     names = ", ".join(str(getattr(path, "name", path)) for path in replaced)
     return [f"  removed an earlier run's {names} (a folder holds one run's files)"]
+
+
+def board_arguments(board: Any) -> str:
+    """The ``draw`` options that put a drawing on this board."""
+
+    def show(vector: np.ndarray) -> str:
+        return ",".join(f"{0.0 if abs(v) < 5e-5 else v:.4g}" for v in vector)
+
+    return (
+        f"--board-origin {show(board.origin_in_world)} --board-normal "
+        f"{show(board.normal_in_world)} --board-up {show(board.up_in_world)}"
+    )

@@ -6,34 +6,20 @@ import math
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 import pandapen as pp
 from pandapen.io.export import prepare_output_dir
 from pandapen.io.outputs import OutputSet
 from pandapen_cli.draw import drawing_from_options, plan_options, timing_from_options
-from pandapen_cli.output import Job
+from pandapen_cli.output import Job, board_arguments
 from pandapen_cli.progress import shown, stage_progress
 
-__all__ = ["board_arguments", "run_place"]
+__all__ = ["run_place"]
 
 HEADER = [
     "index", "x", "y", "z", "tilt_deg", "nx", "ny", "nz", "ux", "uy", "uz",
     "screened", "traced", "planned", "feasible", "first_limit", "worst_margin_rad",
     "duration_s", "reason",
 ]  # fmt: skip
-
-
-def board_arguments(board: pp.Board) -> str:
-    """The ``draw`` options that put a drawing on this board."""
-
-    def show(vector: np.ndarray) -> str:
-        return ",".join(f"{0.0 if abs(v) < 5e-5 else v:.4g}" for v in vector)
-
-    return (
-        f"--board-origin {show(board.origin_in_world)} --board-normal "
-        f"{show(board.normal_in_world)} --board-up {show(board.up_in_world)}"
-    )
 
 
 def run_place(options: dict[str, Any]) -> Job:
