@@ -177,3 +177,20 @@ def test_what_binds_sums_to_one_and_is_near_a_limit(optimal: pp.Plan) -> None:
     assert set(binding.as_dict()) == set(LIMITS)
     # A time-optimal law: on average the binding limit is used by most of its bound.
     assert 0.5 < binding.mean_use <= 1.0 + 1e-6
+
+
+def test_toppra_loads_without_pyplot_and_pyplot_stays_importable() -> None:
+    import subprocess
+    import sys
+
+    script = (
+        "import sys\n"
+        "from pandapen.timing.optimal import _toppra\n"
+        "toppra = _toppra()\n"
+        "assert 'matplotlib.pyplot' not in sys.modules, 'pyplot was imported'\n"
+        "assert hasattr(toppra.algorithm, 'TOPPRA')\n"
+        "import matplotlib.pyplot as plt\n"
+        "assert callable(plt.plot)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr

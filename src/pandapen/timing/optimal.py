@@ -16,6 +16,7 @@ samples still break a limit at the final rate are slowed down and timed again.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -218,12 +219,8 @@ def toppra_law(
     import pinocchio as pin
 
     velocity, acceleration, jerk = limits_k
-    try:
-        import toppra
-        import toppra.algorithm
-        import toppra.constraint as constraint
-    except ImportError:
-        raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
+    toppra = _toppra()
+    constraint = toppra.constraint
     toppra.setup_logging("CRITICAL")
     s_grid = np.asarray(s_grid, dtype=np.float64)
     length_m = float(s_grid[-1])
@@ -283,6 +280,37 @@ def toppra_law(
     )
     width = max(math.ceil(width_s * rate), 3)
     return _smoothed(s, s_rate, s_accel, width, length_m), float(times[-1])
+
+
+def _toppra() -> Any:
+    """toppra, imported without pyplot.
+
+    toppra imports ``matplotlib.pyplot`` at load for its debugging plots, which pandapen
+    never draws: a third of a second of each planning process. While toppra loads, an
+    empty module stands in for pyplot (when nothing imported the real one yet), and is
+    taken out again, so that a later ``import matplotlib.pyplot`` gets the real module.
+
+    Raises:
+        MissingDependencyError: If toppra (the timing extra) is not installed.
+    """
+    if "toppra.algorithm" in sys.modules:
+        return sys.modules["toppra"]
+    import types
+
+    stand_in = None
+    if "matplotlib.pyplot" not in sys.modules:
+        stand_in = types.ModuleType("matplotlib.pyplot", "toppra's debugging plots: unused")
+        sys.modules["matplotlib.pyplot"] = stand_in
+    try:
+        import toppra
+        import toppra.algorithm
+        import toppra.constraint
+    except ImportError:
+        raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
+    finally:
+        if stand_in is not None and sys.modules.get("matplotlib.pyplot") is stand_in:
+            del sys.modules["matplotlib.pyplot"]
+    return toppra
 
 
 def _smoothed(
