@@ -62,23 +62,29 @@ def on_a_terminal(arguments: list[str]) -> tuple[str, str]:
     import pty
     import subprocess
     import sys
+    import tempfile
 
     leader, follower = pty.openpty()
-    process = subprocess.Popen(
-        [sys.executable, "-m", "pandapen", *arguments], stdout=subprocess.PIPE,
-        stderr=follower, text=True,
-    )  # fmt: skip
-    os.close(follower)
-    shown = b""
-    while True:
-        try:
-            chunk = os.read(leader, 4096)
-        except OSError:  # the terminal closed: the process is done with it
-            break
-        if not chunk:
-            break
-        shown += chunk
-    stdout, _ = process.communicate()
-    os.close(leader)
+    # stdout to a file, not a pipe: a pipe nobody reads while the terminal is read can
+    # fill up (a crowded machine gives a new pipe a single page) and stop the process.
+    with tempfile.TemporaryFile(mode="w+") as output:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "pandapen", *arguments], stdout=output,
+            stderr=follower, stdin=subprocess.DEVNULL, text=True,
+        )  # fmt: skip
+        os.close(follower)
+        shown = b""
+        while True:
+            try:
+                chunk = os.read(leader, 4096)
+            except OSError:  # the terminal closed: the process is done with it
+                break
+            if not chunk:
+                break
+            shown += chunk
+        process.wait()
+        os.close(leader)
+        output.seek(0)
+        stdout = output.read()
     assert process.returncode == 0, shown.decode(errors="replace")
     return stdout, shown.decode(errors="replace")
