@@ -206,7 +206,7 @@ def test_a_two_layer_drawing_pauses_once_on_franky_sim_and_goes_on(two_pens: Pat
     assert 'layer 2 "Red" (red, #e00000)' in result.stderr
     report = json.loads(result.stdout)
     assert report["stopped"] is None
-    assert report["final_deviation_rad"] < 0.01
+    assert report["final_deviation_rad"] < 0.01, report
     assert [p["before_stroke"] for p in report["pauses"]] == [1]
     assert report["pauses"][0]["waited_s"] >= 0.0
     # The robot's time leaves the wait out: it is the plan's within 5%.
