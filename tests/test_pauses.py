@@ -197,7 +197,10 @@ def test_a_run_stops_at_a_pause_when_asked_or_when_the_arm_was_moved(two_pens: P
 
 
 def test_a_two_layer_drawing_pauses_once_on_franky_sim_and_goes_on(two_pens: Path) -> None:
+    import gc
+
     host = simulated_robot()
+    gc.collect()  # no connection of an earlier test left to close (and stop the arm) mid-run
     command = ["execute", str(two_pens), "--host", host, *SIM, "--json"]
     result = CliRunner().invoke(cli, command, input="\n")
     assert result.exit_code == 0, result.output
