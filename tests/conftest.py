@@ -44,16 +44,28 @@ TILTED = ("--board-origin", "0.5,0.1,0.45", "--board-normal", "-1,0,1", "--board
 """The README's board, tilted 45 degrees."""
 
 
+def drawn_folder(folder: Path, *arguments: str) -> Path:
+    """``pandapen draw ARGUMENTS --no-plot --out FOLDER``, which must succeed: the folder."""
+    result = CliRunner().invoke(cli, ["draw", *arguments, "--no-plot", "--out", str(folder)])
+    assert result.exit_code == 0, result.stderr
+    return folder
+
+
 @pytest.fixture(scope="session")
 def fr3_drawing(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("fr3")
-    result = CliRunner().invoke(
-        cli,
-        ["draw", "--robot", "fr3", "--text", "Hi", "--height", "0.03", *TILTED,
-         "--timing", "optimal", "--rate", "1000", "--no-plot", "--out", str(out)],
+    return drawn_folder(
+        tmp_path_factory.mktemp("fr3"), "--robot", "fr3", "--text", "Hi", "--height", "0.03",
+        *TILTED, "--timing", "optimal", "--rate", "1000",
     )  # fmt: skip
-    assert result.exit_code == 0, result.stderr
-    return out
+
+
+@pytest.fixture(scope="session")
+def panda_hi(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """ "Hi" 30 mm high on the tilted board at 1 kHz for the Panda (``simulate``'s tests)."""
+    return drawn_folder(
+        tmp_path_factory.mktemp("panda_hi"), "--text", "Hi", "--height", "0.03", *TILTED,
+        "--rate", "1000",
+    )  # fmt: skip
 
 
 def on_a_terminal(arguments: list[str]) -> tuple[str, str]:

@@ -70,16 +70,8 @@ def test_pressed_but_touching_nothing_the_law_goes_to_find_the_board() -> None:
 
 
 @pytest.fixture(scope="module")
-def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("misplaced")
-    result = CliRunner().invoke(
-        cli,
-        ["draw", "--text", "Hi", "--height", "0.03", "--board-origin", "0.5,0.1,0.45",
-         "--board-normal", "-1,0,1", "--board-up", "1,0,1", "--rate", "1000", "--no-plot",
-         "--out", str(out)],
-    )  # fmt: skip
-    assert result.exit_code == 0, result.output
-    return out
+def word(panda_hi: Path) -> Path:
+    return panda_hi
 
 
 @pytest.mark.parametrize(

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import TILTED, on_a_terminal
+from conftest import TILTED, drawn_folder, on_a_terminal
 from pandapen.io.planned import read_planned
 from pandapen.run.journal import (
     JournalRecord,
@@ -30,14 +30,10 @@ from test_execute import SIM, simulated_robot
 
 @pytest.fixture(scope="module")
 def word(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("word")
-    result = CliRunner().invoke(
-        cli,
-        ["draw", "--robot", "fr3", "--text", "Hi", "--height", "0.03", *TILTED,
-         "--rate", "1000", "--no-plot", "--out", str(out)],
+    return drawn_folder(
+        tmp_path_factory.mktemp("word"), "--robot", "fr3", "--text", "Hi", "--height", "0.03",
+        *TILTED, "--rate", "1000",
     )  # fmt: skip
-    assert result.exit_code == 0, result.stderr
-    return out
 
 
 def _run_to_its_end(word: Path, *flags: str) -> dict[str, Any]:

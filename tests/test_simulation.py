@@ -75,17 +75,10 @@ def test_a_pen_held_against_the_board_presses_with_the_planned_force() -> None:
 
 
 def test_simulate_a_drawing_presses_about_5_n_and_leaves_the_board_in_travel(
-    tmp_path: Path,
+    panda_hi: Path,
 ) -> None:
     runner = CliRunner()
-    drawn = runner.invoke(
-        cli,
-        ["draw", "--text", "Hi", "--height", "0.03", "--board-origin", "0.5,0.1,0.45",
-         "--board-normal", "-1,0,1", "--board-up", "1,0,1", "--rate", "1000", "--no-plot",
-         "--out", str(tmp_path)],
-    )  # fmt: skip
-    assert drawn.exit_code == 0, drawn.stderr
-    result = runner.invoke(cli, ["simulate", str(tmp_path), "--json", "--no-plot"])
+    result = runner.invoke(cli, ["simulate", str(panda_hi), "--json", "--no-plot"])
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     # The force averaged over each 1 ms sample stays within 2% of the plan's while drawing
@@ -96,10 +89,10 @@ def test_simulate_a_drawing_presses_about_5_n_and_leaves_the_board_in_travel(
     assert report["drawing_contact_share"] == 1.0
     assert report["travel_free_share"] > 0.95
     assert report["max_tip_deviation_m"] < 2e-3
-    table = np.loadtxt(tmp_path / "simulated.csv", delimiter=",", skiprows=1)
+    table = np.loadtxt(panda_hi / "simulated.csv", delimiter=",", skiprows=1)
     assert table.shape[1] == 12
     # On a terminal it shows what it is doing (and --json above showed none of it).
-    _, shown = on_a_terminal(["simulate", str(tmp_path), "--no-plot"])
+    _, shown = on_a_terminal(["simulate", str(panda_hi), "--no-plot"])
     assert "simulating" in shown
 
 

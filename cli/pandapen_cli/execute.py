@@ -101,10 +101,10 @@ def _run_execute(options: dict[str, Any]) -> Job:
     )
     drawing_s = float(np.count_nonzero(stream.phase == 1)) / 1000.0
     going_on = "" if start is None else f" from the drawing's sample {start}"
-    planned_pauses = stream_pauses(stream, plan)
+    pauses = stream_pauses(stream, plan)
     waits = ""
-    if planned_pauses:
-        count = len(planned_pauses)
+    if pauses:
+        count = len(pauses)
         waits = f" with {count} pause{'s' if count > 1 else ''} (it waits for you at each)"
     question = (
         f"{arm}: approach {approach.duration_s:.1f} s from where it is, draw for "
@@ -115,7 +115,6 @@ def _run_execute(options: dict[str, Any]) -> Job:
     controller = _force_controller(options, plan)
     started = time.monotonic()
     dry = options["dry_run"] is not None
-    pauses = planned_pauses
 
     def play_part(part: Any, follow: Any) -> Any:
         return play(

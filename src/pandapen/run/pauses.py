@@ -12,6 +12,7 @@ it is with a checked approach.
 from __future__ import annotations
 
 import itertools
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -111,8 +112,6 @@ def play_with_pauses(
         ``stopped`` says why when a part stopped, the user stopped at a pause, or the arm
         was moved during one. And how long each pause waited [s].
     """
-    import time
-
     bounds = [0, *(pause.row for pause in pauses), len(stream.q_rad) - 1]
     records: list[ExecutionRecord] = []
     offsets: list[tuple[int, float]] = []
