@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.tracking.redundant import TILT_LENGTH_M, task_jacobian
+from pandapen.tracking.task import TILT_LENGTH_M, task_jacobian
 
 BOARD = pp.Board((0.5, 0.1, 0.45), normal_in_world=(-1, 0, 1), up_in_world=(1, 0, 1))
 

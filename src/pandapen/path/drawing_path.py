@@ -207,6 +207,7 @@ def drawing_path(
     stroke = np.full(count, -1, dtype=np.int64)
     row = 0
     piece_of = np.zeros(count, dtype=np.int64)
+    along = np.zeros(count)
     for index, (piece, law) in enumerate(zip(pieces, laws, strict=True)):
         rows = slice(row, row + len(law.s_m))
         point, tangent, curvature = piece.at(law.s_m)
@@ -219,6 +220,7 @@ def drawing_path(
         inner = slice(row + 1, row + len(law.s_m) - 1) if not piece.pen_down else rows
         pen_down[inner] = piece.pen_down
         piece_of[rows] = index
+        along[rows] = law.s_m
         stroke[inner] = piece.stroke
         row += len(law.s_m) - 1
     return PenPath(
@@ -233,6 +235,7 @@ def drawing_path(
         contact=_contact(stroke, dwell),
         roll_free=True,
         piece=piece_of,
+        piece_s_m=along,
     )
 
 

@@ -40,6 +40,8 @@ class PenPath:
             choose); ``rotation_in_world`` then gives the axis and the start's roll.
         piece: The piece of the drawing (``segments``) each sample belongs to, the
             sample shared by two pieces the later's, (N + 1,) (None for the circle).
+        piece_s_m: The arc length along its piece at each sample, (N + 1,) [m] (None
+            for the circle).
     """
 
     t_s: FloatArray
@@ -54,6 +56,7 @@ class PenPath:
     circle: Circle | None = None
     roll_free: bool = False
     piece: npt.NDArray[np.int64] | None = None
+    piece_s_m: FloatArray | None = None
 
     @property
     def dt_s(self) -> float:

@@ -433,13 +433,36 @@ def _optimal_plan(
             board, drawing, timing, roll, optimal.laws, force_ramp_s=force_ramp_s(force),
             pieces=pieces,
         )  # fmt: skip
-        plan = Plan(model, track(path), choice, wrench, drawing, timing, optimal, timing, *bands)
+        trace = _along(model, path, grids, optimal.q_grid_rad, track)
+        plan = Plan(model, trace, choice, wrench, drawing, timing, optimal, timing, *bands)
         samples = _samples_breaking_rates(plan)
         if not samples.size or slowdowns == MAX_LOCAL_SLOWDOWNS:
             return plan
         found = _breaks_at(plan.path, pieces, grids, samples)
         scales = _slowed_near(grids, scales, found, optimal, caps)
     raise AssertionError("unreachable")  # pragma: no cover
+
+
+def _along(
+    model: PenModel,
+    path: PenPath,
+    grids: Sequence[FloatArray],
+    q_grid_rad: FloatArray | None,
+    track: Callable[[PenPath], Trace],
+) -> Trace:
+    """The timed path on the joint path its laws were found on (``tracking.along``).
+
+    With a joint locked, or where a sample cannot be corrected onto the pen's pose from
+    there, it is tracked step by step (``track``) instead.
+    """
+    if q_grid_rad is None or len(model.free_indices) != 7:
+        return track(path)
+    from pandapen.tracking.along import track_along
+
+    try:
+        return track_along(model, path, grids, q_grid_rad)
+    except TrackingError:
+        return track(path)
 
 
 SLOW_REACH_M = 2e-3

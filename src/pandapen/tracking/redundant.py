@@ -29,13 +29,10 @@ stops the trace well before it loses it).
 
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 
 from pandapen._validation import FloatArray, nonnegative_float, positive_float
 from pandapen.errors import BoundHeldError, InvalidParameterError, TrackingError
@@ -50,14 +47,18 @@ from pandapen.tracking.square import (
     DEFAULT_MAX_CONDITION_NUMBER,
     DEFAULT_MAX_POSITION_ERROR_M,
 )
+from pandapen.tracking.task import (
+    at_bounds,
+    cross,
+    in_task_rows,
+    pen_angles,
+    pseudo_solve,
+    solver,
+    task_jacobian,
+)
 from pandapen.tracking.trace import Trace
 
-__all__ = [
-    "DEFAULT_NULL_SPACE_GAIN",
-    "TILT_LENGTH_M",
-    "task_jacobian",
-    "track_redundant",
-]
+__all__ = ["DEFAULT_NULL_SPACE_GAIN", "track_redundant"]
 
 DEFAULT_NULL_SPACE_GAIN = 20.0
 """Gain of the pull towards mid-range per metre of path [1/m]: a joint at its limit is
@@ -66,36 +67,6 @@ joint halfway there by 1/8 of that."""
 
 LIMIT_APPROACH = 0.2
 """Fraction of the distance to a position limit a joint may cover in one step."""
-
-TILT_LENGTH_M = 0.2
-"""The length that turns the pen's tilt into a distance, for the task's conditioning [m]:
-about the pen's reach from the wrist (the flange's 0.107 m and a 0.1 m pen). The task
-Jacobian's angular rows are scaled by it, so that all its rows are a speed of a point of
-the pen [m/s per rad/s] and its condition number does not depend on a choice of units."""
-
-
-def task_jacobian(jacobian: FloatArray, rotation: FloatArray, roll_free: bool) -> FloatArray:
-    """The pen's task rows of a world-aligned pen-tip Jacobian, angular rows scaled.
-
-    Args:
-        jacobian: The Jacobian (6, n), rows vx, vy, vz, wx, wy, wz in world axes.
-        rotation: The pen tip's orientation (3, 3), its axes as columns.
-        roll_free: Keep only the angular rates that tilt the pen (about its x and y
-            axes): five rows. Otherwise all six.
-
-    Returns:
-        (5, n) or (6, n): the tip's velocity rows, then ``TILT_LENGTH_M`` times the
-        angular rows (about the tip's x and y axes, or the world's three).
-    """
-    rows = 5 if roll_free else 6
-    task = np.empty((rows, jacobian.shape[1]))
-    task[:3] = jacobian[:3]
-    if roll_free:
-        np.matmul(rotation[:, :2].T, jacobian[3:], out=task[3:])
-        task[3:] *= TILT_LENGTH_M
-    else:
-        np.multiply(jacobian[3:], TILT_LENGTH_M, out=task[3:])
-    return task
 
 
 def track_redundant(
@@ -192,7 +163,7 @@ def track_redundant(
         e[:3] = x_des[k] - placement.translation
         rotation = placement.rotation
         if roll_free:
-            e[3:] = rotation[:, :2].T @ _cross(rotation[:, 2], axis_des)
+            e[3:] = rotation[:, :2].T @ cross(rotation[:, 2], axis_des)
         else:
             e[3:] = pin.log3(rotation_des @ rotation.T)
         return jac, e
@@ -206,7 +177,7 @@ def track_redundant(
                 for _ in range(CORRECTION_ITERATIONS):
                     if not np.abs(e).max() > CORRECTION_TOLERANCE:
                         break
-                    q = np.clip(q + _pseudo_solve(task, _in_task_rows(e)), lower, upper)
+                    q = np.clip(q + pseudo_solve(task, in_task_rows(e)), lower, upper)
                     jac, e = measure(k, q)
                     task = task_jacobian(jac, placement.rotation, roll_free)
             jacobian[k], tasks[k], q_out[k], error[k] = jac, task, q, e
@@ -232,7 +203,7 @@ def track_redundant(
             low = np.maximum(slowest * dt, LIMIT_APPROACH * (lower - q))
             high = np.minimum(fastest * dt, LIMIT_APPROACH * (upper - q))
             try:
-                dq, held = _saturated_step(task, _in_task_rows(goal), pull, low, high)
+                dq, held = _saturated_step(task, in_task_rows(goal), pull, low, high)
             except np.linalg.LinAlgError:  # no least-squares step either (not finite)
                 raise TrackingError(
                     float(path.t_s[k]),
@@ -250,7 +221,7 @@ def track_redundant(
     if stray is not None:  # the rest as sample ``stray`` (off the path) for the checks
         for array in (jacobian, tasks, q_out, error, position_error, pen_axis):
             array[stray + 1 :] = array[stray]
-    orientation_error[:] = _angles(pen_axis, axis_des, error, roll_free)
+    orientation_error[:] = pen_angles(pen_axis, axis_des, error, roll_free)
     tip = x_des - error[:, :3]
     limit = CORRECTED_ERROR if correct else tolerance
     off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= limit))
@@ -272,7 +243,7 @@ def track_redundant(
         np.maximum(position_error, orientation_error),
         limit,
         max_condition,
-        joints_at_bounds=_at_bounds(q_out, lower, upper),
+        joints_at_bounds=at_bounds(q_out, lower, upper),
     )
     dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
     return Trace(
@@ -288,57 +259,6 @@ def track_redundant(
         jacobian=jacobian,
         task_jacobian=tasks if roll_free else None,
     )
-
-
-def _in_task_rows(error: FloatArray) -> FloatArray:
-    """A task error (m, rad) in the units of the task Jacobian's rows (m, m)."""
-    scaled = error.copy()
-    scaled[3:] *= TILT_LENGTH_M
-    return scaled
-
-
-def _angles(
-    pen_axis: FloatArray, axis: FloatArray, error: FloatArray, roll_free: bool
-) -> FloatArray:
-    """The orientation error at each sample [rad].
-
-    Of the pen's axis alone when its roll is free (the pen's axes (K, 3) against the
-    path's), else the rotation error's log.
-
-    From the sine and the cosine (atan2): an arccos of the cosine alone loses its last
-    eight digits near zero.
-    """
-    if not roll_free:
-        return np.asarray(np.linalg.norm(error[:, 3:], axis=1), dtype=np.float64)
-    tilt = np.cross(pen_axis, axis)
-    return np.asarray(np.arctan2(np.linalg.norm(tilt, axis=1), pen_axis @ axis), dtype=np.float64)
-
-
-def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    """A x b for two 3-vectors (numpy's cross costs 40 times more on so few numbers)."""
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
-
-
-def _at_bounds(q: FloatArray, lower: FloatArray, upper: FloatArray) -> npt.NDArray[np.bool_]:
-    """Whether each joint is within 1 mrad of a position limit at each sample, (K, 7)."""
-    return np.asarray((q - lower < 1e-3) | (upper - q < 1e-3), dtype=bool)
-
-
-def _pseudo_solve(task: FloatArray, goal: FloatArray) -> FloatArray:
-    """The least-norm solution of ``task @ dq = goal``: J^T (J J^T)^-1 goal."""
-    llt = _llt(len(goal))
-    llt.compute(task @ task.T)
-    return np.asarray(task.T @ llt.solve(goal), dtype=np.float64)
-
-
-@functools.cache
-def _llt(size: int) -> Any:
-    """An Eigen Cholesky factorisation of this size (eigenpy), made once and reused."""
-    import eigenpy
-
-    return eigenpy.LLT(size)
 
 
 def _saturated_step(
@@ -362,7 +282,7 @@ def _saturated_step(
     free = np.ones(jac.shape[1], dtype=bool)
     held = np.zeros(jac.shape[1])
     rows = jac.shape[0]
-    llt = _llt(rows)
+    llt = solver(rows)
     while True:
         active = jac * free
         residual = task - jac @ held
