@@ -25,8 +25,8 @@ def planned() -> pp.Plan:
 def _joint_path(plan: pp.Plan) -> np.ndarray:
     """The 1 mm joint path the plan's time laws were found on."""
     assert plan.optimal is not None
-    assert plan.q_grid is not None
-    return plan.q_grid
+    assert plan.optimal.q_grid_rad is not None
+    return plan.optimal.q_grid_rad
 
 
 def _grids(plan: pp.Plan) -> list[np.ndarray]:
