@@ -30,6 +30,8 @@ def _joint_path(plan: pp.Plan) -> np.ndarray:
 
 
 def _grids(plan: pp.Plan) -> list[np.ndarray]:
+    assert plan.drawing is not None
+    assert plan.timing is not None
     return [p.grid(GRID_STEP_M) for p in segments(plan.board, plan.drawing, plan.timing)]
 
 

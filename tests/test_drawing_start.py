@@ -123,3 +123,29 @@ def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome(
             assert str(early) == str(whole)
             outcomes["failed alike"] += 1
     assert all(count > 0 for count in outcomes.values()), outcomes
+
+
+def test_all_starts_followed_at_once_give_each_start_s_own_trace(
+    screening: tuple[Any, ...],
+) -> None:
+    # The batched screening against each start followed alone (a batch of one takes
+    # the scalar SNS step and Cholesky solve): the same outcome, the same error
+    # message, joints within 1e-10 rad.
+    model, coarse, candidates = screening[:3]
+    for stop_early in (True, False):
+        together = search._screening_traces(model, coarse, [q for q, _ in candidates], stop_early)
+        kinds = set()
+        for (q, _), batched in zip(candidates, together, strict=True):
+            alone = search._trace(model, coarse, q, correct=False, stop_early=stop_early)
+            assert type(batched) is type(alone)
+            kinds.add(type(alone).__name__)
+            if isinstance(alone, pp.Trace):
+                assert isinstance(batched, pp.Trace)
+                np.testing.assert_allclose(batched.q_rad, alone.q_rad, rtol=0, atol=1e-10)
+                np.testing.assert_allclose(
+                    batched.position_error_m, alone.position_error_m, rtol=0, atol=1e-10
+                )
+            else:
+                assert str(batched).split(":")[0] == str(alone).split(":")[0]
+        assert "Trace" in kinds
+        assert len(kinds) >= 2, kinds

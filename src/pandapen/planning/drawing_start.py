@@ -250,8 +250,8 @@ def _screen(
     scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
     furthest: TrackingError | None = None
     held: list[tuple[FloatArray, float]] = []
-    for q, roll in candidates:
-        trace = _trace(model, coarse, q, correct=False, stop_early=stop_early)
+    traces = _screening_traces(model, coarse, [q for q, _ in candidates], stop_early)
+    for (q, roll), trace in zip(candidates, traces, strict=True):
         if isinstance(trace, BoundHeldError):
             held.append((q, roll))
             continue
@@ -317,6 +317,22 @@ def _trace(
         return error
     except PandapenError:
         return None
+
+
+def _screening_traces(
+    model: PenModel, path: PenPath, starts: Sequence[FloatArray], stop_early: bool
+) -> list[Trace | TrackingError | None]:
+    """``_trace`` uncorrected from every start, all followed at once (``track_redundant_many``)."""
+    from pandapen.tracking.redundant import track_redundant_many
+
+    try:
+        found = track_redundant_many(
+            model, path, starts, correct=False, velocity_limited=False,
+            max_position_error_m=COARSE_ERROR_M, stop_early=stop_early,
+        )  # fmt: skip
+    except PandapenError:
+        return [None] * len(starts)
+    return [r if isinstance(r, Trace | TrackingError) else None for r in found]
 
 
 def _score(
