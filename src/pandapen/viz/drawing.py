@@ -100,6 +100,7 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
     errors.set(xlabel="t [s]", title=f"Tracking error, worst of {ERROR_BINS} spans")
     errors.legend(fontsize="small", loc="lower right")
     errors.grid(True, which="major", alpha=0.3)
+    errors.yaxis.set_minor_locator(_no_ticks())  # eight decades: minor ticks are noise
 
     joint_panels(figure, grid, model, trace)
     return save(figure, path)
@@ -115,6 +116,12 @@ def _binned_max(t: np.ndarray, values: np.ndarray, bins: int) -> tuple[np.ndarra
     worst = np.maximum.reduceat(np.asarray(values, dtype=np.float64), edges[:-1])
     middle = t[np.minimum((edges[:-1] + edges[1:]) // 2, len(t) - 1)]
     return middle, worst
+
+
+def _no_ticks() -> object:
+    from matplotlib.ticker import NullLocator
+
+    return NullLocator()
 
 
 def _rectangle(u: float, v: float, width: float, height: float) -> object:
