@@ -323,7 +323,7 @@ def _screening_traces(
     model: PenModel, path: PenPath, starts: Sequence[FloatArray], stop_early: bool
 ) -> list[Trace | TrackingError | None]:
     """``_trace`` uncorrected from every start, all followed at once (``track_redundant_many``)."""
-    from pandapen.tracking.redundant import track_redundant_many
+    from pandapen.tracking.batch import track_redundant_many
 
     try:
         found = track_redundant_many(

@@ -24,30 +24,25 @@ path, which the tracking check reports with the time, the joint and the reason.
 
 The pseudo-inverse is J^T (J J^T)^-1, solved on the 5 x 5 (or 6 x 6) J J^T: a fraction
 of an SVD's cost, exact while J has full rank (the conditioning check stops the trace well
-before it loses it). ``track_redundant_many`` follows one path from many starts at once
-(a start search's screening), every step of all of them as arrays (``sns``); one start
-is a batch of one.
+before it loses it). ``batch.track_redundant_many`` follows one path from many starts at
+once (a start search's screening) with the same steps as arrays.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
-import numpy.typing as npt
 
 from pandapen._validation import FloatArray, nonnegative_float, positive_float
-from pandapen.errors import (
-    BoundHeldError,
-    InvalidParameterError,
-    PandapenError,
-    TrackingError,
-)
+from pandapen.errors import BoundHeldError, InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
 from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
 from pandapen.tracking.checks import check_path_start, check_reach, check_tracking
-from pandapen.tracking.sns import saturated_steps
+from pandapen.tracking.sns import saturated_step
 from pandapen.tracking.square import (
     CORRECTED_ERROR,
     CORRECTION_ITERATIONS,
@@ -55,10 +50,23 @@ from pandapen.tracking.square import (
     DEFAULT_MAX_CONDITION_NUMBER,
     DEFAULT_MAX_POSITION_ERROR_M,
 )
-from pandapen.tracking.task import TILT_LENGTH_M, at_bounds, pen_angles, pseudo_solve
+from pandapen.tracking.task import (
+    at_bounds,
+    cross,
+    in_task_rows,
+    pen_angles,
+    pseudo_solve,
+    task_jacobian,
+)
 from pandapen.tracking.trace import Trace
 
-__all__ = ["DEFAULT_NULL_SPACE_GAIN", "track_redundant", "track_redundant_many"]
+__all__ = [
+    "DEFAULT_NULL_SPACE_GAIN",
+    "LIMIT_APPROACH",
+    "Record",
+    "finished_trace",
+    "track_redundant",
+]
 
 DEFAULT_NULL_SPACE_GAIN = 20.0
 """Gain of the pull towards mid-range per metre of path [1/m]: a joint at its limit is
@@ -67,6 +75,28 @@ joint halfway there by 1/8 of that."""
 
 LIMIT_APPROACH = 0.2
 """Fraction of the distance to a position limit a joint may cover in one step."""
+
+
+class Record(NamedTuple):
+    """What a tracking records at each sample of a path: the trace's arrays.
+
+    Attributes:
+        jacobian: The pen tip's world-aligned Jacobians, (K, 6, 7).
+        tasks: The task rows, (K, rows, 7).
+        q: The joints, (K, 7) [rad].
+        error: The pose errors, (K, rows) [m, rad].
+        position_error: Their position part's norms, (K,) [m].
+        pen_axis: The pen's axis, (K, 3).
+        dq: The joint steps, (K, 7) [rad] (made the samples' differences at the end).
+    """
+
+    jacobian: FloatArray
+    tasks: FloatArray
+    q: FloatArray
+    error: FloatArray
+    position_error: FloatArray
+    pen_axis: FloatArray
+    dq: FloatArray
 
 
 def track_redundant(
@@ -111,163 +141,141 @@ def track_redundant(
         SingularityError: If the task Jacobian loses rank along the path.
         TrackingError: If the pen leaves the path (naming the joints held at a bound).
     """
-    q = model.check_configuration(model.seed_start() if q_start is None else q_start)
-    (found,) = track_redundant_many(
-        model, path, [q], null_space_gain=null_space_gain,
-        max_position_error_m=max_position_error_m, max_condition_number=max_condition_number,
-        correct=correct, velocity_limited=velocity_limited, stop_early=stop_early,
-    )  # fmt: skip
-    if isinstance(found, PandapenError):
+    import pinocchio as pin
+
+    gain = nonnegative_float("null_space_gain", null_space_gain)
+    tolerance = positive_float("max_position_error_m", max_position_error_m)
+    max_condition = positive_float("max_condition_number", max_condition_number)
+    reduced = model.reduced
+    if reduced.nv != len(JOINT_NAMES):
+        raise InvalidParameterError(
+            "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
+        )
+    q = model.check_configuration(model.seed_start() if q_start is None else q_start).copy()
+    roll_free = bool(path.roll_free)
+    check_path_start(model, path, q, axis_only=roll_free)
+    check_reach(model, path)
+    data = reduced.createData()
+    frame, world_aligned = model.pen_frame_id, pin.LOCAL_WORLD_ALIGNED
+    rotation_des = np.asarray(path.rotation_in_world, dtype=np.float64)
+    axis_des = rotation_des[:, 2]
+    rows = 5 if roll_free else 6
+
+    n, dt = path.samples - 1, path.dt_s
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
+    half4 = half**4
+    speed = model.velocity_limits_rad_s
+    unbounded = np.full(7, np.inf)
+    varying = velocity_envelope(model.robot) is not None
+    x_des = path.position_in_world
+    step_des = np.zeros((n + 1, 3))
+    step_des[:-1] = np.diff(x_des, axis=0)
+    step_des[-1] = path.velocity_in_world[-1] * dt
+    travelled = np.linalg.norm(step_des, axis=1)  # the pull follows the path, not time
+    q_out = np.empty((n + 1, 7))
+    dq_out = np.empty((n + 1, 7))
+    error = np.empty((n + 1, rows))
+    position_error = np.empty(n + 1)
+    pen_axis = np.empty((n + 1, 3))
+    jacobian = np.empty((n + 1, 6, 7))
+    tasks = np.empty((n + 1, rows, 7))
+    compensation = np.zeros(rows)
+    blocked: tuple[int, tuple[str, ...]] | None = None
+    q_out[:] = np.nan
+    placement = data.oMf[frame]
+
+    def measure(k: int, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The Jacobian at ``q`` and the pose error there (``placement`` follows it)."""
+        jac = pin.computeFrameJacobian(reduced, data, q, frame, world_aligned)
+        e = np.empty(rows)
+        e[:3] = x_des[k] - placement.translation
+        rotation = placement.rotation
+        if roll_free:
+            e[3:] = rotation[:, :2].T @ cross(rotation[:, 2], axis_des)
+        else:
+            e[3:] = pin.log3(rotation_des @ rotation.T)
+        return jac, e
+
+    stray: int | None = None
+    with np.errstate(all="ignore"):
+        for k in range(n + 1):
+            jac, e = measure(k, q)
+            task = task_jacobian(jac, placement.rotation, roll_free)
+            if correct and not np.abs(e).max() > tolerance:  # on the path: correct to 1e-10
+                for _ in range(CORRECTION_ITERATIONS):
+                    if not np.abs(e).max() > CORRECTION_TOLERANCE:
+                        break
+                    q = np.clip(q + pseudo_solve(task, in_task_rows(e)), lower, upper)
+                    jac, e = measure(k, q)
+                    task = task_jacobian(jac, placement.rotation, roll_free)
+            jacobian[k], tasks[k], q_out[k], error[k] = jac, task, q, e
+            position_error[k] = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+            pen_axis[k] = placement.rotation[:, 2]
+            if stop_early and not position_error[k] <= tolerance:
+                stray = k  # off the path: the checks below fail at k or before it
+                break
+            if k < n:
+                compensation += e
+                goal = e + compensation
+                goal[:3] += step_des[k]
+            else:
+                goal = np.zeros(rows)
+                goal[:3] = step_des[k]
+            pull = (-gain * travelled[k]) * (q - middle) ** 3 / half4
+            if not velocity_limited:
+                slowest, fastest = -unbounded, unbounded
+            elif varying:  # the FR3's velocity limits at this position
+                slowest, fastest = (bound[0] for bound in velocity_bounds(model, q[None, :]))
+            else:
+                slowest, fastest = -speed, speed
+            low = np.maximum(slowest * dt, LIMIT_APPROACH * (lower - q))
+            high = np.minimum(fastest * dt, LIMIT_APPROACH * (upper - q))
+            try:
+                dq, held = saturated_step(task, in_task_rows(goal), pull, low, high)
+            except np.linalg.LinAlgError:  # no least-squares step either (not finite)
+                raise TrackingError(
+                    float(path.t_s[k]),
+                    k,
+                    float(position_error[k]),
+                    "the task cannot be met: no finite joint step reaches it",
+                ) from None
+            if held and blocked is None:
+                blocked = (k, held)
+                if stop_early:
+                    raise BoundHeldError(float(path.t_s[k]), k, float(position_error[k]), held)
+            dq_out[k] = dq
+            q = q + dq
+
+    limit = CORRECTED_ERROR if correct else tolerance
+    record = Record(jacobian, tasks, q_out, error, position_error, pen_axis, dq_out)
+    found = finished_trace(model, path, record, (stray, blocked), limit, max_condition)
+    if isinstance(found, TrackingError):
         raise found
     return found
 
 
-def track_redundant_many(
+def finished_trace(
     model: PenModel,
     path: PenPath,
-    starts: Sequence[Sequence[float] | FloatArray],
-    *,
-    null_space_gain: float = DEFAULT_NULL_SPACE_GAIN,
-    max_position_error_m: float = DEFAULT_MAX_POSITION_ERROR_M,
-    max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
-    correct: bool = True,
-    velocity_limited: bool = True,
-    stop_early: bool = False,
-) -> list[Trace | PandapenError]:
-    """``track_redundant`` from each of many starts, all followed at once.
-
-    Returns:
-        For each start its trace, or the error ``track_redundant`` raises from it (a
-        start off the path's first pose: ``InvalidParameterError``).
-
-    Raises:
-        InvalidParameterError: If a parameter is out of range or a joint is locked.
-        InfeasibleError: If the path leaves the arm's reach (from any start).
-    """
-    gain = nonnegative_float("null_space_gain", null_space_gain)
-    tolerance = positive_float("max_position_error_m", max_position_error_m)
-    max_condition = positive_float("max_condition_number", max_condition_number)
-    if model.reduced.nv != len(JOINT_NAMES):
-        raise InvalidParameterError(
-            "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
-        )
-    roll_free = bool(path.roll_free)
-    check_reach(model, path)
-    results: list[Trace | PandapenError | None] = [None] * len(starts)
-    q = np.zeros((len(starts), 7))
-    for b, start in enumerate(starts):
-        try:
-            q[b] = model.check_configuration(start)
-            check_path_start(model, path, q[b], axis_only=roll_free)
-        except PandapenError as error:
-            results[b] = error
-    live = np.array([b for b, r in enumerate(results) if r is None], dtype=np.int64)
-    pose = _Pose(model, path, len(starts))
-    n, dt = path.samples - 1, path.dt_s
-    lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    middle, half4 = 0.5 * (lower + upper), (0.5 * (upper - lower)) ** 4
-    speed = np.asarray(model.velocity_limits_rad_s, dtype=np.float64)
-    varying = velocity_envelope(model.robot) is not None
-    step_des = np.zeros((n + 1, 3))
-    step_des[:-1] = np.diff(path.position_in_world, axis=0)
-    step_des[-1] = path.velocity_in_world[-1] * dt
-    travelled = np.linalg.norm(step_des, axis=1)  # the pull follows the path, not time
-    dq_out = np.zeros((len(starts), n + 1, 7))
-    compensation = np.zeros((len(starts), pose.rows))
-    blocked: dict[int, tuple[int, tuple[str, ...]]] = {}
-    stray: dict[int, int] = {}
-    count = len(starts)
-    with np.errstate(all="ignore"):
-        for k in range(n + 1):
-            if not live.size:
-                break
-            every = slice(None) if len(live) == count else live  # a slice costs less
-            e, task = pose.measure(k, every, q)
-            if correct:  # on the path: corrected to 1e-10
-                near = np.flatnonzero(~(np.abs(e).max(axis=1) > tolerance))
-                for _ in range(CORRECTION_ITERATIONS):
-                    near = near[np.abs(e[near]).max(axis=1) > CORRECTION_TOLERANCE]
-                    if not near.size:
-                        break
-                    moved = live[near]
-                    q[moved] = np.clip(q[moved] + _least_norm(task[near], e[near]), lower, upper)
-                    e[near], task[near] = pose.measure(k, moved, q)
-            pose.keep(k, every)
-            if stop_early:  # off the path: the checks below fail at k or before it
-                off = ~(pose.position_error[every, k] <= tolerance)
-                if off.any():
-                    stray.update((int(b), k) for b in live[off])
-                    live, e, task = live[~off], e[~off], task[~off]
-                    every = live
-            if k < n:
-                compensation[every] += e
-                goal = e + compensation[every]
-                goal[:, :3] += step_des[k]
-            else:
-                goal = np.zeros_like(e)
-                goal[:, :3] = step_des[k]
-            goal[:, 3:] *= TILT_LENGTH_M
-            at = q[every]
-            pull = (-gain * travelled[k]) * (at - middle) ** 3 / half4
-            low, high = LIMIT_APPROACH * (lower - at), LIMIT_APPROACH * (upper - at)
-            if varying and velocity_limited:  # the FR3's velocity limits at these positions
-                slowest, fastest = velocity_bounds(model, at)
-                low, high = np.maximum(slowest * dt, low), np.minimum(fastest * dt, high)
-            elif velocity_limited:
-                low, high = np.maximum(-speed * dt, low), np.minimum(speed * dt, high)
-            dq, held = saturated_steps(task, goal, pull, low, high)
-            dq_out[every, k] = dq
-            q[every] += dq
-            stopped = np.asarray(~np.isfinite(dq).all(axis=1), dtype=bool)
-            if stopped.any() or any(held):
-                for i, b in enumerate(live.tolist()):
-                    off_by = float(pose.position_error[b, k])
-                    if stopped[i]:  # no least-squares step either
-                        results[b] = TrackingError(
-                            float(path.t_s[k]), k, off_by,
-                            "the task cannot be met: no finite joint step reaches it",
-                        )  # fmt: skip
-                    elif held[i] and b not in blocked:
-                        blocked[b] = (k, held[i])
-                        if stop_early:
-                            results[b] = BoundHeldError(float(path.t_s[k]), k, off_by, held[i])
-                live = np.array([b for b in live.tolist() if results[b] is None], dtype=np.int64)
-    finished: list[Trace | PandapenError] = []
-    for b, result in enumerate(results):
-        if result is None:
-            limit = CORRECTED_ERROR if correct else tolerance
-            where = (stray.get(b), blocked.get(b))
-            result = _finished(model, path, pose, b, dq_out[b], where, limit, max_condition)
-        finished.append(result)
-    return finished
-
-
-def _least_norm(task: FloatArray, error: FloatArray) -> FloatArray:
-    """The least-norm steps ``J^T (J J^T)^-1 e`` of task errors (m, rad), (B, 7)."""
-    scaled = error.copy()
-    scaled[:, 3:] *= TILT_LENGTH_M
-    if len(task) == 1:  # one: an Eigen Cholesky costs a fraction of numpy's batched solve
-        return pseudo_solve(task[0], scaled[0])[None, :]
-    transposed = np.swapaxes(task, 1, 2)
-    return np.asarray(
-        (transposed @ np.linalg.solve(task @ transposed, scaled[:, :, None]))[:, :, 0]
-    )
-
-
-def _finished(
-    model: PenModel,
-    path: PenPath,
-    pose: _Pose,
-    b: int,
-    dq_out: FloatArray,
+    record: Record,
     where: tuple[int | None, tuple[int, tuple[str, ...]] | None],
     limit: float,
     max_condition: float,
 ) -> Trace | TrackingError:
-    """Start ``b``'s trace, checked, or the error its checks raise."""
+    """A tracked start's trace, checked, or the error its checks raise.
+
+    Args:
+        model: The model.
+        path: The path tracked.
+        record: What the tracking recorded at every sample.
+        where: The sample it stopped at off the path (a screening's), and the first
+            sample whose task could not be met with the joints held then (or None).
+        limit: The largest pose error accepted [m, rad].
+        max_condition: The largest condition number accepted.
+    """
     stray, blocked = where
-    jacobian, tasks, q_out = pose.jacobian[b], pose.task[b], pose.q[b]
-    error, position_error, pen_axis = pose.error[b], pose.position_error[b], pose.pen_axis[b]
+    jacobian, tasks, q_out, error, position_error, pen_axis, dq_out = record
     if stray is not None:  # the rest as sample ``stray`` (off the path) for the checks
         for array in (jacobian, tasks, q_out, error, position_error, pen_axis):
             array[stray + 1 :] = array[stray]
@@ -312,61 +320,3 @@ def _finished(
         jacobian=jacobian,
         task_jacobian=tasks if roll_free else None,
     )
-
-
-class _Pose:
-    """Each start's Jacobians, task rows, errors and joints at every sample so far."""
-
-    def __init__(self, model: PenModel, path: PenPath, count: int) -> None:
-        samples, self.rows = path.samples, 5 if path.roll_free else 6
-        self.model, self.path = model, path
-        self.data = model.reduced.createData()
-        self.jacobian = np.empty((count, samples, 6, 7))
-        self.task = np.empty((count, samples, self.rows, 7))
-        self.error = np.empty((count, samples, self.rows))
-        self.position_error = np.empty((count, samples))
-        self.pen_axis = np.empty((count, samples, 3))
-        self.q = np.full((count, samples, 7), np.nan)
-        x, y, z = np.asarray(path.rotation_in_world, dtype=np.float64)[:, 2]
-        self._skew = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])  # a @ it: a x axis
-
-    def measure(
-        self, k: int, starts: npt.NDArray[np.int64] | slice, q: FloatArray
-    ) -> tuple[FloatArray, FloatArray]:
-        """The pose errors (B, rows) and task rows (B, rows, 7) of ``starts`` at sample k.
-
-        Recorded as sample k's with the joints (until measured again at k).
-        """
-        import pinocchio as pin
-
-        reduced, data, frame = self.model.reduced, self.data, self.model.pen_frame_id
-        placement, world = data.oMf[frame], pin.LOCAL_WORLD_ALIGNED
-        ids = range(len(q))[starts] if isinstance(starts, slice) else starts.tolist()
-        rotation = np.empty((len(ids), 3, 3))
-        position = np.empty((len(ids), 3))
-        every = self.jacobian[:, k]
-        for i, b in enumerate(ids):
-            every[b] = pin.computeFrameJacobian(reduced, data, q[b], frame, world)
-            rotation[i], position[i] = placement.rotation, placement.translation
-        jacobian = every[starts]
-        error = self.error[:, k]
-        error[starts, :3] = self.path.position_in_world[k] - position
-        task = self.task[:, k]
-        task[starts, :3] = jacobian[:, :3]
-        if self.path.roll_free:  # the axis's tilt about the pen's own x and y axes
-            sideways = np.swapaxes(rotation[:, :, :2], 1, 2)
-            task[starts, 3:] = TILT_LENGTH_M * (sideways @ jacobian[:, 3:])
-            tilt = rotation[:, :, 2] @ self._skew  # the axis x the path's axis
-            error[starts, 3:] = (sideways @ tilt[:, :, None])[:, :, 0]
-        else:
-            target = np.asarray(self.path.rotation_in_world, dtype=np.float64)
-            task[starts, 3:] = TILT_LENGTH_M * jacobian[:, 3:]
-            error[starts, 3:] = [pin.log3(target @ r.T) for r in rotation]
-        self.pen_axis[starts, k] = rotation[:, :, 2]
-        self.q[starts, k] = q[starts]
-        return error[starts], task[starts]
-
-    def keep(self, k: int, starts: npt.NDArray[np.int64] | slice) -> None:
-        """Sample ``k`` of ``starts`` is final: its position error."""
-        error = self.error[starts, k, :3]
-        self.position_error[starts, k] = np.sqrt(np.einsum("ij,ij->i", error, error))
