@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -213,3 +214,16 @@ def test_cli_defaults_repeat_the_library_constants() -> None:
     timing = next(p for p in check_command.params if p.name == "timing")
     assert isinstance(timing.type, click.Choice)
     assert tuple(timing.type.choices) == TIMINGS
+
+
+def test_a_result_with_a_number_that_is_not_finite_is_refused_naming_where() -> None:
+    from pandapen_cli.output import Job, emit
+
+    table = [[0.1 * i, 0.2, 0.3] for i in range(1000)]
+    emit(Job({"rows": table, "name": "x"}, ["ok"]), as_json=False)  # finite: shown
+    table[700][2] = math.nan
+    with pytest.raises(click.ClickException, match=r"the result trace\.rows is not finite"):
+        emit(Job({"trace": {"rows": table}}, []), as_json=False)
+    mixed = ["a label", 1.0, [2.0, math.inf]]
+    with pytest.raises(click.ClickException, match=r"the result mixed is not finite"):
+        emit(Job({"mixed": mixed}, []), as_json=True)

@@ -52,6 +52,11 @@ def _non_finite(value: Any, where: str = "") -> str | None:
             if found is not None:
                 return found
     if isinstance(value, (list, tuple)):
+        try:  # a table of numbers: checked at once
+            if np.isfinite(np.asarray(value, dtype=np.float64)).all():
+                return None
+        except (TypeError, ValueError):  # not one: item by item
+            pass
         for item in value:
             found = _non_finite(item, where)
             if found is not None:
