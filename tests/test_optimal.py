@@ -185,8 +185,8 @@ def test_toppra_loads_without_pyplot_and_pyplot_stays_importable() -> None:
 
     script = (
         "import sys\n"
-        "from pandapen.timing.optimal import _toppra\n"
-        "toppra = _toppra()\n"
+        "from pandapen.timing.constraints import toppra_package\n"
+        "toppra = toppra_package()\n"
         "assert 'matplotlib.pyplot' not in sys.modules, 'pyplot was imported'\n"
         "assert hasattr(toppra.algorithm, 'TOPPRA')\n"
         "import matplotlib.pyplot as plt\n"

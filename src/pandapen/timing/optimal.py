@@ -16,17 +16,15 @@ samples still break a limit at the final rate are slowed down and timed again.
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
-from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
+from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.path.drawing_path import (
     SegmentLaw,
     StrokeTiming,
@@ -37,7 +35,13 @@ from pandapen.path.drawing_path import (
 from pandapen.path.pen_path import PenPath
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
-from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
+from pandapen.timing.constraints import (
+    bend_caps,
+    path_dynamics,
+    toppra_package,
+    torque_constraint,
+    velocity_constraint,
+)
 
 __all__ = [
     "OptimalTiming",
@@ -216,35 +220,22 @@ def toppra_law(
     Returns:
         The smoothed law, and TOPP-RA's own duration [s].
     """
-    import pinocchio as pin
-
     velocity, acceleration, jerk = limits_k
-    toppra = _toppra()
-    constraint = toppra.constraint
+    toppra = toppra_package()
     toppra.setup_logging("CRITICAL")
     s_grid = np.asarray(s_grid, dtype=np.float64)
     length_m = float(s_grid[-1])
     # The path's last coordinate is s itself: its velocity limit is the pen speed cap.
     path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
-    full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
-    effort = np.asarray(model.effort_limits_Nm)
-
-    def inverse_dynamics(qs: FloatArray, qds: FloatArray, qdds: FloatArray) -> FloatArray:
-        joints = qs[:7]
-        tau = pin.rnea(full, data, joints, qds[:7], qdds[:7])
-        jac = pin.computeFrameJacobian(full, data, joints, frame, pin.LOCAL_WORLD_ALIGNED)
-        return np.concatenate([tau - jac.T @ wrench, [0.0]])
-
-    big = 1e9
-    caps = _bend_caps(model, q, s_grid, path, jerk, speed_cap_m_s)
+    q_s, q_ss = path(s_grid, 1)[:, :7], path(s_grid, 2)[:, :7]
+    dynamics = path_dynamics(model, q, q_s, q_ss, wrench)
+    caps = bend_caps(model, q, s_grid, q_ss, dynamics, jerk, speed_cap_m_s)
     limits = [
-        _velocity_constraint(constraint, model, q, s_grid, velocity, caps),
-        constraint.JointAccelerationConstraint(np.r_[ACCELERATION_MARGIN * acceleration, big]),
-        constraint.JointTorqueConstraint(
-            inverse_dynamics,
-            np.column_stack([np.r_[-effort, -big], np.r_[effort, big]]),
-            np.zeros(8),
+        velocity_constraint(model, q, q_s, velocity, caps),
+        toppra.constraint.JointAccelerationConstraint(
+            np.r_[ACCELERATION_MARGIN * acceleration, 1e9]
         ),
+        torque_constraint(dynamics, np.asarray(model.effort_limits_Nm, dtype=np.float64)),
     ]
     instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
     _, sd, _ = instance.compute_parameterization(0.0, 0.0)  # (sdd, sd, v)
@@ -264,15 +255,8 @@ def toppra_law(
     s_accel = sdd[i]
     # The largest jumps of the joint accelerations and of the inertial torques decide how
     # long the moving average must be for the jerk and the torque rate to stay bounded.
-    q_s, q_ss = path(s_grid, 1)[:, :7], path(s_grid, 2)[:, :7]
     qdd = np.abs(q_s[:-1] * sdd[:, None]) + np.abs(q_ss[:-1] * sd[:-1, None] ** 2)
-    inertial = np.array(
-        [
-            pin.rnea(full, data, q[j], q_s[j] * sd[j], q_s[j] * sdd[j] + q_ss[j] * sd[j] ** 2)
-            - pin.computeGeneralizedGravity(full, data, q[j])
-            for j in range(len(sdd))
-        ]
-    )
+    inertial = dynamics.a[:-1] * sdd[:, None] + dynamics.b[:-1] * sd[:-1, None] ** 2
     torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
     width_s = max(
         float((2.0 * qdd.max(axis=0) / (JERK_MARGIN * jerk)).max()),
@@ -280,37 +264,6 @@ def toppra_law(
     )
     width = max(math.ceil(width_s * rate), 3)
     return _smoothed(s, s_rate, s_accel, width, length_m), float(times[-1])
-
-
-def _toppra() -> Any:
-    """toppra, imported without pyplot.
-
-    toppra imports ``matplotlib.pyplot`` at load for its debugging plots, which pandapen
-    never draws: a third of a second of each planning process. While toppra loads, an
-    empty module stands in for pyplot (when nothing imported the real one yet), and is
-    taken out again, so that a later ``import matplotlib.pyplot`` gets the real module.
-
-    Raises:
-        MissingDependencyError: If toppra (the timing extra) is not installed.
-    """
-    if "toppra.algorithm" in sys.modules:
-        return sys.modules["toppra"]
-    import types
-
-    stand_in = None
-    if "matplotlib.pyplot" not in sys.modules:
-        stand_in = types.ModuleType("matplotlib.pyplot", "toppra's debugging plots: unused")
-        sys.modules["matplotlib.pyplot"] = stand_in
-    try:
-        import toppra
-        import toppra.algorithm
-        import toppra.constraint
-    except ImportError:
-        raise MissingDependencyError("toppra", "timing", "the time-optimal law") from None
-    finally:
-        if stand_in is not None and sys.modules.get("matplotlib.pyplot") is stand_in:
-            del sys.modules["matplotlib.pyplot"]
-    return toppra
 
 
 def _smoothed(
@@ -330,71 +283,3 @@ def _smoothed(
     smooth = average(s, 0.0, length)
     smooth[0], smooth[-1] = 0.0, length
     return SegmentLaw(smooth, average(rate, 0.0, 0.0), average(accel, 0.0, 0.0))
-
-
-BEND_SHARE = 0.5
-"""Share of the (scaled) jerk and torque-rate limits a bend of the path may take at speed:
-the rest is the time law's."""
-
-
-def _bend_caps(
-    model: PenModel,
-    q: FloatArray,
-    s_grid: FloatArray,
-    path: Any,
-    jerk: FloatArray,
-    speed_cap_m_s: float | FloatArray,
-) -> FloatArray:
-    """The pen's speed cap at each grid point, where the path's bend changes fast [m/s].
-
-    At a speed v along the path the joints' acceleration q_ss v^2 changes at the rate
-    q_sss v^3 (a tight corner's rounding passed at speed): a jerk, and through the mass
-    matrix M a torque rate M q_sss v^3. Each is held within ``BEND_SHARE`` of its limit,
-    v <= cbrt(share limit / |q_sss|) and cbrt(share rate / |M q_sss|), with q_sss the
-    third derivative of the path's spline along s.
-    """
-    import pinocchio as pin
-
-    q_ss = path(s_grid, 2)[:, :7]
-    third = np.abs(np.diff(q_ss, axis=0) / np.maximum(np.diff(s_grid), 1e-12)[:, None])
-    third = np.vstack([third[:1], np.maximum(third[1:], third[:-1]), third[-1:]])  # (K, 7)
-    full, data = model.full, model.full.createData()
-    mass = np.array([pin.crba(full, data, joints) for joints in q])
-    mass = np.triu(mass) + np.transpose(np.triu(mass, 1), (0, 2, 1))  # crba fills the top
-    torque = np.abs(np.einsum("kij,kj->ki", mass, third))
-    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
-    tiny = 1e-300
-    caps = np.minimum(
-        np.cbrt(BEND_SHARE * jerk / np.maximum(third, tiny)).min(axis=1),
-        np.cbrt(BEND_SHARE * torque_rate / np.maximum(torque, tiny)).min(axis=1),
-    )
-    return np.asarray(np.minimum(caps, speed_cap_m_s), dtype=np.float64)
-
-
-def _velocity_constraint(
-    constraint: Any,
-    model: PenModel,
-    q: FloatArray,
-    s_grid: FloatArray,
-    velocity: FloatArray,
-    caps: FloatArray,
-) -> Any:
-    """TOPP-RA's joint velocity constraint: the scaled limits, and an FR3's envelope.
-
-    Where the robot's velocity limits depend on the position (``velocity_limits``), the
-    bounds at each grid point are those at the joints' positions there, within the
-    scaled limits; the last coordinate is the arc length, capped at ``caps`` there [m/s].
-    """
-    if velocity_envelope(model.robot) is None:
-        lower, upper = np.tile(-velocity, (len(q), 1)), np.tile(velocity, (len(q), 1))
-    else:
-        lower, upper = velocity_bounds(model, q, velocity)
-    cap = np.asarray(caps, dtype=np.float64)[:, None]
-    bounds = np.stack([np.hstack([lower, -cap]), np.hstack([upper, cap])], axis=-1)  # (K, 8, 2)
-
-    def at(s: float) -> FloatArray:
-        i = int(np.clip(np.searchsorted(s_grid, s), 1, len(s_grid) - 1))
-        nearest = i if abs(s_grid[i] - s) < abs(s - s_grid[i - 1]) else i - 1
-        return np.asarray(bounds[nearest], dtype=np.float64)
-
-    return constraint.JointVelocityConstraintVarying(at)
