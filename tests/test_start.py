@@ -134,3 +134,42 @@ def test_a_denser_second_search_finds_the_fr3_a_start_for_the_seed_circle() -> N
     assert choice.candidates > 18
     trace = pp.trace_circle(locked, spec, q_start=choice.q_rad)
     assert pp.check_feasibility(locked, trace).feasible
+
+
+def test_many_guesses_solved_at_once_give_each_guess_s_own_solution(
+    model: pp.PenModel, rng: np.random.Generator
+) -> None:
+    # Random guesses towards eight pen rolls, solved as one stack and one by one: the
+    # same configurations (or the same failures), and each on the pose by forward
+    # kinematics.
+    from pandapen.tracking.start import solve_start, solve_starts
+
+    position, rotation = (
+        pp.pen_pose_target(model)
+        if hasattr(pp, "pen_pose_target")
+        else (model.pen_tip_pose(model.seed_start()))
+    )
+    turns = [
+        rotation @ np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+        for a in np.linspace(0.0, 2 * np.pi, 8, endpoint=False)
+    ]
+    guesses = [rng.uniform(model.lower_limits_rad, model.upper_limits_rad) for _ in range(24)]
+    for guess in guesses:
+        guess[2] = model.seed_start()[2]
+    rotations = [turns[i % 8] for i in range(len(guesses))]
+    together = solve_starts(model, guesses, position, rotations)
+    outcomes = set()
+    for guess, turn, found in zip(guesses, rotations, together, strict=True):
+        alone = solve_start(model, guess, position, turn)
+        outcomes.add(alone is None)
+        if alone is None:
+            assert found is None
+            continue
+        assert found is not None
+        np.testing.assert_allclose(found, alone, rtol=0, atol=1e-9)
+        reached, oriented = model.pen_tip_pose(found)
+        np.testing.assert_allclose(reached, position, atol=1e-9)
+        np.testing.assert_allclose(oriented, turn, atol=1e-9)
+    assert outcomes == {True, False}  # some guesses converge, some do not
+    with pytest.raises(pp.InvalidParameterError, match="one per guess"):
+        solve_starts(model, guesses, position, rotations[:-1])

@@ -40,7 +40,7 @@ from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 from pandapen.robot.velocity_limits import velocity_bounds
 from pandapen.tracking.square import DEFAULT_MAX_POSITION_ERROR_M
-from pandapen.tracking.start import solve_start
+from pandapen.tracking.start import solve_starts
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import track
 
@@ -287,15 +287,15 @@ def _candidates(
         ]
         if rest is not None:
             guesses.insert(0, rest.copy())
-        for roll in rolls_rad:
-            rotation = board.pen_rotation(roll)
-            for guess in guesses:
-                start = guess.copy()
-                start[q3] = value
-                q = solve_start(locked, start, position, rotation)
-                if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in found):
-                    continue
-                found.append((q, float(roll)))
+        for guess in guesses:
+            guess[q3] = value
+        pairs = [(roll, guess) for roll in rolls_rad for guess in guesses]
+        rotations = [board.pen_rotation(roll) for roll, _ in pairs]
+        solved = solve_starts(locked, [g for _, g in pairs], position, rotations)
+        for (roll, _), q in zip(pairs, solved, strict=True):
+            if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in found):
+                continue
+            found.append((q, float(roll)))
     return found
 
 

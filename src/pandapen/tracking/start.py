@@ -15,7 +15,7 @@ from pandapen._validation import FloatArray, finite_vector
 from pandapen.errors import InvalidParameterError
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 
-__all__ = ["given_start", "pen_pose_target", "solve_start"]
+__all__ = ["given_start", "pen_pose_target", "solve_start", "solve_starts"]
 
 _Q3 = JOINT_NAMES.index("q3")
 START_TOLERANCE_M = 5e-3
@@ -117,9 +117,96 @@ def solve_start(
     Returns:
         The full configuration, or None if the iterations did not converge.
     """
+    (found,) = solve_starts(
+        model, [guess_rad], position_in_world, [rotation_in_world],
+        iterations=iterations, tolerance=tolerance,
+    )  # fmt: skip
+    return found
+
+
+def solve_starts(
+    model: PenModel,
+    guesses_rad: Sequence[Sequence[float] | FloatArray],
+    position_in_world: FloatArray,
+    rotations_in_world: Sequence[FloatArray],
+    *,
+    iterations: int = 200,
+    tolerance: float = 1e-11,
+) -> list[FloatArray | None]:
+    """``solve_start`` from many guesses at once, each towards its own orientation.
+
+    Every iteration takes all the guesses still running a step each, their Newton
+    systems solved as one stack; each guess gives what ``solve_start`` gives from it.
+
+    Args:
+        model: The model, joint 3 locked at the value wanted.
+        guesses_rad: Full initial configurations [rad].
+        position_in_world: Pen-tip position to reach, the same for all [m].
+        rotations_in_world: Pen-tip orientation to reach, one per guess.
+        iterations: Newton iterations at most.
+        tolerance: Pose error accepted (norm of the 6-vector log) [m, rad].
+
+    Returns:
+        For each guess, the full configuration, or None where it did not converge.
+    """
     import pinocchio as pin
 
     position = finite_vector("position_in_world", position_in_world, 3)
+    if len(rotations_in_world) != len(guesses_rad):
+        raise InvalidParameterError(
+            "rotations_in_world", len(rotations_in_world), f"one per guess ({len(guesses_rad)})"
+        )
+    targets = [pin.SE3(_rotation(r), position) for r in rotations_in_world]
+    reduced, frame = model.reduced, model.pen_frame_id
+    data = reduced.createData()
+    lower, upper = reduced.lowerPositionLimit, reduced.upperPositionLimit
+    q = np.array(
+        [
+            np.clip(model.free(model.check_configuration(g, "guess")), lower, upper)
+            for g in guesses_rad
+        ]
+    ).reshape(len(guesses_rad), reduced.nv)
+    best = np.full(len(q), np.inf)
+    found: list[FloatArray | None] = [None] * len(q)
+    live = list(range(len(q)))
+    damping = 1e-10 * np.eye(reduced.nv)
+    for iteration in range(iterations):
+        if not live:
+            break
+        offsets = []
+        error = np.empty((len(live), 6))
+        for i, g in enumerate(live):
+            pin.framesForwardKinematics(reduced, data, q[g])
+            offsets.append(data.oMf[frame].actInv(targets[g]))
+            error[i] = pin.log6(offsets[-1]).vector
+        norm = np.linalg.norm(error, axis=1)
+        going = np.ones(len(live), dtype=bool)
+        if iteration % STALL_ITERATIONS == 0:  # stalled (pinned at a limit): give up early
+            going = ~(norm > STALL_RATIO * best[live])
+            best[live] = norm
+        reached = going & (norm < tolerance)
+        for i in np.flatnonzero(reached).tolist():
+            found[live[i]] = _full(model, q[live[i]])
+        going &= ~reached
+        if not going.any():
+            break
+        rows = np.flatnonzero(going).tolist()
+        jacobian = np.array(
+            [
+                pin.Jlog6(offsets[i].inverse())
+                @ pin.computeFrameJacobian(reduced, data, q[live[i]], frame, pin.LOCAL)
+                for i in rows
+            ]
+        )
+        transposed = np.swapaxes(jacobian, 1, 2)
+        step = np.linalg.solve(transposed @ jacobian + damping, transposed @ error[rows, :, None])
+        live = [live[i] for i in rows]
+        q[live] = np.clip(q[live] + step[:, :, 0], lower, upper)
+    return found
+
+
+def _rotation(rotation_in_world: FloatArray) -> FloatArray:
+    """A pen orientation to reach, checked to be a rotation."""
     rotation = np.asarray(rotation_in_world, dtype=np.float64)
     if rotation.shape != (3, 3) or not np.isfinite(rotation).all():
         raise InvalidParameterError(
@@ -129,29 +216,13 @@ def solve_start(
         raise InvalidParameterError(
             "rotation_in_world", "not a rotation", "an orthonormal 3x3 rotation"
         )
-    reduced, frame = model.reduced, model.pen_frame_id
-    data = reduced.createData()
-    target = pin.SE3(rotation, position)
-    lower, upper = reduced.lowerPositionLimit, reduced.upperPositionLimit
-    q = np.clip(model.free(model.check_configuration(guess_rad, "guess")), lower, upper)
-    best = np.inf
-    for iteration in range(iterations):
-        pin.framesForwardKinematics(reduced, data, q)
-        offset = data.oMf[frame].actInv(target)
-        error = pin.log6(offset).vector
-        norm = float(np.linalg.norm(error))
-        if iteration % STALL_ITERATIONS == 0:  # stalled (pinned at a limit): give up early
-            if norm > STALL_RATIO * best:
-                return None
-            best = norm
-        if norm < tolerance:
-            full = model.seed_start()
-            for name, value in model.locked_joints:
-                full[JOINT_NAMES.index(name)] = value
-            full[list(model.free_indices)] = q
-            return full
-        jacobian = pin.computeFrameJacobian(reduced, data, q, frame, pin.LOCAL)
-        jacobian = pin.Jlog6(offset.inverse()) @ jacobian
-        step = np.linalg.solve(jacobian.T @ jacobian + 1e-10 * np.eye(len(q)), jacobian.T @ error)
-        q = np.clip(q + step, lower, upper)
-    return None
+    return rotation
+
+
+def _full(model: PenModel, q_free: FloatArray) -> FloatArray:
+    """The full configuration of the free joints' values, the locked ones at theirs."""
+    full = model.seed_start()
+    for name, value in model.locked_joints:
+        full[JOINT_NAMES.index(name)] = value
+    full[list(model.free_indices)] = q_free
+    return full
