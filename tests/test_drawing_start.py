@@ -125,27 +125,28 @@ def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome(
     assert all(count > 0 for count in outcomes.values()), outcomes
 
 
+@pytest.mark.parametrize(("correct", "stop_early"), [(False, True), (False, False), (True, False)])
 def test_all_starts_followed_at_once_give_each_start_s_own_trace(
-    screening: tuple[Any, ...],
+    screening: tuple[Any, ...], correct: bool, stop_early: bool
 ) -> None:
-    # The batched screening against each start followed alone (a batch of one takes
-    # the scalar SNS step and Cholesky solve): the same outcome, the same error
-    # message, joints within 1e-10 rad.
+    # The batched traces against each start followed alone (a batch of one takes the
+    # scalar SNS step and Cholesky solve): the same outcome, the same error message,
+    # joints within 1e-10 rad. Corrected (the confirmation's), a dozen of the starts.
     model, coarse, candidates = screening[:3]
-    for stop_early in (True, False):
-        together = search._screening_traces(model, coarse, [q for q, _ in candidates], stop_early)
-        kinds = set()
-        for (q, _), batched in zip(candidates, together, strict=True):
-            alone = search._trace(model, coarse, q, correct=False, stop_early=stop_early)
-            assert type(batched) is type(alone)
-            kinds.add(type(alone).__name__)
-            if isinstance(alone, pp.Trace):
-                assert isinstance(batched, pp.Trace)
-                np.testing.assert_allclose(batched.q_rad, alone.q_rad, rtol=0, atol=1e-10)
-                np.testing.assert_allclose(
-                    batched.position_error_m, alone.position_error_m, rtol=0, atol=1e-10
-                )
-            else:
-                assert str(batched).split(":")[0] == str(alone).split(":")[0]
-        assert "Trace" in kinds
-        assert len(kinds) >= 2, kinds
+    starts = [q for q, _ in candidates][: 12 if correct else None]
+    together = search._traces(model, coarse, starts, correct=correct, stop_early=stop_early)
+    kinds = set()
+    for q, batched in zip(starts, together, strict=True):
+        alone = search._trace(model, coarse, q, correct=correct, stop_early=stop_early)
+        assert type(batched) is type(alone)
+        kinds.add(type(alone).__name__)
+        if isinstance(alone, pp.Trace):
+            assert isinstance(batched, pp.Trace)
+            np.testing.assert_allclose(batched.q_rad, alone.q_rad, rtol=0, atol=1e-10)
+            np.testing.assert_allclose(
+                batched.position_error_m, alone.position_error_m, rtol=0, atol=1e-10
+            )
+        else:
+            assert str(batched).split(":")[0] == str(alone).split(":")[0]
+    assert "Trace" in kinds
+    assert len(kinds) >= 2, kinds

@@ -105,13 +105,10 @@ class Segment:
                     raise MissingDependencyError("scipy", "draw", "drawing curves") from None
 
                 spline = CubicSpline(u, points, bc_type="natural")
-                dense = np.concatenate(
-                    [
-                        np.linspace(a, b, _TABLE_STEPS, endpoint=False)
-                        for a, b in itertools.pairwise(u)
-                    ]
-                    + [u[-1:]]
-                )
+                # _TABLE_STEPS points evenly along each chord's parameter span, then the end.
+                step = np.diff(u)[:, None] / _TABLE_STEPS
+                along = u[:-1, None] + np.arange(_TABLE_STEPS)[None, :] * step
+                dense = np.concatenate([along.ravel(), u[-1:]])
                 steps = np.linalg.norm(np.diff(spline(dense), axis=0), axis=1)
                 self._curve.update(
                     spline=spline, u=dense, s=np.concatenate([[0.0], np.cumsum(steps)])

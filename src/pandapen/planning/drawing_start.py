@@ -190,8 +190,12 @@ def search_drawing_start(
     scored.sort(key=lambda item: item[0], reverse=True)
     fine_path = geometric_path(board, drawing, timing, 0.0, FINE_STEP_M, pieces)
     best: tuple[tuple[bool, bool, bool, float], FloatArray, float, Trace, _Score] | None = None
-    for _, q, roll in scored[:CONFIRMED]:
-        trace = _trace(model, fine_path, q, correct=True)
+    ranked = scored[:CONFIRMED]
+    traces = [_trace(model, fine_path, ranked[0][1], correct=True)]  # the best mostly holds
+    for index, (_, q, roll) in enumerate(ranked):
+        if index == 1:  # it did not: the others followed at once
+            traces += _traces(model, fine_path, [item[1] for item in ranked[1:]], correct=True)
+        trace = traces[index]
         if not isinstance(trace, Trace):
             continue
         score = _score(model, trace, pieces, FINE_STEP_M, timing, rest)
@@ -250,7 +254,9 @@ def _screen(
     scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
     furthest: TrackingError | None = None
     held: list[tuple[FloatArray, float]] = []
-    traces = _screening_traces(model, coarse, [q for q, _ in candidates], stop_early)
+    traces = _traces(
+        model, coarse, [q for q, _ in candidates], correct=False, stop_early=stop_early
+    )
     for (q, roll), trace in zip(candidates, traces, strict=True):
         if isinstance(trace, BoundHeldError):
             held.append((q, roll))
@@ -319,16 +325,22 @@ def _trace(
         return None
 
 
-def _screening_traces(
-    model: PenModel, path: PenPath, starts: Sequence[FloatArray], stop_early: bool
+def _traces(
+    model: PenModel,
+    path: PenPath,
+    starts: Sequence[FloatArray],
+    *,
+    correct: bool,
+    stop_early: bool = False,
 ) -> list[Trace | TrackingError | None]:
-    """``_trace`` uncorrected from every start, all followed at once (``track_redundant_many``)."""
+    """``_trace`` from every start, all followed at once (``track_redundant_many``)."""
     from pandapen.tracking.batch import track_redundant_many
 
+    error_m = DEFAULT_MAX_POSITION_ERROR_M if correct else COARSE_ERROR_M
     try:
         found = track_redundant_many(
-            model, path, starts, correct=False, velocity_limited=False,
-            max_position_error_m=COARSE_ERROR_M, stop_early=stop_early,
+            model, path, starts, correct=correct, velocity_limited=False,
+            max_position_error_m=error_m, stop_early=stop_early,
         )  # fmt: skip
     except PandapenError:
         return [None] * len(starts)
