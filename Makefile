@@ -33,6 +33,7 @@ pytest: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 	$(BIN)/python benchmarks/drawing_speed.py
+	$(BIN)/python benchmarks/planning_cpu.py
 	$(BIN)/python benchmarks/placement.py
 
 docs-figures: $(STAMP)
