@@ -110,3 +110,21 @@ def test_the_ink_of_an_svg_on_a_tilted_board_is_the_svgs_own_geometry() -> None:
     k = int(np.flatnonzero(plan.path.pen_down)[0])
     position, _ = plan.model.pen_tip_pose(plan.trace.q_rad[k])
     np.testing.assert_allclose(TILTED.to_board(position)[1], 0.0, atol=1e-9)
+
+
+def test_the_checks_made_while_planning_are_the_final_plan_s_own() -> None:
+    # The time-optimal planning checks its trace; the plan it returns (with its force and
+    # moves) keeps that report, which is what checking its trace afresh gives.
+    timing = pp.StrokeTiming(law="optimal", rate_hz=200.0)
+    planned = pp.plan_drawing(DRAWING, TILTED, timing)
+    assert "feasibility" in planned.__dict__  # made while planning, not on this access
+    fresh = pp.check_feasibility(
+        planned.model, planned.trace, planned.wrench,
+        slowdown_condition=planned.slowdown_condition,
+        halt_condition=planned.halt_condition, floor_z_m=planned.floor_z_m,
+    )  # fmt: skip
+    kept = planned.feasibility
+    assert kept.feasible == fresh.feasible
+    assert [v.limit for v in kept.violations] == [v.limit for v in fresh.violations]
+    for mine, theirs in zip(kept.joints, fresh.joints, strict=True):
+        assert mine == theirs

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -233,7 +233,7 @@ def plan_drawing(
         plan = _optimal_plan(
             model, q_start, roll, board, drawing, timing, wrench, choice, follow, bands, known
         )
-    plan = dataclasses.replace(plan, pen_force_N=force)
+    plan = _with(plan, pen_force_N=force)
     if from_rad is None:
         return plan
     used = plan.timing or timing
@@ -245,11 +245,29 @@ def plan_drawing(
         "floor_z_m": floor,
     }
     q = plan.trace.q_rad
-    return dataclasses.replace(
+    return _with(
         plan,
         approach=plan_approach(model, from_rad, q[0], board, **moves),
         retreat=plan_retreat(model, q[-1], from_rad, board, **moves),
     )
+
+
+KEPT_CHECKS = ("feasibility", "torques")
+"""The plan's checks of its own trace, which a change of its moves or force leaves as they are."""
+
+
+def _with(plan: Plan, **changes: Any) -> Plan:
+    """The plan with other moves or pen force, its trace's checks already made kept.
+
+    ``dataclasses.replace`` makes a new plan whose cached checks would be computed again;
+    these fields do not change what they check (the model, the trace, the wrench, the
+    bands).
+    """
+    changed = dataclasses.replace(plan, **changes)
+    for name in KEPT_CHECKS:
+        if name in plan.__dict__:
+            changed.__dict__[name] = plan.__dict__[name]
+    return changed
 
 
 def _followed(
