@@ -125,6 +125,6 @@ def test_the_checks_made_while_planning_are_the_final_plan_s_own() -> None:
     )  # fmt: skip
     kept = planned.feasibility
     assert kept.feasible == fresh.feasible
-    assert [v.limit for v in kept.violations] == [v.limit for v in fresh.violations]
+    assert kept.violations == fresh.violations
     for mine, theirs in zip(kept.joints, fresh.joints, strict=True):
         assert mine == theirs
