@@ -191,18 +191,21 @@ def play(
         # The connection may be gone; the record is what matters now.
         with contextlib.suppress(Exception):
             robot.recover_from_errors()
-    if not rows:
+    # The control callback may still be recording the hold's cycles: one snapshot of the
+    # rows, so that every array has the same cycles (a list copy is atomic).
+    taken = list(rows)
+    if not taken:
         empty = np.zeros((0, 7))
         return ExecutionRecord(
             np.zeros(0), np.zeros(0, dtype=np.int64), empty, empty, empty, stopped or "no cycle ran"
         )
-    t = np.array([row[0] for row in rows])
+    t = np.array([row[0] for row in taken])
     return ExecutionRecord(
         t - t[0],
-        np.array([row[1] for row in rows], dtype=np.int64),
-        np.array([row[2] for row in rows]),
-        np.array([row[3] for row in rows]),
-        np.array([row[4] for row in rows]),
+        np.array([row[1] for row in taken], dtype=np.int64),
+        np.array([row[2] for row in taken]),
+        np.array([row[3] for row in taken]),
+        np.array([row[4] for row in taken]),
         stopped,
     )
 
