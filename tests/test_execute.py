@@ -6,6 +6,7 @@ on 127.0.0.2, naming it in ``PANDAPEN_TEST_ROBOT``): outside CI the test skips w
 
 from __future__ import annotations
 
+import gc
 import json
 import os
 from pathlib import Path
@@ -41,6 +42,9 @@ def simulated_robot() -> str:
             "no simulated robot: start one with 'python -m franky_sim.run_server -s mujoco "
             "--hostname 127.0.0.2' and set PANDAPEN_TEST_ROBOT=127.0.0.2 (.ci/run does)"
         )
+    # No connection of an earlier test left to be collected, and so closed (which stops
+    # the arm), in the middle of this test's run: the server takes one client at a time.
+    gc.collect()
     return host
 
 
