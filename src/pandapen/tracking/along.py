@@ -17,17 +17,17 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray
-from pandapen.errors import InvalidParameterError
+from pandapen.errors import InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
 from pandapen.robot.model import JOINT_NAMES, PenModel
-from pandapen.tracking.checks import check_tracking
+from pandapen.tracking.record import Record, finished_trace
 from pandapen.tracking.square import (
     CORRECTED_ERROR,
     CORRECTION_ITERATIONS,
     CORRECTION_TOLERANCE,
     DEFAULT_MAX_CONDITION_NUMBER,
 )
-from pandapen.tracking.task import TILT_LENGTH_M, at_bounds, pen_angles
+from pandapen.tracking.task import least_norm_steps, pen_poses, pen_tasks
 from pandapen.tracking.trace import Trace
 
 __all__ = ["joint_path_at", "track_along"]
@@ -103,7 +103,6 @@ def track_along(
         )
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     q = np.clip(joint_path_at(grids, q_grid_rad, path.piece, path.piece_s_m), lower, upper)
-    roll_free = bool(path.roll_free)
     pose = _Pose(model, path)
     todo = np.arange(len(q))
     for _ in range(CORRECTION_ITERATIONS + 1):
@@ -111,41 +110,20 @@ def track_along(
         todo = todo[np.abs(pose.error[todo]).max(axis=1) > CORRECTION_TOLERANCE]
         if not todo.size:
             break
-        goal = pose.error[todo].copy()
-        goal[:, 3:] *= TILT_LENGTH_M
-        task = pose.task[todo]
-        gram = task @ np.swapaxes(task, 1, 2)
-        step = np.swapaxes(task, 1, 2) @ np.linalg.solve(gram, goal[:, :, None])
-        q[todo] = np.clip(q[todo] + step[:, :, 0], lower, upper)
+        step = least_norm_steps(pose.task[todo], pose.error[todo])
+        q[todo] = np.clip(q[todo] + step, lower, upper)
     else:
         pose.measure(q, todo)
     position_error = np.linalg.norm(pose.error[:, :3], axis=1)
-    axis = np.asarray(path.rotation_in_world, dtype=np.float64)[:, 2]
-    orientation_error = pen_angles(pose.pen_axis, axis, pose.error, roll_free)
-    check_tracking(
-        path,
-        True,
-        pose.task if roll_free else pose.jacobian,
-        np.maximum(position_error, orientation_error),
-        CORRECTED_ERROR,
-        float(max_condition_number),
-        joints_at_bounds=at_bounds(q, lower, upper),
+    record = Record(
+        pose.jacobian, pose.task, q, pose.error, position_error, pose.pen_axis, np.zeros_like(q)
     )
-    qd = np.zeros_like(q)
-    qd[:-1] = np.diff(q, axis=0) / path.dt_s
-    return Trace(
-        path=path,
-        closed_loop=True,
-        joint_names=JOINT_NAMES,
-        free_indices=model.free_indices,
-        q_rad=q,
-        qd_rad_s=qd,
-        pen_tip_in_world=path.position_in_world - pose.error[:, :3],
-        position_error_m=position_error,
-        orientation_error_rad=orientation_error,
-        jacobian=pose.jacobian,
-        task_jacobian=pose.task if roll_free else None,
+    found = finished_trace(
+        model, path, record, (None, None), CORRECTED_ERROR, float(max_condition_number)
     )
+    if isinstance(found, TrackingError):
+        raise found
+    return found
 
 
 class _Pose:
@@ -162,29 +140,10 @@ class _Pose:
 
     def measure(self, q: FloatArray, samples: npt.NDArray[np.int64]) -> None:
         """The Jacobian, task rows, pen axis and error at each of ``samples``."""
-        import pinocchio as pin
-
-        reduced, data, frame = self.model.reduced, self.data, self.model.pen_frame_id
-        placement = data.oMf[frame]
-        jacobian = np.empty((len(samples), 6, 7))
-        rotation = np.empty((len(samples), 3, 3))
-        position = np.empty((len(samples), 3))
-        world = pin.LOCAL_WORLD_ALIGNED
-        for i, k in enumerate(samples.tolist()):
-            jacobian[i] = pin.computeFrameJacobian(reduced, data, q[k], frame, world)
-            rotation[i], position[i] = placement.rotation, placement.translation
-        target = np.asarray(self.path.rotation_in_world, dtype=np.float64)
+        jacobian, rotation, position = pen_poses(self.model, self.data, q[samples])
         self.jacobian[samples] = jacobian
         self.pen_axis[samples] = rotation[:, :, 2]
-        self.error[samples, :3] = self.path.position_in_world[samples] - position
-        task = np.empty((len(samples), self.task.shape[1], 7))
-        task[:, :3] = jacobian[:, :3]
-        if self.path.roll_free:  # the axis's tilt about the pen's own x and y axes
-            sideways = np.swapaxes(rotation[:, :, :2], 1, 2)
-            task[:, 3:] = TILT_LENGTH_M * (sideways @ jacobian[:, 3:])
-            tilt = np.cross(rotation[:, :, 2], target[:, 2])
-            self.error[samples, 3:] = (sideways @ tilt[:, :, None])[:, :, 0]
-        else:
-            task[:, 3:] = TILT_LENGTH_M * jacobian[:, 3:]
-            self.error[samples, 3:] = [pin.log3(target @ r.T) for r in rotation]
-        self.task[samples] = task
+        self.task[samples], self.error[samples] = pen_tasks(
+            jacobian, rotation, position, self.path.position_in_world[samples],
+            np.asarray(self.path.rotation_in_world, dtype=np.float64), bool(self.path.roll_free),
+        )  # fmt: skip

@@ -14,17 +14,17 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
-from pandapen._validation import FloatArray, nonnegative_float, positive_float
-from pandapen.errors import BoundHeldError, InvalidParameterError, PandapenError, TrackingError
+from pandapen._validation import FloatArray
+from pandapen.errors import BoundHeldError, PandapenError, TrackingError
 from pandapen.path.pen_path import PenPath
-from pandapen.robot.model import JOINT_NAMES, PenModel
-from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
+from pandapen.robot.model import PenModel
 from pandapen.tracking.checks import check_path_start, check_reach
+from pandapen.tracking.record import Record, finished_trace
 from pandapen.tracking.redundant import (
     DEFAULT_NULL_SPACE_GAIN,
-    LIMIT_APPROACH,
-    Record,
-    finished_trace,
+    path_steps,
+    step_box,
+    tracking_bounds,
 )
 from pandapen.tracking.sns import saturated_steps
 from pandapen.tracking.square import (
@@ -34,7 +34,7 @@ from pandapen.tracking.square import (
     DEFAULT_MAX_CONDITION_NUMBER,
     DEFAULT_MAX_POSITION_ERROR_M,
 )
-from pandapen.tracking.task import TILT_LENGTH_M, pseudo_solve
+from pandapen.tracking.task import TILT_LENGTH_M, least_norm_steps, pen_poses, pen_tasks
 from pandapen.tracking.trace import Trace
 
 __all__ = ["track_redundant_many"]
@@ -62,13 +62,9 @@ def track_redundant_many(
         InvalidParameterError: If a parameter is out of range or a joint is locked.
         InfeasibleError: If the path leaves the arm's reach (from any start).
     """
-    gain = nonnegative_float("null_space_gain", null_space_gain)
-    tolerance = positive_float("max_position_error_m", max_position_error_m)
-    max_condition = positive_float("max_condition_number", max_condition_number)
-    if model.reduced.nv != len(JOINT_NAMES):
-        raise InvalidParameterError(
-            "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
-        )
+    gain, tolerance, max_condition = tracking_bounds(
+        model, null_space_gain, max_position_error_m, max_condition_number
+    )
     roll_free = bool(path.roll_free)
     check_reach(model, path)
     results: list[Trace | PandapenError | None] = [None] * len(starts)
@@ -84,12 +80,8 @@ def track_redundant_many(
     n, dt = path.samples - 1, path.dt_s
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     middle, half4 = 0.5 * (lower + upper), (0.5 * (upper - lower)) ** 4
-    speed = np.asarray(model.velocity_limits_rad_s, dtype=np.float64)
-    varying = velocity_envelope(model.robot) is not None
-    step_des = np.zeros((n + 1, 3))
-    step_des[:-1] = np.diff(path.position_in_world, axis=0)
-    step_des[-1] = path.velocity_in_world[-1] * dt
-    travelled = np.linalg.norm(step_des, axis=1)  # the pull follows the path, not time
+    box = step_box(model, dt, velocity_limited)
+    step_des, travelled = path_steps(path)
     dq_out = np.zeros((len(starts), n + 1, 7))
     compensation = np.zeros((len(starts), pose.rows))
     blocked: dict[int, tuple[int, tuple[str, ...]]] = {}
@@ -108,7 +100,9 @@ def track_redundant_many(
                     if not near.size:
                         break
                     moved = live[near]
-                    q[moved] = np.clip(q[moved] + _least_norm(task[near], e[near]), lower, upper)
+                    q[moved] = np.clip(
+                        q[moved] + least_norm_steps(task[near], e[near]), lower, upper
+                    )
                     e[near], task[near] = pose.measure(k, moved, q)
             pose.keep(k, every)
             if stop_early:  # off the path: the checks below fail at k or before it
@@ -127,12 +121,7 @@ def track_redundant_many(
             goal[:, 3:] *= TILT_LENGTH_M
             at = q[every]
             pull = (-gain * travelled[k]) * (at - middle) ** 3 / half4
-            low, high = LIMIT_APPROACH * (lower - at), LIMIT_APPROACH * (upper - at)
-            if varying and velocity_limited:  # the FR3's velocity limits at these positions
-                slowest, fastest = velocity_bounds(model, at)
-                low, high = np.maximum(slowest * dt, low), np.minimum(fastest * dt, high)
-            elif velocity_limited:
-                low, high = np.maximum(-speed * dt, low), np.minimum(speed * dt, high)
+            low, high = box(at)
             dq, held = saturated_steps(task, goal, pull, low, high)
             dq_out[every, k] = dq
             q[every] += dq
@@ -164,18 +153,6 @@ def track_redundant_many(
     return finished
 
 
-def _least_norm(task: FloatArray, error: FloatArray) -> FloatArray:
-    """The least-norm steps ``J^T (J J^T)^-1 e`` of task errors (m, rad), (B, 7)."""
-    scaled = error.copy()
-    scaled[:, 3:] *= TILT_LENGTH_M
-    if len(task) == 1:  # one: an Eigen Cholesky costs a fraction of numpy's batched solve
-        return pseudo_solve(task[0], scaled[0])[None, :]
-    transposed = np.swapaxes(task, 1, 2)
-    return np.asarray(
-        (transposed @ np.linalg.solve(task @ transposed, scaled[:, :, None]))[:, :, 0]
-    )
-
-
 class _Pose:
     """Each start's Jacobians, task rows, errors and joints at every sample so far."""
 
@@ -189,8 +166,6 @@ class _Pose:
         self.position_error = np.empty((count, samples))
         self.pen_axis = np.empty((count, samples, 3))
         self.q = np.full((count, samples, 7), np.nan)
-        x, y, z = np.asarray(path.rotation_in_world, dtype=np.float64)[:, 2]
-        self._skew = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])  # a @ it: a x axis
 
     def measure(
         self, k: int, starts: npt.NDArray[np.int64] | slice, q: FloatArray
@@ -199,34 +174,16 @@ class _Pose:
 
         Recorded as sample k's with the joints (until measured again at k).
         """
-        import pinocchio as pin
-
-        reduced, data, frame = self.model.reduced, self.data, self.model.pen_frame_id
-        placement, world = data.oMf[frame], pin.LOCAL_WORLD_ALIGNED
-        ids = range(len(q))[starts] if isinstance(starts, slice) else starts.tolist()
-        rotation = np.empty((len(ids), 3, 3))
-        position = np.empty((len(ids), 3))
-        every = self.jacobian[:, k]
-        for i, b in enumerate(ids):
-            every[b] = pin.computeFrameJacobian(reduced, data, q[b], frame, world)
-            rotation[i], position[i] = placement.rotation, placement.translation
-        jacobian = every[starts]
-        error = self.error[:, k]
-        error[starts, :3] = self.path.position_in_world[k] - position
-        task = self.task[:, k]
-        task[starts, :3] = jacobian[:, :3]
-        if self.path.roll_free:  # the axis's tilt about the pen's own x and y axes
-            sideways = np.swapaxes(rotation[:, :, :2], 1, 2)
-            task[starts, 3:] = TILT_LENGTH_M * (sideways @ jacobian[:, 3:])
-            tilt = rotation[:, :, 2] @ self._skew  # the axis x the path's axis
-            error[starts, 3:] = (sideways @ tilt[:, :, None])[:, :, 0]
-        else:
-            target = np.asarray(self.path.rotation_in_world, dtype=np.float64)
-            task[starts, 3:] = TILT_LENGTH_M * jacobian[:, 3:]
-            error[starts, 3:] = [pin.log3(target @ r.T) for r in rotation]
+        jacobian, rotation, position = pen_poses(self.model, self.data, q[starts])
+        self.jacobian[starts, k] = jacobian
+        task, error = pen_tasks(
+            jacobian, rotation, position, self.path.position_in_world[k],
+            np.asarray(self.path.rotation_in_world, dtype=np.float64), bool(self.path.roll_free),
+        )  # fmt: skip
+        self.task[starts, k], self.error[starts, k] = task, error
         self.pen_axis[starts, k] = rotation[:, :, 2]
         self.q[starts, k] = q[starts]
-        return error[starts], task[starts]
+        return error, task
 
     def keep(self, k: int, starts: npt.NDArray[np.int64] | slice) -> None:
         """Sample ``k`` of ``starts`` is final: its position error."""

@@ -31,8 +31,7 @@ once (a start search's screening) with the same steps as arrays.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from typing import NamedTuple
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -41,7 +40,8 @@ from pandapen.errors import BoundHeldError, InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
 from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
-from pandapen.tracking.checks import check_path_start, check_reach, check_tracking
+from pandapen.tracking.checks import check_path_start, check_reach
+from pandapen.tracking.record import Record, finished_trace
 from pandapen.tracking.sns import saturated_step
 from pandapen.tracking.square import (
     CORRECTED_ERROR,
@@ -51,10 +51,8 @@ from pandapen.tracking.square import (
     DEFAULT_MAX_POSITION_ERROR_M,
 )
 from pandapen.tracking.task import (
-    at_bounds,
     cross,
     in_task_rows,
-    pen_angles,
     pseudo_solve,
     task_jacobian,
 )
@@ -63,9 +61,10 @@ from pandapen.tracking.trace import Trace
 __all__ = [
     "DEFAULT_NULL_SPACE_GAIN",
     "LIMIT_APPROACH",
-    "Record",
-    "finished_trace",
+    "path_steps",
+    "step_box",
     "track_redundant",
+    "tracking_bounds",
 ]
 
 DEFAULT_NULL_SPACE_GAIN = 20.0
@@ -77,26 +76,60 @@ LIMIT_APPROACH = 0.2
 """Fraction of the distance to a position limit a joint may cover in one step."""
 
 
-class Record(NamedTuple):
-    """What a tracking records at each sample of a path: the trace's arrays.
+def tracking_bounds(
+    model: PenModel, null_space_gain: float, max_position_error_m: float, max_condition: float
+) -> tuple[float, float, float]:
+    """The null-space gain, error and condition bounds checked, all seven joints free.
 
-    Attributes:
-        jacobian: The pen tip's world-aligned Jacobians, (K, 6, 7).
-        tasks: The task rows, (K, rows, 7).
-        q: The joints, (K, 7) [rad].
-        error: The pose errors, (K, rows) [m, rad].
-        position_error: Their position part's norms, (K,) [m].
-        pen_axis: The pen's axis, (K, 3).
-        dq: The joint steps, (K, 7) [rad] (made the samples' differences at the end).
+    Raises:
+        InvalidParameterError: If one is out of range or the model locks a joint.
     """
+    gain = nonnegative_float("null_space_gain", null_space_gain)
+    tolerance = positive_float("max_position_error_m", max_position_error_m)
+    condition = positive_float("max_condition_number", max_condition)
+    if model.reduced.nv != len(JOINT_NAMES):
+        raise InvalidParameterError(
+            "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
+        )
+    return gain, tolerance, condition
 
-    jacobian: FloatArray
-    tasks: FloatArray
-    q: FloatArray
-    error: FloatArray
-    position_error: FloatArray
-    pen_axis: FloatArray
-    dq: FloatArray
+
+def path_steps(path: PenPath) -> tuple[FloatArray, FloatArray]:
+    """Each sample's step along the path, (K, 3) [m], and their lengths (K,) [m].
+
+    The step to the next sample (the last one's: its velocity times the period); the pull
+    to mid-range follows their lengths, not time.
+    """
+    step = np.zeros((path.samples, 3))
+    step[:-1] = np.diff(path.position_in_world, axis=0)
+    step[-1] = path.velocity_in_world[-1] * path.dt_s
+    return step, np.linalg.norm(step, axis=1)
+
+
+def step_box(
+    model: PenModel, dt_s: float, velocity_limited: bool
+) -> Callable[[FloatArray], tuple[FloatArray, FloatArray]]:
+    """Each joint's box for one step, from its position q, (7,) or (K, 7) [rad].
+
+    ``LIMIT_APPROACH`` of its distance to each position limit, and with
+    ``velocity_limited`` its velocity limit (an FR3's at its position) times ``dt_s``.
+    """
+    lower, upper = model.lower_limits_rad, model.upper_limits_rad
+    speed = np.asarray(model.velocity_limits_rad_s, dtype=np.float64) * dt_s
+    varying = velocity_envelope(model.robot) is not None
+
+    def box(q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        low, high = LIMIT_APPROACH * (lower - q), LIMIT_APPROACH * (upper - q)
+        if varying and velocity_limited:
+            slowest, fastest = (
+                v.reshape(q.shape) for v in velocity_bounds(model, q.reshape(-1, 7))
+            )
+            return np.maximum(slowest * dt_s, low), np.minimum(fastest * dt_s, high)
+        if velocity_limited:
+            return np.maximum(-speed, low), np.minimum(speed, high)
+        return low, high
+
+    return box
 
 
 def track_redundant(
@@ -143,14 +176,10 @@ def track_redundant(
     """
     import pinocchio as pin
 
-    gain = nonnegative_float("null_space_gain", null_space_gain)
-    tolerance = positive_float("max_position_error_m", max_position_error_m)
-    max_condition = positive_float("max_condition_number", max_condition_number)
+    gain, tolerance, max_condition = tracking_bounds(
+        model, null_space_gain, max_position_error_m, max_condition_number
+    )
     reduced = model.reduced
-    if reduced.nv != len(JOINT_NAMES):
-        raise InvalidParameterError(
-            "locked_joints", dict(model.locked_joints), "none (all seven joints free)"
-        )
     q = model.check_configuration(model.seed_start() if q_start is None else q_start).copy()
     roll_free = bool(path.roll_free)
     check_path_start(model, path, q, axis_only=roll_free)
@@ -163,16 +192,10 @@ def track_redundant(
 
     n, dt = path.samples - 1, path.dt_s
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    middle, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
-    half4 = half**4
-    speed = model.velocity_limits_rad_s
-    unbounded = np.full(7, np.inf)
-    varying = velocity_envelope(model.robot) is not None
+    middle, half4 = 0.5 * (lower + upper), (0.5 * (upper - lower)) ** 4
+    box = step_box(model, dt, velocity_limited)
     x_des = path.position_in_world
-    step_des = np.zeros((n + 1, 3))
-    step_des[:-1] = np.diff(x_des, axis=0)
-    step_des[-1] = path.velocity_in_world[-1] * dt
-    travelled = np.linalg.norm(step_des, axis=1)  # the pull follows the path, not time
+    step_des, travelled = path_steps(path)
     q_out = np.empty((n + 1, 7))
     dq_out = np.empty((n + 1, 7))
     error = np.empty((n + 1, rows))
@@ -223,14 +246,7 @@ def track_redundant(
                 goal = np.zeros(rows)
                 goal[:3] = step_des[k]
             pull = (-gain * travelled[k]) * (q - middle) ** 3 / half4
-            if not velocity_limited:
-                slowest, fastest = -unbounded, unbounded
-            elif varying:  # the FR3's velocity limits at this position
-                slowest, fastest = (bound[0] for bound in velocity_bounds(model, q[None, :]))
-            else:
-                slowest, fastest = -speed, speed
-            low = np.maximum(slowest * dt, LIMIT_APPROACH * (lower - q))
-            high = np.minimum(fastest * dt, LIMIT_APPROACH * (upper - q))
+            low, high = box(q)
             try:
                 dq, held = saturated_step(task, in_task_rows(goal), pull, low, high)
             except np.linalg.LinAlgError:  # no least-squares step either (not finite)
@@ -253,70 +269,3 @@ def track_redundant(
     if isinstance(found, TrackingError):
         raise found
     return found
-
-
-def finished_trace(
-    model: PenModel,
-    path: PenPath,
-    record: Record,
-    where: tuple[int | None, tuple[int, tuple[str, ...]] | None],
-    limit: float,
-    max_condition: float,
-) -> Trace | TrackingError:
-    """A tracked start's trace, checked, or the error its checks raise.
-
-    Args:
-        model: The model.
-        path: The path tracked.
-        record: What the tracking recorded at every sample.
-        where: The sample it stopped at off the path (a screening's), and the first
-            sample whose task could not be met with the joints held then (or None).
-        limit: The largest pose error accepted [m, rad].
-        max_condition: The largest condition number accepted.
-    """
-    stray, blocked = where
-    jacobian, tasks, q_out, error, position_error, pen_axis, dq_out = record
-    if stray is not None:  # the rest as sample ``stray`` (off the path) for the checks
-        for array in (jacobian, tasks, q_out, error, position_error, pen_axis):
-            array[stray + 1 :] = array[stray]
-    roll_free = bool(path.roll_free)
-    axis_des = np.asarray(path.rotation_in_world, dtype=np.float64)[:, 2]
-    orientation_error = pen_angles(pen_axis, axis_des, error, roll_free)
-    off = np.flatnonzero(~(np.maximum(position_error, orientation_error) <= limit))
-    try:
-        if blocked is not None and off.size and off[0] >= blocked[0]:
-            k = int(off[0])
-            raise TrackingError(
-                float(path.t_s[k]),
-                k,
-                float(position_error[k]),
-                f"the pen is {position_error[k]:.3g} m off the path: from "
-                f"t = {path.t_s[blocked[0]]:.3f} s the task cannot be met within the joint "
-                f"limits ({', '.join(blocked[1])} held at a position or velocity bound)",
-            )
-        # Both within 1e-9 (m and rad), checked as one: the larger at each sample.
-        check_tracking(
-            path,
-            True,
-            tasks if roll_free else jacobian,
-            np.maximum(position_error, orientation_error),
-            limit,
-            max_condition,
-            joints_at_bounds=at_bounds(q_out, model.lower_limits_rad, model.upper_limits_rad),
-        )
-    except TrackingError as failure:
-        return failure
-    dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
-    return Trace(
-        path=path,
-        closed_loop=True,
-        joint_names=JOINT_NAMES,
-        free_indices=model.free_indices,
-        q_rad=q_out,
-        qd_rad_s=dq_out / path.dt_s,
-        pen_tip_in_world=path.position_in_world - error[:, :3],
-        position_error_m=position_error,
-        orientation_error_rad=orientation_error,
-        jacobian=jacobian,
-        task_jacobian=tasks if roll_free else None,
-    )

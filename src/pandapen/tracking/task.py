@@ -15,13 +15,17 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray
+from pandapen.robot.model import PenModel
 
 __all__ = [
     "TILT_LENGTH_M",
     "at_bounds",
     "cross",
     "in_task_rows",
+    "least_norm_steps",
     "pen_angles",
+    "pen_poses",
+    "pen_tasks",
     "pseudo_solve",
     "solver",
     "task_jacobian",
@@ -107,3 +111,83 @@ def solver(size: int) -> Any:
     import eigenpy
 
     return eigenpy.LLT(size)
+
+
+def pen_poses(model: PenModel, data: Any, q: FloatArray) -> tuple[FloatArray, ...]:
+    """The pen tip's world-aligned Jacobian, orientation and position at B configurations.
+
+    Args:
+        model: The model (its reduced model and pen frame).
+        data: Pinocchio data of the reduced model, used as scratch.
+        q: Configurations of the reduced model, (B, nv) [rad].
+
+    Returns:
+        ``(jacobian (B, 6, nv), rotation (B, 3, 3), position (B, 3) [m])``.
+    """
+    import pinocchio as pin
+
+    reduced, frame, world = model.reduced, model.pen_frame_id, pin.LOCAL_WORLD_ALIGNED
+    placement = data.oMf[frame]  # computeFrameJacobian updates it
+    jacobian = np.empty((len(q), 6, reduced.nv))
+    rotation = np.empty((len(q), 3, 3))
+    position = np.empty((len(q), 3))
+    for i, joints in enumerate(q):
+        jacobian[i] = pin.computeFrameJacobian(reduced, data, joints, frame, world)
+        rotation[i], position[i] = placement.rotation, placement.translation
+    return jacobian, rotation, position
+
+
+def pen_tasks(
+    jacobian: FloatArray,
+    rotation: FloatArray,
+    position: FloatArray,
+    position_des: FloatArray,
+    rotation_des: FloatArray,
+    roll_free: bool,
+) -> tuple[FloatArray, FloatArray]:
+    """``task_jacobian`` and the pose errors of B measurements at once.
+
+    Args:
+        jacobian: World-aligned pen-tip Jacobians, (B, 6, n).
+        rotation: The pen tip's orientations, (B, 3, 3).
+        position: The pen tip's positions, (B, 3) [m].
+        position_des: The positions asked for, (B, 3) or (3,) [m].
+        rotation_des: The orientation asked for, (3, 3) (its axis only when the roll is
+            free).
+        roll_free: Five rows (the tip and the axis's tilt about the pen's own x and y
+            axes) or six (the whole pose).
+
+    Returns:
+        The task rows (B, rows, n), and the errors (B, rows) [m, rad]: the position's,
+        then the tilt of the axis (its cross product with the one asked for, in the pen's
+        x and y axes) or the rotation error's log.
+    """
+    count, rows = len(jacobian), 5 if roll_free else 6
+    task = np.empty((count, rows, jacobian.shape[2]))
+    error = np.empty((count, rows))
+    task[:, :3] = jacobian[:, :3]
+    error[:, :3] = position_des - position
+    if roll_free:
+        sideways = np.swapaxes(rotation[:, :, :2], 1, 2)
+        task[:, 3:] = TILT_LENGTH_M * (sideways @ jacobian[:, 3:])
+        x, y, z = rotation_des[:, 2]
+        skew = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])  # a @ skew: a x axis
+        error[:, 3:] = (sideways @ (rotation[:, :, 2] @ skew)[:, :, None])[:, :, 0]
+    else:
+        import pinocchio as pin
+
+        task[:, 3:] = TILT_LENGTH_M * jacobian[:, 3:]
+        error[:, 3:] = [pin.log3(rotation_des @ r.T) for r in rotation]
+    return task, error
+
+
+def least_norm_steps(task: FloatArray, error: FloatArray) -> FloatArray:
+    """``pseudo_solve`` of B task errors (m, rad) at once: ``J^T (J J^T)^-1 e``, (B, n)."""
+    scaled = error.copy()
+    scaled[:, 3:] *= TILT_LENGTH_M
+    if len(task) == 1:  # one: an Eigen Cholesky costs a fraction of numpy's batched solve
+        return pseudo_solve(task[0], scaled[0])[None, :]
+    transposed = np.swapaxes(task, 1, 2)
+    return np.asarray(
+        (transposed @ np.linalg.solve(task @ transposed, scaled[:, :, None]))[:, :, 0]
+    )
