@@ -4,7 +4,8 @@ The time-optimal laws are found on a grid of the pieces' arc length; between its
 the samples at the path's rate (1 kHz) can still break a joint's velocity, acceleration,
 jerk or torque rate (a rounded corner's onset the grid barely shows). Tracking the whole
 path at its rate to find out costs seconds, so the laws are first read on the joint path
-itself: q(s(t)), the grid's joint positions through a cubic spline in s evaluated at the
+itself: q(s(t)), the grid's joint positions through a cubic spline in s
+(``tracking.along.piece_joint_paths``, as the timed trace reads them) evaluated at the
 law's samples, differenced as the motion check differences a trace
 (``checks.motion.rest_to_rest``), its torques the full dynamics with the pen's force on
 the strokes. The pieces and arc lengths where a rate breaks are slowed down there.
@@ -23,6 +24,7 @@ from pandapen.path.segments import Segment
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
+from pandapen.tracking.along import piece_joint_paths
 
 __all__ = ["RateBreak", "predicted_breaks"]
 
@@ -71,19 +73,16 @@ def predicted_breaks(
         One per piece where a rate breaks, in piece order.
     """
     import pinocchio as pin
-    from scipy.interpolate import CubicSpline
 
     limits = published_limits(model.robot)
     full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
     dt = 1.0 / rate_hz
     found: list[RateBreak] = []
-    row = 0
-    for index, (piece, grid, law) in enumerate(zip(pieces, grids, laws, strict=True)):
-        q_piece = q_grid_rad[row : row + len(grid)]
-        row += len(grid) - 1
+    paths = piece_joint_paths(grids, q_grid_rad)
+    for index, (piece, joint_path, law) in enumerate(zip(pieces, paths, laws, strict=True)):
         if len(law.s_m) < 4:
             continue
-        q = CubicSpline(grid, q_piece)(law.s_m)
+        q = joint_path(law.s_m)
         velocity = np.zeros_like(q)
         velocity[:-1] = np.diff(q, axis=0) / dt
         acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt

@@ -12,6 +12,7 @@ the same joint motion, and no step-by-step tracking is repeated at the sample ra
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -30,7 +31,27 @@ from pandapen.tracking.square import (
 from pandapen.tracking.task import least_norm_steps, pen_poses, pen_tasks
 from pandapen.tracking.trace import Trace
 
-__all__ = ["joint_path_at", "track_along"]
+__all__ = ["joint_path_at", "piece_joint_paths", "track_along"]
+
+
+def piece_joint_paths(grids: Sequence[FloatArray], q_grid_rad: FloatArray) -> list[Any]:
+    """The joint path q(s) of each piece: a cubic spline through its rows of the grid's.
+
+    Args:
+        grids: Each piece's grid of arc lengths, increasing from 0 [m].
+        q_grid_rad: The joint path on the grids one after the other, each sharing its
+            last row with the next one's first, (K, 7) [rad].
+
+    Returns:
+        One ``scipy.interpolate.CubicSpline`` per piece, of s [m] to q [rad].
+    """
+    from scipy.interpolate import CubicSpline
+
+    splines, row = [], 0
+    for grid in grids:
+        splines.append(CubicSpline(grid, q_grid_rad[row : row + len(grid)]))
+        row += len(grid) - 1
+    return splines
 
 
 def joint_path_at(
@@ -43,23 +64,18 @@ def joint_path_at(
 
     Args:
         grids: Each piece's grid of arc lengths, increasing from 0 [m].
-        q_grid_rad: The joint path on the grids one after the other, each sharing its
-            last row with the next one's first, (K, 7) [rad].
+        q_grid_rad: The joint path on the grids (``piece_joint_paths``), (K, 7) [rad].
         piece: The piece of each point, (N,).
         s_m: The arc length of each point along its piece, (N,) [m].
 
     Returns:
-        (N, 7): the cubic spline through each piece's rows, at each point [rad].
+        (N, 7): each piece's joint path at each point [rad].
     """
-    from scipy.interpolate import CubicSpline
-
     q = np.empty((len(s_m), q_grid_rad.shape[1]))
-    row = 0
-    for index, grid in enumerate(grids):
+    for index, spline in enumerate(piece_joint_paths(grids, q_grid_rad)):
         rows = np.flatnonzero(piece == index)
         if rows.size:
-            q[rows] = CubicSpline(grid, q_grid_rad[row : row + len(grid)])(s_m[rows])
-        row += len(grid) - 1
+            q[rows] = spline(s_m[rows])
     return q
 
 
