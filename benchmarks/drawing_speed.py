@@ -167,17 +167,33 @@ def screening_figures(repeats: int) -> None:
     )
 
 
-def cli_cpu_s(arguments: list[str], repeats: int) -> float:
-    """Median CPU (user + system) of a ``pandapen`` process [s]."""
-    cli = str(Path(sys.executable).parent / "pandapen")
-    times = []
-    for _ in range(repeats):
-        with tempfile.TemporaryDirectory() as out:
-            before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            subprocess.run([cli, *arguments, "--out", out], check=True, capture_output=True)
-            after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        times.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
-    return statistics.median(times)
+RUN = "import sys; sys.argv[0] = 'pandapen'; from pandapen_cli.main import main; main()"
+"""A ``pandapen`` process from a source tree's ``src`` and ``cli`` (``PYTHONPATH``)."""
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def draw_cases() -> dict[str, list[str]]:
+    """``pandapen draw``'s arguments for the 16 characters and for the 64 at their width."""
+    width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
+    return {
+        "16 characters": ["draw", "--text", TEXT, "--height", str(HEIGHT_M), "--timing", "optimal"],
+        "64 characters": [
+            "draw", "--text", FOUR_LINES, "--width", f"{width:.4f}", "--timing", "optimal",
+        ],
+    }  # fmt: skip
+
+
+def process_cpu_s(arguments: list[str], tree: Path = ROOT) -> float:
+    """CPU (user + system) of one ``pandapen`` process run from a source tree [s]."""
+    environment = {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
+    with tempfile.TemporaryDirectory() as out:
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run(
+            [sys.executable, "-c", RUN, *arguments, "--out", out],
+            env=environment, check=True, capture_output=True,
+        )  # fmt: skip
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
 
 
 def main() -> None:
@@ -192,11 +208,9 @@ def main() -> None:
             drawing_figures(pen_speed, 0.5, repeats)
         drawing_figures(0.1, 1.0, 1)
     screening_figures(repeats)
-    single = ["draw", "--text", TEXT, "--height", str(HEIGHT_M), "--timing", "optimal"]
-    width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
-    four = ["draw", "--text", FOUR_LINES, "--width", f"{width:.4f}", "--timing", "optimal"]
-    print(f"pandapen draw, 16 characters: {cli_cpu_s(single, repeats):5.2f} s CPU")
-    print(f"pandapen draw, 64 characters: {cli_cpu_s(four, repeats):5.2f} s CPU")
+    for case, words in draw_cases().items():
+        cpu = statistics.median(process_cpu_s(words) for _ in range(repeats))
+        print(f"pandapen draw, {case}: {cpu:5.2f} s CPU")
 
 
 if __name__ == "__main__":

@@ -12,34 +12,12 @@ default revision, 5b781e1, is the one issue 21 measured its planning costs on.
 from __future__ import annotations
 
 import argparse
-import resource
 import statistics
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-TEXT = "Sphinx of quartz"
-FOUR_LINES = "Sphinx of quartz\njudge my vow, so\npack my box with\nfive dozen jugs."
-CASES = {
-    "16 characters": ["draw", "--text", TEXT, "--height", "0.03", "--timing", "optimal"],
-    "64 characters": ["draw", "--text", FOUR_LINES, "--width", "0.2669", "--timing", "optimal"],
-}
-RUN = "import sys; sys.argv[0] = 'pandapen'; from pandapen_cli.main import main; main()"
-
-
-def cpu_s(tree: Path, arguments: list[str]) -> float:
-    """CPU (user + system) of one ``pandapen`` process run from a source tree [s]."""
-    environment = {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
-    with tempfile.TemporaryDirectory() as out:
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        subprocess.run(
-            [sys.executable, "-c", RUN, *arguments, "--out", out],
-            env=environment, check=True, capture_output=True,
-        )  # fmt: skip
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
+from drawing_speed import ROOT, draw_cases, process_cpu_s
 
 
 def main() -> None:
@@ -56,19 +34,20 @@ def main() -> None:
         )  # fmt: skip
         try:
             trees = {arguments.against: earlier, "this checkout": ROOT}
+            cases = draw_cases()
             times: dict[tuple[str, str], list[float]] = {
-                (tree, case): [] for tree in trees for case in CASES
+                (tree, case): [] for tree in trees for case in cases
             }
             for _ in range(arguments.repeats):
-                for case, words in CASES.items():
+                for case, words in cases.items():
                     for tree, path in trees.items():
-                        times[(tree, case)].append(cpu_s(path, words))
+                        times[(tree, case)].append(process_cpu_s(words, path))
         finally:
             subprocess.run(
                 ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(earlier)],
                 check=False, capture_output=True,
             )  # fmt: skip
-    for case in CASES:
+    for case in cases:
         before = statistics.median(times[(arguments.against, case)])
         now = statistics.median(times[("this checkout", case)])
         print(
