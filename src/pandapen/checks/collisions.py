@@ -18,13 +18,12 @@ since the last checked one, and at the first and last sample.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
-from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_float, positive_float
+from pandapen.checks.clearance import DEFAULT_FLOOR_Z_M, Scene, link_of
 from pandapen.drawing.board import Board
 from pandapen.robot.model import PenModel
 from pandapen.tracking.trace import Trace
@@ -37,15 +36,6 @@ __all__ = [
     "check_configurations",
 ]
 
-DEFAULT_FLOOR_Z_M = 0.0
-"""The plane the robot stands on [m, world z]."""
-BOARD_THICKNESS_M = 0.02
-"""Thickness of the board plate behind its surface [m]."""
-PEN_RADIUS_M = 0.006
-PEN_CLEAR_OF_FLANGE_M = 0.01
-PEN_TIP_FREE_M = 0.012
-"""The pen's capsule starts this far beyond the flange and stops this far short of its
-tip (radius included), so that the tip may touch the board and the mount is not a hit."""
 DEFAULT_STEP_RAD = 0.01
 TIE_M = 1e-6
 """Distances this close count as equal: the earliest of them is reported [m]."""
@@ -166,32 +156,21 @@ def check_configurations(
         each other (not the base on the floor, not the pen whose tip draws on the board),
         and the earliest collision.
     """
-    import pinocchio as pin
-
     floor = finite_float("floor_z", floor_z_m)
     step = positive_float("collision_step", step_rad)
     q_all = np.asarray(q_rad, dtype=np.float64)
-    geometry, names = _collision_model(model.pen_length_m, model.geometry)
-    geometry = geometry.copy()
-    coal = pin.coal if hasattr(pin, "coal") else __import__("coal")
-    extra = _add_environment(pin, coal, geometry, board, floor)
-    pairs = _pairs(geometry, names, extra)
-    for _, a, b in pairs:
-        geometry.addCollisionPair(pin.CollisionPair(a, b))
-    data, geometry_data = model.full.createData(), geometry.createData()
+    scene = Scene(model, board, floor_z_m=floor)
+    pairs, labels = scene.pairs, scene.labels
     samples = _samples(q_all, step)
     closest: dict[str, list[Clearance]] = {}  # per kind, the closest pair at each sample
     first: Clearance | None = None
-    labels = [obj.name for obj in geometry.geometryObjects]  # the floor and board included
     reported = [_reported(kind, labels[a], labels[b]) for kind, a, b in pairs]
     for k in samples:
         # All pairs at once in Pinocchio's C++ loop (coal's distance per pair).
-        pin.computeDistances(model.full, data, geometry, geometry_data, q_all[k])
         here: dict[str, tuple[float, int, int]] = {}
-        for (kind, a, b), shown, result in zip(
-            pairs, reported, geometry_data.distanceResults, strict=True
+        for (kind, a, b), shown, distance in zip(
+            pairs, reported, scene.distances_m(q_all[k]).tolist(), strict=True
         ):
-            distance = float(result.min_distance)
             earliest = first is None or first.time_s == float(t_s[k])
             if distance <= 0.0 and earliest and (first is None or distance < first.distance_m):
                 first = Clearance(kind, distance, (labels[a], labels[b]), float(t_s[k]))
@@ -217,7 +196,7 @@ def _reported(kind: str, a: str, b: str) -> bool:
     floor; the pen is near the board by design (its tip draws; the tip's own check is
     ``_tip_behind_board``).
     """
-    bodies = {_link(a), _link(b)}
+    bodies = {link_of(a), link_of(b)}
     if kind == "floor":
         return not bodies & {"panda_link0", "panda_link1"}
     if kind == "board":
@@ -264,96 +243,3 @@ def _samples(q: FloatArray, step: float) -> list[int]:
     if chosen[-1] != len(q) - 1:
         chosen.append(len(q) - 1)
     return chosen
-
-
-@cache
-def _collision_model(pen_length_m: float, geometry: str) -> tuple[Any, tuple[str, ...]]:
-    """The arm's collision geometry with the pen, and the SRDF-filtered link names."""
-    import pinocchio as pin
-
-    from pandapen.errors import InvalidParameterError
-    from pandapen.robot.model import load_model
-    from pandapen_urdf import mesh_package_dir, urdf_path
-
-    if geometry != "urdf":
-        raise InvalidParameterError("model", geometry, "urdf for collision checks")
-    full = load_model(pen_length_m, 0.0, {}, geometry).full
-    collision = pin.buildGeomFromUrdf(
-        full, str(urdf_path()), pin.GeometryType.COLLISION, package_dirs=[str(mesh_package_dir())]
-    )
-    for obj in collision.geometryObjects:
-        obj.geometry.buildConvexRepresentation(False)
-        obj.geometry = obj.geometry.convex
-    coal = pin.coal if hasattr(pin, "coal") else __import__("coal")
-    flange = full.frames[full.getFrameId("panda_link8")]
-    start = PEN_CLEAR_OF_FLANGE_M + PEN_RADIUS_M
-    length = pen_length_m - PEN_TIP_FREE_M - PEN_RADIUS_M - start
-    if length > 0.0:
-        placement = flange.placement * pin.SE3(np.eye(3), np.array([0, 0, start + length / 2]))
-        pen = pin.GeometryObject(
-            "pen", flange.parentJoint, placement, coal.Capsule(PEN_RADIUS_M, length)
-        )
-        pen.parentFrame = full.getFrameId("panda_link8")
-        collision.addGeometryObject(pen)
-    return collision, tuple(obj.name for obj in collision.geometryObjects)
-
-
-def _add_environment(
-    pin: Any, coal: Any, geometry: Any, plate: Board | None, floor: float
-) -> dict[str, int]:
-    """The floor and the board plate as fixed bodies; their indices by kind."""
-    added = {}
-    floor_object = pin.GeometryObject(
-        "floor", 0, pin.SE3.Identity(), coal.Halfspace(np.array([0.0, 0.0, 1.0]), floor)
-    )
-    added["floor"] = geometry.addGeometryObject(floor_object)
-    if plate is not None:
-        width, height = plate.size_m
-        centre = plate.origin_in_world - 0.5 * BOARD_THICKNESS_M * plate.normal_in_world
-        placement = pin.SE3(plate.rotation_in_world, centre)
-        box = coal.Box(width, height, BOARD_THICKNESS_M)
-        added["board"] = geometry.addGeometryObject(pin.GeometryObject("board", 0, placement, box))
-    return added
-
-
-def _pairs(
-    geometry: Any, names: tuple[str, ...], extra: dict[str, int]
-) -> list[tuple[str, int, int]]:
-    """(kind, a, b) for every pair to check."""
-    disabled = _disabled_pairs()
-    links = list(range(len(names)))
-    pairs: list[tuple[str, int, int]] = []
-    for i in links:
-        for j in links:
-            if j <= i:
-                continue
-            a, b = _link(names[i]), _link(names[j])
-            if (a, b) in disabled or (b, a) in disabled or a == b:
-                continue
-            if "pen" in (a, b) and {a, b} & {"panda_link7", "panda_link6"}:
-                continue  # the pen is mounted on the flange of link 7, beside link 6
-            pairs.append(("self", i, j))
-    for i in links:
-        if _link(names[i]) != "panda_link0":  # the base stands on the floor
-            pairs.append(("floor", i, extra["floor"]))
-        if "board" in extra:
-            pairs.append(("board", i, extra["board"]))
-    return pairs
-
-
-def _link(name: str) -> str:
-    """``panda_link5_0`` (a geometry's name) -> ``panda_link5``."""
-    return name if name == "pen" else name.rsplit("_", 1)[0]
-
-
-@cache
-def _disabled_pairs() -> frozenset[tuple[str, str]]:
-    """The SRDF's disabled collision pairs of the Panda (example-robot-data)."""
-    import re
-
-    from pandapen_urdf import mesh_package_dir
-
-    srdf = mesh_package_dir() / "example-robot-data" / "robots" / "panda_description" / "srdf"
-    text = (srdf / "panda.srdf").read_text()
-    found = re.findall(r'<disable_collisions\s+link1="([^"]+)"\s+link2="([^"]+)"', text)
-    return frozenset((a, b) for a, b in found)

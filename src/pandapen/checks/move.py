@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M, CollisionReport, check_configurations
@@ -100,6 +101,7 @@ def check_move(
     board: Board | None,
     *,
     floor_z_m: float = DEFAULT_FLOOR_Z_M,
+    touching: npt.NDArray[np.bool_] | None = None,
 ) -> MoveReport:
     """Check a move, sampled uniformly and at rest at both ends, against everything.
 
@@ -110,6 +112,8 @@ def check_move(
         q_rad: Full configurations, (K, 7) [rad].
         board: The board near which it moves (None: no board).
         floor_z_m: Height of the floor [m].
+        touching: Samples where the pen's tip is on the board by plan (a lift off it
+            after a stop mid-stroke), (K,); none by default.
 
     Returns:
         The report.
@@ -121,7 +125,9 @@ def check_move(
     violations = tuple(sorted(violations, key=lambda v: (order[v.joint], v.first_time_s)))
     collisions = None
     if model.geometry == "urdf":
-        collisions = check_configurations(model, t_s, motion.q_rad, board, floor_z_m=floor_z_m)
+        collisions = check_configurations(
+            model, t_s, motion.q_rad, board, floor_z_m=floor_z_m, touching=touching
+        )
     return MoveReport(
         motion,
         violations,

@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
+import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_vector, positive_float
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
@@ -31,6 +32,7 @@ from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenErro
 from pandapen.path.drawing_path import ramp_law
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
+from pandapen.planning.free_space import free_path
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 from pandapen.robot.velocity_limits import robot_velocity_bounds
@@ -42,9 +44,13 @@ __all__ = [
     "READY_POSE_RAD",
     "VIA_HEIGHTS_M",
     "Move",
+    "departure",
+    "first_feasible",
+    "joined_move",
     "joint_move",
     "plan_approach",
     "plan_retreat",
+    "planned_route",
     "routes",
 ]
 
@@ -69,6 +75,8 @@ ENVELOPE_SLOWDOWN = 0.7
 """A joint motion breaking an FR3's position-dependent velocity limits is slowed by this."""
 TORQUE_RATE_SHARE = 0.8
 """A joint motion's jerk is softened until its torque rate is at most this share of the limit."""
+CONTACT_BAND_M = 1e-3
+"""A pen tip this near the board's surface, or behind it, is on it (a lift's start) [m]."""
 MAX_ATTEMPTS = 10
 """Times a joint motion is planned again, slower or softer, before it is checked as is."""
 
@@ -85,6 +93,8 @@ class Move:
             or the last (retreat): the joint motion is before (after) it.
         via_height_m: How far above the board the joint motion meets the normal [m].
         report: Every limit and collision along the move.
+        note: Why no planned move goes around what fails (None when none was tried or
+            one was found).
     """
 
     name: str
@@ -93,6 +103,7 @@ class Move:
     line_start: int
     via_height_m: float
     report: MoveReport
+    note: str | None = None
 
     @property
     def duration_s(self) -> float:
@@ -108,7 +119,10 @@ class Move:
     def first_failure(self) -> str | None:
         """What fails first, in words (None when feasible)."""
         failure = self.report.first_failure
-        return None if failure is None else f"{self.name}: {failure}"
+        if failure is None:
+            return None
+        around = "" if self.note is None else f"; the planner found no way around it: {self.note}"
+        return f"{self.name}: {failure}{around}"
 
 
 SAMPLED_MARGIN = 0.95
@@ -255,6 +269,154 @@ def _normal_line(
     return track(model, path, q_start=q_at_lift).q_rad
 
 
+def planned_route(
+    model: PenModel,
+    q_from: FloatArray,
+    q_to: FloatArray,
+    board: Board | None,
+    *,
+    speed_factor: float,
+    rate_hz: float,
+    floor_z_m: float,
+) -> FloatArray:
+    """A joint motion around what is in the way: the planner's waypoints, timed.
+
+    ``free_space.free_path``'s waypoints joined by rest-to-rest straight joint motions
+    (``joint_move``), so the samples lie on the planner's checked edges.
+
+    Raises:
+        InfeasibleError: If the planner finds no path (naming what is in the way).
+        MissingDependencyError: If OMPL or ruckig is not installed.
+    """
+    waypoints = free_path(model, q_from, q_to, board, floor_z_m=floor_z_m)
+    pieces = [
+        joint_move(model, a, b, speed_factor=speed_factor, rate_hz=rate_hz)
+        for a, b in itertools.pairwise(waypoints)
+    ]
+    return np.vstack([pieces[0], *(piece[1:] for piece in pieces[1:])])
+
+
+def departure(
+    model: PenModel, q_rad: FloatArray, board: Board, *, hover_m: float, rate_hz: float
+) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
+    """The lift off the board from where the pen is, when it is on or near it.
+
+    A pen nearer the board than ``hover_m`` over its plate (on it after a stop mid-stroke,
+    or pressed past where the plan put its surface) first rises straight up the board's
+    normal to ``hover_m``; elsewhere the move starts where the arm is.
+
+    Returns:
+        The lift's joints, (K, 7) [rad] (one sample when there is none), and which
+        samples have the pen on or behind the board's planned surface (a contact the
+        plan itself makes, allowed by the checks), (K,).
+    """
+    tip = model.pen_tip_positions(q_rad[None, :])
+    uv, height = board.to_board(tip)
+    width, tall = board.size_m
+    over = abs(uv[0, 0]) <= 0.5 * width and abs(uv[0, 1]) <= 0.5 * tall
+    if not over or float(height[0]) >= hover_m:
+        return q_rad[None, :], np.zeros(1, dtype=bool)
+    line = _normal_line(model, q_rad, board, hover_m - float(height[0]), rate_hz)
+    _, heights = board.to_board(model.pen_tip_positions(line))
+    touching = heights <= CONTACT_BAND_M
+    return line, np.asarray(np.maximum.accumulate(touching[::-1])[::-1], dtype=bool)
+
+
+def joined_move(
+    name: str,
+    model: PenModel,
+    before: FloatArray,
+    after: FloatArray,
+    board: Board,
+    *,
+    speed_factor: float,
+    rate_hz: float,
+    floor_z_m: float,
+    touching: npt.NDArray[np.bool_] | None = None,
+    planned: bool = False,
+) -> Move:
+    """A checked move: the samples ``before``, a joint motion, then the samples ``after``.
+
+    Args:
+        name: ``"approach"`` or ``"retreat"``.
+        model: The model, every joint free.
+        before: Samples the move starts with, (A, 7) [rad]: a lift off the board, or
+            the line up the normal from the drawing's end (a retreat).
+        after: Samples it ends with, (B, 7) [rad]: the descent onto the drawing, or the
+            rest pose alone.
+        board: The board.
+        speed_factor: Share of the joint limits the joint motion uses.
+        rate_hz: Sample rate [Hz].
+        floor_z_m: Height of the floor [m].
+        touching: Which of ``before``'s samples have the pen on the board by plan, (A,).
+        planned: Whether the joint motion goes around what is in the way (the planner)
+            rather than the straight routes, tried in order.
+
+    Returns:
+        The first feasible move, or the first tried with what fails; a failed planner
+        says why in the move's ``note``.
+    """
+    if planned:
+        try:
+            motions = [
+                planned_route(
+                    model,
+                    before[-1],
+                    after[0],
+                    board,
+                    speed_factor=speed_factor,
+                    rate_hz=rate_hz,
+                    floor_z_m=floor_z_m,
+                )
+            ]
+        except InfeasibleError as error:
+            return replace(
+                joined_move(
+                    name,
+                    model,
+                    before,
+                    after,
+                    board,
+                    speed_factor=speed_factor,
+                    rate_hz=rate_hz,
+                    floor_z_m=floor_z_m,
+                    touching=touching,
+                ),
+                note=error.reason,
+            )
+    elif name == "approach":
+        motions = routes(
+            model, before[-1], after[0], name, speed_factor=speed_factor, rate_hz=rate_hz
+        )
+    else:
+        motions = [
+            route[::-1]
+            for route in routes(
+                model,
+                after[0],
+                before[-1],
+                "approach",
+                speed_factor=speed_factor,
+                rate_hz=rate_hz,
+            )
+        ]
+    top = after[0] if name == "approach" else before[-1]
+    _, height = board.to_board(model.pen_tip_positions(top[None, :]))
+    moves = []
+    for moving in motions:
+        q = np.vstack([before[:-1], moving, after[1:]])
+        line_start = len(before) - 1 + len(moving) - 1 if name == "approach" else len(before) - 1
+        contact = np.zeros(len(q), dtype=bool)
+        if touching is not None:
+            contact[: len(touching)] = touching
+        t = np.arange(len(q)) / rate_hz
+        report = check_move(model, t, q, board, floor_z_m=floor_z_m, touching=contact)
+        moves.append(Move(name, t, q, line_start, float(height[0]), report))
+        if moves[-1].feasible:
+            return moves[-1]
+    return moves[0]
+
+
 def _plan(
     name: str,
     model: PenModel,
@@ -276,34 +438,59 @@ def _plan(
     if hover < lift_m:
         raise InvalidParameterError("hover", hover, f"at least the lift height {lift_m:g} m")
     heights = [hover, *(h for h in VIA_HEIGHTS_M if h > hover)]
-    first: Move | None = None
+    lines = []
     for height in heights:
         try:
-            line = _normal_line(free, q_drawing, board, height - lift_m, rate_hz)
+            lines.append(_normal_line(free, q_drawing, board, height - lift_m, rate_hz))
         except PandapenError:
             continue  # the pen cannot go that far up the normal from here
-        top = line[-1]
-        for moving in routes(free, rest, top, name, speed_factor=speed_factor, rate_hz=rate_hz):
-            if name == "approach":
-                q = np.vstack([moving, line[::-1][1:]])
-                line_start = len(moving) - 1
-            else:
-                q = np.vstack([line, moving[1:]])
-                line_start = len(line) - 1
-            t = np.arange(len(q)) / rate_hz
-            report = check_move(free, t, q, board, floor_z_m=floor_z_m)
-            move = Move(name, t, q, line_start, height, report)
-            if move.feasible:
-                return move
-            first = first or move
-    if first is None:
+    if not lines:
         raise InfeasibleError(
             f"the {name} cannot be planned: the pen cannot rise {hover * 1e3:g} mm along the "
             "board's normal from the drawing's "
             + ("start" if name == "approach" else "end")
             + " within the arm's reach"
         )
-    return first
+    lift, touching = (
+        departure(free, rest, board, hover_m=hover, rate_hz=rate_hz)
+        if name == "approach"
+        else (rest[None, :], None)
+    )
+    # Straight routes at every height first, then the planner, lowest first.
+    return first_feasible(
+        joined_move(
+            name,
+            free,
+            *((lift, line[::-1]) if name == "approach" else (line, lift)),
+            board,
+            speed_factor=speed_factor,
+            rate_hz=rate_hz,
+            floor_z_m=floor_z_m,
+            touching=touching,
+            planned=planned,
+        )
+        for planned, line in itertools.product((False, True), lines)
+    )
+
+
+def first_feasible(moves: Iterable[Move]) -> Move:
+    """The first feasible move of those tried in order (made as they are asked for).
+
+    Returns:
+        That move; where none is feasible, the first tried, with the first note of why
+        the planner found no way around it.
+
+    Raises:
+        InfeasibleError: If no move was tried.
+    """
+    tried = []
+    for move in moves:
+        if move.feasible:
+            return move
+        tried.append(move)
+    if not tried:
+        raise InfeasibleError("no move was tried")
+    return replace(tried[0], note=next((m.note for m in tried if m.note), None))
 
 
 def plan_approach(

@@ -18,14 +18,13 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_vector
-from pandapen.checks.move import check_move
 from pandapen.errors import InfeasibleError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
-from pandapen.planning.approach import Move, routes
+from pandapen.planning.approach import Move, departure, first_feasible, joined_move
 from pandapen.robot.limits import ROBOTS
-from pandapen.robot.model import JOINT_NAMES, load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 
-__all__ = ["RunStream", "approach_from", "connected_arm", "run_stream"]
+__all__ = ["RunStream", "approach_from", "approach_onto", "connected_arm", "run_stream"]
 
 
 def connected_arm(robot: Any) -> str | None:
@@ -65,19 +64,43 @@ def approach_from(plan: PlannedTrajectory, q_now_rad: FloatArray, *, speed_facto
     q_now = finite_vector("q_now", q_now_rad, len(JOINT_NAMES))
     model = load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
     descent = plan.approach_q_rad[plan.approach_line_start :]
+    return approach_onto(plan, model, q_now, descent, speed_factor=speed_factor)
+
+
+def approach_onto(
+    plan: PlannedTrajectory,
+    model: PenModel,
+    q_now: FloatArray,
+    descent: FloatArray,
+    *,
+    speed_factor: float,
+) -> Move:
+    """From where the arm is to a descent onto the board: lifted, straight or planned.
+
+    A pen on the board (a stop mid-stroke) first lifts along the normal; then the straight
+    routes to the descent's top are tried, then the planner's way around what is in the
+    way (``planning.approach.joined_move``).
+    """
     board = plan.board
+    if board is None:
+        raise InfeasibleError("the drawing folder has no board: plan it again with pandapen draw")
     _, height = board.to_board(model.pen_tip_positions(descent[:1]))
-    moves = []
-    for moving in routes(
-        model, q_now, descent[0], "approach", speed_factor=speed_factor, rate_hz=ROBOT_RATE_HZ
-    ):
-        q = np.vstack([moving, descent[1:]])
-        t = np.arange(len(q)) / ROBOT_RATE_HZ
-        report = check_move(model, t, q, board, floor_z_m=plan.floor_z_m)
-        moves.append(Move("approach", t, q, len(moving) - 1, float(height[0]), report))
-        if moves[-1].feasible:
-            break
-    return next((move for move in moves if move.feasible), moves[0])
+    lift, touching = departure(model, q_now, board, hover_m=float(height[0]), rate_hz=ROBOT_RATE_HZ)
+    return first_feasible(
+        joined_move(
+            "approach",
+            model,
+            lift,
+            descent,
+            board,
+            speed_factor=speed_factor,
+            rate_hz=ROBOT_RATE_HZ,
+            floor_z_m=plan.floor_z_m,
+            touching=touching,
+            planned=planned,
+        )
+        for planned in (False, True)
+    )
 
 
 @dataclass(frozen=True)
