@@ -71,16 +71,19 @@ def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
     command = [sys.executable, "-m", "pandapen", "execute", str(word), "--host", host, *SIM]
     meta = json.loads((word / "drawing.json").read_text())
     process = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    # Wait until the journal says the drawing is 40% through, then kill it outright.
+    # Wait until the journal says the drawing is 40% through with the pen down on a
+    # stroke, then kill it outright: the pen is left on the board.
     plan = read_planned(word)
+    assert plan.stroke is not None
     deadline = time.monotonic() + 120.0
     while time.monotonic() < deadline:
         try:
-            if read_journal(word).drawn_sample > 0.4 * len(plan.q_rad):
+            drawn = read_journal(word).drawn_sample
+            if drawn > 0.4 * len(plan.q_rad) and plan.stroke[drawn] >= 0:
                 break
         except Exception:  # not written yet
             pass
-        time.sleep(0.01)
+        time.sleep(0.005)
     process.send_signal(signal.SIGKILL)
     process.wait()
     record = read_journal(word)  # consistent on disk: the last complete record
@@ -88,9 +91,9 @@ def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
     assert 0.35 * len(plan.q_rad) < record.drawn_sample < 0.7 * len(plan.q_rad)
     assert record.drawing_sha256 == drawing_hash(word)
     assert meta["rate_hz"] == 1000.0
+    assert plan.stroke[record.drawn_sample] >= 0  # stopped mid-stroke
     report = _run_to_its_end(word, "--resume")
     start = report["resumed_from_sample"]
-    assert plan.stroke is not None
     # Every planned pen-down sample drawn by one run or the other: none between where the
     # first stopped and where the second starts (a hop's, if any)...
     assert not (plan.stroke[record.drawn_sample + 1 : start] >= 0).any()

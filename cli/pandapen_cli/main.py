@@ -283,8 +283,8 @@ def compare(**options: Any) -> None:
     help="How hard the pen presses on the board while down [N].",
 )  # fmt: skip
 @click.option(
-    "--rate", type=POSITIVE_FLOAT, default=200.0, show_default=True,
-    help="Samples per second of the trajectory [Hz]; 1000 for a Franka arm.",
+    "--rate", type=POSITIVE_FLOAT, default=1000.0, show_default=True,
+    help="Samples per second of the trajectory [Hz]: a Franka arm takes 1000.",
 )  # fmt: skip
 @click.option(
     "--timing", type=click.Choice(["constant", "optimal"]), default="constant",

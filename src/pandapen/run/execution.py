@@ -15,6 +15,7 @@ stops the arm, and the recording so far is kept.
 from __future__ import annotations
 
 import contextlib
+import gc
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -289,6 +290,10 @@ def _play_waypoints(
 
 def _move(robot: Any, motion: Any) -> str | None:
     """Run ``motion`` to its end; why it stopped early, in words (None when it did not)."""
+    # The cyclic garbage collector's full passes over a run's growing record stall the
+    # control callback for tens to hundreds of milliseconds: off while the arm moves.
+    collecting = gc.isenabled()
+    gc.disable()
     try:
         robot.move(motion)
     except KeyboardInterrupt:
@@ -296,4 +301,7 @@ def _move(robot: Any, motion: Any) -> str | None:
         return "interrupted"
     except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
         return f"{type(exc).__name__}: {exc}"
+    finally:
+        if collecting:
+            gc.enable()
     return None
