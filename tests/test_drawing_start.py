@@ -136,6 +136,7 @@ def test_all_starts_followed_at_once_give_each_start_s_own_trace(
     starts = [q for q, _ in candidates][: 12 if correct else None]
     together = search._traces(model, coarse, starts, correct=correct, stop_early=stop_early)
     kinds = set()
+    near_singular = 0
     for q, batched in zip(starts, together, strict=True):
         alone = search._trace(model, coarse, q, correct=correct, stop_early=stop_early)
         assert type(batched) is type(alone)
@@ -146,7 +147,14 @@ def test_all_starts_followed_at_once_give_each_start_s_own_trace(
             np.testing.assert_allclose(
                 batched.position_error_m, alone.position_error_m, rtol=0, atol=1e-10
             )
-        else:
-            assert str(batched).split(":")[0] == str(alone).split(":")[0]
+        elif str(batched).split(":")[0] != str(alone).split(":")[0]:
+            # Both fail, at different samples: only where the pen leaves the path near a
+            # singular configuration, where the scalar Cholesky and the batched numpy
+            # least-squares corrections (equal to 1e-16 elsewhere) may go either way.
+            for failure in (alone, batched):
+                assert "runs into a singular configuration" in str(failure), failure
+                assert float(str(failure).split("condition number is ")[1].split(":")[0]) > 17
+            near_singular += 1
+    assert near_singular <= 1, near_singular
     assert "Trace" in kinds
     assert len(kinds) >= 2, kinds

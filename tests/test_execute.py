@@ -28,7 +28,8 @@ def test_execute_without_a_robot_says_so_in_one_line(fr3_drawing: Path) -> None:
     result = CliRunner().invoke(
         cli, ["execute", str(fr3_drawing), "--host", "127.0.0.250", "--yes"]
     )
-    assert result.exit_code != 0
+    assert result.exit_code == 4  # not 3, which says the motion is infeasible
+    assert "cannot connect to the robot at 127.0.0.250" in result.stderr
     assert result.stderr.count("\n") == 1
     assert not (fr3_drawing / "executed.csv").exists()
 

@@ -154,3 +154,52 @@ def test_library_calls_raise_pandapen_errors(model: pp.PenModel, seed_trace: pp.
         write_csv("unused.csv", ["a", "b"], np.zeros((3, 5)))
     with pytest.raises(pp.InvalidParameterError, match="1 to 50"):
         pp.plot_snapshot(model, seed_trace, "unused.png", instants=10**6)
+
+
+def test_a_figure_named_as_one_of_the_runs_own_files_is_refused_before_any_work(
+    tmp_path: Path,
+) -> None:
+    (tmp_path / "drawing.csv").write_text("an earlier drawing\n")
+    cases = [
+        ("draw", "--text", "I", "--snapshot", str(tmp_path / "drawing.csv")),
+        ("trace", "--steps", "50", "--animate", str(tmp_path / "trace.csv")),
+        ("trace", "--steps", "50", "--snapshot", str(tmp_path / "trace.png")),
+    ]
+    for case in cases:
+        code, stdout, stderr = run(*case, "--out", str(tmp_path))
+        assert code == 1, stdout
+        assert "is one of this run's own files" in stderr
+        assert stderr.count("\n") == 1
+    assert (tmp_path / "drawing.csv").read_text() == "an earlier drawing\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["drawing.csv"]
+
+
+def test_a_robots_record_is_never_removed_by_a_later_run(tmp_path: Path) -> None:
+    record = tmp_path / "executed.csv"
+    record.write_text("t,sample\n0,0\n")
+    journal = tmp_path / "execute.journal.json"
+    journal.write_text("{}\n")
+    for case in (("trace", "--steps", "50"), ("torques", "--steps", "50"), ("draw", "--text", "I")):
+        code, _, stderr = run(*case, "--out", str(tmp_path))
+        assert code == 1
+        assert "execute.journal.json, executed.csv, recorded on the robot" in stderr
+    assert record.read_text() == "t,sample\n0,0\n"
+    assert journal.read_text() == "{}\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["execute.journal.json", "executed.csv"]
+
+
+def test_one_run_cannot_stage_two_outputs_under_one_name(tmp_path: Path) -> None:
+    with OutputSet() as outputs:
+        outputs.stage(tmp_path / "a.csv")
+        with pytest.raises(pp.OutputError, match="two outputs of this run"):
+            outputs.stage(tmp_path / "." / "a.csv")
+
+
+def test_each_execution_record_gets_a_name_of_its_own(tmp_path: Path) -> None:
+    from pandapen.io import new_record_path
+
+    assert new_record_path(tmp_path) == tmp_path / "executed.csv"
+    (tmp_path / "executed.csv").write_text("")
+    (tmp_path / "executed-2.csv").write_text("")
+    assert new_record_path(tmp_path) == tmp_path / "executed-3.csv"
+    assert new_record_path(tmp_path, "executed-dry-run") == tmp_path / "executed-dry-run.csv"

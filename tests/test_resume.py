@@ -159,3 +159,37 @@ def test_execute_shows_its_progress_on_a_terminal_and_never_in_json(word: Path) 
     stdout, shown = on_a_terminal([*command, "--json"])
     assert "stroke" not in shown
     assert json.loads(stdout)["stopped"] is None
+
+
+def test_a_journal_left_by_an_interrupt_or_a_signal_says_it_stopped(word: Path) -> None:
+    from pandapen.run.journal import Journal
+
+    plan = read_planned(word)
+    assert plan.stroke is not None
+    assert plan.tip_in_world is not None
+    along = along_strokes(plan.tip_in_world, plan.stroke)
+    samples = np.arange(len(plan.q_rad))
+    for error, said in ((KeyboardInterrupt(), "interrupted"), (RuntimeError("lost"), "lost")):
+        with pytest.raises(type(error)), Journal(word, plan.q_rad, plan.stroke, along, samples):
+            raise error
+        assert read_journal(word).status == f"stopped: {said}"
+    (word / "execute.journal.json").unlink()
+
+
+def test_sigterm_during_a_run_leaves_a_journal_that_says_so(word: Path) -> None:
+    host = simulated_robot()
+    command = [sys.executable, "-m", "pandapen", "execute", str(word), "--host", host, *SIM]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    plan = read_planned(word)
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline:
+        try:
+            if read_journal(word).drawn_sample > 0.2 * len(plan.q_rad):
+                break
+        except Exception:  # not written yet
+            pass
+        time.sleep(0.01)
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 143, stderr
+    assert read_journal(word).status == "stopped: terminated (SIGTERM)"

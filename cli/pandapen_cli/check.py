@@ -6,8 +6,8 @@ from pathlib import Path
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, feasibility_payload, files_replaced_by, prepare_output_dir
-from pandapen_cli.output import Job, listed, replaced_lines
+from pandapen.io import OutputSet, feasibility_payload, files_replaced_by
+from pandapen_cli.output import Job, check_outputs, listed, replaced_lines
 
 __all__ = ["collision_lines", "feasibility_summary", "run_check", "run_check_folder"]
 
@@ -126,7 +126,7 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     )
     files: list[Path] = []
     if options["out"] is not None:
-        out = prepare_output_dir(options["out"])
+        out = check_outputs(options, "circle")
         with OutputSet(replaces=files_replaced_by("circle")) as outputs:
             if not options["no_plot"]:
                 pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))

@@ -7,20 +7,20 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
-from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir
+from pandapen.io import OutputSet, files_replaced_by
 from pandapen.robot import URDF_TO_SEED_SIGNS
-from pandapen_cli.output import Job, fmt, listed, replaced_lines
+from pandapen_cli.output import Job, check_outputs, fmt, listed, replaced_lines
 
 __all__ = ["run_compare"]
 
 
 def run_compare(options: dict[str, Any]) -> Job:
     """Trace the circle on both geometries, tabulate the differences, write compare.png."""
+    out = check_outputs(options, "circle")
     spec = pp.CircleSpec(options["radius"], options["period"], options["steps"], options["timing"])
     c = pp.compare_geometries(
         spec, pen_length_m=options["pen_length"], closed_loop=not options["open_loop"]
     )
-    out = prepare_output_dir(options["out"])
     with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         if not options["no_plot"]:
             pp.plot_comparison(c, outputs.stage(out / "compare.png"))

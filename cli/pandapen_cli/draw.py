@@ -5,18 +5,18 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
+import numpy as np
+
 import pandapen as pp
 from pandapen.io import (
     OutputSet,
     drawing_metadata,
     files_replaced_by,
-    prepare_output_dir,
     stage_drawing_folder,
 )
-from pandapen.viz import require_viewer
 from pandapen_cli.advice import what_helps
 from pandapen_cli.check import collision_lines, feasibility_summary
-from pandapen_cli.output import Job, fmt, replaced_lines
+from pandapen_cli.output import Job, check_outputs, fmt, replaced_lines
 
 __all__ = [
     "board_from_options",
@@ -30,6 +30,10 @@ DEFAULT_BOARD_SIZE_M = (0.6, 0.4)
 """The board's size when neither --board-size nor touched points give it [m]."""
 
 
+MAX_REACH_M = 2.0
+"""No board point is farther from the base than this [m] (a Franka arm reaches 0.855 m)."""
+
+
 def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit | None]:
     """The board of ``--board-points``, or of ``--board-origin/normal/up``."""
     size = options["board_size"]
@@ -39,9 +43,13 @@ def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit |
             raise pp.InvalidParameterError(
                 "--board-points", "with --" + given[0].replace("_", "-"), "one or the other"
             )
+        for point in options["board_points"]:
+            within_reach("--board-points", point)
         fit = pp.board_from_points(options["board_points"], size)
         return fit.board, fit
     defaults = pp.Board()
+    if options["board_origin"] is not None:
+        within_reach("--board-origin", options["board_origin"])
     board = pp.Board(
         options["board_origin"] or defaults.origin_in_world,
         options["board_normal"] or defaults.normal_in_world,
@@ -49,6 +57,22 @@ def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit |
         size or DEFAULT_BOARD_SIZE_M,
     )
     return board, None
+
+
+def within_reach(option: str, point_m: Any) -> None:
+    """Refuse a point no Franka arm could reach as bad input (often millimetres for metres).
+
+    Raises:
+        InvalidParameterError: If the point is farther than ``MAX_REACH_M`` from the base.
+    """
+    point = np.asarray(point_m, dtype=np.float64)
+    if float(np.linalg.norm(point)) <= MAX_REACH_M:
+        return
+    hint = " (these look like millimetres: give metres)" if np.abs(point).max() > 10.0 else ""
+    shown = ",".join(f"{v:g}" for v in point)
+    raise pp.InvalidParameterError(
+        option, shown, f"a point within {MAX_REACH_M:g} m of the robot's base [m]{hint}"
+    )
 
 
 def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
@@ -153,11 +177,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     Returns:
         The job and whether the motion is feasible.
     """
-    if options.get("animate") is not None:
-        require_viewer()
-    for extra in ("animate", "snapshot"):
-        if options.get(extra) is not None:
-            prepare_output_dir(options[extra].parent)
+    out = check_outputs(options, "drawing")
     from pandapen_cli.progress import Progress, shown
 
     steps = Progress(2, "  planning", shown(options["as_json"]))
@@ -215,7 +235,6 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         job = Job(payload, summary, warnings)
         _add_nearby(job, options, drawing, board)
         return job, False
-    out = prepare_output_dir(options["out"])
     with OutputSet(replaces=files_replaced_by("drawing")) as outputs:
         header, table = stage_drawing_folder(plan, outputs, out, metadata=metadata)
         if not options["no_plot"]:

@@ -10,7 +10,7 @@ import click
 import numpy as np
 
 import pandapen as pp
-from pandapen.io import OutputSet, write_csv
+from pandapen.io import OutputSet, new_record_path, write_csv
 from pandapen_cli.output import Job
 
 __all__ = ["run_execute"]
@@ -160,8 +160,9 @@ def _run_execute(options: dict[str, Any]) -> Job:
     )
     header = ["t", "sample", "phase", *[f"q{j}" for j in range(1, 8)]]
     header += [f"q{j}_cmd" for j in range(1, 8)] + [f"tau{j}" for j in range(1, 8)]
+    record_path = new_record_path(folder, "executed-dry-run" if dry else "executed")
     with OutputSet() as outputs:
-        write_csv(outputs.stage(folder / "executed.csv"), header, table)
+        write_csv(outputs.stage(record_path), header, table)
         files = outputs.commit()
     payload = {
         "moved": True,
@@ -213,6 +214,7 @@ def _run_execute(options: dict[str, Any]) -> Job:
         f"({result.measured_deviation_rad:.2g} rad without)",
         f"  settled {SETTLE_S:g} s after the end: {result.final_deviation_rad:.2g} rad from "
         "the plan's end",
+        *_mode_lines(options),
         *_pause_lines(pauses, waited),
         *_depth_lines(depth, options["press"]),
         "  wrote " + ", ".join(str(f) for f in files),
@@ -220,7 +222,7 @@ def _run_execute(options: dict[str, Any]) -> Job:
     if record.stopped is not None and record.stopped.startswith(AT_A_PAUSE):
         raise pp.PandapenError(
             f"the drawing stopped {record.stopped}; the recording so far is in "
-            f"{folder / 'executed.csv'}, and 'pandapen execute {folder} --resume' goes on"
+            f"{record_path}, and '{_resume_command(options, folder)}' goes on"
         )
     if record.stopped is not None:
         raise pp.TrackingError(
@@ -228,9 +230,35 @@ def _run_execute(options: dict[str, Any]) -> Job:
             len(record.t_s),
             float("nan"),
             f"the robot stopped the drawing ({record.stopped}); the recording so far is in "
-            f"{folder / 'executed.csv'}",
+            f"{record_path}" + ("" if dry else f"; '{_resume_command(options, folder)}' goes on"),
         )
     return Job(payload, lines)
+
+
+def _resume_command(options: dict[str, Any], folder: Any) -> str:
+    """The command that goes on from where this run stopped, with its connection's flags."""
+    words = ["pandapen", "execute", str(folder), "--host", str(options["host"])]
+    if options["robot"] is not None:
+        words += ["--robot", options["robot"]]
+    if options["ignore_realtime_kernel"]:
+        words.append("--ignore-realtime-kernel")
+    for flag in ("press", "force_control"):
+        if options[flag]:
+            words.append("--" + flag.replace("_", "-"))
+    return " ".join([*words, "--resume"])
+
+
+def _mode_lines(options: dict[str, Any]) -> list[str]:
+    """How this run differed from a plain one: a rehearsal, the pen-force law, a press."""
+    lines = []
+    if options["dry_run"] is not None:
+        lines.append(
+            f"  dry run: the pen {options['dry_run'] * 1e3:g} mm above the board all along "
+            "(nothing pressed, no journal kept)"
+        )
+    if options["force_control"]:
+        lines.append("  force control: the pen-force law ran from the arm's force estimate")
+    return lines
 
 
 def _asker(options: dict[str, Any], plan: Any, journal: Any) -> Any:

@@ -1,7 +1,8 @@
 """``pandapen`` commands: parse options, call the library, report, map errors to exit codes.
 
 Exit codes: 0 success; 1 the task failed (tracking, output); 2 bad input; 3 the motion
-is infeasible on a real Panda (``check``, or no feasible ``--start auto``).
+is infeasible on a real Panda (``check``, or no feasible ``--start auto``); 4 the robot
+could not be reached (``execute``).
 The library is imported inside the commands so that ``pandapen --help`` stays fast.
 """
 
@@ -42,6 +43,7 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
 EXIT_INFEASIBLE = 3
+EXIT_NO_ROBOT = 4
 
 
 class _Group(click.Group):
@@ -73,23 +75,57 @@ class _Group(click.Group):
         except _Terminated:
             _fail("pandapen: terminated (SIGTERM); no output of this run was left behind", 143)
         except Exception as exc:
-            from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
+            from pandapen.errors import (
+                InfeasibleError,
+                InvalidParameterError,
+                PandapenError,
+                RobotConnectionError,
+            )
 
             if not isinstance(exc, PandapenError):
                 raise
             code = EXIT_FAILED
             if isinstance(exc, InvalidParameterError):
                 code = EXIT_BAD_INPUT
+                exc = _named_as_an_option(exc, self.commands.get(args[0]))
             elif isinstance(exc, InfeasibleError):
                 code = EXIT_INFEASIBLE
+            elif isinstance(exc, RobotConnectionError):
+                code = EXIT_NO_ROBOT
             _fail(f"pandapen: {exc}", code)
         if standalone_mode:
             sys.exit(result if isinstance(result, int) else 0)
         return result
 
 
+UNIT_SUFFIXES = ("_m_s2", "_m_s", "_rad_s", "_hz", "_rad", "_deg", "_mm", "_kg", "_m", "_s", "_N")
+"""How the library's parameter names end, with their unit, where the options' do not."""
+
+
+def _named_as_an_option(error: Any, command: click.Command | None) -> Any:
+    """The library's parameter error named as the command's option it came from.
+
+    ``invalid speed_factor 2.0`` from ``draw --speed-factor 2`` reads ``invalid
+    --speed-factor 2.0``; a name no option has is left as it is.
+    """
+    from pandapen.errors import InvalidParameterError
+
+    if command is None or error.name.startswith("-"):
+        return error
+    name = error.name
+    stems = [name, *(name[: -len(s)] for s in UNIT_SUFFIXES if name.endswith(s))]
+    for param in command.params:
+        if isinstance(param, click.Option) and param.name in stems:
+            option = max(param.opts, key=len)
+            return InvalidParameterError(option, error.value, error.valid)
+    return error
+
+
 class _Terminated(BaseException):
     """SIGTERM, raised where the program is so that every cleanup runs (as for Ctrl-C)."""
+
+    def __str__(self) -> str:
+        return "terminated (SIGTERM)"
 
 
 def _terminate(signum: int, frame: object) -> None:

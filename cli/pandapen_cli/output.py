@@ -93,3 +93,27 @@ def board_arguments(board: Any) -> str:
         f"--board-origin {show(board.origin_in_world)} --board-normal "
         f"{show(board.normal_in_world)} --board-up {show(board.up_in_world)}"
     )
+
+
+def check_outputs(options: dict[str, Any], kind: str) -> Any:
+    """Before any work: the viewer an animation needs, and folders that take every file.
+
+    The run's folder (``--out``) must take its files without orphaning a robot's record
+    there, and ``--snapshot``/``--animate`` must not take the name of one of them.
+
+    Returns:
+        The output folder (a ``Path``).
+
+    Raises:
+        MissingDependencyError: If an animation is asked without its viewer.
+        OutputError: If a folder cannot take the files (see ``check_output_folder``).
+    """
+    from pandapen.io import check_output_folder, prepare_output_dir
+    from pandapen.viz.animation import require_viewer
+
+    if options.get("animate") is not None:
+        require_viewer()
+    extras = tuple(options[name] for name in ("animate", "snapshot") if options.get(name))
+    for extra in extras:
+        prepare_output_dir(extra.parent)
+    return check_output_folder(options["out"], kind, extras)

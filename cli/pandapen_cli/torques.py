@@ -5,15 +5,16 @@ from __future__ import annotations
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir, torque_table, write_csv
+from pandapen.io import OutputSet, files_replaced_by, torque_table, write_csv
 from pandapen_cli.circle import circle_job
-from pandapen_cli.output import Job, fmt, listed, replaced_lines
+from pandapen_cli.output import Job, check_outputs, fmt, listed, replaced_lines
 
 __all__ = ["run_torques"]
 
 
 def run_torques(options: dict[str, Any]) -> Job:
     """``pandapen torques``: quasi-static torques along the circle, torques.csv and .png."""
+    out = check_outputs(options, "circle")
     model, trace, _, job = circle_job(options)
     wrench = pp.Wrench(options["force"], options["moment"])
     profile = pp.torque_profile(model, trace, wrench)
@@ -23,7 +24,6 @@ def run_torques(options: dict[str, Any]) -> Job:
         if model.geometry == "urdf"
         else None
     )
-    out = prepare_output_dir(options["out"])
     with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         write_csv(outputs.stage(out / "torques.csv"), *torque_table(profile))
         if not options["no_plot"]:

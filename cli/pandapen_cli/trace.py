@@ -5,10 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 import pandapen as pp
-from pandapen.io import OutputSet, files_replaced_by, prepare_output_dir, trace_table, write_csv
-from pandapen.viz import require_viewer
+from pandapen.io import OutputSet, files_replaced_by, trace_table, write_csv
 from pandapen_cli.circle import circle_job
-from pandapen_cli.output import Job, replaced_lines
+from pandapen_cli.output import Job, check_outputs, replaced_lines
 
 __all__ = ["run_trace"]
 
@@ -21,12 +20,8 @@ def run_trace(options: dict[str, Any]) -> Job:
     """
     from pandapen.io import feasibility_payload
 
-    # Fail on a missing viewer or an unwritable extra output before the work, not after.
-    if options.get("animate") is not None:
-        require_viewer()
-    for extra in ("animate", "snapshot"):
-        if options.get(extra) is not None:
-            prepare_output_dir(options[extra].parent)
+    # Fail on a missing viewer or an output that cannot be written before the work.
+    out = check_outputs(options, "circle")
     model, trace, _, job = circle_job(options)
     report = pp.check_feasibility(model, trace, floor_z_m=options["floor_z"])
     job.payload["feasibility"] = feasibility_payload(report)
@@ -38,7 +33,6 @@ def run_trace(options: dict[str, Any]) -> Job:
         if report.feasible
         else f"  first limit broken: {report.first_failure} (pandapen check has the report)"
     )
-    out = prepare_output_dir(options["out"])
     with OutputSet(replaces=files_replaced_by("circle")) as outputs:
         write_csv(outputs.stage(out / "trace.csv"), *trace_table(trace))
         if not options["no_plot"]:

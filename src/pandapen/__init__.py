@@ -71,6 +71,7 @@ from pandapen.errors import (
     MissingDependencyError,
     OutputError,
     PandapenError,
+    RobotConnectionError,
     SingularityError,
     TrackingError,
 )
@@ -163,6 +164,7 @@ __all__ = [
     "PlacementTable",
     "Plan",
     "PublishedLimits",
+    "RobotConnectionError",
     "SingularityError",
     "StartChoice",
     "StrokeTiming",

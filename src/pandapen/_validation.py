@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -11,6 +12,7 @@ from numpy.typing import NDArray
 from pandapen.errors import InvalidParameterError
 
 FloatArray = NDArray[np.float64]
+T = TypeVar("T")
 
 MAX_SAMPLES = 2_000_000
 """Most samples a path may have (about 0.5 GB of tracker arrays): a bound on memory."""
@@ -86,3 +88,14 @@ def finite_vector(name: str, value: Sequence[float] | FloatArray, size: int) -> 
     if array.shape != (size,) or not np.all(np.isfinite(array)):
         raise InvalidParameterError(name, value, valid)
     return array
+
+
+def of_type(name: str, value: T, kind: type[T]) -> T:
+    """``value`` if it is a ``kind``, else a clear error (not an AttributeError later).
+
+    Raises:
+        InvalidParameterError: If ``value`` is not an instance of ``kind``.
+    """
+    if not isinstance(value, kind):
+        raise InvalidParameterError(name, value, f"a {kind.__name__}")
+    return value

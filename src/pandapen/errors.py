@@ -11,6 +11,7 @@ __all__ = [
     "MissingDependencyError",
     "OutputError",
     "PandapenError",
+    "RobotConnectionError",
     "SingularityError",
     "TrackingError",
 ]
@@ -138,3 +139,17 @@ class MissingDependencyError(PandapenError):
         super().__init__(
             f"{feature} needs {package}, which is not installed: pip install 'pandapen[{extra}]'"
         )
+
+
+class RobotConnectionError(PandapenError):
+    """The robot could not be reached, or refused the connection.
+
+    Attributes:
+        host: The address tried.
+        reason: What the robot's library said.
+    """
+
+    def __init__(self, host: str, reason: str) -> None:
+        self.host = host
+        self.reason = reason
+        super().__init__(f"cannot connect to the robot at {host}: {reason}")

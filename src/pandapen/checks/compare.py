@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pandapen._validation import FloatArray
+from pandapen._validation import FloatArray, of_type
 from pandapen.path.circle_spec import CircleSpec
 from pandapen.robot.model import DEFAULT_PEN_LENGTH_M, PenModel, load_model
 from pandapen.robot.seed_dh import PANDA_OFFSET_M, URDF_TO_SEED_SIGNS
@@ -112,7 +112,7 @@ def compare_geometries(
         InvalidParameterError: If a parameter is out of range.
         TrackingError: If either model cannot follow the circle.
     """
-    spec = CircleSpec() if spec is None else spec
+    spec = CircleSpec() if spec is None else of_type("spec", spec, CircleSpec)
     urdf = load_model(pen_length_m=pen_length_m)
     seed = load_model(pen_length_m=pen_length_m, geometry="seed-dh")
     exact = load_model(pen_length_m=pen_length_m, geometry="seed-dh", dh_offset_m=PANDA_OFFSET_M)

@@ -8,6 +8,7 @@ with vpype (``pandapen.drawing.sources``); this module holds the value and the g
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -203,6 +204,10 @@ def fit_scale(drawing: Drawing, width_m: float | None, height_m: float | None) -
     return scale
 
 
+SIZE_SLACK = 0.005
+"""A size within this share of the asked one is the one that binds."""
+
+
 def fit_drawing(
     drawing: Drawing,
     *,
@@ -235,4 +240,20 @@ def fit_drawing(
     turned = drawing.transformed(1.0, math.radians(rotate_deg), np.zeros(2))
     u0, v0, u1, v1 = turned.bounds()
     centred = turned.transformed(1.0, 0.0, -np.array([0.5 * (u0 + u1), 0.5 * (v0 + v1)]))
-    return centred.transformed(fit_scale(centred, width_m, height_m), 0.0, np.zeros(2))
+    placed = centred.transformed(fit_scale(centred, width_m, height_m), 0.0, np.zeros(2))
+    if width_m is None or height_m is None:
+        return placed
+    # Both sizes: the drawing fits inside both, and the one that binds is said.
+    width, height = placed.size_m
+    if width < (1.0 - SIZE_SLACK) * width_m:
+        note = f"the height binds: {width * 1e3:.1f} x {height * 1e3:.1f} mm, narrower than"
+    elif height < (1.0 - SIZE_SLACK) * height_m:
+        note = f"the width binds: {width * 1e3:.1f} x {height * 1e3:.1f} mm, lower than"
+    else:
+        return placed
+    sizes = f"--width {width_m:g} and --height {height_m:g}"
+    return dataclasses.replace(
+        placed,
+        notes=(*placed.notes, f"{sizes}: the drawing fits inside both, keeping its shape; "
+               f"{note} asked"),
+    )  # fmt: skip

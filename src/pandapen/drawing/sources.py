@@ -125,7 +125,7 @@ def svg_drawing(
                 "draws them one after the other, with a pause to change the pen)",
             )
     placed = fit_drawing(read, width_m=width_m, height_m=height_m, rotate_deg=rotate_deg)
-    return dataclasses.replace(order_strokes(placed), notes=notes)
+    return dataclasses.replace(order_strokes(placed), notes=notes + placed.notes)
 
 
 def _down_to_up(lines: tuple[FloatArray, ...]) -> list[FloatArray]:
@@ -229,11 +229,12 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
         merge_tolerance_m: Largest gap between stroke ends that are merged [m].
 
     Returns:
-        The drawing with merged, ordered strokes.
+        The drawing with merged, ordered strokes, its notes kept.
     """
     tolerance = positive_float("merge_tolerance", merge_tolerance_m)
     if not drawing.layers:
-        return drawing_from_polylines(_ordered(drawing.strokes, tolerance), drawing.source)
+        flat = drawing_from_polylines(_ordered(drawing.strokes, tolerance), drawing.source)
+        return dataclasses.replace(flat, notes=drawing.notes)
     lines: list[FloatArray] = []
     layer_of: list[int] = []
     for layer in range(len(drawing.layers)):
@@ -241,7 +242,10 @@ def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M
         ordered = _ordered(own, tolerance) if own else []
         lines += ordered
         layer_of += [layer] * len(ordered)
-    return drawing_from_polylines(lines, drawing.source, layers=drawing.layers, layer_of=layer_of)
+    layered = drawing_from_polylines(
+        lines, drawing.source, layers=drawing.layers, layer_of=layer_of
+    )
+    return dataclasses.replace(layered, notes=drawing.notes)
 
 
 def _ordered(strokes: Sequence[FloatArray], tolerance_m: float) -> list[FloatArray]:

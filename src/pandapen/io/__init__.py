@@ -23,7 +23,16 @@ from pandapen.io.export import (
     trace_table,
     write_csv,
 )
-from pandapen.io.outputs import RUN_FILES, OutputSet, check_replaceable, files_replaced_by
+from pandapen.io.outputs import (
+    ROBOT_RECORDS,
+    RUN_FILES,
+    OutputSet,
+    check_output_folder,
+    check_replaceable,
+    files_replaced_by,
+    new_record_path,
+    robot_records,
+)
 from pandapen.io.payloads import collision_payload, feasibility_payload, listed, move_payload
 from pandapen.io.planned import (
     ROBOT_RATE_HZ,
@@ -38,12 +47,14 @@ from pandapen.io.ros2 import joint_trajectory_yaml
 __all__ = [
     "DRAWING_FILES",
     "ROBOT_RATE_HZ",
+    "ROBOT_RECORDS",
     "RUN_FILES",
     "OutputSet",
     "PlannedPause",
     "PlannedTrajectory",
     "atomic_path",
     "check_for_robot",
+    "check_output_folder",
     "check_replaceable",
     "collision_payload",
     "drawing_metadata",
@@ -54,9 +65,11 @@ __all__ = [
     "listed",
     "move_payload",
     "move_table",
+    "new_record_path",
     "prepare_output_dir",
     "read_drawing_folder",
     "read_planned",
+    "robot_records",
     "stage_drawing_folder",
     "torque_table",
     "trace_table",

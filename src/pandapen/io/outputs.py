@@ -7,7 +7,9 @@ folder (``flock`` on the folder itself), so that two runs into one folder do not
 interleave their files; if the block fails or is interrupted, every staged file is
 removed and the outputs are left as they were.
 An existing output that is not a regular file (a device, a folder, a symbolic link) is
-refused, never replaced.
+refused, never replaced. What a run on the robot recorded in a drawing folder
+(``ROBOT_RECORDS``) is never replaced nor removed: a command that would leave it without
+its drawing is refused, and each execution writes a record of its own.
 """
 
 from __future__ import annotations
@@ -22,7 +24,20 @@ from types import TracebackType
 
 from pandapen.errors import OutputError
 
-__all__ = ["RUN_FILES", "OutputSet", "check_replaceable", "files_replaced_by"]
+__all__ = [
+    "ROBOT_RECORDS",
+    "RUN_FILES",
+    "OutputSet",
+    "check_output_folder",
+    "check_replaceable",
+    "files_replaced_by",
+    "new_record_path",
+    "robot_records",
+]
+
+ROBOT_RECORDS = ("executed*.csv", "execute.journal.json")
+"""What a run on the robot leaves in its drawing folder (glob patterns): the record of
+each execution and the journal a resume goes on from."""
 
 RUN_FILES: dict[str, tuple[str, ...]] = {
     "circle": (
@@ -43,8 +58,6 @@ RUN_FILES: dict[str, tuple[str, ...]] = {
         "drawing.ros2.yaml",
         "simulated.csv",
         "simulated.png",
-        "executed.csv",
-        "journal.json",
     ),
 }
 """The files of each kind of run. A folder holds one kind's: a drawing's run replaces
@@ -64,6 +77,66 @@ def files_replaced_by(kind: str) -> tuple[str, ...]:
     if kind == "circle":
         return tuple(name for name in RUN_FILES["drawing"] if name not in RUN_FILES["circle"])
     raise OutputError(kind, "not a kind of run: circle or drawing")
+
+
+def robot_records(folder: Path | str) -> list[Path]:
+    """The records of runs on the robot in ``folder`` (``ROBOT_RECORDS``), sorted."""
+    found = {path for pattern in ROBOT_RECORDS for path in Path(folder).glob(pattern)}
+    return sorted(found)
+
+
+def new_record_path(folder: Path | str, stem: str = "executed") -> Path:
+    """Where an execution's record goes, keeping every earlier one.
+
+    ``executed.csv``, else the first free ``executed-2.csv``, ``executed-3.csv``...
+    """
+    path = Path(folder) / f"{stem}.csv"
+    number = 1
+    while os.path.lexists(path):
+        number += 1
+        path = Path(folder) / f"{stem}-{number}.csv"
+    return path
+
+
+def check_output_folder(folder: Path | str, kind: str, extras: tuple[Path, ...] = ()) -> Path:
+    """Before a run plans anything: where its files go can take them, losing nothing.
+
+    Args:
+        folder: The run's output folder (created if needed).
+        kind: ``"circle"`` or ``"drawing"``: the files the run writes and replaces.
+        extras: Other files the run writes (a snapshot, an animation).
+
+    Returns:
+        The folder.
+
+    Raises:
+        OutputError: If the folder cannot be written, holds the record of a run on the
+            robot that this run would leave without its drawing, or an extra file takes
+            the name of one of the run's own.
+    """
+    from pandapen.io.export import prepare_output_dir
+
+    out = prepare_output_dir(folder)
+    _refuse_over_records(out, kind)
+    own = {(out / name).resolve() for name in RUN_FILES.get(kind, ())}
+    for extra in extras:
+        if Path(extra).resolve() in own:
+            raise OutputError(
+                extra, f"{Path(extra).name} is one of this run's own files: give it another name"
+            )
+    return out
+
+
+def _refuse_over_records(folder: Path, kind: str) -> None:
+    """Raise if ``folder`` holds a robot's record that a ``kind`` run would orphan."""
+    records = robot_records(folder)
+    if records:
+        names = ", ".join(path.name for path in records)
+        raise OutputError(
+            folder,
+            f"it holds {names}, recorded on the robot for the drawing there, which a new "
+            f"{kind} would replace: choose another --out folder, or move them away",
+        )
 
 
 def check_replaceable(path: Path | str) -> Path:
@@ -114,6 +187,8 @@ class OutputSet:
             OutputError: If ``path`` exists and is not a regular file, or is too long.
         """
         target = check_replaceable(path)
+        if any(target.resolve() == staged.resolve() for _, staged in self._staged):
+            raise OutputError(target, "two outputs of this run would have this one name")
         token = secrets.token_hex(4)
         staging = target.with_name(f".{target.stem}.{token}.staged{target.suffix}")
         if len(staging.name) > 255:
@@ -138,6 +213,9 @@ class OutputSet:
                 check_replaceable(target)
                 if not staging.is_file():
                     raise OutputError(target, "its staged file was not written")
+            if self._replaces:
+                for folder in folders:
+                    _refuse_over_records(folder, "run")
             written = {target.resolve() for _, target in self._staged}
             stale = [
                 folder / name

@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Sequence
 
+from pandapen._validation import of_type
 from pandapen.checks.statics import Wrench
 from pandapen.errors import InvalidParameterError
 from pandapen.path.circle_spec import CircleSpec
@@ -62,7 +63,7 @@ def plan_circle(
         raise InvalidParameterError(
             "--open-loop", True, "not with --free-joint3 (it tracks in closed loop)"
         )
-    spec = CircleSpec() if spec is None else spec
+    spec = CircleSpec() if spec is None else of_type("spec", spec, CircleSpec)
     choice = None
     q_start = None
     if isinstance(start, str) and start == "seed":

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
-from pandapen._validation import FloatArray, finite_float, nonnegative_float
+from pandapen._validation import FloatArray, finite_float, nonnegative_float, of_type
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
 from pandapen.checks.statics import Wrench
 from pandapen.drawing.board import Board
@@ -140,8 +140,9 @@ def plan_drawing(
             coordinates) or no configuration reaches its first pose.
         TrackingError: If the path cannot be followed from the start.
     """
-    board = Board() if board is None else board
-    timing = StrokeTiming() if timing is None else timing
+    of_type("drawing", drawing, Drawing)
+    board = Board() if board is None else of_type("board", board, Board)
+    timing = StrokeTiming() if timing is None else of_type("timing", timing, StrokeTiming)
     force = nonnegative_float("pen_force", pen_force_N)
     floor = finite_float("floor_z", floor_z_m)
     locked = lock_joint3 is not None

@@ -190,6 +190,24 @@ def _models(arm: tuple[float, float, str, str]) -> Any:
     return load_model(length, mass, {}, geometry, robot=robot)
 
 
+SPREAD_GUESSES = 6
+"""Configurations spread over the joints' ranges the corners are also solved from."""
+
+
+@functools.cache
+def _spread_of(arm: tuple[float, float, str, str]) -> tuple[FloatArray, ...]:
+    """``SPREAD_GUESSES`` configurations across the position ranges, the same each call."""
+    seven = _models(arm)
+    rng = np.random.default_rng(7)
+    low, high = seven.lower_limits_rad, seven.upper_limits_rad
+    middle, half = 0.5 * (low + high), 0.35 * (high - low)
+    return tuple(middle + half * rng.uniform(-1.0, 1.0, (SPREAD_GUESSES, 7)))
+
+
+def _spread(seven: Any) -> tuple[FloatArray, ...]:
+    return _spread_of((seven.pen_length_m, seven.pen_mass_kg, seven.geometry, seven.robot))
+
+
 def screen(
     drawing: Drawing, candidate: Candidate, timing: StrokeTiming, arm: tuple[float, float, str, str]
 ) -> PlacementRow:
@@ -197,7 +215,7 @@ def screen(
     from pandapen.path.drawing_path import geometric_path, segments
     from pandapen.planning.approach import READY_POSE_RAD
     from pandapen.planning.board_checks import check_on_board, check_path_reach
-    from pandapen.tracking.start import solve_start
+    from pandapen.tracking.start import solve_starts
     from pandapen.tracking.track import track
 
     board = candidate.board
@@ -212,32 +230,29 @@ def screen(
     points = [(u0, v0), (u1, v0), (u1, v1), (u0, v1), (0.5 * (u0 + u1), 0.5 * (v0 + v1))]
     path = geometric_path(board, drawing, timing, 0.0, SCREEN_STEP_M, pieces)
     lower, upper = seven.lower_limits_rad, seven.upper_limits_rad
-    guesses = [np.asarray(READY_POSE_RAD, dtype=np.float64), seven.seed_start()]
-    worst, first = math.inf, None
-    # The pen's roll is free along a drawing: each point may have its own.
+    fixed = [np.asarray(READY_POSE_RAD, dtype=np.float64), seven.seed_start(), *_spread(seven)]
+    rotations = [board.pen_rotation(roll) for roll in SCREEN_ROLLS_RAD]
+    worst, first, previous = math.inf, None, None
+    # The pen's roll is free along a drawing: each point may have its own. Every roll
+    # from every guess (the last point's best first) at once; the widest margin kept.
     for k, uv in enumerate([None, *points]):
         where = path.position_in_world[0] if uv is None else board.to_world(np.array(uv))
-        best, best_q = -math.inf, None
-        for roll in SCREEN_ROLLS_RAD:
-            rotation = board.pen_rotation(roll)
-            for guess in guesses:
-                q = solve_start(seven, guess, where, rotation)
-                if q is None:
-                    continue
-                margin = float(np.minimum(q - lower, upper - q).min())
-                if margin > best:
-                    best, best_q = margin, q
-                break
-        if best_q is None:
+        guesses = fixed if previous is None else [previous, *fixed]
+        pairs = [(g, r) for r in rotations for g in guesses]
+        solved = solve_starts(seven, [g for g, _ in pairs], where, [r for _, r in pairs])
+        found = [q for q in solved if q is not None]
+        if not found:
             what = (
                 "the first stroke"
                 if uv is None
                 else (f"the drawing's corner ({uv[0] * 1e3:.0f}, {uv[1] * 1e3:.0f}) mm")
             )
             return PlacementRow(candidate, False, f"the pen cannot reach {what}", math.nan)
-        worst = min(worst, best)
+        margins = [float(np.minimum(q - lower, upper - q).min()) for q in found]
+        best_q = found[int(np.argmax(margins))]
+        worst = min(worst, max(margins))
         first = best_q if k == 0 else first
-        guesses = [best_q, *guesses[-2:]]
+        previous = best_q
     try:
         trace = track(seven, path, q_start=first, velocity_limited=False, correct=False)
     except PandapenError as error:  # one start's trace: the full search may find others

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pandapen._validation import FloatArray
+from pandapen._validation import FloatArray, of_type
 from pandapen.checks.feasibility import motion_limit_violations
 from pandapen.checks.limits import LimitViolation
 from pandapen.checks.motion import joint_motion
@@ -101,7 +101,7 @@ def find_start(
     Raises:
         InfeasibleError: If no start keeps the circle inside the limits.
     """
-    spec = CircleSpec() if spec is None else spec
+    spec = CircleSpec() if spec is None else of_type("spec", spec, CircleSpec)
     reference = load_model(pen_length_m, pen_mass_kg, geometry=geometry, robot=robot)
     position, rotation = pen_pose_target(reference)
     screening = CircleSpec(spec.radius_m, spec.period_s, min(spec.steps, 250), spec.timing)
@@ -141,9 +141,9 @@ def find_path_start(
 ) -> tuple[PenModel, StartChoice]:
     """Search the configurations that start one of ``paths`` for one that keeps it feasible.
 
-    When none does, the search is run once more, denser (``WIDE_LOCK_VALUES`` lock values
-    across joint 3's range and ``WIDE_GUESS_FACTOR`` times the guesses), unless ``widen``
-    is False.
+    When none does, the search is run once more, denser (``WIDE_GUESS_FACTOR`` times the
+    guesses, and ``WIDE_LOCK_VALUES`` lock values across joint 3's range unless
+    ``lock_values_rad`` names them), unless ``widen`` is False.
 
     Args:
         paths: Alternatives for the same task (a drawing with different pen rolls); the
@@ -199,8 +199,13 @@ def find_path_start(
     except InfeasibleError:
         if not widen:
             raise
-    # A denser search before giving up: more lock values, more guesses for each.
-    wide = np.linspace(q3_lower + 0.1, q3_upper - 0.1, WIDE_LOCK_VALUES)
+    # A denser search before giving up: more guesses for each lock value, and more lock
+    # values unless the caller named its own (joint 3 stays where it was asked to be).
+    wide = (
+        np.linspace(q3_lower + 0.1, q3_upper - 0.1, WIDE_LOCK_VALUES)
+        if lock_values_rad is None
+        else values
+    )
     guesses = guesses_per_lock * WIDE_GUESS_FACTOR
     try:
         return search(wide, guesses, seed + 1)

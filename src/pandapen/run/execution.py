@@ -24,7 +24,11 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray
-from pandapen.errors import InfeasibleError, InvalidParameterError, MissingDependencyError
+from pandapen.errors import (
+    InvalidParameterError,
+    MissingDependencyError,
+    RobotConnectionError,
+)
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.run.preflight import RunStream
 
@@ -80,7 +84,7 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
             refuses by default, since missed control cycles stop a real arm.
 
     Raises:
-        InfeasibleError: If the connection fails (the message says why).
+        RobotConnectionError: If the connection fails (the message says why).
     """
     franky = _franky()
     realtime = (
@@ -94,7 +98,7 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
         hint = ""
         if "realtime" in str(exc).lower():
             hint = " (--ignore-realtime-kernel connects anyway: for a simulator or a trial)"
-        raise InfeasibleError(f"cannot connect to the robot at {host}: {exc}{hint}") from None
+        raise RobotConnectionError(host, f"{exc}{hint}") from None
     return robot
 
 

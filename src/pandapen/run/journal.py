@@ -147,6 +147,7 @@ class Journal:
         self.plan_sample, self.first = np.asarray(plan_sample), first_sample
         self.drawn = first_sample - 1
         self.status = "running"
+        self._finished = False
         self._latest: tuple[int, Any] | None = None
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -161,6 +162,11 @@ class Journal:
     def __exit__(self, kind: object, error: object, trace: object) -> None:
         self._stop.set()
         self._thread.join()
+        if error is not None and not self._finished:
+            # Left by an interrupt, a signal or an error: the last record says so.
+            why = "interrupted" if isinstance(error, KeyboardInterrupt) else str(error)
+            self._update()
+            self._write(f"stopped: {why or type(error).__name__}")
 
     def at(self, stream_sample: int, q_measured: Any) -> None:
         """The latest cycle: the stream's sample commanded and the joints measured."""
@@ -174,6 +180,7 @@ class Journal:
 
     def finish(self, stopped: str | None) -> None:
         """The last record: finished, or stopped and why."""
+        self._finished = True
         self._stop.set()
         self._thread.join()
         self._update()

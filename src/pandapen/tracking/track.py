@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from pandapen._validation import FloatArray
+from pandapen._validation import FloatArray, of_type
 from pandapen.errors import InvalidParameterError
 from pandapen.path.circle import circle_path
 from pandapen.path.circle_spec import CircleSpec
@@ -134,7 +134,7 @@ def trace_circle(
     Returns:
         The trace, every sample checked.
     """
-    spec = CircleSpec() if spec is None else spec
+    spec = CircleSpec() if spec is None else of_type("spec", spec, CircleSpec)
     q_full = model.check_configuration(model.seed_start() if q_start is None else q_start)
     position, rotation = model.pen_tip_pose(q_full)
     return track(
