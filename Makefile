@@ -6,19 +6,19 @@ STAMP := $(VENV)/.installed-stamp
 OUT := out
 TILTED_BOARD := --board-origin 0.5,0.1,0.45 --board-normal -1,0,1 --board-up 1,0,1
 
-.PHONY: demo test lint typecheck pytest bench docs-figures clean
+.PHONY: demo test lint typecheck pytest docs bench docs-figures clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[dev,viz,draw,timing,sim,robot,place,plan]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,viz,draw,timing,sim,robot,place,plan,docs]"
 	touch $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/pandapen trace --radius 0.1 --period 5 --out $(OUT)
 	$(BIN)/pandapen torques --force -5,0,0 --out $(OUT)
 
-test: lint typecheck pytest
+test: lint typecheck docs pytest
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
@@ -29,6 +29,10 @@ typecheck: $(STAMP)
 
 pytest: $(STAMP)
 	$(BIN)/pytest
+
+# The documentation site, built strictly (a broken link or reference fails it) into out/site.
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py

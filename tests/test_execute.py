@@ -59,7 +59,7 @@ def test_a_drawing_runs_on_a_simulated_fr3_as_planned(fr3_drawing: Path) -> None
     # whatever the timing; at the same instant within a dozen cycles of the plan's motion
     # (a loaded machine makes the client miss cycles: 13 mrad was seen on the approach,
     # where the arm moves at 1.2 rad/s).
-    executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
+    executed = np.loadtxt(report["files"][0], delimiter=",", skiprows=1)
     rows = np.diff(executed[:, 1]) > 0  # the plan's own speed, between commanded samples
     steps = np.abs(np.diff(executed[:, 10:17], axis=0))[rows] / np.diff(executed[:, 1])[rows, None]
     speed = float(steps.max()) / 1e-3  # [rad/s]
@@ -92,7 +92,7 @@ def test_the_pen_never_goes_behind_the_board_but_where_it_draws(fr3_drawing: Pat
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     start = report["drawing_start_sample"]
-    executed = np.loadtxt(fr3_drawing / "executed.csv", delimiter=",", skiprows=1)
+    executed = np.loadtxt(report["files"][0], delimiter=",", skiprows=1)
     plan = read_planned(fr3_drawing)
     assert plan.board is not None
     assert plan.contact is not None

@@ -64,7 +64,7 @@ def test_hi_runs_on_a_simulated_fr3_from_wherever_the_arm_is(hi: Path, pose: str
     report = json.loads(result.stdout)
     assert report["stopped"] is None
     assert report["final_deviation_rad"] < 0.01
-    executed = np.loadtxt(hi / "executed.csv", delimiter=",", skiprows=1)
+    executed = np.loadtxt(report["files"][0], delimiter=",", skiprows=1)
     # The approach started where the arm was (within what the arm settles to).
     np.testing.assert_allclose(executed[0, 3:10], POSES_RAD[pose], atol=0.05)
     plan = read_planned(hi)

@@ -15,9 +15,10 @@ from further away.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -353,53 +354,27 @@ def joined_move(
             rather than the straight routes, tried in order.
 
     Returns:
-        The first feasible move, or the first tried with what fails; a failed planner
-        says why in the move's ``note``.
+        The first feasible move, or the first tried with what fails.
+
+    Raises:
+        InfeasibleError: If the planner finds no way (``planned``), saying why.
     """
     if planned:
-        try:
-            motions = [
-                planned_route(
-                    model,
-                    before[-1],
-                    after[0],
-                    board,
-                    speed_factor=speed_factor,
-                    rate_hz=rate_hz,
-                    floor_z_m=floor_z_m,
-                )
-            ]
-        except InfeasibleError as error:
-            return replace(
-                joined_move(
-                    name,
-                    model,
-                    before,
-                    after,
-                    board,
-                    speed_factor=speed_factor,
-                    rate_hz=rate_hz,
-                    floor_z_m=floor_z_m,
-                    touching=touching,
-                ),
-                note=error.reason,
-            )
-    elif name == "approach":
-        motions = routes(
-            model, before[-1], after[0], name, speed_factor=speed_factor, rate_hz=rate_hz
-        )
-    else:
         motions = [
-            route[::-1]
-            for route in routes(
+            planned_route(
                 model,
-                after[0],
                 before[-1],
-                "approach",
+                after[0],
+                board,
                 speed_factor=speed_factor,
                 rate_hz=rate_hz,
+                floor_z_m=floor_z_m,
             )
         ]
+    else:
+        # From the rest pose to the top of the normal line (approach), or back (retreat).
+        rest, top = (before[-1], after[0]) if name == "approach" else (after[0], before[-1])
+        motions = routes(model, rest, top, name, speed_factor=speed_factor, rate_hz=rate_hz)
     top = after[0] if name == "approach" else before[-1]
     _, height = board.to_board(model.pen_tip_positions(top[None, :]))
     moves = []
@@ -458,7 +433,8 @@ def _plan(
     )
     # Straight routes at every height first, then the planner, lowest first.
     return first_feasible(
-        joined_move(
+        functools.partial(
+            joined_move,
             name,
             free,
             *((lift, line[::-1]) if name == "approach" else (line, lift)),
@@ -473,24 +449,30 @@ def _plan(
     )
 
 
-def first_feasible(moves: Iterable[Move]) -> Move:
-    """The first feasible move of those tried in order (made as they are asked for).
+def first_feasible(attempts: Iterable[Callable[[], Move]]) -> Move:
+    """The first feasible move of those tried in order, each made when it is tried.
 
     Returns:
-        That move; where none is feasible, the first tried, with the first note of why
-        the planner found no way around it.
+        That move; where none is feasible, the first one made, with the first reason an
+        attempt gave for making none (the planner's ``InfeasibleError``) as its note.
 
     Raises:
-        InfeasibleError: If no move was tried.
+        InfeasibleError: If no attempt made a move.
     """
-    tried = []
-    for move in moves:
+    tried: list[Move] = []
+    notes: list[str] = []
+    for attempt in attempts:
+        try:
+            move = attempt()
+        except InfeasibleError as error:
+            notes.append(error.reason)
+            continue
         if move.feasible:
             return move
         tried.append(move)
     if not tried:
-        raise InfeasibleError("no move was tried")
-    return replace(tried[0], note=next((m.note for m in tried if m.note), None))
+        raise InfeasibleError(notes[0] if notes else "no move was tried")
+    return replace(tried[0], note=notes[0] if notes else None)
 
 
 def plan_approach(

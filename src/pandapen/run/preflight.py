@@ -10,6 +10,7 @@ one stream of references: this approach, the drawing, the planned retreat.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 from typing import Any
@@ -87,7 +88,8 @@ def approach_onto(
     _, height = board.to_board(model.pen_tip_positions(descent[:1]))
     lift, touching = departure(model, q_now, board, hover_m=float(height[0]), rate_hz=ROBOT_RATE_HZ)
     return first_feasible(
-        joined_move(
+        functools.partial(
+            joined_move,
             "approach",
             model,
             lift,
