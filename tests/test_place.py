@@ -147,3 +147,35 @@ def test_progress_shows_on_a_terminal_and_never_in_json(tmp_path: Path) -> None:
     stdout, shown = on_a_terminal([*arguments, "--json"])
     assert "screening" not in shown
     assert json.loads(stdout)["candidates"] == 2
+
+
+def test_a_scheduler_that_is_not_an_address_or_not_there_says_so_in_one_line(
+    tmp_path: Path,
+) -> None:
+    pytest.importorskip("distributed")
+    for scheduler, code, said in (
+        ("notaurl", 2, "invalid --scheduler 'notaurl'"),
+        ("tcp://127.0.0.1:1", 4, "cannot connect to the Dask scheduler at tcp://127.0.0.1:1"),
+    ):
+        result = CliRunner().invoke(
+            cli, ["place", "--text", "I", "--x", "0.5", "--z", "0.5", "--scheduler", scheduler,
+                  "--no-plot", "--out", str(tmp_path)],
+        )  # fmt: skip
+        assert result.exit_code == code, result.output
+        assert said in result.stderr
+        assert result.stderr.count("\n") == 1
+
+
+def test_place_reaches_a_board_that_draw_plans(tmp_path: Path) -> None:
+    # The logo at (0.6, 0, 0.5): draw plans it FEASIBLE; place's screening once found "0
+    # where the pen reaches the drawing" there (two IK guesses a corner, one per roll).
+    logo = Path(__file__).resolve().parents[1] / "examples" / "svg" / "logo.svg"
+    result = CliRunner().invoke(
+        cli, ["place", str(logo), "--width", "0.12", "--x", "0.6", "--z", "0.5", "--jobs", "1",
+              "--no-plot", "--json", "--out", str(tmp_path)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["screened"] == 1
+    assert report["feasible"] == 1
+    assert report["best"]["origin"] == [0.6, 0.0, 0.5]

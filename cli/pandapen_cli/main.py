@@ -1,8 +1,8 @@
 """``pandapen`` commands: parse options, call the library, report, map errors to exit codes.
 
 Exit codes: 0 success; 1 the task failed (tracking, output); 2 bad input; 3 the motion
-is infeasible on a real Panda (``check``, or no feasible ``--start auto``); 4 the robot
-could not be reached (``execute``).
+is infeasible on a real Panda (``check``, or no feasible ``--start auto``); 4 a robot or a
+Dask scheduler could not be reached (``execute``, ``place --scheduler``).
 The library is imported inside the commands so that ``pandapen --help`` stays fast.
 """
 
@@ -76,10 +76,10 @@ class _Group(click.Group):
             _fail("pandapen: terminated (SIGTERM); no output of this run was left behind", 143)
         except Exception as exc:
             from pandapen.errors import (
+                ConnectionFailedError,
                 InfeasibleError,
                 InvalidParameterError,
                 PandapenError,
-                RobotConnectionError,
             )
 
             if not isinstance(exc, PandapenError):
@@ -90,7 +90,7 @@ class _Group(click.Group):
                 exc = _named_as_an_option(exc, self.commands.get(args[0]))
             elif isinstance(exc, InfeasibleError):
                 code = EXIT_INFEASIBLE
-            elif isinstance(exc, RobotConnectionError):
+            elif isinstance(exc, ConnectionFailedError):
                 code = EXIT_NO_ROBOT
             _fail(f"pandapen: {exc}", code)
         if standalone_mode:

@@ -66,12 +66,12 @@ from pandapen.drawing import (
 )
 from pandapen.errors import (
     BoundHeldError,
+    ConnectionFailedError,
     InfeasibleError,
     InvalidParameterError,
     MissingDependencyError,
     OutputError,
     PandapenError,
-    RobotConnectionError,
     SingularityError,
     TrackingError,
 )
@@ -143,6 +143,7 @@ __all__ = [
     "Clearance",
     "CollisionReport",
     "Conditioning",
+    "ConnectionFailedError",
     "Drawing",
     "FeasibilityReport",
     "GeometryComparison",
@@ -164,7 +165,6 @@ __all__ = [
     "PlacementTable",
     "Plan",
     "PublishedLimits",
-    "RobotConnectionError",
     "SingularityError",
     "StartChoice",
     "StrokeTiming",

@@ -6,12 +6,12 @@ from pathlib import Path
 
 __all__ = [
     "BoundHeldError",
+    "ConnectionFailedError",
     "InfeasibleError",
     "InvalidParameterError",
     "MissingDependencyError",
     "OutputError",
     "PandapenError",
-    "RobotConnectionError",
     "SingularityError",
     "TrackingError",
 ]
@@ -141,15 +141,17 @@ class MissingDependencyError(PandapenError):
         )
 
 
-class RobotConnectionError(PandapenError):
-    """The robot could not be reached, or refused the connection.
+class ConnectionFailedError(PandapenError):
+    """A robot, or a cluster to run on, could not be reached or refused the connection.
 
     Attributes:
-        host: The address tried.
-        reason: What the robot's library said.
+        what: What was to be reached (``"the robot"``, ``"the Dask scheduler"``).
+        address: The address tried.
+        reason: What its library said.
     """
 
-    def __init__(self, host: str, reason: str) -> None:
-        self.host = host
+    def __init__(self, what: str, address: str, reason: str) -> None:
+        self.what = what
+        self.address = address
         self.reason = reason
-        super().__init__(f"cannot connect to the robot at {host}: {reason}")
+        super().__init__(f"cannot connect to {what} at {address}: {reason}")

@@ -15,10 +15,28 @@ from collections.abc import Callable, Sequence
 from types import TracebackType
 from typing import Any
 
-from pandapen.errors import InvalidParameterError, MissingDependencyError
+from pandapen.errors import ConnectionFailedError, InvalidParameterError, MissingDependencyError
 from pandapen.planning.placement import PlacementRow, evaluate
 
-__all__ = ["Sweep"]
+__all__ = ["CONNECT_TIMEOUT_S", "Sweep"]
+
+CONNECT_TIMEOUT_S = 10.0
+"""How long a Dask scheduler is waited for [s]."""
+
+
+def _scheduler_address(address: str) -> str:
+    """``tcp://HOST:PORT`` (or another of Dask's protocols), or a clear error.
+
+    Raises:
+        InvalidParameterError: If it is not PROTOCOL://HOST:PORT.
+    """
+    import re
+
+    if not re.fullmatch(r"(tcp|tls|inproc|ucx|ws|wss)://[^\s:/]+:\d{1,5}", address):
+        raise InvalidParameterError(
+            "--scheduler", address, "a scheduler's address, tcp://HOST:PORT"
+        )
+    return address
 
 
 class Sweep:
@@ -29,11 +47,15 @@ class Sweep:
         scheduler: A Dask scheduler's address; the jobs then run on its cluster.
 
     Raises:
-        InvalidParameterError: On a bad number of workers.
+        InvalidParameterError: On a bad number of workers, or a scheduler that is not an
+            address (``tcp://HOST:PORT``).
         MissingDependencyError: If a scheduler is given without ``distributed``.
+        ConnectionFailedError: If the scheduler cannot be reached (on entering).
     """
 
     def __init__(self, workers: int | None = None, scheduler: str | None = None) -> None:
+        if scheduler is not None:
+            _scheduler_address(scheduler)
         count = (os.cpu_count() or 1) if workers is None else workers
         if count < 1:
             raise InvalidParameterError("jobs", count, "1 or more")
@@ -47,7 +69,12 @@ class Sweep:
                 from distributed import Client
             except ImportError:
                 raise MissingDependencyError("distributed", "place", "a Dask cluster") from None
-            self._client = Client(self.scheduler)  # type: ignore[no-untyped-call]
+            address = _scheduler_address(self.scheduler)
+            try:
+                self._client = Client(address, timeout=CONNECT_TIMEOUT_S)  # type: ignore[no-untyped-call]
+            except (OSError, TimeoutError) as error:
+                reason = str(error).split("\n")[0] or type(error).__name__
+                raise ConnectionFailedError("the Dask scheduler", address, reason) from None
         elif self.workers > 1:
             import multiprocessing
             from concurrent.futures import ProcessPoolExecutor

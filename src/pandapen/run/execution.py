@@ -25,9 +25,9 @@ import numpy.typing as npt
 
 from pandapen._validation import FloatArray
 from pandapen.errors import (
+    ConnectionFailedError,
     InvalidParameterError,
     MissingDependencyError,
-    RobotConnectionError,
 )
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.run.preflight import RunStream
@@ -84,7 +84,7 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
             refuses by default, since missed control cycles stop a real arm.
 
     Raises:
-        RobotConnectionError: If the connection fails (the message says why).
+        ConnectionFailedError: If the connection fails (the message says why).
     """
     franky = _franky()
     realtime = (
@@ -98,7 +98,7 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
         hint = ""
         if "realtime" in str(exc).lower():
             hint = " (--ignore-realtime-kernel connects anyway: for a simulator or a trial)"
-        raise RobotConnectionError(host, f"{exc}{hint}") from None
+        raise ConnectionFailedError("the robot", host, f"{exc}{hint}") from None
     return robot
 
 
