@@ -227,3 +227,34 @@ def test_a_result_with_a_number_that_is_not_finite_is_refused_naming_where() -> 
     mixed = ["a label", 1.0, [2.0, math.inf]]
     with pytest.raises(click.ClickException, match=r"the result mixed is not finite"):
         emit(Job({"mixed": mixed}, []), as_json=True)
+
+
+def test_no_help_text_shows_markup() -> None:
+    for name in cli.commands:
+        text = CliRunner().invoke(cli, [name, "--help"]).output
+        assert "``" not in text, name
+
+
+@pytest.mark.parametrize(
+    ("arguments", "said"),
+    [
+        (["simulate", "{folder}", "--force-law", "--plan-force"], "--force-law and --plan-force"),
+        (["simulate", "{folder}", "--pen-travel", "5"], "give --pen-spring too"),
+        (["check", "{folder}", "--radius", "0.2"], "--radius is the circle's"),
+        (["place", "--text", "I", "--kind", "table", "--tilt", "10:20"], "--tilt with --kind"),
+        (["draw", "--text", "I", "--board-origin", "550,0,300"], "look like millimetres"),
+        (["draw", "--text", "I", "--speed-factor", "2"], "invalid --speed-factor 2.0"),
+    ],
+)
+def test_options_that_contradict_each_other_are_refused_in_one_line(
+    arguments: list[str], said: str, tmp_path: Path
+) -> None:
+    folder = tmp_path / "folder"
+    folder.mkdir()
+    words = [str(folder) if word == "{folder}" else word for word in arguments]
+    result = CliRunner().invoke(
+        cli, [*words, "--out", str(tmp_path / "out")] if words[0] in ("place", "draw") else words
+    )
+    assert result.exit_code == 2, result.output
+    assert said in result.stderr
+    assert result.stderr.count("\n") == 1

@@ -128,3 +128,30 @@ def test_the_checks_made_while_planning_are_the_final_plan_s_own() -> None:
     assert kept.violations == fresh.violations
     for mine, theirs in zip(kept.joints, fresh.joints, strict=True):
         assert mine == theirs
+
+
+def test_a_joint_3_lock_given_is_kept_or_refused_never_moved() -> None:
+    drawing = pp.text_drawing("HI", height_m=0.04)
+    try:
+        plan = pp.plan_drawing(drawing, lock_joint3=0.5)
+    except pp.InfeasibleError:
+        return  # refused: no start with joint 3 at 0.5 rad
+    np.testing.assert_allclose(plan.trace.q_rad[:, 2], 0.5, atol=1e-12)
+
+
+def test_both_sizes_fit_inside_and_say_which_binds() -> None:
+    wide = pp.text_drawing("HI", width_m=0.3, height_m=0.04)
+    np.testing.assert_allclose(wide.size_m[1], 0.04, rtol=1e-9)
+    assert wide.size_m[0] < 0.3
+    assert any("the height binds" in note for note in wide.notes)
+    narrow = pp.text_drawing("HI", width_m=0.01, height_m=0.04)
+    np.testing.assert_allclose(narrow.size_m[0], 0.01, rtol=1e-9)
+    assert any("the width binds" in note for note in narrow.notes)
+    assert not pp.text_drawing("HI", height_m=0.04).notes
+
+
+def test_a_spec_of_the_wrong_type_is_pandapens_own_error(model: pp.PenModel) -> None:
+    with pytest.raises(pp.InvalidParameterError, match="expected a CircleSpec"):
+        pp.trace_circle(model, "x")  # type: ignore[arg-type]
+    with pytest.raises(pp.InvalidParameterError, match="expected a Drawing"):
+        pp.plan_drawing("x")  # type: ignore[arg-type]

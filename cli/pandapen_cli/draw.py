@@ -14,9 +14,10 @@ from pandapen.io import (
     files_replaced_by,
     stage_drawing_folder,
 )
+from pandapen.planning.approach import READY_POSE_RAD
 from pandapen_cli.advice import what_helps
 from pandapen_cli.check import collision_lines, feasibility_summary
-from pandapen_cli.output import Job, check_outputs, fmt, replaced_lines
+from pandapen_cli.output import Job, check_outputs, counted, fmt, replaced_lines
 
 __all__ = [
     "board_from_options",
@@ -201,7 +202,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     ink = drawing.ink_length_m()
     width, height = drawing.size_m
     summary = [
-        f"drawing {drawing.source}: {len(drawing.strokes)} strokes, "
+        f"drawing {drawing.source}: {counted(len(drawing.strokes), 'stroke')}, "
         f"{width * 1e3:.1f} x {height * 1e3:.1f} mm, ink {ink:.3f} m, "
         f"pen-up travel {drawing.travel_length_m():.3f} m",
         f"  board: origin {fmt(board.origin_in_world)} m, normal {fmt(board.normal_in_world, 3)},"
@@ -330,7 +331,10 @@ def _move_lines(plan: pp.Plan) -> list[str]:
     """The approach and retreat for a human: how long, how close, what fails."""
     lines = []
     for move in plan.moves:
-        verb = "from the rest pose to" if move.name == "approach" else "from the drawing's end to"
+        at_rest = move.q_rad[0] if move.name == "approach" else move.q_rad[-1]
+        ready = np.allclose(at_rest, READY_POSE_RAD, atol=1e-9)
+        rest = "the rest pose" if ready else "the --from configuration"
+        verb = f"from {rest} to" if move.name == "approach" else "from the drawing's end to"
         where = (
             f"{move.via_height_m * 1e3:.0f} mm above the "
             + ("first" if move.name == "approach" else "last")
@@ -339,7 +343,7 @@ def _move_lines(plan: pp.Plan) -> list[str]:
         verdict = "every limit holds" if move.feasible else f"NOT feasible: {move.first_failure}"
         lines.append(
             f"  {move.name}: {move.duration_s:.2f} s, {verb} {where}"
-            + (" and back to the rest pose" if move.name == "retreat" else "")
+            + (f" and back to {rest}" if move.name == "retreat" else "")
             + f"; {verdict}"
         )
         lines += [

@@ -33,6 +33,8 @@ from pandapen_cli.params import (
     RANGE,
     VECTOR3,
     OutputPath,
+    given,
+    refuse_together,
 )
 
 __all__ = ["cli", "main"]
@@ -180,7 +182,7 @@ def trace(**options: Any) -> None:
     axes at the tip (all seven joints with --free-joint3). Joint position and velocity
     limits are checked along the path: a violation is a warning on stderr and a field in
     the JSON, not an error. The JSON also carries the full feasibility report of
-    ``pandapen check``.
+    'pandapen check'.
     """
     from pandapen_cli.output import emit
     from pandapen_cli.trace import run_trace
@@ -204,6 +206,13 @@ def torques(**options: Any) -> None:
     from pandapen_cli.torques import run_torques
 
     emit(run_torques(options), options["as_json"])
+
+
+CIRCLE_ONLY = (
+    "radius", "period", "steps", "timing", "speed_factor", "start", "free_joint3",
+    "open_loop", "geometry", "pen_length", "pen_mass", "force", "moment",
+)  # fmt: skip
+"""``check``'s options that describe the circle, not a drawing folder."""
 
 
 @cli.command()
@@ -232,9 +241,12 @@ def check(**options: Any) -> int:
     from pandapen_cli.output import emit
 
     if options["drawing_dir"] is not None:
-        source = click.get_current_context().get_parameter_source("robot")
-        given = source is not click.core.ParameterSource.DEFAULT
-        job = run_check_folder(options["drawing_dir"], options["robot"] if given else None)
+        circle = [p.name for p in check.params if p.name in CIRCLE_ONLY and given(p.name)]
+        if circle:
+            option = "--" + circle[0].replace("_", "-")
+            raise click.UsageError(f"{option} is the circle's: DRAWING_DIR is checked as drawn")
+        robot = options["robot"] if given("robot") else None
+        job = run_check_folder(options["drawing_dir"], robot)
         emit(job, options["as_json"])
         return 0 if job.payload["feasible"] else EXIT_INFEASIBLE
 
@@ -502,6 +514,11 @@ def place(**options: Any) -> None:
     from pandapen_cli.output import emit
     from pandapen_cli.place import run_place
 
+    if given("tilt") and options["kind"] != "free":
+        kind = options["kind"]
+        angle = "0 deg, upright" if kind == "vertical" else "90 deg, flat"
+        raise click.UsageError(f"--tilt with --kind {kind}: its tilt is {angle}; --kind free tilts")
+
     emit(run_place(options), options["as_json"])
 
 
@@ -530,10 +547,14 @@ def place(**options: Any) -> None:
     help="How far the compliant pen can slide back into its holder [mm].",
 )  # fmt: skip
 @click.option(
-    "--force-law/--plan-force", default=None,
+    "--force-law", "force_law", is_flag=True,
     help="Run the pen-force law (touch down where the board is, push the planned force, "
-    "lift from it) or the plan's force schedule; the law by default on a misplaced board, "
-    "and the summary gives the other too.",
+    "lift from it); the default on a misplaced board, and the summary gives the other too.",
+)  # fmt: skip
+@click.option(
+    "--plan-force", "plan_force", is_flag=True,
+    help="Run the plan's force schedule instead of the law (the default where the board is "
+    "where it was planned).",
 )  # fmt: skip
 @click.option("--no-plot", is_flag=True, help="Write simulated.csv only, no simulated.png.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
@@ -550,7 +571,11 @@ def simulate(**options: Any) -> None:
     from pandapen_cli.output import emit
     from pandapen_cli.simulate import run_simulate
 
-    emit(run_simulate(options), options["as_json"])
+    refuse_together("force_law", "plan_force", "the law or the plan's force, one of them")
+    if given("pen_travel") and options["pen_spring"] is None:
+        raise click.UsageError("--pen-travel is the compliant pen's: give --pen-spring too")
+    choice = True if options.pop("force_law") else (False if options.pop("plan_force") else None)
+    emit(run_simulate({**options, "force_law": choice}), options["as_json"])
 
 
 @cli.command()

@@ -117,3 +117,8 @@ def check_outputs(options: dict[str, Any], kind: str) -> Any:
     for extra in extras:
         prepare_output_dir(extra.parent)
     return check_output_folder(options["out"], kind, extras)
+
+
+def counted(count: int, noun: str) -> str:
+    """``1 stroke``, ``2 strokes``: a count with its noun in the right number."""
+    return f"{count} {noun}" if count == 1 else f"{count} {noun}s"

@@ -245,3 +245,20 @@ NONNEGATIVE_FLOAT = FiniteFloat(allow_zero=True)
 POSITIVE_INT = PositiveInt()
 VECTOR3 = Vector3()
 START = Start()
+
+
+def given(name: str) -> bool:
+    """Whether the running command's option ``name`` was given (not its default)."""
+    source = click.get_current_context().get_parameter_source(name)
+    return source not in (None, click.core.ParameterSource.DEFAULT)
+
+
+def refuse_together(first: str, second: str, why: str) -> None:
+    """Refuse two options that contradict each other as bad input.
+
+    Raises:
+        click.UsageError: If both were given.
+    """
+    if given(first) and given(second):
+        names = [f"--{name.replace('_', '-')}" for name in (first, second)]
+        raise click.UsageError(f"{names[0]} and {names[1]} together: {why}")
