@@ -273,3 +273,22 @@ def test_draw_shows_its_progress_on_a_terminal_and_never_in_json(tmp_path: Path)
     stdout, shown = on_a_terminal([*arguments, "--json"])
     assert "planning" not in shown
     assert json.loads(stdout)["feasible"] is True
+
+
+def test_a_path_that_cannot_be_followed_is_a_refusal_with_what_helps(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import pandapen_cli.draw as draw_command
+
+    def cannot(options: object) -> None:
+        raise pp.TrackingError(
+            1.0, 100, 0.01, "the path cannot be followed within the joint limits from this start"
+        )
+
+    monkeypatch.setattr(draw_command, "plan_from_options", cannot)
+    monkeypatch.setattr(draw_command, "_add_nearby", lambda *args: None)
+    result = CliRunner().invoke(cli, ["draw", "--text", "I", "--out", str(tmp_path / "out")])
+    assert result.exit_code == 3, result.output  # infeasible, not "the task failed" (1)
+    assert "NOT feasible: tracking failed" in result.stdout
+    assert "what helps:" in result.stdout
+    assert not (tmp_path / "out" / "drawing.csv").exists()

@@ -7,9 +7,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 import pandapen as pp
 from pandapen.drawing.svg import read_svg_ink
+from pandapen_cli.main import cli
 
 DATA = Path(__file__).parent / "data"
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
@@ -104,3 +106,35 @@ def test_the_pen_draws_within_0_05_mm_of_the_svg_s_geometry(name: str) -> None:
     assert off.max() < 5e-5
     missed, _ = cKDTree(uv).query(dense)
     assert missed.max() < 0.2e-3  # every part drawn (samples 0.25 mm apart at 200 Hz)
+
+
+def test_a_file_that_is_not_an_svg_document_is_bad_input(tmp_path: Path) -> None:
+    page = tmp_path / "page.svg"
+    page.write_text("<html><body>not a drawing</body></html>")
+    broken = tmp_path / "broken.svg"
+    broken.write_text("<svg xmlns='http://www.w3.org/2000/svg'><path d='M0 0")
+    with pytest.raises(pp.InvalidParameterError, match="its root element is <html>"):
+        pp.svg_drawing(page)
+    with pytest.raises(pp.InvalidParameterError, match="well-formed XML"):
+        pp.svg_drawing(broken)
+
+
+def test_a_reader_failure_on_a_well_formed_svg_is_not_called_bad_input(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import svgelements
+
+    good = tmp_path / "good.svg"
+    good.write_text(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='10mm' height='10mm' viewBox='0 0 10 10'>"
+        "<path d='M1 1 L9 9' stroke='black'/></svg>"
+    )
+
+    def fails(*args: object, **kwargs: object) -> None:
+        raise TypeError("unsupported operand")
+
+    monkeypatch.setattr(svgelements.SVG, "parse", fails)
+    with pytest.raises(pp.ReaderError, match="well-formed SVG document, but the SVG reader"):
+        pp.svg_drawing(good)
+    result = CliRunner().invoke(cli, ["draw", str(good), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 1  # the task failed, not the user's input (2)

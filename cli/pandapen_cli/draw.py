@@ -184,7 +184,9 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     steps = Progress(2, "  planning", shown(options["as_json"]))
     try:
         plan, fit = plan_from_options(options)
-    except pp.InfeasibleError as error:
+    except (pp.InfeasibleError, pp.TrackingError) as error:
+        # The path cannot be followed from any start (or from the one chosen): a refusal,
+        # with what helps, not a failure of the program.
         steps.close()
         job = _refusal(str(error))
         board, _ = board_from_options(options)

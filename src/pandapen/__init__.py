@@ -72,6 +72,7 @@ from pandapen.errors import (
     MissingDependencyError,
     OutputError,
     PandapenError,
+    ReaderError,
     SingularityError,
     TrackingError,
 )
@@ -165,6 +166,7 @@ __all__ = [
     "PlacementTable",
     "Plan",
     "PublishedLimits",
+    "ReaderError",
     "SingularityError",
     "StartChoice",
     "StrokeTiming",

@@ -12,6 +12,7 @@ __all__ = [
     "MissingDependencyError",
     "OutputError",
     "PandapenError",
+    "ReaderError",
     "SingularityError",
     "TrackingError",
 ]
@@ -155,3 +156,20 @@ class ConnectionFailedError(PandapenError):
         self.address = address
         self.reason = reason
         super().__init__(f"cannot connect to {what} at {address}: {reason}")
+
+
+class ReaderError(PandapenError):
+    """A well-formed input file that the reader it goes through fails on (pandapen's limit).
+
+    Attributes:
+        path: The file.
+        reason: What the reader raised.
+    """
+
+    def __init__(self, path: Path | str, reason: str) -> None:
+        self.path = Path(path)
+        self.reason = reason
+        super().__init__(
+            f"{self.path} is a well-formed SVG document, but the SVG reader failed on it "
+            f"({reason}); converting it (for example with Inkscape's plain-SVG export) may help"
+        )

@@ -28,7 +28,7 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.drawing.layers import Layer, layer_number
-from pandapen.errors import InvalidParameterError, MissingDependencyError
+from pandapen.errors import InvalidParameterError, MissingDependencyError, ReaderError
 
 __all__ = ["FILLS", "SvgInk", "read_svg_ink"]
 
@@ -88,6 +88,27 @@ def _shows(color: Any, *opacities: Any) -> bool:
     return luminance < WHITE_LUMINANCE
 
 
+def _check_svg_document(source: Path) -> None:
+    """Raise unless the file is well-formed XML whose root is an ``<svg>`` element.
+
+    Raises:
+        InvalidParameterError: If it is not XML, or not an SVG document.
+    """
+    from xml.etree import ElementTree
+
+    try:
+        root = ElementTree.parse(source).getroot()
+    except (ElementTree.ParseError, UnicodeDecodeError, ValueError) as exc:
+        raise InvalidParameterError(
+            "SVG file", str(source), f"an SVG document, well-formed XML ({exc})"
+        ) from None
+    if root.tag.rsplit("}", 1)[-1] != "svg":
+        tag = root.tag.rsplit("}", 1)[-1]
+        raise InvalidParameterError(
+            "SVG file", str(source), f"an SVG document (its root element is <{tag}>)"
+        )
+
+
 def read_svg_ink(
     path: Path | str, *, tolerance_per_unit: float | None = None, fills: str = "auto"
 ) -> SvgInk:
@@ -100,8 +121,9 @@ def read_svg_ink(
         fills: ``"auto"``, ``"outline"`` or ``"none"`` (``FILLS``).
 
     Raises:
-        InvalidParameterError: If the file cannot be read as SVG, ``fills`` is unknown,
+        InvalidParameterError: If the file is not an SVG document, ``fills`` is unknown,
             or nothing in it shows.
+        ReaderError: If the SVG reader (svgelements) fails on a well-formed document.
         MissingDependencyError: If svgelements (the draw extra) is not installed.
     """
     svgelements = _svgelements()
@@ -110,13 +132,12 @@ def read_svg_ink(
     source = Path(path)
     if not source.is_file():
         raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
+    _check_svg_document(source)
     try:
         document = svgelements.SVG.parse(str(source))
         elements = list(document.elements())
-    except Exception as exc:  # svgelements raises many kinds on a file that is not SVG
-        raise InvalidParameterError(
-            "SVG file", str(source), f"a readable SVG file ({type(exc).__name__})"
-        ) from None
+    except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
+        raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
     stroked, filled, texts, hidden, painted = [], [], 0, 0, 0
     for element in elements:
         if isinstance(element, svgelements.Text):
