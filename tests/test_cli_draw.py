@@ -234,7 +234,7 @@ def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_r
     assert (tmp_path / "drawing.csv").exists()
     code, _, stderr = run(*common, "--halt-condition", "10")
     assert code == 2
-    assert "slowdown_condition" in stderr
+    assert "--slowdown-condition" in stderr
 
 
 def test_an_infeasible_ros2_export_says_so_in_its_first_line(tmp_path: Path) -> None:
@@ -248,13 +248,13 @@ def test_an_infeasible_ros2_export_says_so_in_its_first_line(tmp_path: Path) -> 
     assert first.startswith("# NOT feasible on a real Panda: approach: floor collision")
 
 
-def test_the_readme_s_second_example_draws_as_written() -> None:
-    # pandapen draw examples/svg/logo.svg --width 0.12 --board-points "..." (README), from
+def test_the_docs_second_example_draws_as_written() -> None:
+    # pandapen draw examples/svg/logo.svg --width 0.12 --board-points "..." (docs), from
     # the repository's root: the logo ships in examples/, the board is touched at three
     # corners of a whiteboard 0.6 m ahead.
     root = Path(__file__).resolve().parents[1]
-    readme = (root / "README.md").read_text()
-    line = next(x for x in readme.splitlines() if x.startswith("pandapen draw examples/svg/logo"))
+    page = (root / "docs" / "draw.md").read_text()
+    line = next(x for x in page.splitlines() if x.startswith("pandapen draw examples/svg/logo"))
     words = shlex.split(line)[1:]  # draw, the file, the options
     words[1] = str(root / words[1])  # the example's path, from the root
     with tempfile.TemporaryDirectory() as out:

@@ -55,11 +55,12 @@ def test_a_drawing_larger_than_its_board_is_refused_naming_both_sizes(tmp_path: 
 
 
 def test_a_board_given_in_millimetres_gets_a_hint(tmp_path: Path) -> None:
-    code, stdout, _ = run("draw", "--text", "o", "--board-origin", "600,0,700", *FAST,
-                          "--out", str(tmp_path))  # fmt: skip
-    assert code == 3
-    assert "in metres" in stdout
-    assert "looks like millimetres" in stdout
+    # Bad input (exit 2), said before any planning, not an infeasible board (exit 3).
+    code, _, stderr = run("draw", "--text", "o", "--board-origin", "600,0,700", *FAST,
+                          "--out", str(tmp_path / "out"))  # fmt: skip
+    assert code == 2
+    assert "these look like millimetres: give metres" in stderr
+    assert not (tmp_path / "out").exists()
 
 
 def test_a_normal_pointing_away_from_the_robot_says_to_flip_it(tmp_path: Path) -> None:

@@ -102,7 +102,7 @@ def check_output_folder(folder: Path | str, kind: str, extras: tuple[Path, ...] 
     """Before a run plans anything: where its files go can take them, losing nothing.
 
     Args:
-        folder: The run's output folder (created if needed).
+        folder: The run's output folder (not created here).
         kind: ``"circle"`` or ``"drawing"``: the files the run writes and replaces.
         extras: Other files the run writes (a snapshot, an animation).
 
@@ -114,10 +114,20 @@ def check_output_folder(folder: Path | str, kind: str, extras: tuple[Path, ...] 
             robot that this run would leave without its drawing, or an extra file takes
             the name of one of the run's own.
     """
-    from pandapen.io.export import prepare_output_dir
-
-    out = prepare_output_dir(folder)
-    _refuse_over_records(out, kind)
+    out = Path(folder)
+    if not str(folder):
+        raise OutputError(out, "an empty folder name")
+    # Nothing is created yet (bad input found later leaves no folder behind): the folder,
+    # or the nearest one that exists above it, must be a folder that can be written.
+    existing = out
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise OutputError(out, f"{existing} exists and is not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise OutputError(out, f"{existing} is not writable")
+    if out.is_dir():
+        _refuse_over_records(out, kind)
     own = {(out / name).resolve() for name in RUN_FILES.get(kind, ())}
     for extra in extras:
         if Path(extra).resolve() in own:
@@ -184,9 +194,13 @@ class OutputSet:
         """The staging name for ``path``; the final name is checked first.
 
         Raises:
-            OutputError: If ``path`` exists and is not a regular file, or is too long.
+            OutputError: If ``path`` exists and is not a regular file, is too long, or
+                its folder cannot be made or written.
         """
+        from pandapen.io.export import prepare_output_dir
+
         target = check_replaceable(path)
+        prepare_output_dir(target.parent)  # the folder is made when its first file is
         if any(target.resolve() == staged.resolve() for _, staged in self._staged):
             raise OutputError(target, "two outputs of this run would have this one name")
         token = secrets.token_hex(4)
