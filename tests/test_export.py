@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.io.export import atomic_path, prepare_output_dir, torque_table, trace_table, write_csv
+from pandapen.io.export import atomic_path, torque_table, trace_table, write_csv
+from pandapen.io.outputs import prepare_output_dir
 
 
 def test_trace_csv_has_a_header_and_round_trips(tmp_path: Path, seed_trace: pp.Trace) -> None:

@@ -7,8 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import pandapen as pp
-from pandapen.io.export import prepare_output_dir
-from pandapen.io.outputs import OutputSet
+from pandapen.io.outputs import OutputSet, prepare_output_dir
 from pandapen_cli.draw import drawing_from_options, plan_options, timing_from_options
 from pandapen_cli.output import Job, board_arguments
 from pandapen_cli.progress import shown, stage_progress

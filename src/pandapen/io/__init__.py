@@ -18,7 +18,6 @@ from pandapen.io.drawing_folder import (
 from pandapen.io.export import (
     atomic_path,
     drawing_table,
-    prepare_output_dir,
     torque_table,
     trace_table,
     write_csv,
@@ -31,6 +30,7 @@ from pandapen.io.outputs import (
     check_replaceable,
     files_replaced_by,
     new_record_path,
+    prepare_output_dir,
     robot_records,
 )
 from pandapen.io.payloads import collision_payload, feasibility_payload, listed, move_payload

@@ -168,7 +168,7 @@ def write_drawing_folder(plan: Plan, folder: Path | str) -> list[Path]:
     Returns:
         The files written, which appear together.
     """
-    from pandapen.io.export import prepare_output_dir
+    from pandapen.io.outputs import prepare_output_dir
 
     where = prepare_output_dir(folder)
     with OutputSet() as outputs:

@@ -20,35 +20,10 @@ from pandapen.tracking.trace import Trace
 __all__ = [
     "atomic_path",
     "drawing_table",
-    "prepare_output_dir",
     "torque_table",
     "trace_table",
     "write_csv",
 ]
-
-
-def prepare_output_dir(path: Path | str) -> Path:
-    """Create the output folder if needed and check that it can be written.
-
-    Raises:
-        OutputError: If ``path`` is a file, cannot be created or is not writable.
-    """
-    folder = Path(path)
-    if not str(path):
-        raise OutputError(folder, "an empty folder name")
-    try:
-        exists = folder.exists()
-    except OSError as exc:
-        raise OutputError(folder, exc.strerror or str(exc)) from None
-    if exists and not folder.is_dir():
-        raise OutputError(folder, "it exists and is not a folder")
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise OutputError(folder, exc.strerror or str(exc)) from None
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise OutputError(folder, "the folder is not writable")
-    return folder
 
 
 @contextlib.contextmanager

@@ -32,6 +32,7 @@ __all__ = [
     "check_replaceable",
     "files_replaced_by",
     "new_record_path",
+    "prepare_output_dir",
     "robot_records",
 ]
 
@@ -149,6 +150,30 @@ def _refuse_over_records(folder: Path, kind: str) -> None:
         )
 
 
+def prepare_output_dir(path: Path | str) -> Path:
+    """Create the output folder if needed and check that it can be written.
+
+    Raises:
+        OutputError: If ``path`` is a file, cannot be created or is not writable.
+    """
+    folder = Path(path)
+    if not str(path):
+        raise OutputError(folder, "an empty folder name")
+    try:
+        exists = folder.exists()
+    except OSError as exc:
+        raise OutputError(folder, exc.strerror or str(exc)) from None
+    if exists and not folder.is_dir():
+        raise OutputError(folder, "it exists and is not a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(folder, exc.strerror or str(exc)) from None
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise OutputError(folder, "the folder is not writable")
+    return folder
+
+
 def check_replaceable(path: Path | str) -> Path:
     """Raise unless ``path`` is absent or a regular file (which may then be replaced).
 
@@ -197,8 +222,6 @@ class OutputSet:
             OutputError: If ``path`` exists and is not a regular file, is too long, or
                 its folder cannot be made or written.
         """
-        from pandapen.io.export import prepare_output_dir
-
         target = check_replaceable(path)
         prepare_output_dir(target.parent)  # the folder is made when its first file is
         if any(target.resolve() == staged.resolve() for _, staged in self._staged):
