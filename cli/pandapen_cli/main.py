@@ -561,7 +561,7 @@ def place(**options: Any) -> None:
 def simulate(**options: Any) -> None:
     """Replay OUT_DIR's drawing in MuJoCo and measure the pen's force on the board.
 
-    OUT_DIR holds drawing.csv and drawing.json from 'pandapen draw' (use --rate 1000).
+    OUT_DIR holds drawing.csv and drawing.json from 'pandapen draw' (at its 1 kHz default).
     The arm (pandapen's URDF, collision meshes), the pen (a capsule with its mass), the
     board and the floor are built in MuJoCo; position actuators track the planned joints
     while the plan's inverse dynamics with the pen's force is the feed-forward torque.
@@ -637,15 +637,17 @@ def simulate(**options: Any) -> None:
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:
-    """Run OUT_DIR's drawing (draw --rate 1000) on a Franka arm through franky.
+    """Run OUT_DIR's drawing (from draw, at its 1 kHz default) on a Franka arm through franky.
 
     Refuses, before connecting, a drawing planned for the other arm, outside its limits
     (an FR3's velocity limits at each position included), not sampled at 1 kHz, or found
     infeasible by its planner; connects, reads the robot's state, and asks before moving
-    (unless --yes). Moves to the start with a jerk-limited joint motion, plays the
-    trajectory cycle by cycle (or as waypoints), records OUT_DIR/executed.csv (t, q1..q7
-    measured, q1_cmd..q7_cmd commanded, tau1..tau7 measured) and reports the command and
-    the measured joints against the plan, and where the pen tip went along the board's
+    (unless --yes). Moves to the start with a jerk-limited joint motion (planned around
+    what is in the way when a straight one collides; lifting off the board first when the
+    pen is on it), plays the trajectory cycle by cycle (or as waypoints), records
+    OUT_DIR/executed.csv (executed-2.csv... after it; t, q1..q7 measured, q1_cmd..q7_cmd
+    commanded, tau1..tau7 measured) and reports the command and the measured joints
+    against the plan, and where the pen tip went along the board's
     normal while it pressed. A reflex, a lost connection or Ctrl-C stops the arm; the
     recording so far is kept. Needs the robot extra: pip install 'pandapen[robot]'.
     """
