@@ -83,7 +83,7 @@ def test_touching_strokes_are_merged_and_the_order_shortens_travel() -> None:
     ("call", "message"),
     [
         (lambda: pp.svg_drawing("no-such-file.svg"), "existing"),
-        (lambda: pp.svg_drawing(Path(__file__)), "readable SVG"),
+        (lambda: pp.svg_drawing(Path(__file__)), "an SVG document"),
         (lambda: pp.text_drawing(""), "non-empty"),
         (lambda: pp.text_drawing("   "), "non-empty"),
         (lambda: pp.text_drawing("abc", font="nosuchfont"), "futural"),

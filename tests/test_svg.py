@@ -138,3 +138,35 @@ def test_a_reader_failure_on_a_well_formed_svg_is_not_called_bad_input(
         pp.svg_drawing(good)
     result = CliRunner().invoke(cli, ["draw", str(good), "--out", str(tmp_path / "out")])
     assert result.exit_code == 1  # the task failed, not the user's input (2)
+
+
+def document_svg(folder: Path, size: str = "width='100mm' height='50mm'") -> Path:
+    """A 10 x 5 user-unit page, 100 x 50 mm, with one corner stroke off its centre."""
+    path = folder / "page.svg"
+    path.write_text(
+        f"<svg xmlns='http://www.w3.org/2000/svg' {size} viewBox='0 0 10 5'>"
+        "<path d='M1 1 L9 1 L9 4' stroke='black' fill='none'/></svg>"
+    )
+    return path
+
+
+def test_size_document_draws_at_the_files_own_size_its_page_centred(tmp_path: Path) -> None:
+    drawing = pp.svg_drawing(document_svg(tmp_path), size="document")
+    points = np.vstack(drawing.strokes)
+    # 10 user units are 100 mm: (x, y) -> ((x - 5) * 10 mm, -(y - 2.5) * 10 mm), y down.
+    expected = np.array([[1.0, 1.0], [9.0, 1.0], [9.0, 4.0]])
+    expected = np.column_stack([(expected[:, 0] - 5.0) * 0.01, -(expected[:, 1] - 2.5) * 0.01])
+    assert len(points) == 3
+    # Within 0.1 um: svgelements counts a mm as 3.7795296 px (96 / 25.4, rounded).
+    for point in expected:
+        np.testing.assert_allclose(np.abs(points - point).sum(axis=1).min(), 0.0, atol=1e-7)
+    assert any("a 100.0 x 50.0 mm page" in note for note in drawing.notes)
+
+
+def test_a_fitted_svg_says_its_own_size_and_document_needs_one(tmp_path: Path) -> None:
+    fitted = pp.svg_drawing(document_svg(tmp_path), width_m=0.16)
+    assert any("its ink is fitted 2.00 times that size" in note for note in fitted.notes)
+    with pytest.raises(pp.InvalidParameterError, match="with --width or --height"):
+        pp.svg_drawing(document_svg(tmp_path), size="document", width_m=0.1)
+    with pytest.raises(pp.InvalidParameterError, match="give --width or --height"):
+        pp.svg_drawing(document_svg(tmp_path, "width='100%'"), size="document")

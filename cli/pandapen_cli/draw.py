@@ -88,12 +88,16 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
             "drawing", "both or neither", "an SVG file or --text TEXT, one of them"
         )
     layers = bool(options.get("pause_between_layers"))
+    size = options.get("size", "fit")
     if options["text"] is not None:
+        if size != "fit":
+            raise pp.InvalidParameterError("--size", size, "fit for --text (text has no page)")
         drawing = pp.text_drawing(options["text"], font=options["font"], **place)
     else:
         drawing = pp.svg_drawing(
-            options["svg"], fills=options.get("fills", "auto"), by_layer=layers, **place
-        )
+            options["svg"], fills=options.get("fills", "auto"), by_layer=layers, size=size,
+            **place,
+        )  # fmt: skip
     drawing = pp.with_pauses(
         drawing, between_layers=layers, split_every_m=options.get("split_every")
     )

@@ -284,6 +284,12 @@ def compare(**options: Any) -> None:
 @click.option("--width", type=POSITIVE_FLOAT, help="Width of the drawing on the board [m].")
 @click.option("--height", type=POSITIVE_FLOAT, help="Height of the drawing on the board [m].")
 @click.option(
+    "--size", type=click.Choice(["fit", "document"]), default="fit", show_default=True,
+    help="An SVG's size on the board: fit, its ink fitted to --width/--height (15 cm wide "
+    "by default); document, the file's own size (its width and height in mm, in, px...), "
+    "its page centred on the board origin, as a pen plotter draws it.",
+)  # fmt: skip
+@click.option(
     "--rotate", type=FINITE_FLOAT, default=0.0, show_default=True,
     help="Rotation on the board, counter-clockwise seen from the robot [deg].",
 )  # fmt: skip
@@ -453,7 +459,7 @@ def draw(**options: Any) -> int:
 
 
 PLACE_SHARES = (
-    "svg", "text", "font", "width", "height", "rotate", "fills", "pause_between_layers",
+    "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pause_between_layers",
     "split_every", "board_size", "lift",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",

@@ -71,6 +71,7 @@ def svg_drawing(
     tolerance_m: float = DEFAULT_TOLERANCE_M,
     fills: str = "auto",
     by_layer: bool = False,
+    size: str = "fit",
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
@@ -91,6 +92,10 @@ def svg_drawing(
         by_layer: Draw the file's layers (vpype's: ``drawing.layers``) one after the
             other, each ordered on its own, and keep them in the drawing (for a pen
             change between them); by default all the ink is ordered as one.
+        size: ``"fit"``: the ink's bounding box fitted to ``width_m``/``height_m`` and
+            centred on the origin; ``"document"``: the file's own physical size (its
+            ``width`` and ``height`` in mm, cm, in, pt or px at 96 per inch), its page
+            centred on the origin, as a pen plotter draws it.
 
     Returns:
         The drawing, centred on the board origin, strokes merged and ordered; its notes
@@ -104,11 +109,16 @@ def svg_drawing(
     from pandapen.drawing.svg import read_svg_ink
 
     tolerance = positive_float("tolerance", tolerance_m)
+    if size not in SIZES:
+        raise InvalidParameterError("size", size, " or ".join(SIZES))
     source = Path(path)
     first = read_svg_ink(source, fills=fills)
     raw = drawing_from_polylines(_down_to_up(first.polylines), source.name)
     turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
-    scale = fit_scale(turned, width_m, height_m)
+    if size == "document":
+        scale = _document_scale(source, first.page_px, width_m, height_m)
+    else:
+        scale = fit_scale(turned, width_m, height_m)
     ink = read_svg_ink(source, tolerance_per_unit=tolerance / scale, fills=fills)
     notes = ink.notes
     if by_layer:
@@ -124,8 +134,67 @@ def svg_drawing(
                 f"the file has {len(ink.layers)} layers, drawn as one (--pause-between-layers "
                 "draws them one after the other, with a pause to change the pen)",
             )
-    placed = fit_drawing(read, width_m=width_m, height_m=height_m, rotate_deg=rotate_deg)
-    return dataclasses.replace(order_strokes(placed), notes=notes + placed.notes)
+    if size == "document" and first.page_px is not None:
+        # The page's centre on the origin, at the file's own scale, turned about it.
+        centre = np.array([0.5 * first.page_px[0], -0.5 * first.page_px[1]])
+        placed = read.transformed(1.0, 0.0, -centre).transformed(
+            scale, math.radians(rotate_deg), np.zeros(2)
+        )
+        width, height = (PX_M * v * 1e3 for v in first.page_px)
+        notes += (f"drawn at the file's own size (--size document): a {width:.1f} x "
+                  f"{height:.1f} mm page centred on the board origin",)  # fmt: skip
+    else:
+        placed = fit_drawing(read, width_m=width_m, height_m=height_m, rotate_deg=rotate_deg)
+        notes += placed.notes + _document_note(first.page_px, raw, placed)
+    return dataclasses.replace(order_strokes(placed), notes=notes)
+
+
+SIZES = ("fit", "document")
+"""How an SVG's size on the board is chosen (``svg_drawing``'s ``size``)."""
+PX_M = 0.0254 / 96.0
+"""One CSS px [m]: an SVG's user unit at its physical size."""
+SIZE_NOTE_SHARE = 0.01
+"""A drawing fitted this much larger or smaller than its file's own size is said so."""
+
+
+def _document_scale(
+    source: Path, page_px: tuple[float, float] | None, width_m: float | None,
+    height_m: float | None,
+) -> float:  # fmt: skip
+    """The scale of ``--size document``: a px is 1/96 in, when the file gives its size.
+
+    Raises:
+        InvalidParameterError: If a width or height is given too, or the file has no
+            physical size.
+    """
+    if width_m is not None or height_m is not None:
+        raise InvalidParameterError(
+            "--size document", "with --width or --height", "the file's size or a given one"
+        )
+    if page_px is None:
+        raise InvalidParameterError(
+            "--size document", source.name,
+            "an SVG whose width and height give its size (in mm, cm, in, pt or px); this "
+            "one does not: give --width or --height",
+        )  # fmt: skip
+    return PX_M
+
+
+def _document_note(
+    page_px: tuple[float, float] | None, raw: Drawing, placed: Drawing
+) -> tuple[str, ...]:
+    """Say which size is drawn where the file has one of its own and the fit differs."""
+    if page_px is None:
+        return ()
+    own = PX_M * max(raw.size_m)
+    drawn = max(placed.size_m)
+    if own <= 0.0 or abs(drawn / own - 1.0) <= SIZE_NOTE_SHARE:
+        return ()
+    width, height = (PX_M * v * 1e3 for v in page_px)
+    return (
+        f"the file's own size is a {width:.1f} x {height:.1f} mm page; its ink is fitted "
+        f"{drawn / own:.2f} times that size (--size document draws it at the file's size)",
+    )
 
 
 def _down_to_up(lines: tuple[FloatArray, ...]) -> list[FloatArray]:

@@ -52,6 +52,7 @@ class SvgInk:
         notes: What the file holds that is not drawn, in words.
         layer_of: Each polyline's layer number.
         layers: The layers that have ink, by number.
+        page_px: The document's physical size [px], if it says (see below).
     """
 
     polylines: tuple[FloatArray, ...]
@@ -60,6 +61,9 @@ class SvgInk:
     notes: tuple[str, ...]
     layer_of: tuple[int, ...] = ()
     layers: tuple[Layer, ...] = ()
+    page_px: tuple[float, float] | None = None
+    """The document's width and height in the same units (CSS px, 96 per inch), when
+    its ``width`` and ``height`` give a physical size; None otherwise."""
 
 
 def _svgelements() -> Any:
@@ -88,8 +92,31 @@ def _shows(color: Any, *opacities: Any) -> bool:
     return luminance < WHITE_LUMINANCE
 
 
-def _check_svg_document(source: Path) -> None:
+PHYSICAL_UNITS_PX = {"px": 1.0, "in": 96.0, "cm": 96.0 / 2.54, "mm": 96.0 / 25.4,
+                     "pt": 96.0 / 72.0, "pc": 16.0, "q": 96.0 / 101.6}  # fmt: skip
+"""CSS's absolute lengths in px (96 per inch), as an SVG's ``width`` and ``height`` use them."""
+
+
+def _physical_px(length: str | None) -> float | None:
+    """An absolute CSS length (``100mm``, ``4in``, ``377.95``) in px; None for none or %."""
+    import re
+
+    if length is None:
+        return None
+    found = re.fullmatch(r"\s*([0-9.]+(?:[eE][-+]?[0-9]+)?)\s*([a-zA-Z]*)\s*", length)
+    if found is None:
+        return None
+    unit = found.group(2).lower() or "px"
+    factor = PHYSICAL_UNITS_PX.get(unit)
+    value = float(found.group(1)) * factor if factor is not None else None
+    return value if value is not None and value > 0.0 else None
+
+
+def _check_svg_document(source: Path) -> tuple[float, float] | None:
     """Raise unless the file is well-formed XML whose root is an ``<svg>`` element.
+
+    Returns:
+        The document's physical width and height [px], where both are given.
 
     Raises:
         InvalidParameterError: If it is not XML, or not an SVG document.
@@ -107,6 +134,8 @@ def _check_svg_document(source: Path) -> None:
         raise InvalidParameterError(
             "SVG file", str(source), f"an SVG document (its root element is <{tag}>)"
         )
+    width, height = _physical_px(root.get("width")), _physical_px(root.get("height"))
+    return None if width is None or height is None else (width, height)
 
 
 def read_svg_ink(
@@ -132,7 +161,7 @@ def read_svg_ink(
     source = Path(path)
     if not source.is_file():
         raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
-    _check_svg_document(source)
+    page = _check_svg_document(source)
     try:
         document = svgelements.SVG.parse(str(source))
         elements = list(document.elements())
@@ -219,7 +248,7 @@ def read_svg_ink(
         )
     return SvgInk(
         tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
-        tuple(layer_of), layers,
+        tuple(layer_of), layers, page,
     )  # fmt: skip
 
 
