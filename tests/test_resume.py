@@ -156,6 +156,17 @@ def test_execute_shows_its_progress_on_a_terminal_and_never_in_json(word: Path) 
     assert "drawing" in shown
     assert f"stroke 1 of {count}" in shown  # what it is drawing, as it goes
     assert f"stroke {count} of {count}" in shown
+    # The time left by the plan's clock, never click's guess from the bar's pace (which
+    # read minutes for a run of seconds while the approach drew no sample).
+    import re
+
+    left = [int(s) for s in re.findall(r"(\d+) s left", shown)]
+    planned_s = (
+        len(plan.q_rad) + (0 if plan.retreat_q_rad is None else len(plan.retreat_q_rad))
+    ) / 1e3
+    assert left
+    assert max(left) <= planned_s + 1
+    assert "eta" not in shown.lower()
     stdout, shown = on_a_terminal([*command, "--json"])
     assert "stroke" not in shown
     assert json.loads(stdout)["stopped"] is None

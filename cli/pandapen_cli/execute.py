@@ -372,14 +372,20 @@ def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:
 
     strokes = 0 if plan.stroke is None else int(plan.stroke.max()) + 1
 
+    retreat_s = 0.0 if plan.retreat_q_rad is None else len(plan.retreat_q_rad) / 1000.0
+
     def stroke() -> str:
+        # The time left by the plan's own clock (the bar's pace says nothing during the
+        # approach, which draws no sample): the drawing's samples left at 1 kHz.
         k = journal.drawn
+        left_s = (len(plan.q_rad) - max(k, 0)) / 1000.0 + retreat_s
         now = int(plan.stroke[k]) if plan.stroke is not None and k >= 0 else -1
-        return f"stroke {now + 1} of {strokes}" if now >= 0 else "pen up"
+        where = f"stroke {now + 1} of {strokes}" if now >= 0 else "pen up"
+        return f"{where}, {left_s:.0f} s left"
 
     return watched(
         len(plan.q_rad), "  drawing", shown(options["as_json"]),
-        lambda: max(journal.drawn + 1, 0), stroke,
+        lambda: max(journal.drawn + 1, 0), stroke, eta=False,
     )  # fmt: skip
 
 

@@ -25,12 +25,20 @@ def shown(as_json: bool) -> bool:
 class Progress:
     """A bar of ``total`` steps (click's), or nothing when it is not shown."""
 
-    def __init__(self, total: int, label: str, show: bool, info: Callable[[], str] | None = None):
+    def __init__(
+        self,
+        total: int,
+        label: str,
+        show: bool,
+        info: Callable[[], str] | None = None,
+        *,
+        eta: bool = True,
+    ):
         self._bar: Any = None
         self._done = 0
         if show:
             self._bar = click.progressbar(
-                length=max(total, 1), label=label, file=sys.stderr, show_eta=True,
+                length=max(total, 1), label=label, file=sys.stderr, show_eta=eta,
                 item_show_func=(lambda _: info()) if info is not None else None,
             )  # fmt: skip
             self._bar.__enter__()
@@ -68,13 +76,23 @@ def stage_progress(show: bool) -> Callable[[str, int, int], None] | None:
 
 @contextmanager
 def watched(
-    total: int, label: str, show: bool, done: Callable[[], int], info: Callable[[], str]
+    total: int,
+    label: str,
+    show: bool,
+    done: Callable[[], int],
+    info: Callable[[], str],
+    *,
+    eta: bool = True,
 ) -> Iterator[None]:
-    """A bar a thread moves to ``done()`` every 0.2 s while the block runs."""
+    """A bar a thread moves to ``done()`` every 0.2 s while the block runs.
+
+    ``eta=False`` leaves out click's estimate from the bar's pace (where ``info`` says the
+    time left from what is known, a plan's clock).
+    """
     if not show:
         yield
         return
-    bar = Progress(total, label, True, info)
+    bar = Progress(total, label, True, info, eta=eta)
     stop = threading.Event()
 
     def follow() -> None:
