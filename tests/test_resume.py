@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -158,8 +159,6 @@ def test_execute_shows_its_progress_on_a_terminal_and_never_in_json(word: Path) 
     assert f"stroke {count} of {count}" in shown
     # The time left by the plan's clock, never click's guess from the bar's pace (which
     # read minutes for a run of seconds while the approach drew no sample).
-    import re
-
     left = [int(s) for s in re.findall(r"(\d+) s left", shown)]
     planned_s = (
         len(plan.q_rad) + (0 if plan.retreat_q_rad is None else len(plan.retreat_q_rad))
