@@ -158,3 +158,28 @@ def test_all_starts_followed_at_once_give_each_start_s_own_trace(
     assert near_singular <= 1, near_singular
     assert "Trace" in kinds
     assert len(kinds) >= 2, kinds
+
+
+GEAR = LOGO.parent / "gear.svg"
+
+
+def test_a_drawing_no_joint3_sampled_start_holds_is_searched_with_every_joint_free() -> None:
+    # The 80 mm gear on a 45 degree desk: every start the joint-3 sweep finds runs into
+    # the condition number's halt band near the board's centre (joints 1 and 3 nearly in
+    # line); starts solved with all seven joints from random guesses draw it at about 11.
+    board = pp.Board((0.55, 0.0, 0.3), (-1, 0, 1), (1, 0, 1))
+    drawing = pp.svg_drawing(GEAR, width_m=0.08)
+    model = pp.load_model(locked_joints={})
+    timing = pp.StrokeTiming()
+    from pandapen.path.drawing_path import geometric_path, segments
+
+    coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M,
+                            segments(board, drawing, timing))  # fmt: skip
+    swept = search._candidates(model, board, coarse, search.ROLLS_RAD, None, 0)
+    found = search.search_drawing_start(
+        model, board, drawing, timing, rest_rad=None, halt_condition=100.0
+    )
+    assert found.feasible
+    assert found.choice.condition_max < 40.0
+    assert not any(np.abs(found.q_rad - q).max() < 1e-3 for q, _ in swept)  # a wider one
+    assert found.choice.candidates > len(swept)

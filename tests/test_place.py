@@ -179,3 +179,9 @@ def test_place_reaches_a_board_that_draw_plans(tmp_path: Path) -> None:
     assert report["screened"] == 1
     assert report["feasible"] == 1
     assert report["best"]["origin"] == [0.6, 0.0, 0.5]
+
+
+def test_a_suggested_board_never_reads_minus_zero() -> None:
+    from pandapen.planning.place import _xyz
+
+    assert _xyz(np.array([-1e-9, -0.004, 0.7071])) == "0.00,0.00,0.71"

@@ -155,3 +155,13 @@ def test_a_spec_of_the_wrong_type_is_pandapens_own_error(model: pp.PenModel) -> 
         pp.trace_circle(model, "x")  # type: ignore[arg-type]
     with pytest.raises(pp.InvalidParameterError, match="expected a Drawing"):
         pp.plan_drawing("x")  # type: ignore[arg-type]
+
+
+def test_planning_says_each_stage_as_it_begins() -> None:
+    begun: list[str] = []
+    pp.plan_drawing(DRAWING, TILTED, pp.StrokeTiming(rate_hz=100.0), progress=begun.append)
+    assert begun == list(pp.PLAN_STAGES)
+    begun.clear()
+    pp.plan_drawing(DRAWING, TILTED, pp.StrokeTiming(rate_hz=100.0), from_rad=None,
+                    progress=begun.append)  # fmt: skip
+    assert begun == list(pp.PLAN_STAGES[:2])  # no moves planned

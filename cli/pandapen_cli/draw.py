@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -132,8 +133,10 @@ def _lock(value: str | None) -> float | str | None:
         ) from None
 
 
-def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | None]:
-    """The drawing's plan, as ``draw``'s options ask for it."""
+def plan_from_options(
+    options: dict[str, Any], progress: Callable[[str], None] | None = None
+) -> tuple[pp.Plan, pp.BoardFit | None]:
+    """The drawing's plan, as ``draw``'s options ask for it (``progress``: each stage)."""
     board, fit = board_from_options(options)
     drawing = drawing_from_options(options)
     plan = pp.plan(
@@ -143,6 +146,7 @@ def plan_from_options(options: dict[str, Any]) -> tuple[pp.Plan, pp.BoardFit | N
         start=options["start"],
         lock_joint3=_lock(options["lock_joint3"]),
         free_joint3=options["free_joint3"] or options["lock_joint3"] is None,
+        progress=progress,
         **plan_options(options),
     )
     return plan, fit
@@ -185,9 +189,16 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     out = check_outputs(options, "drawing")
     from pandapen_cli.progress import Progress, shown
 
-    steps = Progress(2, "  planning", shown(options["as_json"]))
+    stages = [*pp.PLAN_STAGES, "the checks"]
+    now = [stages[0]]
+    steps = Progress(len(stages), "  planning", shown(options["as_json"]), lambda: now[0])
+
+    def begun(stage: str) -> None:
+        now[0] = stage
+        steps.to(stages.index(stage))
+
     try:
-        plan, fit = plan_from_options(options)
+        plan, fit = plan_from_options(options, begun)
     except (pp.InfeasibleError, pp.TrackingError) as error:
         # The path cannot be followed from any start (or from the one chosen): a refusal,
         # with what helps, not a failure of the program.
@@ -196,9 +207,9 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         board, _ = board_from_options(options)
         _add_nearby(job, options, drawing_from_options(options), board)
         return job, False
-    steps.to(1)
+    begun("the checks")
     plan.feasibility  # noqa: B018 (checked here, while the bar shows)
-    steps.to(2)
+    steps.to(len(stages))
     steps.close()
     drawing, board, timing = plan.drawing, plan.board, plan.timing
     if drawing is None or timing is None:

@@ -110,4 +110,4 @@ def _write_table(path: Path, rows: list[list[Any]]) -> None:
 
 
 def _xyz(values: tuple[float, float, float]) -> str:
-    return "(" + ", ".join(f"{v:.3f}" for v in values) + ")"
+    return "(" + ", ".join(f"{round(v, 3) + 0.0:.3f}" for v in values) + ")"  # no -0.000

@@ -86,6 +86,7 @@ from pandapen.path import (
     drawing_path,
 )
 from pandapen.planning import (
+    PLAN_STAGES,
     BoardChange,
     PlacementRegion,
     PlacementRow,
@@ -133,6 +134,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "JOINT_NAMES",
+    "PLAN_STAGES",
     "SEED_START",
     "Board",
     "BoardChange",

@@ -10,7 +10,7 @@ cluster. Uses every part below it, up to ``timing``.
 """
 
 from pandapen.planning.circle_plan import plan_circle
-from pandapen.planning.drawing_plan import LOCK_SEARCH, plan_drawing
+from pandapen.planning.drawing_plan import LOCK_SEARCH, PLAN_STAGES, plan_drawing
 from pandapen.planning.drawing_start import DrawingStart, search_drawing_start
 from pandapen.planning.locked_start import DEFAULT_ROLLS_RAD
 from pandapen.planning.place import BoardChange, PlacementTable, nearest_board, place
@@ -22,6 +22,7 @@ from pandapen.planning.start_search import StartChoice, find_path_start, find_st
 __all__ = [
     "DEFAULT_ROLLS_RAD",
     "LOCK_SEARCH",
+    "PLAN_STAGES",
     "BoardChange",
     "DrawingStart",
     "PlacementRegion",

@@ -60,7 +60,10 @@ from pandapen.tracking.conditioning import (
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import track
 
-__all__ = ["DEFAULT_ROLLS_RAD", "LOCK_SEARCH", "plan_drawing"]
+__all__ = ["DEFAULT_ROLLS_RAD", "LOCK_SEARCH", "PLAN_STAGES", "plan_drawing"]
+
+PLAN_STAGES = ("the start", "the time law", "the moves")
+"""What ``plan_drawing`` does, in order: the stages its ``progress`` callback is told of."""
 
 MAX_SLOWDOWNS = 4
 SLOWDOWN = 0.75
@@ -94,6 +97,7 @@ def plan_drawing(
     halt_condition: float | None = None,
     from_rad: Sequence[float] | None = READY_POSE_RAD,
     hover_m: float = DEFAULT_HOVER_M,
+    progress: Callable[[str], None] | None = None,
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -129,6 +133,7 @@ def plan_drawing(
             ready pose by default, None for no moves.
         hover_m: How far above the first and last strokes the moves meet the board's
             normal [m].
+        progress: Called with each of ``PLAN_STAGES`` as it begins (a bar's label).
 
     Returns:
         The plan (check ``plan.feasible``: the best start found is planned even when it
@@ -166,6 +171,8 @@ def plan_drawing(
     check_on_board(board, drawing)
     pieces = segments(board, drawing, timing)
     check_path_reach(seven, geometric_path(board, drawing, timing, 0.0, 0.01, pieces))
+    stage = progress or (lambda _: None)
+    stage(PLAN_STAGES[0])
     choice: StartChoice | None = None
     geometric: Trace | None = None
     if locked:
@@ -212,6 +219,7 @@ def plan_drawing(
     def follow(path: PenPath) -> Trace:
         return track(model, path, q_start=q_start)
 
+    stage(PLAN_STAGES[1])
     bands = (floor, slowdown, halt)
     if timing.law == "constant" and geometric is not None:
         from pandapen.timing.caps import piece_speeds
@@ -237,6 +245,7 @@ def plan_drawing(
     plan = _with(plan, pen_force_N=force)
     if from_rad is None:
         return plan
+    stage(PLAN_STAGES[2])
     used = plan.timing or timing
     moves = {
         "lift_m": used.lift_m,

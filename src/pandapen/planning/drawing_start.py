@@ -5,7 +5,8 @@ first stroke, pointing into the board, form a family two numbers wide: the pen's
 about its axis and the arm's self-motion (the elbow's swing about the shoulder-wrist
 line). The search samples both: rolls in steps of 45 degrees, and the self-motion by
 solving the pose with joint 3 held at values across its range, from several guesses
-(every inverse-kinematics branch it finds). From each distinct configuration it tracks
+(every inverse-kinematics branch it finds); when no start found so holds, with all
+seven joints solved from many random guesses as well. From each distinct configuration it tracks
 the whole drawing on a coarse grid of its arc length with all seven joints, and ranks
 the starts by their worst margin over the drawing: to the position limits, to the
 velocity limits at the drawing's speeds (where the drawing is slowed instead, a start
@@ -64,6 +65,8 @@ NEAR_WEIGHT = 0.1
 """How much each radian from the rest pose costs a start, against its margins."""
 CONFIRMED = 6
 """Candidates confirmed on the fine grid, best first, before settling."""
+WIDER_GUESSES = 25
+"""Random guesses per roll, all seven joints solved, when no sampled start holds."""
 
 
 @dataclass(frozen=True)
@@ -157,11 +160,14 @@ def search_drawing_start(
     coarse = geometric_path(board, drawing, timing, 0.0, COARSE_STEP_M, pieces)
     rest = None if rest_rad is None else np.asarray(rest_rad, dtype=np.float64)
     candidates = _candidates(model, board, coarse, rolls_rad, rest, seed)
+    widened = not candidates
+    if widened:
+        candidates = _wider_candidates(model, board, coarse, rolls_rad, [], seed)
     if not candidates:
         raise InfeasibleError(
             "no configuration puts the pen above the first stroke pointing into the board: "
             f"0 configurations reaching the pen pose found ({len(rolls_rad)} rolls, "
-            f"{len(LOCK_VALUES_RAD)} joint-3 values)"
+            f"{len(LOCK_VALUES_RAD)} joint-3 values, {WIDER_GUESSES} free guesses per roll)"
         )
     # Screened first with traces that stop where the path runs into a joint's bound (no
     # margin there: such a start ranks below any that keeps inside); those are followed
@@ -170,10 +176,23 @@ def search_drawing_start(
         model, coarse, candidates, pieces, timing, rest, halt_condition, True
     )
     if not any(key[0] and key[1] for key, _, _ in scored):
-        more, further, _ = _screen(model, coarse, held, pieces, timing, rest, halt_condition, False)
+        # None holds: the self-motion sampled more widely (every joint free, from random
+        # guesses), then the starts held at a bound followed to the end.
+        wider = (
+            [] if widened else _wider_candidates(model, board, coarse, rolls_rad, candidates, seed)
+        )
+        candidates += wider
+        more, further, more_held = _screen(
+            model, coarse, wider, pieces, timing, rest, halt_condition, True
+        )
         scored += more
-        if further is not None and (furthest is None or further.sample > furthest.sample):
-            furthest = further
+        furthest = _further(furthest, further)
+        if not any(key[0] and key[1] for key, _, _ in scored):
+            more, further, _ = _screen(
+                model, coarse, held + more_held, pieces, timing, rest, halt_condition, False
+            )
+            scored += more
+            furthest = _further(furthest, further)
     if not scored:
         where = ""
         if furthest is not None:
@@ -303,6 +322,45 @@ def _candidates(
                 continue
             found.append((q, float(roll)))
     return found
+
+
+def _wider_candidates(
+    model: PenModel,
+    board: Board,
+    path: PenPath,
+    rolls_rad: Sequence[float],
+    known: Sequence[tuple[FloatArray, float]],
+    seed: int,
+) -> list[tuple[FloatArray, float]]:
+    """More configurations at the path's first point, the ones not among ``known``.
+
+    All seven joints solved from random guesses (``WIDER_GUESSES`` per roll).
+
+    Sweeping joint 3 misses branches whose joint 3 lies between its values or that its
+    few guesses per value do not converge to; a drawing no sampled start can draw is
+    searched again this way before it is refused.
+    """
+    rng = np.random.default_rng(seed + 1)
+    pairs = [
+        (roll, rng.uniform(model.lower_limits_rad, model.upper_limits_rad))
+        for roll in rolls_rad
+        for _ in range(WIDER_GUESSES)
+    ]
+    rotations = [board.pen_rotation(roll) for roll, _ in pairs]
+    solved = solve_starts(model, [g for _, g in pairs], path.position_in_world[0], rotations)
+    found: list[tuple[FloatArray, float]] = []
+    for (roll, _), q in zip(pairs, solved, strict=True):
+        if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in [*known, *found]):
+            continue
+        found.append((q, float(roll)))
+    return found
+
+
+def _further(a: TrackingError | None, b: TrackingError | None) -> TrackingError | None:
+    """Of two failed traces (or None), the one that went further along the path."""
+    if a is None or (b is not None and b.sample > a.sample):
+        return b
+    return a
 
 
 def _trace(

@@ -169,7 +169,7 @@ def _tilted(normal: np.ndarray, up: np.ndarray, degrees: float) -> tuple[np.ndar
 
 
 def _xyz(vector: np.ndarray, digits: int = 2) -> str:
-    return ",".join(f"{v:.{digits}f}" for v in vector)
+    return ",".join(f"{round(float(v), digits) + 0.0:.{digits}f}" for v in vector)  # no -0.00
 
 
 WIDE_MARGIN_RAD = 0.1

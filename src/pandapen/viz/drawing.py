@@ -36,7 +36,7 @@ def plot_drawing(model: PenModel, trace: Trace, path: Path | str) -> Path:
     figure.suptitle(
         f"Drawing: {pen_path.stroke_count} strokes in {pen_path.duration_s:.1f} s on the board "
         f"at ({', '.join(f'{v:.3f}' for v in board.origin_in_world)}) m, normal "
-        f"({', '.join(f'{v:.2f}' for v in board.normal_in_world)})"
+        f"({', '.join(f'{round(float(v), 2) + 0.0:.2f}' for v in board.normal_in_world)})"
     )
     desired_uv, _ = board.to_board(pen_path.position_in_world)
     tip_uv, height = board.to_board(trace.pen_tip_in_world)
