@@ -22,7 +22,7 @@ def _ink(lines: list[np.ndarray] | tuple[np.ndarray, ...]) -> float:
 def test_layers_are_numbered_and_named_as_vpype_reads_them() -> None:
     vpype = pytest.importorskip("vpype")
     document = vpype.read_multilayer_svg(str(LAYERS), 0.01)
-    ink = read_svg_ink(LAYERS)
+    ink = read_svg_ink(LAYERS, occlusion=False)  # vpype draws every shape whole
     assert [layer.number for layer in ink.layers] == sorted(document.layers)
     counts = Counter(ink.layer_of)
     for number, lines in document.layers.items():
@@ -84,3 +84,27 @@ def test_a_drawing_refuses_layers_out_of_order() -> None:
     square = np.array([[0.0, 0.0], [0.01, 0.0]])
     with pytest.raises(pp.InvalidParameterError, match="drawing layers"):
         pp.Drawing((square, square + 0.02), layers=(Layer(1), Layer(2)), layer_of=(1, 0))
+
+
+def test_a_line_of_another_colour_painted_across_hides_the_one_beneath() -> None:
+    # Layer 2's green line (y = 45 mm, 1 mm wide) touches the bottom of its blue curve,
+    # painted after it: the curve is hidden where it lies under the green stroke, as a
+    # browser shows it, and nowhere else.
+    whole = read_svg_ink(LAYERS, occlusion=False)
+    shown = read_svg_ink(LAYERS)
+    assert len(shown.polylines) == len(whole.polylines) + 1
+    px = 96.0 / 25.4  # the reader's units per mm
+    line_y, half = 45.0 * px, 0.5 * px
+    (curve,) = [
+        p for p in whole.polylines
+        if len(p) > 2 and p[:, 1].max() > 44.0 * px and p[:, 0].max() < 71.0 * px
+    ]  # fmt: skip
+    under = np.abs(curve[:, 1] - line_y) < half
+    for kept in shown.polylines:
+        if np.ptp(kept[:, 1]) < 1e-6:
+            continue  # a horizontal line: the green one itself, or another
+        inside = (kept[:, 0] > 50.0 * px) & (kept[:, 0] < 70.0 * px)
+        assert not (np.abs(kept[inside, 1] - line_y) < half - 1e-3).any()
+    lost = _ink(whole.polylines) - _ink(shown.polylines)
+    first, last = np.flatnonzero(under)[[0, -1]]
+    assert 0.0 < lost <= _ink([curve[first - 1 : last + 2]])  # the chords that enter the band

@@ -95,9 +95,14 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
             raise pp.InvalidParameterError("--size", size, "fit for --text (text has no page)")
         drawing = pp.text_drawing(options["text"], font=options["font"], **place)
     else:
+        spacing = options.get("hatch_spacing")
         drawing = pp.svg_drawing(
             options["svg"], fills=options.get("fills", "auto"), by_layer=layers, size=size,
-            **place,
+            pen_width_m=options.get("pen_width", 0.5) * 1e-3,
+            hatch_spacing_m=None if spacing is None else spacing * 1e-3,
+            hatch_angle_deg=options.get("hatch_angle", 45.0),
+            crosshatch=bool(options.get("crosshatch")),
+            occlusion=not options.get("no_occlusion"), **place,
         )  # fmt: skip
     drawing = pp.with_pauses(
         drawing, between_layers=layers, split_every_m=options.get("split_every")

@@ -383,10 +383,30 @@ def compare(**options: Any) -> None:
     "it seven joints is the default).",
 )  # fmt: skip
 @click.option(
-    "--fills", type=click.Choice(["auto", "outline", "none"]), default="auto",
+    "--fills", type=click.Choice(["auto", "hatch", "outline", "none"]), default="auto",
     show_default=True,
-    help="An SVG's filled shapes: auto draws their outlines when the file has no visible "
+    help="An SVG's filled shapes: hatch fills each visible fill with lines at the pen's "
+    "width (and draws its outline); auto draws their outlines when the file has no visible "
     "stroke; outline always; none never. Strokes that show are always drawn.",
+)  # fmt: skip
+@click.option(
+    "--pen-width", type=POSITIVE_FLOAT, default=0.5, show_default=True, metavar="MM",
+    help="The width of the pen's line on the board [mm]: the hatching's spacing.",
+)  # fmt: skip
+@click.option(
+    "--hatch-spacing", type=POSITIVE_FLOAT, metavar="MM",
+    help="Distance between hatch lines [mm] (default: the pen's width).",
+)  # fmt: skip
+@click.option(
+    "--hatch-angle", type=float, default=45.0, show_default=True, metavar="DEG",
+    help="The hatch lines' direction on the board, from its right axis counter-clockwise "
+    "[deg].",
+)  # fmt: skip
+@click.option("--crosshatch", is_flag=True, help="Hatch each fill a second time, at right angles.")
+@click.option(
+    "--no-occlusion", is_flag=True,
+    help="Draw every shape whole, also where a later shape paints over it (by default what "
+    "a browser would not show is not drawn).",
 )  # fmt: skip
 @click.option(
     "--pause-between-layers", is_flag=True,
@@ -459,7 +479,8 @@ def draw(**options: Any) -> int:
 
 
 PLACE_SHARES = (
-    "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pause_between_layers",
+    "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
+    "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "pause_between_layers",
     "split_every", "board_size", "lift",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",

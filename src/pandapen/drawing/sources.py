@@ -24,6 +24,7 @@ from pandapen.errors import InvalidParameterError, MissingDependencyError
 
 __all__ = [
     "DEFAULT_FONT",
+    "DEFAULT_PEN_WIDTH_M",
     "DEFAULT_TOLERANCE_M",
     "circle_drawing",
     "font_names",
@@ -42,6 +43,8 @@ CIRCLE_STEP_M = 5e-4
 MERGE_TOLERANCE_M = 1e-4
 """Strokes whose ends are closer than this on the board are merged into one [m]."""
 MAX_TEXT_LENGTH = 10_000
+DEFAULT_PEN_WIDTH_M = 5e-4
+"""The width of a whiteboard marker's fine line on the board [m]: hatching's spacing."""
 
 
 def _vpype() -> Any:
@@ -72,6 +75,11 @@ def svg_drawing(
     fills: str = "auto",
     by_layer: bool = False,
     size: str = "fit",
+    pen_width_m: float = DEFAULT_PEN_WIDTH_M,
+    hatch_spacing_m: float | None = None,
+    hatch_angle_deg: float = 45.0,
+    crosshatch: bool = False,
+    occlusion: bool = True,
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
@@ -96,6 +104,14 @@ def svg_drawing(
             centred on the origin; ``"document"``: the file's own physical size (its
             ``width`` and ``height`` in mm, cm, in, pt or px at 96 per inch), its page
             centred on the origin, as a pen plotter draws it.
+        pen_width_m: The width of the pen's line on the board [m].
+        hatch_spacing_m: Distance between hatch lines on the board (``fills="hatch"``)
+            [m]; the pen's width by default.
+        hatch_angle_deg: The hatch lines' direction on the board, from its u axis
+            counter-clockwise [deg].
+        crosshatch: Hatch each fill twice, at right angles.
+        occlusion: Leave out what a later shape paints over, as a browser shows it
+            (False: every shape's ink as if alone).
 
     Returns:
         The drawing, centred on the board origin, strokes merged and ordered; its notes
@@ -106,21 +122,36 @@ def svg_drawing(
             nothing visible to draw.
         MissingDependencyError: If vpype or svgelements is not installed.
     """
-    from pandapen.drawing.svg import read_svg_ink
+    from pandapen.drawing.svg import Hatch, read_svg_ink
 
     tolerance = positive_float("tolerance", tolerance_m)
     if size not in SIZES:
         raise InvalidParameterError("size", size, " or ".join(SIZES))
+    pen = positive_float("pen_width", pen_width_m)
+    spacing = pen if hatch_spacing_m is None else positive_float("hatch_spacing", hatch_spacing_m)
+    angle = finite_float("hatch_angle", hatch_angle_deg)
     source = Path(path)
-    first = read_svg_ink(source, fills=fills)
+    first = read_svg_ink(source, fills=fills, occlusion=occlusion)
     raw = drawing_from_polylines(_down_to_up(first.polylines), source.name)
     turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
     if size == "document":
         scale = _document_scale(source, first.page_px, width_m, height_m)
     else:
         scale = fit_scale(turned, width_m, height_m)
-    ink = read_svg_ink(source, tolerance_per_unit=tolerance / scale, fills=fills)
+    # The file's y axis points down: an angle counter-clockwise on the board is clockwise
+    # in the file; the drawing's own rotation turns the hatching with it.
+    hatch = Hatch(spacing / scale, -(angle - rotate_deg), crosshatch)
+    ink = read_svg_ink(
+        source, tolerance_per_unit=tolerance / scale, fills=fills, hatch=hatch,
+        occlusion=occlusion,
+    )  # fmt: skip
     notes = ink.notes
+    if ink.hatched:
+        notes += (
+            f"{ink.hatched} filled shape{'s' if ink.hatched > 1 else ''} hatched every "
+            f"{spacing * 1e3:.2f} mm at {angle:g} deg{' and crossed' if crosshatch else ''}: "
+            f"{ink.hatch_length * scale:.2f} m of ink added",
+        )
     if by_layer:
         index = {layer.number: k for k, layer in enumerate(ink.layers)}
         order = sorted(range(len(ink.polylines)), key=lambda k: index[ink.layer_of[k]])

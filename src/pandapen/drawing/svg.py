@@ -27,13 +27,36 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.hatching import hatch as hatch_region
 from pandapen.drawing.layers import Layer, layer_number
+from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
 from pandapen.errors import InvalidParameterError, MissingDependencyError, ReaderError
 
-__all__ = ["FILLS", "SvgInk", "read_svg_ink"]
+__all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
-FILLS = ("auto", "outline", "none")
-"""What a visible fill gives: its outline when the file has no visible stroke, always, never."""
+FILLS = ("auto", "hatch", "outline", "none")
+"""What a visible fill gives: its outline when the file has no visible stroke; hatching at
+the pen's width and its outline; its outline always; nothing."""
+
+OPAQUE = 0.5
+"""A paint at least this opaque hides what is beneath it (a fainter one lets it show)."""
+
+
+@dataclass(frozen=True)
+class Hatch:
+    """How a fill is hatched, in the file's units.
+
+    Attributes:
+        spacing: Distance between hatch lines (the pen's width, on the board).
+        angle_deg: Their direction from the board's u axis, counter-clockwise [deg]
+            (in the file, y down, clockwise).
+        cross: A second set at right angles.
+    """
+
+    spacing: float
+    angle_deg: float = 45.0
+    cross: bool = False
+
 
 WHITE_LUMINANCE = 0.95
 """A colour this bright (relative luminance) does not show on a whiteboard."""
@@ -53,6 +76,8 @@ class SvgInk:
         layer_of: Each polyline's layer number.
         layers: The layers that have ink, by number.
         page_px: The document's physical size [px], if it says (see below).
+        hatched: How many fills were hatched (see below).
+        hatch_length: Their hatching's length (see below).
     """
 
     polylines: tuple[FloatArray, ...]
@@ -64,6 +89,10 @@ class SvgInk:
     page_px: tuple[float, float] | None = None
     """The document's width and height in the same units (CSS px, 96 per inch), when
     its ``width`` and ``height`` give a physical size; None otherwise."""
+    hatched: int = 0
+    """How many visible fills were hatched."""
+    hatch_length: float = 0.0
+    """The hatching's ink, in the file's units."""
 
 
 def _svgelements() -> Any:
@@ -139,7 +168,12 @@ def _check_svg_document(source: Path) -> tuple[float, float] | None:
 
 
 def read_svg_ink(
-    path: Path | str, *, tolerance_per_unit: float | None = None, fills: str = "auto"
+    path: Path | str,
+    *,
+    tolerance_per_unit: float | None = None,
+    fills: str = "auto",
+    hatch: Hatch | None = None,
+    occlusion: bool = True,
 ) -> SvgInk:
     """The visible ink of an SVG file as polylines in its user units.
 
@@ -147,7 +181,10 @@ def read_svg_ink(
         path: The SVG file.
         tolerance_per_unit: Largest distance of a chord from its curve, in the file's
             units; by default a thousandth of the ink's extent.
-        fills: ``"auto"``, ``"outline"`` or ``"none"`` (``FILLS``).
+        fills: ``"auto"``, ``"hatch"``, ``"outline"`` or ``"none"`` (``FILLS``).
+        hatch: How ``"hatch"`` fills, its spacing in the file's units; None: fills are
+            drawn as their outlines only (an extent's first read).
+        occlusion: Leave out what a later shape paints over (``regions.visible_parts``).
 
     Raises:
         InvalidParameterError: If the file is not an SVG document, ``fills`` is unknown,
@@ -168,6 +205,7 @@ def read_svg_ink(
     except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
         raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
     stroked, filled, texts, hidden, painted = [], [], 0, 0, 0
+    covering: list[tuple[Any, bool, bool]] = []  # (shape, its stroke covers, its fill covers)
     for element in elements:
         if isinstance(element, svgelements.Text):
             texts += 1
@@ -181,14 +219,20 @@ def read_svg_ink(
         opacity = values.get("opacity")
         width = float(getattr(element, "stroke_width", 1.0) or 0.0)
         fill = _shows(element.fill, opacity, values.get("fill-opacity")) and _has_area(element)
-        if width > 0.0 and _shows(element.stroke, opacity, values.get("stroke-opacity")):
+        stroke = width > 0.0 and _shows(element.stroke, opacity, values.get("stroke-opacity"))
+        if stroke:
             stroked.append(element)
             painted += fill
         elif fill:
             filled.append(element)
         else:
             hidden += 1
-    outline = fills == "outline" or (fills == "auto" and not stroked)
+        stroke_alpha, fill_alpha = values.get("stroke-opacity"), values.get("fill-opacity")
+        covers_stroke = width > 0.0 and _paints(element.stroke, opacity, stroke_alpha)
+        covers_fill = _has_area(element) and _paints(element.fill, opacity, fill_alpha)
+        if stroke or fill or covers_stroke or covers_fill:
+            covering.append((element, covers_stroke, covers_fill))
+    outline = fills in ("outline", "hatch") or (fills == "auto" and not stroked)
     shapes = stroked + (filled if outline else [])
     if not shapes:
         raise InvalidParameterError(
@@ -200,21 +244,43 @@ def read_svg_ink(
     tolerance = tolerance_per_unit
     if tolerance is None:
         tolerance = 1e-3 * max(_extent(shapes), 1e-12)
-    groups = _top_level_layers(svgelements, document)
+    inks = {id(shape) for shape in shapes}
     by_stroke = {id(shape) for shape in stroked}
+    fill_ink = {id(shape) for shape in filled + stroked if outline}
+    fill_ink &= {id(s) for s in filled} | {id(s) for s in stroked if _fill_shows(s)}
+    order = [(e, a, b) for e, a, b in covering if occlusion or id(e) in inks]
+    parts = _visible(svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion)
+    groups = _top_level_layers(svgelements, document)
     polylines: list[FloatArray] = []
     layer_of: list[int] = []
     inked: dict[int, dict[str, float]] = {}
-    for shape in shapes:
+    hatched, hatch_length = 0, 0.0
+    for (shape, _, _), part in zip(order, parts, strict=True):
+        if id(shape) not in inks:
+            continue
         number = groups.get(id(shape), (1, None))[0]
-        colour = _hex(shape.stroke if id(shape) in by_stroke else shape.fill)
-        for line in _flatten(svgelements, shape, tolerance):
+        lines = list(part.lines)
+        fill_lines: list[FloatArray] = []
+        if id(shape) in fill_ink and not part.region.is_empty:
+            fill_lines = list(part.edges)
+            if fills == "hatch" and hatch is not None:
+                rows = hatch_region(
+                    part.region, hatch.spacing, math.radians(hatch.angle_deg), cross=hatch.cross
+                )
+                hatched += 1
+                hatch_length += sum(_length(row) for row in rows)
+                fill_lines += rows
+        for line, colour in [(x, _hex(shape.stroke)) for x in lines] + [
+            (x, _hex(shape.fill)) for x in fill_lines
+        ]:
             polylines.append(line)
             layer_of.append(number)
             ink = inked.setdefault(number, {})
-            ink[colour] = ink.get(colour, 0.0) + float(
-                np.linalg.norm(np.diff(line, axis=0), axis=1).sum()
-            )
+            ink[colour] = ink.get(colour, 0.0) + _length(line)
+    if not polylines:
+        raise InvalidParameterError(
+            "SVG file", str(source), "an SVG whose visible ink is not all painted over"
+        )
     names = {number: name for number, name in groups.values()}
     layers = tuple(
         Layer(number, names.get(number), tuple(sorted(ink, key=lambda c: -ink[c])))
@@ -229,15 +295,15 @@ def read_svg_ink(
     if filled and not outline:
         notes.append(
             f"{len(filled)} filled shape{_s(len(filled))} without a stroke not drawn (--fills "
-            "outline draws their outlines)"
+            "hatch fills them, --fills outline draws their outlines)"
         )
-    elif filled and not stroked:
+    elif filled and not stroked and fills != "hatch":
         notes.append(
             f"the file has fills and no strokes: the outlines of its {len(filled)} filled "
-            f"shape{_s(len(filled))} are drawn"
+            f"shape{_s(len(filled))} are drawn (--fills hatch fills them)"
         )
     interiors = painted + (len(filled) if outline and stroked else 0)
-    if interiors:
+    if interiors and fills != "hatch":
         notes.append(
             f"{interiors} filled shape{_s(interiors)}: "
             + (
@@ -245,11 +311,111 @@ def read_svg_ink(
                 if interiors == 1
                 else "their fills are not drawn, only their outlines"
             )
+            + " (--fills hatch fills them)"
         )
     return SvgInk(
         tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
-        tuple(layer_of), layers, page,
+        tuple(layer_of), layers, page, hatched, hatch_length,
     )  # fmt: skip
+
+
+def _visible(
+    svgelements: Any,
+    document: Any,
+    order: list[tuple[Any, bool, bool]],
+    tolerance: float,
+    by_stroke: set[int],
+    fill_ink: set[int],
+    occlusion: bool,
+) -> list[Visible]:
+    """What of each shape in ``order`` shows (``regions.visible_parts``)."""
+    clips: dict[str, Any] = {}
+    painted = []
+    for shape, covers_stroke, covers_fill in order:
+        values = getattr(shape, "values", {})
+        rule = str(values.get("fill-rule", "nonzero")).strip().lower()
+        painted.append(
+            Painted(
+                tuple(_flatten(svgelements, shape, tolerance)),
+                rule if rule in FILL_RULES else "nonzero",
+                id(shape) in by_stroke, id(shape) in fill_ink, covers_stroke, covers_fill,
+                float(getattr(shape, "stroke_width", 0.0) or 0.0),
+                _clip(svgelements, document, values.get("clip-path"), tolerance, clips),
+                _colour(shape.stroke), _colour(shape.fill),
+            )
+        )  # fmt: skip
+    return visible_parts(painted, occlusion=occlusion)
+
+
+def _clip(
+    svgelements: Any, document: Any, reference: Any, tolerance: float, known: dict[str, Any]
+) -> Any:
+    """The area a ``clip-path: url(#id)`` lets show, or None (none, or not found).
+
+    The clip path's shapes are taken in the document's coordinates, as the reader gives
+    them (a clip path used under a transform of its own is not moved with it).
+    """
+    import re
+
+    found = re.fullmatch(r"\s*url\(\s*['\"]?#([^'\")]+)['\"]?\s*\)\s*", str(reference or ""))
+    if found is None:
+        return None
+    name = found.group(1)
+    if name not in known:
+        import shapely
+
+        element = document.get_element_by_id(name)
+        shapes = [] if element is None else _shapes_in(svgelements, element)
+        areas = [
+            fill_area(_flatten(svgelements, e, tolerance),
+                      str(getattr(e, "values", {}).get("clip-rule", "nonzero")))
+            for e in shapes
+        ]  # fmt: skip
+        known[name] = shapely.unary_union(areas) if areas else None
+    return known[name]
+
+
+def _shapes_in(svgelements: Any, element: Any) -> list[Any]:
+    """The shapes an element holds (a clip path's, its groups' too)."""
+    if isinstance(element, svgelements.Shape):
+        return [element]
+    found: list[Any] = []
+    if isinstance(element, list):
+        for child in element:
+            found += _shapes_in(svgelements, child)
+    return found
+
+
+def _fill_shows(shape: Any) -> bool:
+    values = getattr(shape, "values", {})
+    return _shows(shape.fill, values.get("opacity"), values.get("fill-opacity")) and _has_area(
+        shape
+    )
+
+
+def _paints(color: Any, *opacities: Any) -> bool:
+    """Whether a paint covers what is beneath it: any colour, white too, not transparent."""
+    if color is None or getattr(color, "value", None) is None:
+        return False
+    alpha = float(color.alpha) / 255.0
+    for opacity in opacities:
+        if opacity is not None:
+            try:
+                alpha *= float(opacity)
+            except (TypeError, ValueError):
+                continue
+    return alpha >= OPAQUE
+
+
+def _colour(paint: Any) -> str:
+    """A paint's colour as ``#rrggbb``, or ``"none"``."""
+    if paint is None or getattr(paint, "value", None) is None:
+        return "none"
+    return _hex(paint)
+
+
+def _length(line: FloatArray) -> float:
+    return float(np.linalg.norm(np.diff(line, axis=0), axis=1).sum())
 
 
 def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, str | None]]:
