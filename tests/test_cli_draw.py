@@ -280,7 +280,7 @@ def test_a_path_that_cannot_be_followed_is_a_refusal_with_what_helps(
 ) -> None:
     import pandapen_cli.draw as draw_command
 
-    def cannot(options: object) -> None:
+    def cannot(options: object, progress: object = None) -> None:
         raise pp.TrackingError(
             1.0, 100, 0.01, "the path cannot be followed within the joint limits from this start"
         )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -94,6 +95,14 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
         if size != "fit":
             raise pp.InvalidParameterError("--size", size, "fit for --text (text has no page)")
         drawing = pp.text_drawing(options["text"], font=options["font"], **place)
+    elif Path(options["svg"]).suffix.lower() in pp.PICTURE_SUFFIXES:
+        if size != "fit":
+            raise pp.InvalidParameterError("--size", size, "fit for a picture (it has no page)")
+        spacing = options.get("hatch_spacing")
+        drawing = pp.picture_drawing(
+            options["svg"], pen_width_m=options.get("pen_width", 0.5) * 1e-3,
+            line_spacing_m=None if spacing is None else spacing * 1e-3, **place,
+        )  # fmt: skip
     else:
         spacing = options.get("hatch_spacing")
         drawing = pp.svg_drawing(

@@ -51,6 +51,7 @@ from pandapen.checks import (
     torque_profile,
 )
 from pandapen.drawing import (
+    PICTURE_SUFFIXES,
     Board,
     BoardFit,
     Drawing,
@@ -60,6 +61,7 @@ from pandapen.drawing import (
     circle_drawing,
     drawing_from_polylines,
     fit_drawing,
+    picture_drawing,
     svg_drawing,
     text_drawing,
     with_pauses,
@@ -134,6 +136,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "JOINT_NAMES",
+    "PICTURE_SUFFIXES",
     "PLAN_STAGES",
     "SEED_START",
     "Board",
@@ -196,6 +199,7 @@ __all__ = [
     "joint_motion",
     "load_model",
     "nearest_board",
+    "picture_drawing",
     "place",
     "plan",
     "plan_circle",

@@ -2,7 +2,9 @@
 
 ``Board`` is a plane placed anywhere (or fitted to touched points, ``board_from_points``);
 ``Drawing`` is ordered strokes in board coordinates, the one value every source gives:
-an SVG file, Hershey text or polylines (``sources``, through vpype). Knows nothing of the
+an SVG file (its fills hatched, what is painted over hidden: ``regions``,
+``hatching``), a photograph hatched by tone (``picture``), Hershey text or polylines
+(``sources``, through vpype). Knows nothing of the
 arm: it uses only the package's ``errors`` and ``_validation``.
 """
 
@@ -15,6 +17,7 @@ from pandapen.drawing.drawing import (
 )
 from pandapen.drawing.layers import Layer, Pause
 from pandapen.drawing.pauses import with_pauses
+from pandapen.drawing.picture import PICTURE_SUFFIXES, picture_drawing
 from pandapen.drawing.sources import (
     DEFAULT_FONT,
     circle_drawing,
@@ -27,6 +30,7 @@ from pandapen.drawing.sources import (
 __all__ = [
     "DEFAULT_DRAWING_WIDTH_M",
     "DEFAULT_FONT",
+    "PICTURE_SUFFIXES",
     "SEED_BOARD_ORIGIN",
     "Board",
     "BoardFit",
@@ -39,6 +43,7 @@ __all__ = [
     "fit_drawing",
     "font_names",
     "order_strokes",
+    "picture_drawing",
     "svg_drawing",
     "text_drawing",
     "with_pauses",
