@@ -87,3 +87,15 @@ def test_a_clip_limits_what_a_fill_shows() -> None:
     assert sum(len(edge) for edge in part.edges) >= 2
     for edge in part.edges:
         assert clip.buffer(1e-9).covers(shapely.LineString(edge))
+
+
+def test_a_star_crossing_itself_is_filled_by_its_rule() -> None:
+    # A five-pointed star drawn as one path: its pentagon is wound twice.
+    angles = np.arange(5) * 4.0 * math.pi / 5.0
+    star = np.c_[np.cos(angles), np.sin(angles)] * 10.0
+    star = np.vstack([star, star[:1]])
+    nonzero, evenodd = fill_area([star], "nonzero"), fill_area([star], "evenodd")
+    pentagon = nonzero.area - evenodd.area
+    # The inner pentagon's circumradius is R sin(18 deg) / sin(54 deg) for R = 10.
+    r = 10.0 * math.sin(math.radians(18.0)) / math.sin(math.radians(54.0))
+    assert pentagon == pytest.approx(2.5 * r * r * math.sin(math.radians(72.0)), rel=1e-9)

@@ -91,7 +91,9 @@ def fill_area(subpaths: Sequence[FloatArray], rule: str = "nonzero") -> Any:
     if not rings:
         return shapely.Polygon()
     if len(rings) == 1:
-        return shapely.make_valid(shapely.Polygon(rings[0])).buffer(0)
+        simple = shapely.Polygon(rings[0])
+        if simple.is_valid:  # not crossing itself: both rules fill its inside
+            return simple
     edges = shapely.unary_union([shapely.LineString(r) for r in rings])
     faces = list(shapely.polygonize(shapely.get_parts(edges)).geoms)
     kept = []
