@@ -10,7 +10,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.drawing.svg import read_svg_ink
+from pandapen.drawing.svg import Hatch, read_svg_ink
 from pandapen_cli.main import cli
 
 DATA = Path(__file__).parent / "data"
@@ -41,14 +41,18 @@ def test_only_what_shows_is_drawn_and_placed() -> None:
     assert drawing.size_m == pytest.approx((0.1, 0.05), abs=1e-12)
 
 
-@pytest.mark.parametrize(("fills", "outlines"), [("auto", 1), ("outline", 1), ("none", 0)])
-def test_a_file_of_fills_alone_draws_their_outlines_unless_told_not(
-    tmp_path: Path, fills: str, outlines: int
+@pytest.mark.parametrize(
+    ("fills", "outlines", "hatched"), [("auto", 1, 1), ("outline", 1, 0), ("none", 0, 0)]
+)
+def test_a_file_of_fills_alone_is_filled_unless_told_not(
+    tmp_path: Path, fills: str, outlines: int, hatched: int
 ) -> None:
     svg = write(tmp_path, '<path d="M10 10 H90 V90 H10 Z" fill="#124"/>')
     if outlines:
-        ink = read_svg_ink(svg, fills=fills)
+        ink = read_svg_ink(svg, fills=fills, hatch=Hatch(1.0))
         assert ink.outlines == 1
+        assert ink.hatched == hatched
+        assert ink.hatch_length == pytest.approx(hatched * 80.0 * 80.0, rel=0.05)  # and joins
         assert any("outline" in note for note in ink.notes)
     else:
         with pytest.raises(pp.InvalidParameterError, match="a visible stroke or fill"):

@@ -386,8 +386,9 @@ def compare(**options: Any) -> None:
     "--fills", type=click.Choice(["auto", "hatch", "outline", "none"]), default="auto",
     show_default=True,
     help="An SVG's filled shapes: hatch fills each visible fill with lines at the pen's "
-    "width (and draws its outline); auto draws their outlines when the file has no visible "
-    "stroke; outline always; none never. Strokes that show are always drawn.",
+    "width (and draws its outline); auto hatches them when the file has no visible stroke "
+    "(a logo or an icon of fills) and leaves them out beside strokes; outline draws their "
+    "outlines; none leaves them out. Strokes that show are always drawn.",
 )  # fmt: skip
 @click.option(
     "--pen-width", type=POSITIVE_FLOAT, default=0.5, show_default=True, metavar="MM",

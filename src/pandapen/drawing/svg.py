@@ -35,8 +35,9 @@ from pandapen.errors import InvalidParameterError, MissingDependencyError, Reade
 __all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
 FILLS = ("auto", "hatch", "outline", "none")
-"""What a visible fill gives: its outline when the file has no visible stroke; hatching at
-the pen's width and its outline; its outline always; nothing."""
+"""What a visible fill gives: ``auto``, hatching and its outline when the file has no
+visible stroke (a logo or an icon of fills), nothing beside strokes; ``hatch``, hatching
+at the pen's width and its outline; ``outline``, its outline; ``none``, nothing."""
 
 OPAQUE = 0.5
 """A paint at least this opaque hides what is beneath it (a fainter one lets it show)."""
@@ -233,6 +234,7 @@ def read_svg_ink(
         if stroke or fill or covers_stroke or covers_fill:
             covering.append((element, covers_stroke, covers_fill))
     outline = fills in ("outline", "hatch") or (fills == "auto" and not stroked)
+    hatching = fills == "hatch" or (fills == "auto" and not stroked)  # a logo of fills
     shapes = stroked + (filled if outline else [])
     if not shapes:
         raise InvalidParameterError(
@@ -263,7 +265,7 @@ def read_svg_ink(
         fill_lines: list[FloatArray] = []
         if id(shape) in fill_ink and not part.region.is_empty:
             fill_lines = list(part.edges)
-            if fills == "hatch" and hatch is not None:
+            if hatching and hatch is not None:
                 rows = hatch_region(
                     part.region, hatch.spacing, math.radians(hatch.angle_deg), cross=hatch.cross
                 )
@@ -297,13 +299,19 @@ def read_svg_ink(
             f"{len(filled)} filled shape{_s(len(filled))} without a stroke not drawn (--fills "
             "hatch fills them, --fills outline draws their outlines)"
         )
-    elif filled and not stroked and fills != "hatch":
+    elif filled and not stroked and fills == "outline":
         notes.append(
             f"the file has fills and no strokes: the outlines of its {len(filled)} filled "
             f"shape{_s(len(filled))} are drawn (--fills hatch fills them)"
         )
+    elif filled and not stroked and fills == "auto":
+        notes.append(
+            f"the file has fills and no strokes: its {len(filled)} filled "
+            f"shape{_s(len(filled))} {'are' if len(filled) > 1 else 'is'} filled with "
+            "hatching (--fills outline draws the outlines alone)"
+        )
     interiors = painted + (len(filled) if outline and stroked else 0)
-    if interiors and fills != "hatch":
+    if interiors and not hatching:
         notes.append(
             f"{interiors} filled shape{_s(interiors)}: "
             + (
