@@ -61,7 +61,9 @@ def random_file(rng: np.random.Generator) -> tuple[str, str]:
         if rng.random() < 0.25:
             body += ' clip-path="url(#clip)"'
         shapes.append(body + "/>")
-    clip = '<defs><clipPath id="clip"><rect x="15" y="15" width="70" height="50"/></clipPath></defs>'
+    clip = (
+        '<defs><clipPath id="clip"><rect x="15" y="15" width="70" height="50"/></clipPath></defs>'
+    )
     head = ('<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" '
             'viewBox="0 0 100 100">' + clip)  # fmt: skip
     no_strokes = [s.replace('stroke="black"', 'stroke="none"') for s in shapes]
@@ -190,8 +192,9 @@ def main() -> int:
             ok = covered >= 0.95 and stray < 0.02
             passed += ok
             rows.append((covered, stray))
+            verdict = "ok" if ok else "FAIL"
             print(f"file {index:2d}: {len(drawing.strokes):4d} strokes, covered "
-                  f"{covered:6.1%}, ink off the geometry {stray:5.2%} {'ok' if ok else 'FAIL'}")  # fmt: skip
+                  f"{covered:6.1%}, ink off the geometry {stray:5.2%} {verdict}")  # fmt: skip
     covered_all = np.array([r[0] for r in rows])
     stray_all = np.array([r[1] for r in rows])
     print(f"{passed} of {len(rows)} files within both bounds; covered: median "
