@@ -200,6 +200,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     Returns:
         The job and whether the motion is feasible.
     """
+    if options.get("preview"):
+        return _preview(options), True
     out = check_outputs(options, "drawing")
     from pandapen_cli.progress import Progress, shown
 
@@ -319,6 +321,35 @@ def _add_nearby(job: Job, options: dict[str, Any], drawing: pp.Drawing, board: p
 
 NEARBY_PLANS = 3
 """A refusal plans at most this many changes of the board fully."""
+
+
+def _preview(options: dict[str, Any]) -> Job:
+    """The drawing and its time at constant speed, at once: nothing planned, nothing written."""
+    board, _ = board_from_options(options)
+    drawing = drawing_from_options(options)
+    timing = timing_from_options(options)
+    estimate = pp.estimate_duration(board, drawing, timing, pen_force_N=options["pen_force"])
+    width, height = drawing.size_m
+    payload = {
+        "preview": True,
+        "strokes": len(drawing.strokes),
+        "size_m": [width, height],
+        "ink_m": drawing.ink_length_m(),
+        "travel_m": drawing.travel_length_m(),
+        "estimated_duration_s": estimate.duration_s,
+        "estimated_pen_down_s": estimate.pen_down_s,
+        "notes": list(drawing.notes),
+    }
+    summary = [
+        f"preview of {drawing.source} (nothing planned, nothing written): "
+        f"{counted(len(drawing.strokes), 'stroke')}, {width * 1e3:.1f} x {height * 1e3:.1f} mm, "
+        f"ink {drawing.ink_length_m():.3f} m, pen-up travel {drawing.travel_length_m():.3f} m",
+        f"  about {estimate.duration_s:.1f} s at constant pen speed "
+        f"({timing.pen_speed_m_s:g} m/s; pen down {estimate.pen_down_s:.1f} s, lowering, "
+        f"lifts and hops {estimate.pen_up_s:.1f} s): a plan takes this long, or longer where "
+        "the arm's joints need it slower",
+    ]
+    return Job(payload, summary, list(drawing.notes))
 
 
 def _refusal(reason: str) -> Job:

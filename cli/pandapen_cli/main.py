@@ -410,6 +410,11 @@ def compare(**options: Any) -> None:
     "a browser would not show is not drawn).",
 )  # fmt: skip
 @click.option(
+    "--preview", is_flag=True,
+    help="Say the drawing, its ink and its time at constant pen speed at once, without "
+    "planning it; nothing is written.",
+)  # fmt: skip
+@click.option(
     "--pause-between-layers", is_flag=True,
     help="Draw an SVG's layers (vpype's: its top-level groups, by their numbers) one after "
     "the other, and pause before each but the first with the pen up above the board, to "

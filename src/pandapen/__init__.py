@@ -82,10 +82,12 @@ from pandapen.path import (
     Circle,
     CirclePath,
     CircleSpec,
+    DurationEstimate,
     PenPath,
     StrokeTiming,
     circle_path,
     drawing_path,
+    estimate_duration,
 )
 from pandapen.planning import (
     PLAN_STAGES,
@@ -151,6 +153,7 @@ __all__ = [
     "Conditioning",
     "ConnectionFailedError",
     "Drawing",
+    "DurationEstimate",
     "FeasibilityReport",
     "GeometryComparison",
     "InfeasibleError",
@@ -193,6 +196,7 @@ __all__ = [
     "drawing_from_polylines",
     "drawing_path",
     "dynamic_torques",
+    "estimate_duration",
     "find_path_start",
     "find_start",
     "fit_drawing",

@@ -16,6 +16,7 @@ from pandapen.path.drawing_path import (
     drawing_path,
     ramp_law,
 )
+from pandapen.path.estimate import DurationEstimate, estimate_duration
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment, drawing_segments
 
@@ -26,6 +27,7 @@ __all__ = [
     "Circle",
     "CirclePath",
     "CircleSpec",
+    "DurationEstimate",
     "PenPath",
     "Segment",
     "SegmentLaw",
@@ -33,6 +35,7 @@ __all__ = [
     "circle_path",
     "drawing_path",
     "drawing_segments",
+    "estimate_duration",
     "ramp_law",
     "time_law",
 ]

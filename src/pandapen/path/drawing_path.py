@@ -37,6 +37,7 @@ __all__ = [
     "grid_count",
     "pause_samples",
     "ramp_law",
+    "ramp_profile",
     "segments",
 ]
 
@@ -329,7 +330,7 @@ def ramp_law(segment: Segment, acceleration_m_s2: float, rate_hz: float) -> Segm
     the peak acceleration 15/8 v / tau is ``acceleration_m_s2``.
     """
     length = segment.length_m
-    speed, tau = _ramp(segment.speed, length, acceleration_m_s2)
+    speed, tau = ramp_profile(segment.speed, length, acceleration_m_s2)
     total = 2.0 * tau + (length - speed * tau) / speed
     count = math.ceil(total * rate_hz - 1e-9) + 1
     t = np.minimum(np.arange(count) / rate_hz, total)
@@ -353,7 +354,7 @@ def ramp_law(segment: Segment, acceleration_m_s2: float, rate_hz: float) -> Segm
     return SegmentLaw(np.clip(s, 0.0, length), rate, accel)
 
 
-def _ramp(speed: float, length: float, acceleration: float) -> tuple[float, float]:
+def ramp_profile(speed: float, length: float, acceleration: float) -> tuple[float, float]:
     """Cruise speed and ramp time: peak acceleration 15/8 v / tau = ``acceleration``."""
     tau = 15.0 / 8.0 * speed / acceleration
     if speed * tau > length:  # too short to reach the speed: ramp up, then straight down
