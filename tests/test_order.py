@@ -79,3 +79,19 @@ def test_the_order_costs_no_more_than_vpypes_linesort_with_two_opt() -> None:
         theirs_s.append(order_time_s(theirs))
     assert sum(ours_s) <= sum(theirs_s)
     assert max(o / t for o, t in zip(ours_s, theirs_s, strict=True)) <= 1.03
+
+
+def test_a_large_drawing_is_improved_within_a_window_and_keeps_every_stroke(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from pandapen.drawing import order
+
+    monkeypatch.setattr(order, "WINDOW", 40)  # 600 strokes count as a large drawing here
+    rng = np.random.default_rng(3)
+    starts = rng.uniform(0.0, 0.15, (600, 2))
+    strokes = [np.array([a, a + rng.uniform(-0.003, 0.003, 2)]) for a in starts]
+    ordered = order.two_opt(strokes)
+    assert order.order_time_s(ordered) < 0.8 * order.order_time_s(strokes)
+    key = {tuple(np.round(np.sort(s, axis=0).ravel(), 12)) for s in strokes}
+    assert {tuple(np.round(np.sort(s, axis=0).ravel(), 12)) for s in ordered} == key
+    assert len(ordered) == len(strokes)

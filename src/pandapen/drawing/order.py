@@ -27,6 +27,11 @@ HOP_ACCELERATION_M_S2 = 1.5
 """Its acceleration across a hop, for the cost [m/s^2] (likewise)."""
 MAX_PASSES = 50
 """2-opt passes at most."""
+WINDOW = 400
+"""A drawing of more strokes than this tries each move only among the strokes this near
+in the order, in at most ``LARGE_PASSES`` passes: each pass then costs in proportion to
+the strokes, not to their square (10,000 two-point paths in seconds, not an hour)."""
+LARGE_PASSES = 2
 
 
 def hop_time_s(distance_m: FloatArray) -> FloatArray:
@@ -75,10 +80,11 @@ def two_opt(strokes: Sequence[FloatArray]) -> list[FloatArray]:
     def cost(a: FloatArray, b: FloatArray) -> FloatArray:
         return hop_time_s(np.linalg.norm(a - b, axis=-1))
 
-    for _ in range(MAX_PASSES):
+    window = count if count <= WINDOW else WINDOW
+    for _ in range(MAX_PASSES if count <= WINDOW else LARGE_PASSES):
         improved = False
         for i in range(count):
-            j = np.arange(i, count)
+            j = np.arange(i, min(count, i + window))
             if i == 0:  # a prefix: no hop into it
                 old_in, new_in = np.zeros(j.size), np.zeros(j.size)
             else:
@@ -102,7 +108,7 @@ def two_opt(strokes: Sequence[FloatArray]) -> list[FloatArray]:
                 start[i : k + 1][::-1].copy(),
             )
             improved = True
-        relocated = _relocated(start, end, order, flipped, cost)
+        relocated = _relocated(start, end, order, flipped, cost, window)
         if not (improved or relocated):
             break
     return [
@@ -117,8 +123,12 @@ def _relocated(
     order: npt.NDArray[np.int64],
     flipped: npt.NDArray[np.bool_],
     cost: Callable[[FloatArray, FloatArray], FloatArray],
+    window: int,
 ) -> bool:
-    """Move single strokes to where they cost least (in place); whether one moved."""
+    """Move single strokes to where they cost least (in place); whether one moved.
+
+    A stroke is tried at the places at most ``window`` away from its own.
+    """
     moved = False
     for m in range(len(order)):
         count = len(order)
@@ -126,8 +136,10 @@ def _relocated(
         after = cost(end[m], start[m + 1]) if m < count - 1 else 0.0
         bridge = cost(end[m - 1], start[m + 1]) if 0 < m < count - 1 else 0.0
         saved = float(before + after - bridge)
-        # The others, without m: the stroke goes between k - 1 and k (k = 0: first).
-        rest = np.delete(np.arange(count), m)
+        # The others, without m: the stroke goes between k - 1 and k (k = 0: first); the
+        # places lo..hi of them, in the window.
+        lo, hi = max(0, m - window), min(count - 1, m + window)
+        rest = np.delete(np.arange(lo, hi + 1), m - lo)
         s_rest, e_rest = start[rest], end[rest]
         places = len(rest) + 1
         best_gain, best = 1e-12, None
@@ -139,10 +151,16 @@ def _relocated(
             into[1:] = cost(e_rest, head[None, :])
             out[:-1] = cost(tail[None, :], s_rest)
             old[1:-1] = cost(e_rest[:-1], s_rest[1:])
+            if lo > 0:  # the first place follows the stroke before the window
+                into[0] = cost(end[lo - 1], head)
+                old[0] = cost(end[lo - 1], start[lo])
+            if hi < count - 1:  # the last place precedes the stroke after it
+                out[-1] = cost(tail, start[hi + 1])
+                old[-1] = cost(end[hi], start[hi + 1])
             gain = saved - (into + out - old)
             k = int(np.argmax(gain))
             if gain[k] > best_gain:
-                best_gain, best = float(gain[k]), (k, reverse)
+                best_gain, best = float(gain[k]), (lo + k, reverse)
         if best is None:
             continue
         k, reverse = best

@@ -118,50 +118,82 @@ def stroke_area(subpaths: Sequence[FloatArray], width: float) -> Any:
 def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[Visible]:
     """What of each shape shows, in the shapes' order.
 
+    The covers are indexed by their bounding boxes (shapely's ``STRtree``): a shape is
+    tested against the later covers near it only, and a cover's stroke area is made only
+    when one is, so that thousands of shapes that do not overlap cost little.
+
     Args:
         shapes: The shapes in paint order.
         occlusion: Hide what later shapes cover (False: every shape as if alone).
     """
     import shapely
 
-    fills = shapely.Polygon()  # what later fills cover
-    strokes: dict[str, Any] = {}  # what later strokes cover, by colour
+    areas = [_area(shape) for shape in shapes]
+    covers: list[tuple[int, str, str]] = []  # (shape, "fill" or "stroke", its colour)
+    boxes = []
+    if occlusion:
+        for index, shape in enumerate(shapes):
+            if shape.fill_covers and not areas[index].is_empty:
+                covers.append((index, "fill", shape.fill_colour))
+                boxes.append(shapely.box(*areas[index].bounds))
+            if shape.stroke_covers and shape.subpaths and shape.stroke_width > 0.0:
+                points = np.vstack(shape.subpaths)
+                low, high = points.min(axis=0), points.max(axis=0)
+                half = 0.5 * shape.stroke_width
+                covers.append((index, "stroke", shape.stroke_colour))
+                boxes.append(shapely.box(*(low - half), *(high + half)))
+    tree = shapely.STRtree(boxes) if boxes else None
+    painted: dict[int, Any] = {}
 
-    def cover(colour: str) -> Any:
-        """What hides ink of this colour: later fills, later strokes of other colours."""
-        others = [area for key, area in strokes.items() if key != colour]
-        return shapely.unary_union([fills, *others]) if others else fills
+    def cover_of(k: int) -> Any:
+        index, kind, _ = covers[k]
+        if kind == "fill":
+            return areas[index]
+        if k not in painted:
+            shape = shapes[index]
+            band = stroke_area(shape.subpaths, shape.stroke_width)
+            painted[k] = band if shape.clip is None else band.intersection(shape.clip)
+        return painted[k]
+
+    def hiding(index: int, near: Any, colour: str) -> Any:
+        """What later shapes paint over ``near``: fills, strokes of other colours."""
+        if tree is None or near.is_empty:
+            return shapely.Polygon()
+        found = [
+            cover_of(int(k)) for k in tree.query(near)
+            if covers[int(k)][0] > index
+            and (covers[int(k)][1] == "fill" or covers[int(k)][2] != colour)
+        ]  # fmt: skip
+        return shapely.unary_union(found) if found else shapely.Polygon()
 
     shown: list[Visible] = []
-    for shape in reversed(shapes):
-        area = fill_area(shape.subpaths, shape.fill_rule)
-        if shape.clip is not None:
-            area = area.intersection(shape.clip)
+    for index, shape in enumerate(shapes):
+        area = areas[index]
         lines: tuple[FloatArray, ...] = ()
         if shape.stroke_ink:
-            lines = _visible_lines(shape.subpaths, cover(shape.stroke_colour), shape.clip)
+            ink = shapely.MultiLineString(
+                [shapely.LineString(p) for p in shape.subpaths if len(p) >= 2]
+            )
+            cover = hiding(index, ink, shape.stroke_colour)
+            lines = _visible_lines(shape.subpaths, cover, shape.clip)
         region: Any = shapely.Polygon()
         edges: tuple[FloatArray, ...] = ()
         if shape.fill_ink:
-            hiding = cover(shape.fill_colour)
-            whole = shape.clip is None and (hiding.is_empty or not area.intersects(hiding))
-            region = area if whole else area.difference(hiding)
+            cover = hiding(index, area, shape.fill_colour)
+            whole = shape.clip is None and (cover.is_empty or not area.intersects(cover))
+            region = area if whole else area.difference(cover)
             if shape.clip is not None:  # the clip's edge shows too: the region's outline
                 edges = _boundary(region)
             elif not shape.stroke_ink:  # a stroke that is ink draws the edge already
-                edges = _visible_lines(shape.subpaths, hiding, None)
+                edges = _visible_lines(shape.subpaths, cover, None)
         shown.append(Visible(lines, region, edges))
-        if occlusion and shape.fill_covers:
-            fills = shapely.unary_union([fills, area])
-        if occlusion and shape.stroke_covers:
-            painted = stroke_area(shape.subpaths, shape.stroke_width)
-            if shape.clip is not None:
-                painted = painted.intersection(shape.clip)
-            known = strokes.get(shape.stroke_colour)
-            strokes[shape.stroke_colour] = (
-                painted if known is None else shapely.unary_union([known, painted])
-            )
-    return shown[::-1]
+    return shown
+
+
+def _area(shape: Painted) -> Any:
+    """The area a shape's fill covers, clipped."""
+    area = fill_area(shape.subpaths, shape.fill_rule)
+    return area if shape.clip is None else area.intersection(shape.clip)
 
 
 def _visible_lines(subpaths: Sequence[FloatArray], cover: Any, clip: Any) -> tuple[FloatArray, ...]:
