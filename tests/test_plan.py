@@ -165,3 +165,21 @@ def test_planning_says_each_stage_as_it_begins() -> None:
     pp.plan_drawing(DRAWING, TILTED, pp.StrokeTiming(rate_hz=100.0), from_rad=None,
                     progress=begun.append)  # fmt: skip
     assert begun == list(pp.PLAN_STAGES[:2])  # no moves planned
+
+
+def test_a_drawing_sure_to_be_too_long_is_refused_before_planning(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from pandapen.planning import drawing_plan
+
+    def never(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the start search ran")
+
+    monkeypatch.setattr(drawing_plan, "search_drawing_start", never)
+    rows = np.linspace(-0.07, 0.07, 1500)  # 1,500 lines of 0.14 m: 210 m of ink
+    zigzag = np.array(
+        [(u, v) for k, v in enumerate(rows) for u in ((-0.07, 0.07)[:: 1 - 2 * (k % 2)])]
+    )
+    drawing = pp.drawing_from_polylines([zigzag])
+    with pytest.raises(pp.InvalidParameterError, match=r"at least 4[0-9]{3} s at 1000 Hz"):
+        pp.plan_drawing(drawing, pp.Board(), pp.StrokeTiming(rate_hz=1000.0))

@@ -171,6 +171,7 @@ def plan_drawing(
     check_on_board(board, drawing)
     pieces = segments(board, drawing, timing)
     check_path_reach(seven, geometric_path(board, drawing, timing, 0.0, 0.01, pieces))
+    _check_length(board, drawing, timing, force)
     stage = progress or (lambda _: None)
     stage(PLAN_STAGES[0])
     choice: StartChoice | None = None
@@ -260,6 +261,28 @@ def plan_drawing(
         approach=plan_approach(model, from_rad, q[0], board, **moves),
         retreat=plan_retreat(model, q[-1], from_rad, board, **moves),
     )
+
+
+def _check_length(board: Board, drawing: Drawing, timing: StrokeTiming, force: float) -> None:
+    """Refuse at once a drawing whose path is sure to be longer than ``MAX_SAMPLES``.
+
+    The constant-speed estimate is the least a plan takes (``path.estimate``), so a
+    drawing it puts beyond the bound is refused before minutes of planning.
+
+    Raises:
+        InvalidParameterError: If it is.
+    """
+    from pandapen._validation import MAX_SAMPLES
+    from pandapen.path.estimate import estimate_duration
+
+    least_s = estimate_duration(board, drawing, timing, pen_force_N=force).duration_s
+    if least_s * timing.rate_hz > MAX_SAMPLES:
+        raise InvalidParameterError(
+            "drawing",
+            f"at least {least_s:.0f} s at {timing.rate_hz:g} Hz",
+            f"a path of at most {MAX_SAMPLES} samples (a shorter drawing, a lower rate, a "
+            "faster pen, sparser hatching)",
+        )
 
 
 KEPT_CHECKS = ("feasibility", "torques")
