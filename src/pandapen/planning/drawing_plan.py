@@ -266,7 +266,7 @@ def plan_drawing(
 def _check_length(board: Board, drawing: Drawing, timing: StrokeTiming, force: float) -> None:
     """Refuse at once a drawing whose path is sure to be longer than ``MAX_SAMPLES``.
 
-    The constant-speed estimate is the least a plan takes (``path.estimate``), so a
+    At constant speed the estimate is the least a plan takes (``path.estimate``), so a
     drawing it puts beyond the bound is refused before minutes of planning.
 
     Raises:
@@ -275,6 +275,8 @@ def _check_length(board: Board, drawing: Drawing, timing: StrokeTiming, force: f
     from pandapen._validation import MAX_SAMPLES
     from pandapen.path.estimate import estimate_duration
 
+    if timing.law != "constant":  # the time-optimal law may be faster than the estimate
+        return
     least_s = estimate_duration(board, drawing, timing, pen_force_N=force).duration_s
     if least_s * timing.rate_hz > MAX_SAMPLES:
         raise InvalidParameterError(
