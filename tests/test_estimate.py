@@ -63,3 +63,19 @@ def test_draw_previews_at_once_and_writes_nothing(tmp_path: Path) -> None:
     assert "nothing planned, nothing written" in result.output
     assert "s at constant pen speed" in result.output
     assert not out.exists()
+
+
+def test_draw_says_what_hatching_adds_in_ink_and_time(tmp_path: Path) -> None:
+    icon = tmp_path / "icon.svg"
+    icon.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="24" height="24" viewBox="0 0 24 24">'
+        '<path d="M4 4 H20 V20 H4 Z" fill="#222"/></svg>'
+    )
+    result = CliRunner().invoke(cli, ["draw", str(icon), "--width", "0.02", "--preview"])
+    assert result.exit_code == 0, result.output
+    (line,) = [x for x in result.output.splitlines() if "the hatching adds" in x]
+    ink_m = float(line.split("adds ")[1].split(" m")[0])
+    assert ink_m == pytest.approx(0.02 * 0.02 / 5e-4, rel=0.1)  # area over the pen's width
+    added_s = float(line.split("about ")[1].split(" s")[0])
+    # At least the ink at 0.05 m/s; each row's ends are turns where the pen slows to rest.
+    assert ink_m / 0.05 < added_s < 2.0 * ink_m / 0.05

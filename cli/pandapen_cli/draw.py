@@ -246,6 +246,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
         *_duration_lines(plan, metadata),
+        *_hatching_lines(options, drawing, board, timing),
         *_pause_lines(metadata["pauses"]),
         *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
         f"  start q  = {fmt(trace.q_rad[0], 3)} rad",
@@ -323,6 +324,23 @@ NEARBY_PLANS = 3
 """A refusal plans at most this many changes of the board fully."""
 
 
+def _hatching_lines(
+    options: dict[str, Any], drawing: pp.Drawing, board: pp.Board, timing: pp.StrokeTiming
+) -> list[str]:
+    """What hatching an SVG's fills adds: its ink, and its time at constant pen speed."""
+    if options.get("svg") is None or not any("hatched every" in n for n in drawing.notes):
+        return []
+    bare = drawing_from_options({**options, "fills": "outline"})
+    force = options["pen_force"]
+    with_s = pp.estimate_duration(board, drawing, timing, pen_force_N=force).duration_s
+    without_s = pp.estimate_duration(board, bare, timing, pen_force_N=force).duration_s
+    return [
+        f"  the hatching adds {drawing.ink_length_m() - bare.ink_length_m():.2f} m of ink "
+        f"and about {with_s - without_s:.1f} s at constant pen speed (the fills' outlines "
+        f"alone: {without_s:.1f} s)"
+    ]
+
+
 def _preview(options: dict[str, Any]) -> Job:
     """The drawing and its time at constant speed, at once: nothing planned, nothing written."""
     board, _ = board_from_options(options)
@@ -348,6 +366,7 @@ def _preview(options: dict[str, Any]) -> Job:
         f"({timing.pen_speed_m_s:g} m/s; pen down {estimate.pen_down_s:.1f} s, lowering, "
         f"lifts and hops {estimate.pen_up_s:.1f} s): a plan takes this long, or longer where "
         "the arm's joints need it slower",
+        *_hatching_lines(options, drawing, board, timing),
     ]
     return Job(payload, summary, list(drawing.notes))
 
