@@ -35,8 +35,9 @@ def main() -> int:
     drawing = pp.picture_drawing(source, width_m=args.width, line_spacing_m=spacing)
     took = time.perf_counter() - began
     print(drawing.notes[0])
+    ink, travel = drawing.ink_length_m(), drawing.travel_length_m()
     print(f"read and ordered in {took:.1f} s: {len(drawing.strokes)} strokes, ink "
-          f"{drawing.ink_length_m():.1f} m, pen-up travel {drawing.travel_length_m():.1f} m")  # fmt: skip
+          f"{ink:.1f} m, pen-up travel {travel:.1f} m")  # fmt: skip
     for speed in (0.05, 0.1):
         timing = pp.StrokeTiming(pen_speed_m_s=speed, rate_hz=1000.0)
         estimate = pp.estimate_duration(pp.Board(), drawing, timing)
