@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -70,3 +71,16 @@ def test_crosshatching_adds_the_lines_at_right_angles() -> None:
 def test_nothing_to_hatch_gives_no_lines() -> None:
     assert hatch(shapely.Polygon(), PEN) == []
     assert hatch(shapely.box(0, 0, 1, 1), 0.0) == []
+
+
+def test_a_pen_or_spacing_no_pen_draws_is_refused_with_its_range(tmp_path: Path) -> None:
+    import pandapen as pp
+
+    svg = tmp_path / "square.svg"
+    svg.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10" viewBox="0 0 10 10">'
+        '<rect x="1" y="1" width="8" height="8"/></svg>'
+    )
+    for bad in ({"hatch_spacing_m": 1e-6}, {"pen_width_m": 0.2}):
+        with pytest.raises(pp.InvalidParameterError, match=r"5e-05 to 0\.05 m"):
+            pp.svg_drawing(svg, fills="hatch", **bad)  # type: ignore[arg-type]

@@ -391,12 +391,14 @@ def compare(**options: Any) -> None:
     "outlines; none leaves them out. Strokes that show are always drawn.",
 )  # fmt: skip
 @click.option(
-    "--pen-width", type=POSITIVE_FLOAT, default=0.5, show_default=True, metavar="MM",
-    help="The width of the pen's line on the board [mm]: the hatching's spacing.",
+    "--pen-width", type=click.FloatRange(0.05, 50.0), default=0.5, show_default=True,
+    metavar="MM", help="The width of the pen's line on the board [mm], 0.05 to 50: the "
+    "hatching's spacing.",
 )  # fmt: skip
 @click.option(
-    "--hatch-spacing", type=POSITIVE_FLOAT, metavar="MM",
-    help="Distance between hatch lines [mm] (default: the pen's width).",
+    "--hatch-spacing", type=click.FloatRange(0.05, 50.0), metavar="MM",
+    help="Distance between hatch lines [mm], 0.05 to 50 (default: the pen's width; for a "
+    "picture, between the lines of one tone, four pen widths).",
 )  # fmt: skip
 @click.option(
     "--hatch-angle", type=float, default=45.0, show_default=True, metavar="DEG",

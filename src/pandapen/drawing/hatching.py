@@ -19,8 +19,27 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.errors import InvalidParameterError
 
-__all__ = ["hatch", "outline"]
+__all__ = ["LINE_WIDTH_RANGE_M", "check_line_width", "hatch", "outline"]
+
+LINE_WIDTH_RANGE_M = (5e-5, 0.05)
+"""A pen's width and a hatching's spacing are within these [m]: below, the lines of a
+fill would be counted in hundreds of thousands; above, no pen draws that wide."""
+
+
+def check_line_width(name: str, value_m: float) -> float:
+    """``value_m`` if it is within ``LINE_WIDTH_RANGE_M``.
+
+    Raises:
+        InvalidParameterError: If it is not.
+    """
+    low, high = LINE_WIDTH_RANGE_M
+    value = float(value_m)
+    if not low <= value <= high:
+        raise InvalidParameterError(name, value, f"{low:g} to {high:g} m")
+    return value
+
 
 JOIN_TOLERANCE = 0.05
 """How far outside the region a joining step may stray, in spacings (rounding). A step

@@ -24,6 +24,7 @@ import numpy as np
 
 from pandapen._validation import FloatArray, finite_float, positive_float
 from pandapen.drawing.drawing import DEFAULT_DRAWING_WIDTH_M, Drawing, drawing_from_polylines
+from pandapen.drawing.hatching import check_line_width
 from pandapen.errors import InvalidParameterError
 
 __all__ = ["PICTURE_SUFFIXES", "picture_drawing", "tone_thresholds"]
@@ -77,9 +78,9 @@ def picture_drawing(
         raise InvalidParameterError(
             "picture", str(source), "an existing PNG or JPEG file (.png, .jpg, .jpeg)"
         )
-    pen = positive_float("pen_width", pen_width_m)
-    spacing = DEFAULT_LINE_SPACING_PENS * pen if line_spacing_m is None else positive_float(
-        "line_spacing", line_spacing_m
+    pen = check_line_width("pen_width", positive_float("pen_width", pen_width_m))
+    spacing = DEFAULT_LINE_SPACING_PENS * pen if line_spacing_m is None else check_line_width(
+        "line_spacing", positive_float("line_spacing", line_spacing_m)
     )  # fmt: skip
     turn = finite_float("rotate", rotate_deg)
     if width_m is None and height_m is None:

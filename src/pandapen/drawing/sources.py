@@ -127,8 +127,12 @@ def svg_drawing(
     tolerance = positive_float("tolerance", tolerance_m)
     if size not in SIZES:
         raise InvalidParameterError("size", size, " or ".join(SIZES))
-    pen = positive_float("pen_width", pen_width_m)
-    spacing = pen if hatch_spacing_m is None else positive_float("hatch_spacing", hatch_spacing_m)
+    from pandapen.drawing.hatching import check_line_width
+
+    pen = check_line_width("pen_width", positive_float("pen_width", pen_width_m))
+    spacing = pen if hatch_spacing_m is None else check_line_width(
+        "hatch_spacing", positive_float("hatch_spacing", hatch_spacing_m)
+    )  # fmt: skip
     angle = finite_float("hatch_angle", hatch_angle_deg)
     source = Path(path)
     first = read_svg_ink(source, fills=fills, occlusion=occlusion)
