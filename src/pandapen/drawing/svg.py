@@ -104,10 +104,10 @@ def _svgelements() -> Any:
     return svgelements
 
 
-def _shows(color: Any, *opacities: Any) -> bool:
-    """Whether a paint shows on a white board: a colour, not white, not transparent."""
+def _alpha(color: Any, *opacities: Any) -> float:
+    """A paint's opacity, its colour's alpha times the opacities that apply (0: no paint)."""
     if color is None or getattr(color, "value", None) is None:
-        return False
+        return 0.0
     alpha = float(color.alpha) / 255.0
     for opacity in opacities:
         if opacity is not None:
@@ -115,7 +115,12 @@ def _shows(color: Any, *opacities: Any) -> bool:
                 alpha *= float(opacity)
             except (TypeError, ValueError):
                 continue
-    if alpha <= 0.0:
+    return alpha
+
+
+def _shows(color: Any, *opacities: Any) -> bool:
+    """Whether a paint shows on a white board: a colour, not white, not transparent."""
+    if _alpha(color, *opacities) <= 0.0:
         return False
     red, green, blue = (float(c) / 255.0 for c in (color.red, color.green, color.blue))
     luminance = 0.2126 * red + 0.7152 * green + 0.0722 * blue
@@ -403,16 +408,7 @@ def _fill_shows(shape: Any) -> bool:
 
 def _paints(color: Any, *opacities: Any) -> bool:
     """Whether a paint covers what is beneath it: any colour, white too, not transparent."""
-    if color is None or getattr(color, "value", None) is None:
-        return False
-    alpha = float(color.alpha) / 255.0
-    for opacity in opacities:
-        if opacity is not None:
-            try:
-                alpha *= float(opacity)
-            except (TypeError, ValueError):
-                continue
-    return alpha >= OPAQUE
+    return _alpha(color, *opacities) >= OPAQUE
 
 
 def _colour(paint: Any) -> str:
