@@ -35,16 +35,18 @@ def hi(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return drawn_folder(tmp_path_factory.mktemp("hi"), "--robot", "fr3", "--text", "HI")
 
 
-def move_arm_to(host: str, q_rad: tuple[float, ...]) -> None:
-    """Move franky-sim's arm to a pose, by a joint motion of franky's own."""
+def move_arm_to(host: str, q_rad: tuple[float, ...]) -> np.ndarray:
+    """Move franky-sim's arm to a pose, by a joint motion of franky's own; where it is."""
     import franky
 
     robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
     robot.relative_dynamics_factor = 0.3
     robot.recover_from_errors()
     robot.move(franky.JointMotion(list(q_rad)))
+    where = np.asarray(robot.state.q, dtype=np.float64)
     del robot
     gc.collect()  # the server takes one client at a time: this one closed now
+    return where
 
 
 def test_draw_writes_a_folder_for_the_robot_by_default(hi: Path) -> None:
@@ -58,14 +60,15 @@ def test_draw_writes_a_folder_for_the_robot_by_default(hi: Path) -> None:
 @pytest.mark.parametrize("pose", list(POSES_RAD))
 def test_hi_runs_on_a_simulated_fr3_from_wherever_the_arm_is(hi: Path, pose: str) -> None:
     host = simulated_robot()
-    move_arm_to(host, POSES_RAD[pose])
+    where = move_arm_to(host, POSES_RAD[pose])
     result = CliRunner().invoke(cli, ["execute", str(hi), "--host", host, *SIM, "--json"])
     assert result.exit_code == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["stopped"] is None
     assert report["final_deviation_rad"] < 0.01
     executed = np.loadtxt(report["files"][0], delimiter=",", skiprows=1)
-    # The approach started where the arm was (within what the arm settles to).
-    np.testing.assert_allclose(executed[0, 3:10], POSES_RAD[pose], atol=0.05)
+    # The approach started where the arm was (within what the arm settles to); franky's
+    # own move there is not what is tested (it was seen once to end elsewhere).
+    np.testing.assert_allclose(executed[0, 3:10], where, atol=0.05)
     plan = read_planned(hi)
     assert report["planned_samples"] >= len(plan.q_rad)
