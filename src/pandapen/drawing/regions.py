@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.hatching import outline
 
 __all__ = ["FILL_RULES", "Painted", "Visible", "fill_area", "stroke_area", "visible_parts"]
 
@@ -183,7 +184,7 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
             whole = shape.clip is None and (cover.is_empty or not area.intersects(cover))
             region = area if whole else area.difference(cover)
             if shape.clip is not None:  # the clip's edge shows too: the region's outline
-                edges = _boundary(region)
+                edges = tuple(outline(region))
             elif not shape.stroke_ink:  # a stroke that is ink draws the edge already
                 edges = _visible_lines(shape.subpaths, cover, None)
         shown.append(Visible(lines, region, edges))
@@ -216,18 +217,6 @@ def _visible_lines(subpaths: Sequence[FloatArray], cover: Any, clip: Any) -> tup
         for part in shapely.get_parts(merged)
         if part.geom_type == "LineString" and len(part.coords) >= 2 and part.length > 0.0
     )
-
-
-def _boundary(region: Any) -> tuple[FloatArray, ...]:
-    """A region's boundary rings, (n, 2) each."""
-    import shapely
-
-    rings: list[FloatArray] = []
-    for polygon in shapely.get_parts(region):
-        if polygon.geom_type == "Polygon" and not polygon.is_empty:
-            for ring in (polygon.exterior, *polygon.interiors):
-                rings.append(np.asarray(ring.coords, dtype=np.float64))
-    return tuple(rings)
 
 
 def _ring(points: FloatArray) -> FloatArray:
