@@ -29,21 +29,43 @@ def test_a_misplaced_board_is_moved_along_its_normal_and_tilted_about_its_right(
 
 
 def test_in_the_air_the_law_follows_the_plan_then_lands_where_the_board_is() -> None:
-    state = PenForceState(PenForceLaw())
+    law = PenForceLaw()
+    state = PenForceState(law)
     # In the air, nothing touched: the plan itself, no force.
     assert state.step(0.0, 5.0, 0.01, 0.01, 0.0, 1e-3) == (0.0, False)
     assert state.offset_m == 0.0
-    # A touch 2 mm above the planned board: that is the surface now.
-    state.step(0.0, 5.0, 0.002, 0.002, 3.0, 1e-3)
+    # A touch 2 mm above the planned board while the plan comes down: that is the surface.
+    state.step(0.0, 5.0, 0.002, 0.004, 3.0, 1e-3)
     assert state.surface_m == pytest.approx(0.002)
-    # The plan presses and the pen touches: the normal is left free, the force fed forward.
-    force, free = state.step(1.0, 5.0, 0.002, 0.0, 5.0, 1e-3)
-    assert free
-    assert force == pytest.approx(5.0)
+    # The plan presses and the pen touches: the normal is left free, the force taken up at
+    # the push's rate and then fed forward whole.
+    forces = [state.step(1.0, 5.0, 0.002, 0.0, 5.0, 1e-3) for _ in range(40)]
+    assert all(free for _, free in forces)
+    steps = np.diff([0.0] + [f for f, _ in forces])
+    assert steps.max() <= law.push_rate_N_s * 1e-3 + 1e-12
+    assert forces[-1][0] == pytest.approx(5.0 + state.correction_N)
+    assert abs(state.correction_N) < 0.5
+
+
+def test_a_ringing_contact_does_not_flip_the_law_out_of_contact() -> None:
+    law = PenForceLaw()
+    state = PenForceState(law)
+    for _ in range(50):
+        state.step(1.0, 5.0, 0.0, 0.0, 5.0, 2.5e-4)
+    assert state.in_contact
+    # The contact rings: a step of twice the force, a step of none, for 10 ms.
+    for k in range(40):
+        _, free = state.step(1.0, 5.0, 0.0, 0.0, 10.0 * (k % 2), 2.5e-4)
+        assert free
+        assert state.in_contact
+    # Gone for longer than release_s: the pen has left the board.
+    for _ in range(round(law.release_s / 2.5e-4) + 40):
+        state.step(1.0, 5.0, 0.0, 0.0, 0.0, 2.5e-4)
+    assert not state.in_contact
 
 
 def test_in_contact_the_law_integrates_the_force_error_within_its_bounds() -> None:
-    law = PenForceLaw(gain_per_s=20.0)
+    law = PenForceLaw(gain_per_s=20.0, filter_s=0.0)
     state = PenForceState(law)
     dt, steps = 1e-3, 30
     for _ in range(steps):  # the pen pushes 1 N short of the plan's 5 N
@@ -53,20 +75,36 @@ def test_in_contact_the_law_integrates_the_force_error_within_its_bounds() -> No
     for _ in range(10_000):  # never more than the planned force again
         state.step(1.0, 5.0, 0.0, 0.0, 2.0, dt)
     assert state.correction_N == pytest.approx(5.0)
-    # Beyond its band the integral is dropped and nothing pushes: the pen yields.
-    force, free = state.step(1.0, 5.0, 0.0, 0.0, 16.0, dt)
+    # Beyond its band the integral is dropped and the push goes: the pen yields.
+    for _ in range(100):
+        force, free = state.step(1.0, 5.0, 0.0, 0.0, 16.0, dt)
     assert force == 0.0
     assert free
     assert state.correction_N == 0.0
 
 
-def test_pressed_but_touching_nothing_the_law_goes_to_find_the_board() -> None:
-    state = PenForceState(PenForceLaw(search_m_s=0.05))
+def test_pressed_but_touching_nothing_the_law_goes_to_find_the_board_at_the_touch_speed() -> None:
+    law = PenForceLaw(touch_m_s=0.01)
+    state = PenForceState(law)
     for _ in range(100):
         force, free = state.step(1.0, 5.0, 0.0, 0.0, 0.0, 1e-3)
     assert not free
-    assert force == pytest.approx(5.0)
-    np.testing.assert_allclose(state.offset_m, -0.005, rtol=1e-9)  # 0.1 s at 50 mm/s
+    assert force == 0.0  # no push into the air: the search is the reference's
+    np.testing.assert_allclose(state.offset_m, -0.001, rtol=1e-9)  # 0.1 s at 10 mm/s
+    for _ in range(10_000):
+        state.step(1.0, 5.0, -0.01, 0.0, 0.0, 1e-3)
+    assert state.offset_m == pytest.approx(-law.max_search_m)
+
+
+def test_a_touch_down_ending_on_the_planned_board_goes_on_searching_beyond_it() -> None:
+    law = PenForceLaw(touch_m_s=0.01)
+    state = PenForceState(law)
+    for _ in range(200):  # the plan rests on its board, nothing touched
+        force, free = state.step(0.0, 5.0, 0.0, 0.0, 0.0, 1e-3)
+    assert (force, free) == (0.0, False)
+    np.testing.assert_allclose(state.offset_m, -0.002, rtol=1e-9)
+    state.step(0.0, 5.0, -0.002, 0.0, 3.0, 1e-3)  # the board, 2 mm further than planned
+    assert state.surface_m == pytest.approx(-0.002)
 
 
 @pytest.fixture(scope="module")
@@ -93,6 +131,7 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     assert report["drawing_contact_share"] >= 0.95
     assert report["travel_free_share"] >= 0.95
     assert report["ink_in_plane_max_m"] <= 0.5e-3
+    assert report["force_peak_N"] >= report["force_max_N"]
     # Without the law the same board is far off: the pen floats, or drags on the board.
     without = report["with_the_other"]
     if offset_mm == 0 and tilt_deg == 0:

@@ -176,6 +176,8 @@ def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
         rate_hz=options["rate"],
         law=options["timing"],
         speed_factor=options["speed_factor"],
+        touch_band_m=options["touch_band"] * 1e-3,
+        touch_speed_m_s=options["touch_speed"] * 1e-3,
     )
 
 
@@ -246,6 +248,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
         *_duration_lines(plan, metadata),
+        *_touch_lines(metadata),
         *_hatching_lines(options, drawing, board, timing),
         *_pause_lines(metadata["pauses"]),
         *([f"  start: {plan.start.reason}"] if plan.start is not None else []),
@@ -440,6 +443,20 @@ def _move_lines(plan: pp.Plan) -> list[str]:
             else f"  NOT feasible on a real {plan.feasibility.robot}; first: {plan.first_failure}"
         )
     return lines
+
+
+def _touch_lines(metadata: dict[str, Any]) -> list[str]:
+    """What the soft landing costs."""
+    if not metadata.get("touch_downs"):
+        return []
+    spent = metadata["touch_down_s"] + metadata["touch_search_s"]
+    return [
+        f"  soft landing: {counted(metadata['touch_downs'], 'touch-down')} over "
+        f"{metadata['touch_band_m'] * 1e3:g} mm at {metadata['touch_speed_m_s'] * 1e3:g} mm/s "
+        f"({metadata['touch_down_s']:.2f} s) and a {metadata['touch_search_s']:.2f} s search at "
+        f"the first stroke: {spent:.2f} s of {metadata['duration_s']:.2f} s (--touch-band 0 for "
+        "none; about 1 mm on a located board)"
+    ]
 
 
 def _duration_lines(plan: pp.Plan, metadata: dict[str, Any]) -> list[str]:

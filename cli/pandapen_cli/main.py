@@ -333,6 +333,19 @@ def compare(**options: Any) -> None:
     help="Pen speed of the pen-up moves [m/s].",
 )  # fmt: skip
 @click.option(
+    "--touch-band", type=click.FloatRange(0.0, max_open=False), default=5.0, show_default=True,
+    metavar="MM",
+    help="Where the board may be, either side of the planned one [mm]: every lowering ends "
+    "with a touch-down at --touch-speed over this band above the board, and the first "
+    "stroke starts with the pen pressed at rest while the force law searches as far beyond "
+    "it; about 1 on a located board, 0 for none. Below --lift.",
+)  # fmt: skip
+@click.option(
+    "--touch-speed", type=click.FloatRange(0.0, 50.0, min_open=True), default=10.0,
+    show_default=True, metavar="MM/S",
+    help="The touch-down's speed [mm/s], up to 50: the pen meets the board at most this fast.",
+)  # fmt: skip
+@click.option(
     "--pen-force", type=NONNEGATIVE_FLOAT, default=5.0, show_default=True,
     help="How hard the pen presses on the board while down [N].",
 )  # fmt: skip

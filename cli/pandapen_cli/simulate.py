@@ -83,7 +83,8 @@ def run_simulate(options: dict[str, Any]) -> Job:
             real_board=real, law=PenForceLaw() if with_law else None,
             progress=None if report is None else lambda k, n: report(stage, k, n),
         )  # fmt: skip
-        return result, contact_summary(result, q, planned_tip, contact, force, board)
+        band = float(metadata.get("touch_band_m") or 0.0)
+        return result, contact_summary(result, q, planned_tip, contact, force, board, band)
 
     result, summary_data = run(law)
     other = run(not law)[1] if misplaced else None
@@ -122,7 +123,8 @@ def run_simulate(options: dict[str, Any]) -> Job:
     lines = [
         f"MuJoCo replay of {folder / 'drawing.csv'}: {len(q)} samples at {1 / dt:g} Hz",
         f"  pen force while drawing: median {s.force_median_N:.3f} N, min {s.force_min_N:.3f} N, "
-        f"max {s.force_max_N:.3f} N (planned {s.planned_force_N:g} N)",
+        f"max {s.force_max_N:.3f} N (planned {s.planned_force_N:g} N); the whole replay's peak "
+        f"{s.force_peak_N:.3f} N (landings included)",
         f"  in contact {s.drawing_contact_share:.1%} of the drawing time; off the board "
         f"{s.travel_free_share:.1%} of the travel time",
         f"  pen tip at most {s.max_tip_deviation_m * 1e3:.3f} mm from the plan; joints at most "

@@ -43,6 +43,25 @@ def move_table(model: PenModel, move: Move) -> tuple[list[str], FloatArray]:
     return header, np.column_stack([move.t_s, move.q_rad, model.pen_tip_positions(move.q_rad)])
 
 
+def _touch(plan: Plan) -> dict[str, Any]:
+    """The soft landing: its band and speed, and what it costs of the drawing's time."""
+    from pandapen.path.drawing_path import segments
+
+    timing, path = plan.timing, plan.path
+    if timing is None or plan.drawing is None or path.piece is None:
+        return {}
+    pieces = segments(plan.board, plan.drawing, timing)
+    touches = [i for i, piece in enumerate(pieces) if piece.touch]
+    search = round(timing.touch_band_m / timing.touch_speed_m_s * timing.rate_hz) if touches else 0
+    return {
+        "touch_band_m": timing.touch_band_m,
+        "touch_speed_m_s": timing.touch_speed_m_s,
+        "touch_downs": len(touches),
+        "touch_down_s": float(np.isin(path.piece, touches).sum() - search) / timing.rate_hz,
+        "touch_search_s": search / timing.rate_hz,
+    }
+
+
 def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict[str, Any]:
     """What drawing.json holds: the drawing, the board, the pen, the arm, the verdicts.
 
@@ -87,6 +106,7 @@ def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict
         },
         "pen_force_N": plan.pen_force_N,
         "lift_m": timing.lift_m,
+        **_touch(plan),
         "q_start": listed(trace.q_rad[0]),
         "start_choice": None if plan.start is None else plan.start.reason,
         "within_joint_limits": not positions,

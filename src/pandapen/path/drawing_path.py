@@ -73,6 +73,11 @@ class StrokeTiming:
             moves off them, within the joint limits scaled by ``speed_factor``).
         speed_factor: Scale of every joint velocity, acceleration and jerk limit for the
             optimal law, 0 < k <= 1 (like franky's relative dynamics factor).
+        touch_band_m: Where the board may be, either side of the planned one [m]: every
+            lowering ends with a touch-down at ``touch_speed_m_s`` over this band above
+            the board, and the first ends with the pen at rest on the planned board as long
+            as the force law takes to search the band beyond it (0: neither).
+        touch_speed_m_s: The touch-down's speed [m/s].
     """
 
     lift_m: float = 0.01
@@ -84,6 +89,8 @@ class StrokeTiming:
     rate_hz: float = 200.0
     law: str = "constant"
     speed_factor: float = 0.5
+    touch_band_m: float = 0.0
+    touch_speed_m_s: float = 0.01
 
     def __post_init__(self) -> None:
         positive_float("lift", self.lift_m)
@@ -102,6 +109,12 @@ class StrokeTiming:
             raise InvalidParameterError("timing", self.law, " or ".join(TIME_LAWS))
         if not 0.0 < positive_float("speed_factor", self.speed_factor) <= 1.0:
             raise InvalidParameterError("speed_factor", self.speed_factor, "0 < k <= 1")
+        if not nonnegative_float("touch_band", self.touch_band_m) < self.lift_m:
+            raise InvalidParameterError(
+                "touch_band", self.touch_band_m, f"0 to under the lift, {self.lift_m:g} [m]"
+            )
+        if not positive_float("touch_speed", self.touch_speed_m_s) <= 0.05:
+            raise InvalidParameterError("touch_speed", self.touch_speed_m_s, "up to 0.05 [m/s]")
 
 
 @dataclass(frozen=True)
@@ -127,7 +140,7 @@ def _shape_of(timing: StrokeTiming) -> tuple[float, ...]:
     """What of the timing the pieces depend on (not the time law, rate or speed factor)."""
     return (
         timing.lift_m, timing.pen_speed_m_s, timing.travel_speed_m_s, timing.corner_deg,
-        timing.corner_tolerance_m,
+        timing.corner_tolerance_m, timing.touch_band_m, timing.touch_speed_m_s,
     )  # fmt: skip
 
 
@@ -149,6 +162,8 @@ def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segme
         travel_speed_m_s=timing.travel_speed_m_s,
         corner_deg=timing.corner_deg,
         corner_tolerance_m=timing.corner_tolerance_m,
+        touch_band_m=timing.touch_band_m,
+        touch_speed_m_s=timing.touch_speed_m_s,
     )
     _LAST_SEGMENTS[:] = [(board, drawing, shape, pieces)]
     return list(pieces)
@@ -193,7 +208,8 @@ def drawing_path(
     if len(laws) != len(pieces):
         raise InvalidParameterError("laws", len(laws), f"one per segment ({len(pieces)})")
     dwell = round(nonnegative_float("force_ramp_s", force_ramp_s) * timing.rate_hz)
-    laws = _with_dwells(pieces, laws, dwell)
+    search = round(timing.touch_band_m / timing.touch_speed_m_s * timing.rate_hz) if dwell else 0
+    laws = _with_dwells(pieces, laws, dwell, search)
     count = sum(len(law.s_m) - 1 for law in laws) + 1
     if count > MAX_SAMPLES:
         raise InvalidParameterError(
@@ -289,15 +305,24 @@ def geometric_path(
 
 
 def _with_dwells(
-    pieces: Sequence[Segment], laws: Sequence[SegmentLaw], dwell: int
+    pieces: Sequence[Segment], laws: Sequence[SegmentLaw], dwell: int, search: int = 0
 ) -> list[SegmentLaw]:
-    """Each stroke's first piece starts, and its last ends, with ``dwell`` samples at rest."""
+    """Each stroke's first piece starts, and its last ends, with ``dwell`` samples at rest.
+
+    The first touch-down ends with ``search`` more (the pen at rest on the planned board,
+    not yet pressed, while the force law goes on to find a board further than planned).
+    """
     held = []
+    searched = False
     for index, (piece, law) in enumerate(zip(pieces, laws, strict=True)):
+        before = after = 0
         if piece.pen_down:
             first = index == 0 or not pieces[index - 1].pen_down
             last = index == len(pieces) - 1 or not pieces[index + 1].pen_down
             before, after = (dwell if first else 0), (dwell if last else 0)
+        elif piece.touch and not searched:
+            after, searched = search, True
+        if before or after:
             law = SegmentLaw(
                 np.pad(law.s_m, (before, after), mode="edge"),
                 np.pad(law.rate_m_s, (before, after)),

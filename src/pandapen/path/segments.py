@@ -81,6 +81,9 @@ class Segment:
         stroke: The stroke it belongs to, -1 for pen-up moves.
         pause: Whether the pen rests at its end, up, until the user goes on
             (``Drawing.pauses``).
+        touch: Whether it is a touch-down: the last of a lowering, down the normal onto
+            the board through the band where the board may be, at a touch speed (its
+            ``speed`` is that speed's cap for every time law).
     """
 
     points: FloatArray
@@ -88,6 +91,7 @@ class Segment:
     pen_down: bool
     stroke: int
     pause: bool = False
+    touch: bool = False
     _curve: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def _table(self) -> tuple[Any, FloatArray, FloatArray]:
@@ -195,6 +199,8 @@ def drawing_segments(
     travel_speed_m_s: float,
     corner_deg: float,
     corner_tolerance_m: float = DEFAULT_CORNER_TOLERANCE_M,
+    touch_band_m: float = 0.0,
+    touch_speed_m_s: float = 0.01,
 ) -> list[Segment]:
     """Lower, stroke pieces, a hop between each two strokes, and lift, in drawing order.
 
@@ -209,16 +215,21 @@ def drawing_segments(
             rounded within ``corner_tolerance_m``, or a stop.
         corner_tolerance_m: How far a rounded corner may pass from its vertex [m]; 0 for
             a stop at every corner.
+        touch_band_m: Every lowering ends with a touch-down over this band above the
+            board, where the board may be [m] (0: none, the pen comes down at travel speed
+            onto the board).
+        touch_speed_m_s: The touch-down's speed [m/s].
     """
     segments: list[Segment] = []
     paused = {pause.before_stroke for pause in drawing.pauses}
+    touch = touch_band_m
     for index, stroke in enumerate(drawing.strokes):
         if index == 0:
-            lower = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([lift_m, 0.0]))
+            lower = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([lift_m, touch]))
             segments.append(Segment(lower, travel_speed_m_s, False, -1))
         elif index in paused:
             up, across, down = _up_across_down(
-                board, drawing.strokes[index - 1][-1], stroke[0], lift_m
+                board, drawing.strokes[index - 1][-1], stroke[0], lift_m, touch
             )
             if across is not None:
                 segments.append(Segment(up, travel_speed_m_s, False, -1))
@@ -227,8 +238,11 @@ def drawing_segments(
             )
             segments.append(Segment(down, travel_speed_m_s, False, -1))
         else:
-            for hop in _hop(board, drawing.strokes[index - 1][-1], stroke[0], lift_m):
+            for hop in _hop(board, drawing.strokes[index - 1][-1], stroke[0], lift_m, touch):
                 segments.append(Segment(hop, travel_speed_m_s, False, -1))
+        if touch > 0.0:
+            down = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([touch, 0.0]))
+            segments.append(Segment(down, touch_speed_m_s, False, -1, touch=True))
         for piece in _split_at_corners(stroke, corner_deg, corner_tolerance_m):
             for part in _faithful(piece):
                 segments.append(Segment(board.to_world(part), pen_speed_m_s, True, index))
@@ -239,17 +253,19 @@ def drawing_segments(
 
 
 def _up_across_down(
-    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float
+    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float, touch_m: float = 0.0
 ) -> tuple[FloatArray, FloatArray | None, FloatArray]:
-    """Straight up the normal to ``lift_m``, across at that height (None for no jump), down."""
+    """Up the normal to ``lift_m``, across (None for no jump), down to ``touch_m`` above."""
     a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
     up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
-    down = board.to_world(np.stack([b, b]), np.array([lift_m, 0.0]))
+    down = board.to_world(np.stack([b, b]), np.array([lift_m, touch_m]))
     across = None if np.linalg.norm(b - a) == 0.0 else np.stack([up[1], down[0]])
     return up, across, down
 
 
-def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) -> list[FloatArray]:
+def _hop(
+    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float, touch_m: float = 0.0
+) -> list[FloatArray]:
     """The pen's way between two strokes, in the world: one curve, or up and down.
 
     Straight up the normal to ``lift_m``, across at that height, straight down, its two
@@ -257,16 +273,17 @@ def _hop(board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float) ->
     lift and the jump): the pen never goes higher than the lift, crosses at the lift
     height but within the roundings, and moves only along the normal below them. A jump
     shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
-    stops above).
+    stops above). It ends ``touch_m`` above the next stroke's start (where a touch-down
+    takes over), the roundings taking their share of the lift above that.
     """
     jump = float(np.linalg.norm(np.asarray(to_uv) - np.asarray(from_uv)))
-    up, across, down = _up_across_down(board, from_uv, to_uv, lift_m)
+    up, across, down = _up_across_down(board, from_uv, to_uv, lift_m, touch_m)
     if across is None:
         return [up, down]
     if jump < HOP_SHORTEST * lift_m:
         return [up, across, down]
     corners = [up[0], up[1], down[0], down[1]]
-    reach = HOP_CORNER_SHARE * min(lift_m, jump)
+    reach = HOP_CORNER_SHARE * min(lift_m - touch_m, jump)
     points: list[FloatArray] = [corners[0][None, :]]
     for k in (1, 2):
         before, vertex, after = corners[k - 1], corners[k], corners[k + 1]

@@ -462,7 +462,7 @@ def _optimal_plan(
     pieces = segments(board, drawing, timing)
     grids = [piece.grid(GRID_STEP_M) for piece in pieces]
     scales = [np.ones(len(g)) for g in grids]
-    caps = [speed_cap_m_s(p.pen_down, timing) for p in pieces]
+    caps = [p.speed if p.touch else speed_cap_m_s(p.pen_down, timing) for p in pieces]
     pushed = np.concatenate([wrench.force_in_world_N, np.zeros(3)])
     optimal = None
     for _ in range(MAX_PREDICTED_SLOWDOWNS + 1):

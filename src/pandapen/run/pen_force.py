@@ -4,21 +4,22 @@ One law, stepped at the controller's rate by ``simulate`` (and meant for ``execu
 torque loop): stiff in the board's plane, soft along its normal, the force as
 feed-forward, and a slow loop on the measured contact force.
 
-- **In the air** the pen follows the plan, but never nearer the board than ``clearance_m`` above the
-  board's surface as last measured (``surface_m``, along the normal from the planned
-  board): on a board nearer than planned, the pen lifts from where the board is rather
-  than pushing through it.
-- **Touch-down**: while the pen comes down (the plan's contact still 0), a force above
-  ``touch_N`` means the board is there: the law switches to contact and ramps its force.
-- **In contact** the reference along the normal follows the pen's measured height (no
-  stiffness along the normal: the push is the feed-forward's), and the feed-forward is
-  the planned force plus an integral of its error (``gain_per_s``), so that the median
-  force is the planned one whatever the pen sinks or floats. A pen the plan presses but
-  that touches nothing (the board further than planned) is pushed towards it by the
-  planned force until it touches.
+- **Contact** is latched: the measured force, low-passed over ``filter_s``, above
+  ``touch_N`` is the board, and the pen has left it only once that force has stayed under
+  ``release_N`` for ``release_s``. A stiff contact rings at the simulator's step; a law
+  that flips with each step's force pushes the pen into the board on one step and lets go
+  on the next, a limit cycle of tens of newtons (what broke the law on the seed's board).
+- **In the air** the pen follows the plan moved along the normal to the board's surface as
+  last measured (``surface_m``: where the pen was while pressed, or where it met the board
+  nearer than known). A touch-down that ends on the planned board without touching goes on
+  at ``touch_m_s`` to find a board further than planned, at most ``max_search_m``.
+- **Pressed** by the plan and touching nothing, the reference goes towards the board at
+  ``touch_m_s``, pushing nothing: the pen meets it at a touch speed.
+- **In contact** the normal is left free (the reference follows the pen's measured
+  height) and the feed-forward is the planned force plus an integral of its error
+  (``gain_per_s``); the push is taken up and let go at ``push_rate_N_s`` at most.
 - **Safe lift**: where the force leaves its band (above ``band_ratio`` times the planned),
-  the integral is reset and nothing pushes: free along the normal, the pen yields to the
-  board until the force is back in the band.
+  the integral is reset and nothing pushes, so that the pen yields to the board.
 
 ``offset_along_normal_m`` is what the controller adds to the plan's tip along the normal
 (positive away from the board).
@@ -43,30 +44,36 @@ class PenForceLaw:
     """The law's constants.
 
     Attributes:
-        touch_N: A force above this is the board [N].
+        touch_N: A measured force (low-passed over ``filter_s``) above this is the board [N].
+        release_N: In contact, the pen has left the board once that force has stayed below
+            this for ``release_s`` [N]...
+        release_s: ...this long [s]: a contact that rings does not flip the law.
+        filter_s: Time constant of the measured force's low-pass [s] (a robot's external
+            force estimate is filtered like it).
         gain_per_s: Integral gain of the force error, per second [1/s].
-        band_ratio: Above this times the planned force the integral is reset.
+        band_ratio: Above this times the planned force nothing pushes (the integral reset).
         clearance_m: In the air the pen stays at least this far off the board's surface
             as last measured [m].
-        search_m_s: Where the plan presses and the pen touches nothing, the reference goes
-            towards the board at this speed [m/s].
+        touch_m_s: Where the plan presses and the pen touches nothing, the reference goes
+            towards the board at this speed [m/s]: the pen meets it at a touch speed.
         offset_rate_m_s: The fastest the reference's offset from the plan changes [m/s].
-        guard_m: Before the board is first found, the pen comes down from this height
-            above the planned board at ``landing_m_s`` at most [m].
-        landing_m_s: The speed of that first landing [m/s].
         max_search_m: The search goes at most this far beyond the planned board [m]
             (no board there: the pen waits there, pressing on nothing).
+        push_rate_N_s: The push changes at most this fast [N/s] (the torque rate's bound):
+            it is taken up from nothing when the board is felt.
     """
 
     touch_N: float = 0.5
+    release_N: float = 0.2
+    release_s: float = 0.02
+    filter_s: float = 0.002
     gain_per_s: float = 20.0
     band_ratio: float = 3.0
     clearance_m: float = 1e-3
-    search_m_s: float = 0.05
+    touch_m_s: float = 0.01
     offset_rate_m_s: float = 0.05
-    guard_m: float = 0.006
     max_search_m: float = 0.01
-    landing_m_s: float = 0.05
+    push_rate_N_s: float = 250.0
 
 
 @dataclass
@@ -77,18 +84,25 @@ class PenForceState:
         law: The constants.
         surface_m: The board's surface along the normal from the planned one, as last
             measured [m] (positive: nearer the robot); None before the first touch.
-        in_contact: Whether the pen is on the board.
+        in_contact: Whether the pen is on the board (latched: set by a force above
+            ``touch_N``, cleared after ``release_s`` below ``release_N``).
+        force_N: The measured force, low-passed [N].
         correction_N: The integral of the force error [N].
         offset_m: The reference's offset from the plan along the normal [m].
         reference_m: The reference's height above the planned board [m].
+        quiet_s: How long the force has been below ``release_N`` in contact [s].
+        push_N: The push fed forward at the last step [N].
     """
 
     law: PenForceLaw = field(default_factory=PenForceLaw)
     surface_m: float | None = None
     in_contact: bool = False
+    force_N: float = 0.0
     correction_N: float = 0.0
     offset_m: float = 0.0
     reference_m: float = math.inf
+    quiet_s: float = 0.0
+    push_N: float = 0.0
 
     def step(
         self,
@@ -112,44 +126,64 @@ class PenForceState:
             dt_s: The step [s].
         """
         law = self.law
-        self.in_contact = measured_N > law.touch_N
-        if self.in_contact:
-            self.surface_m = height_m
+        self.force_N += dt_s / (law.filter_s + dt_s) * (measured_N - self.force_N)
+        self._latch(dt_s)
+        touching = (
+            measured_N > law.touch_N
+        )  # this instant's contact: where the pen is, is the board
+        if touching and (
+            planned_share > 0.0 or self.surface_m is None or height_m > self.surface_m
+        ):
+            self.surface_m = height_m  # pressed, or met in the air nearer than known
         if planned_share <= 0.0:
             # In the air: the plan, moved along the normal to the surface last measured
-            # (the pen lands where the board is and hops clear of it); touching the board
-            # where the plan is in the air, it is held ``clearance_m`` clear of it.
+            # (the pen lands where the board is and hops clear of it); a touch-down that
+            # ends on the planned board (at rest, not touching) goes on at the touch speed
+            # to find a board further than planned.
             self.correction_N = 0.0
+            self.push_N = 0.0
             shift = 0.0 if self.surface_m is None else self.surface_m
-            if self.in_contact:
-                shift = max(shift, height_m - planned_height_m + law.clearance_m)
-            if self.surface_m is None and planned_height_m < law.guard_m:
-                # The first landing, the board not found yet: come down slowly from the
-                # guard height, so that it is met softly wherever it is.
-                lowest = self.reference_m - law.landing_m_s * dt_s
-                shift = max(shift, lowest - planned_height_m)
+            if planned_height_m <= 1e-6 and not self.in_contact:
+                shift = max(min(self.offset_m, shift) - law.touch_m_s * dt_s, -law.max_search_m)
+                self.offset_m = shift
             self._toward(shift, dt_s)
             self.reference_m = planned_height_m + self.offset_m
             return 0.0, False
         wanted = planned_share * planned_force_N
         if not self.in_contact:
-            # Pressed by the plan, touching nothing: go and find the board.
+            # Pressed by the plan, touching nothing: go and find the board, slowly.
             self.correction_N = 0.0
-            self.offset_m = min(self.offset_m, height_m - planned_height_m)
-            self.offset_m = max(self.offset_m - law.search_m_s * dt_s, -law.max_search_m)
+            self.offset_m = max(self.offset_m - law.touch_m_s * dt_s, -law.max_search_m)
             self.reference_m = planned_height_m + self.offset_m
-            return wanted, False
+            return self._pushing(0.0, dt_s), False
         self.offset_m = height_m - planned_height_m  # free along the normal: it is where it is
         self.reference_m = height_m
-        if measured_N > law.band_ratio * max(planned_force_N, 1e-9):
+        if self.force_N > law.band_ratio * max(planned_force_N, 1e-9):
             # Out of its band (an impact, a bump): no push at all, free along the normal,
             # so that the board pushes the pen back (a safe lift) until the force is back.
             self.correction_N = 0.0
-            return 0.0, True
+            return self._pushing(0.0, dt_s), True
+        self.correction_N += law.gain_per_s * (wanted - self.force_N) * dt_s
+        self.correction_N = max(-wanted, min(self.correction_N, wanted))
+        return self._pushing(wanted + self.correction_N, dt_s), True
+
+    def _pushing(self, goal_N: float, dt_s: float) -> float:
+        """The push towards ``goal_N``, at most ``push_rate_N_s`` faster or slower."""
+        step = self.law.push_rate_N_s * dt_s
+        self.push_N += max(-step, min(goal_N - self.push_N, step))
+        return self.push_N
+
+    def _latch(self, dt_s: float) -> None:
+        """Contact from the low-passed force, with hysteresis in force and time."""
+        law = self.law
+        if self.force_N > law.touch_N:
+            self.in_contact, self.quiet_s = True, 0.0
+        elif self.in_contact and self.force_N < law.release_N:
+            self.quiet_s += dt_s
+            if self.quiet_s >= law.release_s:
+                self.in_contact, self.quiet_s = False, 0.0
         else:
-            self.correction_N += law.gain_per_s * (wanted - measured_N) * dt_s
-            self.correction_N = max(-wanted, min(self.correction_N, wanted))
-        return wanted + self.correction_N, True
+            self.quiet_s = 0.0
 
     def _toward(self, goal_m: float, dt_s: float) -> None:
         """The offset towards ``goal_m``, away from the board ``RAISE_RATIO`` times faster."""

@@ -29,6 +29,7 @@ class ContactSummary:
         max_joint_deviation_rad: Largest joint error against the plan [rad].
         ink_in_plane_max_m: Largest distance, in the board's plane, of the pen tip from
             the plan's while the plan draws [m].
+        force_peak_N: Largest force of the whole replay, landings and lifts included [N].
     """
 
     force_median_N: float
@@ -40,6 +41,7 @@ class ContactSummary:
     max_tip_deviation_m: float
     max_joint_deviation_rad: float
     ink_in_plane_max_m: float = 0.0
+    force_peak_N: float = 0.0
 
 
 def contact_summary(
@@ -49,6 +51,7 @@ def contact_summary(
     contact: FloatArray,
     pen_force_N: float,
     board: Board | None = None,
+    touch_band_m: float = 0.0,
 ) -> ContactSummary:
     """Compare a replay with its plan.
 
@@ -59,9 +62,14 @@ def contact_summary(
         contact: The plan's share of the pen force at each sample (1 while drawing).
         pen_force_N: The plan's force [N].
         board: The planned board, for the ink's error in its plane (0 without).
+        touch_band_m: The plan's touch-down band [m]: the pen-up samples within it of
+            the planned board (touch-downs, meant to meet the board) are not travel.
     """
     drawing = np.asarray(contact) >= 1.0
     travel = np.asarray(contact) <= 0.0
+    if board is not None and touch_band_m > 0.0:
+        height = (np.asarray(planned_tip_in_world) - board.origin_in_world) @ board.normal_in_world
+        travel &= height > touch_band_m + 1e-6
     force = result.contact_force_N
     drawn = force[drawing] if drawing.any() else np.zeros(1)
     return ContactSummary(
@@ -76,6 +84,7 @@ def contact_summary(
         ),
         max_joint_deviation_rad=float(np.abs(result.q_rad - planned_q_rad).max()),
         ink_in_plane_max_m=_in_plane(result, planned_tip_in_world, drawing, board),
+        force_peak_N=float(force.max()) if force.size else 0.0,
     )
 
 

@@ -160,7 +160,7 @@ def optimal_laws(
             q_piece,
             (velocity, acceleration, jerk),
             wrench if piece.pen_down else free,
-            share * speed_cap_m_s(piece.pen_down, timing),
+            share * (piece.speed if piece.touch else speed_cap_m_s(piece.pen_down, timing)),
             timing.rate_hz,
         )
         laws.append(law)
