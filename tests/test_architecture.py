@@ -23,7 +23,7 @@ ORDER: tuple[tuple[str, ...], ...] = (
     ("planning",),
     ("io",),
     ("run",),
-    ("viz",),
+    ("touch", "viz"),
 )
 """The parts, lowest first; parts on one rank do not import each other."""
 

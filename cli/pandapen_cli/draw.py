@@ -7,6 +7,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import click
 import numpy as np
 
 import pandapen as pp
@@ -40,6 +41,21 @@ MAX_REACH_M = 2.0
 def board_from_options(options: dict[str, Any]) -> tuple[pp.Board, pp.BoardFit | None]:
     """The board of ``--board-points``, or of ``--board-origin/normal/up``."""
     size = options["board_size"]
+    if options.get("board_file") is not None:
+        from pandapen.io import read_board_file
+
+        given = [
+            name for name in ("board_points", "board_origin", "board_normal", "board_up")
+            if options[name] is not None
+        ]  # fmt: skip
+        if given:
+            raise pp.InvalidParameterError(
+                "--board", "with --" + given[0].replace("_", "-"), "one or the other"
+            )
+        board = read_board_file(options["board_file"]).board
+        if size is not None:
+            board = pp.Board(board.origin_in_world, board.normal_in_world, board.up_in_world, size)
+        return board, None
     if options["board_points"] is not None:
         given = [name for name in ("board_origin", "board_normal", "board_up") if options[name]]
         if given:
@@ -176,9 +192,26 @@ def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
         rate_hz=options["rate"],
         law=options["timing"],
         speed_factor=options["speed_factor"],
-        touch_band_m=options["touch_band"] * 1e-3,
+        touch_band_m=_touch_band_m(options),
         touch_speed_m_s=options["touch_speed"] * 1e-3,
     )
+
+
+def _touch_band_m(options: dict[str, Any]) -> float:
+    """--touch-band, or a board file's uncertainty when that is not given [m]."""
+    if options.get("board_file") is not None and not _given("touch_band"):
+        from pandapen.io import read_board_file
+
+        return read_board_file(options["board_file"]).uncertainty_m
+    return float(options["touch_band"]) * 1e-3
+
+
+def _given(name: str) -> bool:
+    """Whether the option was given on the command line (False outside one)."""
+    context = click.get_current_context(silent=True)
+    if context is None:
+        return False
+    return context.get_parameter_source(name) not in (None, click.core.ParameterSource.DEFAULT)
 
 
 def plan_options(options: dict[str, Any]) -> dict[str, Any]:

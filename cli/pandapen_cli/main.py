@@ -82,6 +82,7 @@ class _Group(click.Group):
                 InfeasibleError,
                 InvalidParameterError,
                 PandapenError,
+                ProbeError,
             )
 
             if not isinstance(exc, PandapenError):
@@ -90,7 +91,7 @@ class _Group(click.Group):
             if isinstance(exc, InvalidParameterError):
                 code = EXIT_BAD_INPUT
                 exc = _named_as_an_option(exc, self.commands.get(args[0]))
-            elif isinstance(exc, InfeasibleError):
+            elif isinstance(exc, InfeasibleError | ProbeError):
                 code = EXIT_INFEASIBLE
             elif isinstance(exc, ConnectionFailedError):
                 code = EXIT_NO_ROBOT
@@ -292,6 +293,12 @@ def compare(**options: Any) -> None:
 @click.option(
     "--rotate", type=FINITE_FLOAT, default=0.0, show_default=True,
     help="Rotation on the board, counter-clockwise seen from the robot [deg].",
+)  # fmt: skip
+@click.option(
+    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+    metavar="FILE",
+    help="The board of a board file (board.json from 'pandapen locate'): its origin, normal, "
+    "up and size, and its uncertainty as the --touch-band unless that is given.",
 )  # fmt: skip
 @click.option(
     "--board-origin", type=VECTOR3,
@@ -502,7 +509,7 @@ def draw(**options: Any) -> int:
 PLACE_SHARES = (
     "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
     "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "pause_between_layers",
-    "split_every", "board_size", "lift",
+    "split_every", "board_size", "lift", "touch_band", "touch_speed",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
     "slowdown_condition", "halt_condition",
@@ -706,6 +713,90 @@ def execute(**options: Any) -> None:
 
 
 place.params = [*[param for param in draw.params if param.name in PLACE_SHARES], *place.params]
+
+
+@cli.command()
+@click.argument(
+    "folder", required=False, type=click.Path(path_type=Path, file_okay=False, exists=True)
+)
+@click.option("--host", required=True, help="The robot's address (FCI), or a franky-sim server.")
+@click.option(
+    "--area", type=PAIR,
+    help="Width and height of the area to probe around the board origin [m]; a drawing "
+    "folder's drawing by default, else 0.15,0.1.",
+)  # fmt: skip
+@click.option(
+    "--points",
+    type=click.IntRange(3, 9),
+    default=5,
+    show_default=True,
+    help="Points to probe: four near the area's corners and its centre by default.",
+)
+@click.option(
+    "--band", type=click.FloatRange(1.0, 50.0), default=15.0, show_default=True, metavar="MM",
+    help="How far either side of the guessed board to look for it [mm].",
+)  # fmt: skip
+@click.option(
+    "--probe-speed", type=click.FloatRange(1.0, 20.0), default=8.0, show_default=True,
+    metavar="MM/S", help="The speed the pen comes down at [mm/s].",
+)  # fmt: skip
+@click.option(
+    "--threshold", type=click.FloatRange(0.5, 20.0), default=3.0, show_default=True,
+    metavar="N", help="A push this much above the one at the hover pose is the board [N].",
+)  # fmt: skip
+@click.option(
+    "--max-force", type=click.FloatRange(1.0, 50.0), default=10.0, show_default=True,
+    metavar="N", help="A probe pushing more than this is stopped and refused [N].",
+)  # fmt: skip
+@click.option(
+    "--speed-factor", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.2,
+    show_default=True, help="Share of the joint limits of the moves between the probes.",
+)  # fmt: skip
+@click.option(
+    "--guide", is_flag=True,
+    help="By hand, for an arm in guiding mode: move the pen's tip onto each point and press "
+    "Enter; nothing moves by itself.",
+)  # fmt: skip
+@click.option(
+    "--ignore-realtime-kernel", is_flag=True,
+    help="Connect without a real-time kernel: for a simulated robot (franky-sim) or a trial.",
+)  # fmt: skip
+@click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
+@click.option(
+    "--out", type=OutputPath(path_type=Path),
+    help="Folder for board.json [default: FOLDER, else out].",
+)  # fmt: skip
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def locate(**options: Any) -> None:
+    """Find the board by touch: probe it, fit its plane, write board.json.
+
+    From a rough board (draw's --board-* options, or the drawing FOLDER it is for), the arm
+    moves, checked, to a hover pose above each of --points points spread over the
+    drawing's area, comes down the board's normal at --probe-speed until it feels the
+    board (the push on the pen from the measured joint torques, tau - g(q) through J^T,
+    against its value at the hover pose), and goes back up. The points make the board's
+    plane (least squares): each point's residual, the offset and tilt from the guess, and
+    board.json, which --board FILE reads. Refuses (exit 3) when no board is felt within
+    --band, a push passes --max-force or rises too fast, or the points are not on one
+    plane (a point more than 1 mm from it). Asks before moving (unless --yes). Needs the
+    robot extra: pip install 'pandapen[robot]'.
+    """
+    from pandapen_cli.locate import run_locate
+    from pandapen_cli.output import emit
+
+    emit(run_locate(options), options["as_json"])
+
+
+LOCATE_SHARES = (
+    "board_file", "board_origin", "board_normal", "board_up", "board_points", "board_size",
+    "pen_length", "robot", "floor_z",
+)  # fmt: skip
+"""The options ``locate`` takes from ``draw``: the guessed board, the pen and the arm."""
+locate.params = [
+    *locate.params[:1],
+    *[p for p in draw.params if p.name in LOCATE_SHARES],
+    *locate.params[1:],
+]
 
 
 def main() -> None:

@@ -12,6 +12,7 @@ __all__ = [
     "MissingDependencyError",
     "OutputError",
     "PandapenError",
+    "ProbeError",
     "ReaderError",
     "SingularityError",
     "TrackingError",
@@ -173,3 +174,19 @@ class ReaderError(PandapenError):
             f"{self.path} is a well-formed SVG document, but the SVG reader failed on it "
             f"({reason}); converting it (for example with Inkscape's plain-SVG export) may help"
         )
+
+
+class ProbeError(PandapenError):
+    """The board could not be felt where it was looked for, or not as one plane.
+
+    Attributes:
+        what: What failed (``"no contact"``, ``"force"``, ``"flatness"``, ``"points"``).
+        value: The value measured.
+        valid: What it had to be.
+    """
+
+    def __init__(self, what: str, value: object, valid: str, detail: str) -> None:
+        self.what = what
+        self.value = value
+        self.valid = valid
+        super().__init__(detail)

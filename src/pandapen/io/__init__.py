@@ -3,11 +3,13 @@
 ``outputs`` stages a run's files and renames them together (never over a device or a
 link); ``export`` turns traces and torques into tables, ``payloads`` reports into JSON;
 ``drawing_folder`` writes a drawing's plan as the folder the robot commands read, and
-``planned`` reads it back and checks it for the connected arm; ``ros2`` writes a
+``planned`` reads it back and checks it for the connected arm; ``board_file`` reads and
+writes board.json, a board located by touch; ``ros2`` writes a
 JointTrajectory. Uses
 every part below it, up to ``planning``.
 """
 
+from pandapen.io.board_file import BOARD_SOURCES, BoardRecord, board_file_text, read_board_file
 from pandapen.io.drawing_folder import (
     DRAWING_FILES,
     drawing_metadata,
@@ -45,14 +47,17 @@ from pandapen.io.planned import (
 from pandapen.io.ros2 import joint_trajectory_yaml
 
 __all__ = [
+    "BOARD_SOURCES",
     "DRAWING_FILES",
     "ROBOT_RATE_HZ",
     "ROBOT_RECORDS",
     "RUN_FILES",
+    "BoardRecord",
     "OutputSet",
     "PlannedPause",
     "PlannedTrajectory",
     "atomic_path",
+    "board_file_text",
     "check_for_robot",
     "check_output_folder",
     "check_replaceable",
@@ -67,6 +72,7 @@ __all__ = [
     "move_table",
     "new_record_path",
     "prepare_output_dir",
+    "read_board_file",
     "read_drawing_folder",
     "read_planned",
     "robot_records",

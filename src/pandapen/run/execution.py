@@ -32,7 +32,7 @@ from pandapen.errors import (
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.run.preflight import RunStream
 
-__all__ = ["ExecutionRecord", "check_playback", "connect", "play"]
+__all__ = ["ExecutionRecord", "check_playback", "connect", "follow", "play", "run_motion"]
 DEFAULT_STRIDE_MS = 10
 """Waypoints are this far apart along the plan [ms]."""
 PLAYBACKS = ("references", "waypoints")
@@ -215,6 +215,21 @@ def play(
     )
 
 
+def follow(robot: Any, q_rad: FloatArray) -> str | None:
+    """Stream a checked joint path, sampled at 1 kHz, as the robot's references.
+
+    Returns:
+        Why the motion stopped early, in words (None when it reached the end).
+    """
+    q = np.asarray(q_rad, dtype=np.float64)
+    if len(q) < 2:
+        return None
+    velocity = np.gradient(q, 1.0 / ROBOT_RATE_HZ, axis=0)
+    velocity[[0, -1]] = 0.0
+    rows: list[tuple[float, int, list[float], list[float], list[float]]] = []
+    return _play_references(_franky(), robot, q, velocity, None, rows)
+
+
 def _play_references(
     franky: Any,
     robot: Any,
@@ -253,7 +268,7 @@ def _play_references(
     end_s = last / ROBOT_RATE_HZ + SETTLE_S
     elapsed = franky.Measure.REL_TIME
     motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
-    return _move(robot, motion)
+    return run_motion(robot, motion)
 
 
 def _play_waypoints(
@@ -289,10 +304,10 @@ def _play_waypoints(
             on_cycle(k, rows[-1][2])
 
     motion.register_callback(record)
-    return _move(robot, motion)
+    return run_motion(robot, motion)
 
 
-def _move(robot: Any, motion: Any) -> str | None:
+def run_motion(robot: Any, motion: Any) -> str | None:
     """Run ``motion`` to its end; why it stopped early, in words (None when it did not)."""
     # The cyclic garbage collector's full passes over a run's growing record stall the
     # control callback for tens to hundreds of milliseconds: off while the arm moves.

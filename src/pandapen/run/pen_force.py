@@ -33,7 +33,14 @@ from typing import Any
 
 from pandapen.drawing.board import Board
 
-__all__ = ["RAISE_RATIO", "ForceController", "PenForceLaw", "PenForceState", "misplaced_board"]
+__all__ = [
+    "RAISE_RATIO",
+    "ForceController",
+    "PenForceLaw",
+    "PenForceState",
+    "SurfaceFit",
+    "misplaced_board",
+]
 
 RAISE_RATIO = 4.0
 """The reference moves away from the board this many times faster than towards it."""
@@ -90,12 +97,15 @@ class PenForceState:
         correction_N: The integral of the force error [N].
         offset_m: The reference's offset from the plan along the normal [m].
         reference_m: The reference's height above the planned board [m].
+        felt: The plane through the points where the pen has pressed so far, for the
+            height to land at elsewhere on the board.
         quiet_s: How long the force has been below ``release_N`` in contact [s].
         push_N: The push fed forward at the last step [N].
     """
 
     law: PenForceLaw = field(default_factory=PenForceLaw)
     surface_m: float | None = None
+    felt: SurfaceFit = field(default_factory=lambda: SurfaceFit())
     in_contact: bool = False
     force_N: float = 0.0
     correction_N: float = 0.0
@@ -112,6 +122,7 @@ class PenForceState:
         planned_height_m: float,
         measured_N: float,
         dt_s: float,
+        along_m: tuple[float, float] | None = None,
     ) -> tuple[float, bool]:
         """One step: the force to feed forward [N], and whether the normal is left free.
 
@@ -124,6 +135,9 @@ class PenForceState:
             planned_height_m: The plan's height there [m].
             measured_N: The measured contact force [N].
             dt_s: The step [s].
+            along_m: The pen tip's place on the board (right, up) [m]: the points felt
+                are fitted by a plane (``felt``), and in the air the pen lands at the
+                plane's height there rather than at the height last felt.
         """
         law = self.law
         self.force_N += dt_s / (law.filter_s + dt_s) * (measured_N - self.force_N)
@@ -135,6 +149,8 @@ class PenForceState:
             planned_share > 0.0 or self.surface_m is None or height_m > self.surface_m
         ):
             self.surface_m = height_m  # pressed, or met in the air nearer than known
+            if along_m is not None:
+                self.felt.add(along_m, height_m, dt_s)
         if planned_share <= 0.0:
             # In the air: the plan, moved along the normal to the surface last measured
             # (the pen lands where the board is and hops clear of it); a touch-down that
@@ -143,6 +159,8 @@ class PenForceState:
             self.correction_N = 0.0
             self.push_N = 0.0
             shift = 0.0 if self.surface_m is None else self.surface_m
+            if along_m is not None and self.felt.weight_s > 0.0:
+                shift = self.felt.height_m(along_m)
             if planned_height_m <= 1e-6 and not self.in_contact:
                 shift = max(min(self.offset_m, shift) - law.touch_m_s * dt_s, -law.max_search_m)
                 self.offset_m = shift
@@ -189,6 +207,46 @@ class PenForceState:
         """The offset towards ``goal_m``, away from the board ``RAISE_RATIO`` times faster."""
         step = self.law.offset_rate_m_s * dt_s
         self.offset_m += max(-step, min(goal_m - self.offset_m, RAISE_RATIO * step))
+
+
+@dataclass
+class SurfaceFit:
+    """The board's surface as felt: heights h = a + b u + c v fitted by least squares.
+
+    Each point pressed is weighed by its time; the slopes are drawn towards the planned
+    board's (none) until the points spread over more than ``spread_m`` (a single stroke
+    tells the slope along it, not across it).
+
+    Attributes:
+        spread_m: The spread below which the slopes stay near the plan's [m].
+        weight_s: The time of the points added so far [s].
+    """
+
+    spread_m: float = 0.002
+    weight_s: float = 0.0
+    _moments: Any = None
+    _heights: Any = None
+
+    def add(self, along_m: tuple[float, float], height_m: float, weight_s: float) -> None:
+        """Add a point felt at ``along_m`` (right, up) [m], ``height_m`` above the plan."""
+        import numpy as np
+
+        if self._moments is None:
+            self._moments, self._heights = np.zeros((3, 3)), np.zeros(3)
+        phi = np.array([1.0, along_m[0], along_m[1]])
+        self._moments += weight_s * np.outer(phi, phi)
+        self._heights += weight_s * height_m * phi
+        self.weight_s += weight_s
+
+    def height_m(self, along_m: tuple[float, float]) -> float:
+        """The fitted surface's height at ``along_m`` [m] (0 before any point)."""
+        import numpy as np
+
+        if self._moments is None or self.weight_s <= 0.0:
+            return 0.0
+        prior = self.weight_s * self.spread_m**2 * np.diag([0.0, 1.0, 1.0])
+        a, b, c = np.linalg.solve(self._moments + prior, self._heights)
+        return float(a + b * along_m[0] + c * along_m[1])
 
 
 def misplaced_board(board: Board, offset_m: float, tilt_deg: float) -> Board:
@@ -258,11 +316,16 @@ class ForceController:
         full, data, frame = model.full, self.data, model.full_pen_frame_id
         q = np.asarray(q_measured, dtype=np.float64)
         pin.framesForwardKinematics(full, data, q)
-        height = float(n @ (data.oMf[frame].translation - self.board.origin_in_world))
+        relative = data.oMf[frame].translation - self.board.origin_in_world
+        height = float(n @ relative)
+        along = (
+            float(self.board.right_in_world @ relative),
+            float(self.board.up_in_world @ relative),
+        )
         measured = max(float(n @ np.asarray(external_force_in_world)[:3]), 0.0)
         force, free = self.state.step(
             float(self.contact[k]), self.force_N, height, float(self.planned_height[k]),
-            measured, self.dt,
+            measured, self.dt, along,
         )  # fmt: skip
         self.touching += int(self.state.in_contact)
         offset = (height - float(self.planned_height[k])) if free else self.state.offset_m

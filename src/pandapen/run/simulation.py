@@ -43,6 +43,8 @@ PEN_RADIUS_M = 0.005
 PROGRESS_EVERY = 100
 """``simulate`` reports its progress every this many samples."""
 BOARD_THICKNESS_M = 0.02
+REFERENCE_SPEED_SHARE = 0.05
+"""The law's reference speed is low-passed by this share a step (5 ms at 0.25 ms steps)."""
 
 
 @dataclass(frozen=True)
@@ -212,6 +214,9 @@ def build_mujoco_model(
         **contact,
     )
     pen.add_site(name="pen_tip", pos=[0.0, 0.0, length])
+    # Where the arm's joints put the tip (the holder's, a compliant pen's slide left out):
+    # what a robot measures, and what the force law steers.
+    flange.add_site(name="pen_held_tip", pos=[0.0, 0.0, length])
     width, height = board.size_m
     rotation = board.rotation_in_world
     quaternion = np.zeros(4)
@@ -296,23 +301,47 @@ def simulate(
     free_motion = np.empty_like(q)
     push = np.empty_like(q)  # -J^T n: the torques of a unit push into the board
     for k in range(len(q)):
+        # Gravity is compensated at the measured joints, as a Franka arm's controller does
+        # (``gravity``, each step): the plan's feed-forward is its motion's alone. At the
+        # planned joints it would push the pen by newtons wherever it draws off the planned
+        # board (a low desk's 5 mm is 15 N).
         jac = pin.computeFrameJacobian(full, pin_data, q[k], frame, pin.LOCAL_WORLD_ALIGNED)
         tau = pin.rnea(full, pin_data, q[k], velocity[k], acceleration[k])
+        tau = tau - pin.computeGeneralizedGravity(full, pin_data, q[k])
         feed_forward[k] = tau - jac.T @ wrench_in_world[k] + damping * velocity[k]
         free_motion[k] = tau + damping * velocity[k]
         push[k] = -jac[:3].T @ board.normal_in_world
     planned_tip = np.array([model.pen_tip_pose(row)[0] for row in q])
     pressed = np.abs(wrench_in_world[:, :3]).sum(axis=1) > 0.0
-    normal = board.normal_in_world
+    normal, right, up = board.normal_in_world, board.right_in_world, board.up_in_world
     arm = slice(0, 7)  # a compliant pen's slide is the eighth
     data.qpos[arm] = q[0]
     data.ctrl[:] = q[0]
     mujoco.mj_forward(sim, data)
     pen, plate = sim.geom("pen").id, sim.geom("board").id
     tip_site = sim.site("pen_tip").id
+    held_site = sim.site("pen_held_tip").id
     measured, tips, forces = np.empty_like(q), np.empty((len(q), 3)), np.empty(len(q))
     force = np.zeros(6)
     position_jacobian = np.zeros((3, sim.nv))
+
+    def gravity() -> FloatArray:
+        """The gravity torques at the measured joints [Nm]."""
+        return np.asarray(pin.computeGeneralizedGravity(full, pin_data, data.qpos[arm]))
+
+    def moved_along(k: int, offset_m: float) -> FloatArray:
+        """Joints near the plan's at sample k with the pen ``offset_m`` along the normal.
+
+        One step through the Jacobian's pseudo-inverse, then one more from where that
+        lands: a millimetres' offset through one linear step misses by tens of micrometres,
+        which the stiff joint feedback turns into tens of newtons against the board.
+        """
+        mujoco.mj_jacSite(sim, data, position_jacobian, None, held_site)
+        inverse = np.linalg.pinv(position_jacobian[:, arm]) @ normal
+        moved = q[k] + inverse * offset_m
+        pin.framesForwardKinematics(full, pin_data, moved)
+        reached = float(normal @ (pin_data.oMf[frame].translation - planned_tip[k]))
+        return np.asarray(moved + inverse * (offset_m - reached))
 
     def pen_on_board() -> float:
         total = 0.0
@@ -330,34 +359,39 @@ def simulate(
     state = None if law is None else PenForceState(law)
     last = 0.0
     joint_offset = np.zeros(7)
+    reference_speed = np.zeros(7)
     for k in range(len(q)):
         if progress is not None and k % PROGRESS_EVERY == 0:
             progress(k, len(q))
-        data.qfrc_applied[arm] = feed_forward[k]
         pushed = 0.0
         for _ in range(steps):
             target = q[k]
             if state is not None:
-                tip = data.site_xpos[tip_site]
-                height = float(normal @ (tip - board.origin_in_world))
+                tip = data.site_xpos[held_site]
+                relative = tip - board.origin_in_world
+                height = float(normal @ relative)
+                along = (float(right @ relative), float(up @ relative))
                 force_N, free = state.step(
                     float(share[k]), planned_force, height, float(height_planned[k]), last,
-                    settings.timestep_s,
+                    settings.timestep_s, along,
                 )  # fmt: skip
-                if free:  # the normal left to the force: the target at the pen's height
-                    offset = normal * float(normal @ (tip - planned_tip[k]))
-                else:  # the plan, moved along the normal as the law says
-                    offset = normal * state.offset_m
-                if np.abs(offset).max() > 0.0:
-                    mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
-                    target = q[k] + np.linalg.pinv(position_jacobian[:, arm]) @ offset
+                # Free: the target at the pen's height; else the plan moved as the law says.
+                offset = float(normal @ (tip - planned_tip[k])) if free else state.offset_m
+                if offset != 0.0:
+                    target = moved_along(k, offset)
                 # In the air the damping's compensation is at the reference's speed, not the
                 # plan's: a pen held off the board while the plan goes on is not pushed on.
                 moved_offset = (target - q[k]) - joint_offset
                 joint_offset = target - q[k]
-                reference_speed = moved_offset / settings.timestep_s if not free else 0.0
+                # In contact too, at the reference's speed (low-passed: the pen's height
+                # jitters by micrometres each step): where the pen draws off the planned
+                # board its joints move otherwise than the plan's, and the damping's
+                # compensation at the plan's speed alone would push it by newtons.
+                reference_speed += REFERENCE_SPEED_SHARE * (
+                    moved_offset / settings.timestep_s - reference_speed
+                )
                 data.qfrc_applied[arm] = (
-                    free_motion[k] + damping * reference_speed + force_N * push[k]
+                    free_motion[k] + damping * reference_speed + force_N * push[k] + gravity()
                 )
                 data.ctrl[:] = target
                 mujoco.mj_step(sim, data)
@@ -366,9 +400,10 @@ def simulate(
                 continue
             if pressed[k] and not settings.normal_feedback:
                 # Move the target along the normal to where the pen is: no normal feedback.
-                offset = normal * float(normal @ (data.site_xpos[tip_site] - planned_tip[k]))
-                mujoco.mj_jacSite(sim, data, position_jacobian, None, tip_site)
-                target = q[k] + np.linalg.pinv(position_jacobian[:, arm]) @ offset
+                target = moved_along(
+                    k, float(normal @ (data.site_xpos[held_site] - planned_tip[k]))
+                )
+            data.qfrc_applied[arm] = feed_forward[k] + gravity()
             data.ctrl[:] = target
             mujoco.mj_step(sim, data)
             pushed += pen_on_board()

@@ -1,0 +1,71 @@
+"""franky-sim's FR3 with a pen on its flange and a board in its scene: what ``locate`` feels.
+
+    python tests/franky_board_server.py HOST BOARD_JSON [PEN_LENGTH_M]
+
+The board (a board file's origin, normal, up and size) is a fixed box whose surface is
+the board; the pen a capsule on the hand's body (the flange's frame), its tip
+PEN_LENGTH_M (0.1) along the flange's z. Only the pen and the board touch (their own
+collision bits), so the hand's fingers never reach the board first. Prints franky-sim's
+"Connect to the server" line when it listens.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import xml.etree.ElementTree as ElementTree
+
+import numpy as np
+
+PEN_RADIUS_M = 0.005
+BOARD_THICKNESS_M = 0.02
+
+
+def _quaternion(rotation: np.ndarray) -> list[float]:
+    """A rotation matrix's unit quaternion (w, x, y, z), as MuJoCo takes it."""
+    import mujoco
+
+    quaternion = np.zeros(4)
+    mujoco.mju_mat2Quat(quaternion, np.asarray(rotation, dtype=np.float64).flatten())
+    return [float(v) for v in quaternion]
+
+
+def main() -> None:
+    import franky_sim
+    from franky_sim.mujoco_simulator import MujocoSimulator
+
+    host, board_path = sys.argv[1], sys.argv[2]
+    pen_length = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    with open(board_path) as file:
+        board = json.load(file)
+    origin, normal, up = (
+        np.asarray(board[k], dtype=np.float64) for k in ("origin", "normal", "up")
+    )
+    normal /= np.linalg.norm(normal)
+    up = up - (up @ normal) * normal
+    up /= np.linalg.norm(up)
+    right = np.cross(up, normal)
+    width, height = board["size"]
+    with MujocoSimulator() as sim:
+        sim.add_robot()
+        hand = next(b for b in sim.worldbody.iter("body") if b.get("name", "").endswith("hand"))
+        ElementTree.SubElement(
+            hand, "geom", name="pen", type="capsule", size=f"{PEN_RADIUS_M}",
+            fromto=f"0 0 0 0 0 {pen_length - PEN_RADIUS_M}", density="0",
+            contype="2", conaffinity="2", condim="1", rgba="0.1 0.1 0.6 1",
+        )  # fmt: skip
+        centre = origin - 0.5 * BOARD_THICKNESS_M * normal
+        ElementTree.SubElement(
+            sim.worldbody, "geom", name="board", type="box",
+            size=f"{0.5 * width} {0.5 * height} {0.5 * BOARD_THICKNESS_M}",
+            pos=" ".join(f"{v:.9f}" for v in centre),
+            quat=" ".join(f"{v:.12f}" for v in _quaternion(np.column_stack([right, up, normal]))),
+            contype="2", conaffinity="2", condim="1", rgba="0.9 0.9 0.9 1",
+        )  # fmt: skip
+        with franky_sim.SimulationServer(sim, hostname_candidates=[host]) as server:
+            print(f"Connect to the server using '{host}' as the robot IP address", flush=True)
+            server.run_forever()
+
+
+if __name__ == "__main__":
+    main()
