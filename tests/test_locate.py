@@ -1,0 +1,99 @@
+"""``pandapen locate`` on franky-sim with a real board in its scene, a known way off.
+
+The test starts its own franky-sim server (``franky_board_server.py``: the FR3 with a pen
+and a board) on 127.0.0.3: like the other franky-sim tests it runs in CI and skips
+outside it unless ``PANDAPEN_TEST_ROBOT`` is set.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import pandapen as pp
+from pandapen.io import BoardRecord, board_file_text
+from pandapen.planning.approach import READY_POSE_RAD
+from pandapen.run.pen_force import misplaced_board
+from pandapen_cli.main import cli
+
+HOST = "127.0.0.3"
+GUESS = pp.Board()
+"""The board typed: the seed's vertical board."""
+TRUE = misplaced_board(GUESS, 0.004, 2.0)
+"""Where it is: 4 mm nearer and tilted 2 deg."""
+SIM = ["--robot", "fr3", "--ignore-realtime-kernel", "--yes"]
+
+
+@pytest.fixture(scope="module")
+def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
+        pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
+    pytest.importorskip("franky_sim")
+    path = tmp_path_factory.mktemp("scene") / "true.json"
+    path.write_text(board_file_text(BoardRecord(TRUE, "typed", 0.0)))
+    script = Path(__file__).with_name("franky_board_server.py")
+    log = path.with_name("server.log")
+    with open(log, "w") as out:
+        server = subprocess.Popen([sys.executable, str(script), HOST, str(path)], stdout=out,
+                                  stderr=subprocess.STDOUT)  # fmt: skip
+    try:
+        for _ in range(240):
+            if "Connect to the server" in log.read_text() or server.poll() is not None:
+                break
+            time.sleep(0.5)
+        if "Connect to the server" not in log.read_text():
+            pytest.fail(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
+        yield HOST
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def test_locate_finds_a_board_4_mm_off_and_tilted_2_deg(board_server: str, tmp_path: Path) -> None:
+    result = CliRunner().invoke(
+        cli, ["locate", "--host", board_server, *SIM, "--out", str(tmp_path), "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    # Within 0.3 mm and 0.2 deg of where the board is, no probe pushing 10 N.
+    assert report["offset_m"] == pytest.approx(0.004, abs=3e-4)
+    assert report["tilt_deg"] == pytest.approx(2.0, abs=0.2)
+    normal = np.asarray(report["normal"])
+    angle = np.degrees(np.arccos(min(1.0, float(normal @ TRUE.normal_in_world))))
+    assert angle < 0.2
+    heights = (np.asarray(report["points"]) - TRUE.origin_in_world) @ TRUE.normal_in_world
+    np.testing.assert_allclose(heights, 0.0, atol=3e-4)  # every point on the real board
+    assert report["max_force_N"] < 10.0
+    assert len(report["probes"]) == 5
+    written = json.loads((tmp_path / "board.json").read_text())
+    assert written["source"] == "located"
+    # And the drawing planned on it.
+    drawn = CliRunner().invoke(
+        cli, ["draw", "--robot", "fr3", "--text", "HI", "--board", str(tmp_path / "board.json"),
+              "--no-plot", "--out", str(tmp_path / "hi")],
+    )  # fmt: skip
+    assert drawn.exit_code == 0, drawn.output
+
+
+def test_locate_refuses_when_no_board_is_within_the_band(board_server: str, tmp_path: Path) -> None:
+    from test_first_run import move_arm_to
+
+    move_arm_to(board_server, tuple(READY_POSE_RAD))
+    # Typed 40 mm nearer than it is: the probes go 15 mm beyond the guess and feel nothing.
+    origin = GUESS.origin_in_world + 0.04 * GUESS.normal_in_world
+    result = CliRunner().invoke(
+        cli, ["locate", "--host", board_server, *SIM, "--points", "3", "--board-origin",
+              ",".join(f"{v:.6f}" for v in origin), "--out", str(tmp_path)],
+    )  # fmt: skip
+    assert result.exit_code == 3, result.output
+    assert "no board felt within 15 mm" in result.stderr
+    assert not (tmp_path / "board.json").exists()
