@@ -38,6 +38,8 @@ def test_points_on_a_moved_and_tilted_board_give_its_offset_and_tilt(
     record = fit_board(points, GUESS)
     # misplaced_board turns about the right axis through the moved origin, which is on
     # the guess's normal through its origin: the offset there is the one asked.
+    assert record.offset_m is not None
+    assert record.tilt_deg is not None
     np.testing.assert_allclose(record.offset_m, offset_mm * 1e-3, atol=1e-12)
     np.testing.assert_allclose(record.tilt_deg, abs(tilt_deg), atol=1e-9)
     np.testing.assert_allclose(record.board.normal_in_world, true.normal_in_world, atol=1e-12)

@@ -44,7 +44,7 @@ def test_every_probe_of_the_seed_board_is_planned_and_checked(fr3: pp.PenModel) 
 )  # fmt: skip
 def test_settings_out_of_range_are_refused(field: str, value: float) -> None:
     with pytest.raises(pp.InvalidParameterError):
-        ProbeSettings(**{field: value})
+        ProbeSettings(**{field: value})  # type: ignore[arg-type]
 
 
 def test_a_point_out_of_reach_is_refused_before_anything_moves(fr3: pp.PenModel) -> None:
