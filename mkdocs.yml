@@ -38,6 +38,7 @@ nav:
       - The physics replay: simulate.md
       - Watch it draw: animation.md
   - On a robot:
+      - Find the board: locate.md
       - Run it: execute.md
       - The robot in detail: robot.md
   - Reference:

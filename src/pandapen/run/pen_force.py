@@ -101,6 +101,8 @@ class PenForceState:
             height to land at elsewhere on the board.
         quiet_s: How long the force has been below ``release_N`` in contact [s].
         push_N: The push fed forward at the last step [N].
+        landed: Whether the pen has touched the board since the plan last lowered it
+            (a landing that has not searches on beyond the plan's board).
     """
 
     law: PenForceLaw = field(default_factory=PenForceLaw)
@@ -113,6 +115,7 @@ class PenForceState:
     reference_m: float = math.inf
     quiet_s: float = 0.0
     push_N: float = 0.0
+    landed: bool = False
 
     def step(
         self,
@@ -161,7 +164,11 @@ class PenForceState:
             shift = 0.0 if self.surface_m is None else self.surface_m
             if along_m is not None and self.felt.weight_s > 0.0:
                 shift = self.felt.height_m(along_m)
-            if planned_height_m <= 1e-6 and not self.in_contact:
+            if planned_height_m > law.clearance_m:
+                self.landed = False
+            elif touching:
+                self.landed = True
+            if planned_height_m <= 1e-6 and not self.landed:
                 shift = max(min(self.offset_m, shift) - law.touch_m_s * dt_s, -law.max_search_m)
                 self.offset_m = shift
             self._toward(shift, dt_s)
