@@ -92,3 +92,61 @@ def test_a_board_file_and_a_typed_board_together_are_refused(located: Path) -> N
     assert result.exit_code == 2
     assert "--board" in result.stderr
     assert "one or the other" in result.stderr
+
+
+def test_board_difference_is_the_offset_and_tilt_that_made_the_board() -> None:
+    from pandapen.io import board_difference
+
+    offset, tilt = board_difference(GUESS, misplaced_board(GUESS, -0.006, 1.5))
+    assert offset == pytest.approx(-0.006, abs=1e-12)
+    assert tilt == pytest.approx(1.5, abs=1e-9)
+
+
+@pytest.fixture(scope="module")
+def drawn(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("drawn")
+    origin = ",".join(f"{v:g}" for v in GUESS.origin_in_world)
+    result = CliRunner().invoke(
+        cli, ["draw", "--text", "I", "--height", "0.02", "--board-origin", origin,
+              "--board-normal", "-1,0,1", "--board-up", "1,0,1", "--board-size", "0.4,0.3",
+              "--no-plot", "--out", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    return out
+
+
+def test_check_and_execute_refuse_a_drawing_planned_on_another_board(
+    drawn: Path, located: Path
+) -> None:
+    # The file's board is 3 mm nearer than the one the drawing was planned on, and sure
+    # to 1 mm: the drawing is for another board.
+    check = CliRunner().invoke(cli, ["check", str(drawn), "--board", str(located)])
+    assert check.exit_code == 3
+    assert "+3.0 mm along its normal" in check.stdout
+    assert f"plan it again with draw --board {located}" in check.stdout
+    run = CliRunner().invoke(
+        cli, ["execute", str(drawn), "--host", "127.0.0.250", "--board", str(located), "--yes"]
+    )
+    assert run.exit_code == 3  # refused before connecting: not 4
+    assert "planned on a board" in run.stderr
+    # On its own board it holds.
+    own = drawn / "own.json"
+    own.write_text(board_file_text(BoardRecord(GUESS, "located", 0.001)))
+    assert CliRunner().invoke(cli, ["check", str(drawn), "--board", str(own)]).exit_code == 0
+
+
+def test_simulate_replays_against_a_board_files_board(drawn: Path, located: Path) -> None:
+    pytest.importorskip("mujoco")
+    result = CliRunner().invoke(
+        cli, ["simulate", str(drawn), "--board", str(located), "--no-plot", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["force_law"] is True  # a board elsewhere than planned: the law by default
+    assert report["board_offset_mm"] == pytest.approx(3.0, abs=1e-6)
+    assert report["board_tilt_error_deg"] == pytest.approx(1.0, abs=1e-6)
+    assert report["force_median_N"] == pytest.approx(5.0, abs=0.5)
+    both = CliRunner().invoke(
+        cli, ["simulate", str(drawn), "--board", str(located), "--board-offset", "1"]
+    )
+    assert both.exit_code == 2

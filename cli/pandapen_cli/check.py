@@ -158,12 +158,13 @@ def run_check(model: pp.PenModel, trace: pp.Trace, options: dict[str, Any]) -> J
     return Job(payload, summary)
 
 
-def run_check_folder(folder: Path, robot_given: str | None) -> Job:
+def run_check_folder(folder: Path, robot_given: str | None, board_file: Path | None = None) -> Job:
     """A drawing folder against the arm's limits, as ``execute`` checks it before it connects.
 
-    ``robot_given``: the arm to check for (the drawing's when None).
+    ``robot_given``: the arm to check for (the drawing's when None); ``board_file``: a
+    board file the drawing's board must match.
     """
-    from pandapen.io import check_for_robot, read_planned
+    from pandapen.io import check_for_robot, check_planned_board, read_board_file, read_planned
 
     plan = read_planned(folder)
     robot = plan.robot if robot_given is None else robot_given
@@ -176,6 +177,8 @@ def run_check_folder(folder: Path, robot_given: str | None) -> Job:
     }
     try:
         check_for_robot(plan, robot, None)
+        if board_file is not None and plan.board is not None:
+            check_planned_board(plan.board, read_board_file(board_file), board_file)
     except pp.InfeasibleError as error:
         payload |= {"feasible": False, "first_failure": str(error)}
         return Job(payload, [f"{folder}: NOT for a real {arm}: {error}"])

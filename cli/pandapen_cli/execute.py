@@ -49,6 +49,12 @@ def _run_execute(options: dict[str, Any]) -> Job:
 
     folder = options["out_dir"]
     plan = read_planned(folder)
+    if options.get("board_file") is not None and plan.board is not None:
+        from pandapen.io import check_planned_board, read_board_file
+
+        check_planned_board(
+            plan.board, read_board_file(options["board_file"]), options["board_file"]
+        )
     if options["dry_run"] is not None:
         from pandapen.run.dry_run import raised_plan
 

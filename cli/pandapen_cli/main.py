@@ -223,6 +223,12 @@ CIRCLE_ONLY = (
 @circle_options(default_period_s=5.0, out=None)
 @wrench_options
 @condition_options
+@click.option(
+    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+    metavar="FILE",
+    help="With DRAWING_DIR: where the board is (board.json from 'pandapen locate'); a "
+    "drawing planned on another board (further than its uncertainty, or turned) does not hold.",
+)  # fmt: skip
 def check(**options: Any) -> int:
     """Could a real Panda draw this circle, or DRAWING_DIR's drawing? Exit 3 if not.
 
@@ -247,10 +253,12 @@ def check(**options: Any) -> int:
             option = "--" + circle[0].replace("_", "-")
             raise click.UsageError(f"{option} is the circle's: DRAWING_DIR is checked as drawn")
         robot = options["robot"] if given("robot") else None
-        job = run_check_folder(options["drawing_dir"], robot)
+        job = run_check_folder(options["drawing_dir"], robot, options["board_file"])
         emit(job, options["as_json"])
         return 0 if job.payload["feasible"] else EXIT_INFEASIBLE
 
+    if options["board_file"] is not None:
+        raise click.UsageError("--board is a drawing folder's: give DRAWING_DIR")
     # Bad thresholds are refused before the (possibly long) start search, not after it.
     condition_band(options["slowdown_condition"], options["halt_condition"])
     model, trace, note = build_trace(options)
@@ -585,6 +593,12 @@ def place(**options: Any) -> None:
     help="Let the joint feedback also act along the board's normal while the pen is down.",
 )  # fmt: skip
 @click.option(
+    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+    metavar="FILE",
+    help="The real board is the one of this board file (board.json from 'pandapen locate'), "
+    "not the planned one: the replay's board.",
+)  # fmt: skip
+@click.option(
     "--board-offset", type=FINITE_FLOAT, default=0.0, show_default=True, metavar="MM",
     help="The real board this far from the planned one along its normal, towards the "
     "robot [mm] (a board measured wrong).",
@@ -627,6 +641,8 @@ def simulate(**options: Any) -> None:
     from pandapen_cli.simulate import run_simulate
 
     refuse_together("force_law", "plan_force", "the law or the plan's force, one of them")
+    refuse_together("board_file", "board_offset", "the real board from the file, or moved")
+    refuse_together("board_file", "board_tilt_error", "the real board from the file, or tilted")
     if given("pen_travel") and options["pen_spring"] is None:
         raise click.UsageError("--pen-travel is the compliant pen's: give --pen-spring too")
     choice = True if options.pop("force_law") else (False if options.pop("plan_force") else None)
@@ -688,6 +704,12 @@ def simulate(**options: Any) -> None:
     "--dry-run", type=POSITIVE_FLOAT, metavar="HEIGHT",
     help="Rehearse: the whole drawing with the pen HEIGHT [m] above the board (the plan "
     "raised along the normal and checked again); nothing presses, no journal is kept.",
+)  # fmt: skip
+@click.option(
+    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+    metavar="FILE",
+    help="Where the board is (board.json from 'pandapen locate'): a drawing planned on "
+    "another board, further than the file's uncertainty or turned, is refused.",
 )  # fmt: skip
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")

@@ -70,6 +70,12 @@ def run_simulate(options: dict[str, Any]) -> Job:
         pen_travel_m=options["pen_travel"] * 1e-3,
     )
     real = misplaced_board(board, options["board_offset"] * 1e-3, options["board_tilt_error"])
+    if options.get("board_file") is not None:
+        from pandapen.io import board_difference, read_board_file
+
+        real = read_board_file(options["board_file"]).board
+        offset, tilt = board_difference(board, real)
+        options = {**options, "board_offset": offset * 1e3, "board_tilt_error": tilt}
     misplaced = real is not board
     law = options["force_law"] if options["force_law"] is not None else misplaced
     planned_tip = table[:, [column["x"], column["y"], column["z"]]]

@@ -9,7 +9,14 @@ JointTrajectory. Uses
 every part below it, up to ``planning``.
 """
 
-from pandapen.io.board_file import BOARD_SOURCES, BoardRecord, board_file_text, read_board_file
+from pandapen.io.board_file import (
+    BOARD_SOURCES,
+    BoardRecord,
+    board_difference,
+    board_file_text,
+    check_planned_board,
+    read_board_file,
+)
 from pandapen.io.drawing_folder import (
     DRAWING_FILES,
     drawing_metadata,
@@ -57,9 +64,11 @@ __all__ = [
     "PlannedPause",
     "PlannedTrajectory",
     "atomic_path",
+    "board_difference",
     "board_file_text",
     "check_for_robot",
     "check_output_folder",
+    "check_planned_board",
     "check_replaceable",
     "collision_payload",
     "drawing_metadata",

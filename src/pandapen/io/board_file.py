@@ -19,7 +19,7 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
-from pandapen.errors import InvalidParameterError
+from pandapen.errors import InfeasibleError, InvalidParameterError
 
 __all__ = ["BOARD_SOURCES", "BoardRecord", "board_file_text", "read_board_file"]
 
@@ -135,3 +135,38 @@ def read_board_file(path: Path | str) -> BoardRecord:
         optional("offset_m"),
         optional("tilt_deg"),
     )
+
+
+TILT_TOLERANCE_DEG = 0.5
+"""A plan's board turned more than this from a board file's is another board [deg]."""
+
+
+def board_difference(planned: Board, found: Board) -> tuple[float, float]:
+    """How far ``found`` is from ``planned``, and turned from it.
+
+    Returns:
+        The distance along ``planned``'s normal through its origin to ``found``'s plane
+        [m] (positive: nearer the robot), and the angle between their normals [deg].
+    """
+    normal = planned.normal_in_world
+    denominator = float(found.normal_in_world @ normal)
+    along = float(found.normal_in_world @ (found.origin_in_world - planned.origin_in_world))
+    offset = along / denominator if abs(denominator) > 1e-9 else math.inf
+    tilt = math.degrees(math.acos(max(-1.0, min(1.0, denominator))))
+    return offset, tilt
+
+
+def check_planned_board(planned: Board, record: BoardRecord, path: Path | str) -> None:
+    """Refuse a plan made on another board than the file's.
+
+    Raises:
+        InfeasibleError: If the plan's board is further from the file's than its
+            uncertainty along the normal, or turned more than ``TILT_TOLERANCE_DEG``.
+    """
+    offset, tilt = board_difference(planned, record.board)
+    if abs(offset) > record.uncertainty_m + 1e-9 or tilt > TILT_TOLERANCE_DEG:
+        raise InfeasibleError(
+            f"the drawing was planned on a board {offset * 1e3:+.1f} mm along its normal and "
+            f"{tilt:.2f} deg from the one in {path} (it may be {record.uncertainty_m * 1e3:g} "
+            f"mm off, {TILT_TOLERANCE_DEG:g} deg): plan it again with draw --board {path}"
+        )
