@@ -1,12 +1,15 @@
 """franky-sim's FR3 with a pen on its flange and a board in its scene: what ``locate`` feels.
 
-    python tests/franky_board_server.py HOST BOARD_JSON [PEN_LENGTH_M]
+    python tests/franky_board_server.py HOST BOARD_JSON [FORCES_CSV]
 
 The board (a board file's origin, normal, up and size) is a fixed box whose surface is
-the board; the pen a capsule on the hand's body (the flange's frame), its tip
-PEN_LENGTH_M (0.1) along the flange's z. Only the pen and the board touch (their own
-collision bits), so the hand's fingers never reach the board first. Prints franky-sim's
-"Connect to the server" line when it listens.
+the board; the pen a capsule on the hand's body (the flange's frame), its tip 0.1 m
+along the flange's z. Only the pen and the board touch (their own collision bits), so
+the hand's fingers never reach the board first. franky-sim leaves the robot's estimate of
+the external wrench (``O_F_ext_hat_K``) at zero; here it is the board's push on the pen
+as MuJoCo computes it (an ideal estimator), and each step's push along the normal is
+appended to FORCES_CSV when given. Prints franky-sim's "Connect to the server" line when
+it listens.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from __future__ import annotations
 import json
 import sys
 import xml.etree.ElementTree as ElementTree
+from typing import Any
 
 import numpy as np
 
@@ -35,7 +39,8 @@ def main() -> None:
     from franky_sim.mujoco_simulator import MujocoSimulator
 
     host, board_path = sys.argv[1], sys.argv[2]
-    pen_length = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    forces_path = sys.argv[3] if len(sys.argv) > 3 else None
+    pen_length = 0.1
     with open(board_path) as file:
         board = json.load(file)
     origin, normal, up = (
@@ -47,7 +52,7 @@ def main() -> None:
     right = np.cross(up, normal)
     width, height = board["size"]
     with MujocoSimulator() as sim:
-        sim.add_robot()
+        robot = sim.add_robot()
         hand = next(b for b in sim.worldbody.iter("body") if b.get("name", "").endswith("hand"))
         ElementTree.SubElement(
             hand, "geom", name="pen", type="capsule", size=f"{PEN_RADIUS_M}",
@@ -62,9 +67,43 @@ def main() -> None:
             quat=" ".join(f"{v:.12f}" for v in _quaternion(np.column_stack([right, up, normal]))),
             contype="2", conaffinity="2", condim="1", rgba="0.9 0.9 0.9 1",
         )  # fmt: skip
+        _estimate_the_push(sim, robot, normal, forces_path)
         with franky_sim.SimulationServer(sim, hostname_candidates=[host]) as server:
             print(f"Connect to the server using '{host}' as the robot IP address", flush=True)
             server.run_forever()
+
+
+def _estimate_the_push(sim: Any, robot: Any, normal: np.ndarray, forces_path: str | None) -> None:
+    """The robot's state with the board's push on the pen as its external wrench."""
+    import dataclasses
+
+    import mujoco
+
+    original = type(robot).state
+    force = np.zeros(6)
+    log = open(forces_path, "a") if forces_path else None  # noqa: SIM115 (the server's life)
+
+    def push() -> float:
+        model, data = sim.model, sim.data
+        if model is None or data is None:
+            return 0.0
+        pen, board = model.geom("pen").id, model.geom("board").id
+        total = 0.0
+        for i in range(data.ncon):
+            if {data.contact[i].geom1, data.contact[i].geom2} == {pen, board}:
+                mujoco.mj_contactForce(model, data, i, force)
+                total += float(force[0])
+        return total
+
+    def state(self: Any) -> Any:
+        snapshot = original.fget(self)
+        pushed = push()
+        if log is not None:
+            log.write(f"{pushed:.4f}\n")
+        wrench = (*(pushed * normal), 0.0, 0.0, 0.0)
+        return dataclasses.replace(snapshot, O_F_ext_hat_K=tuple(float(v) for v in wrench))
+
+    type(robot).state = property(state)
 
 
 if __name__ == "__main__":

@@ -1,12 +1,14 @@
 """``pandapen locate`` on franky-sim with a real board in its scene, a known way off.
 
 The test starts its own franky-sim server (``franky_board_server.py``: the FR3 with a pen
-and a board) on 127.0.0.3: like the other franky-sim tests it runs in CI and skips
-outside it unless ``PANDAPEN_TEST_ROBOT`` is set.
+and a board, the board's push on the pen logged each step) on 127.0.0.3: like the other
+franky-sim tests it runs in CI and skips outside it unless ``PANDAPEN_TEST_ROBOT`` is set.
+Then "HI" is drawn on the located board with ``execute --force-control``.
 """
 
 from __future__ import annotations
 
+import gc
 import json
 import os
 import subprocess
@@ -33,8 +35,12 @@ TRUE = misplaced_board(GUESS, 0.004, 2.0)
 SIM = ["--robot", "fr3", "--ignore-realtime-kernel", "--yes"]
 
 
+FORCES = "forces.csv"
+"""The server's log of the board's push on the pen, beside the scene's board file."""
+
+
 @pytest.fixture(scope="module")
-def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
         pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
     pytest.importorskip("franky_sim")
@@ -43,8 +49,10 @@ def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     script = Path(__file__).with_name("franky_board_server.py")
     log = path.with_name("server.log")
     with open(log, "w") as out:
-        server = subprocess.Popen([sys.executable, str(script), HOST, str(path)], stdout=out,
-                                  stderr=subprocess.STDOUT)  # fmt: skip
+        server = subprocess.Popen(
+            [sys.executable, str(script), HOST, str(path), str(path.with_name(FORCES))],
+            stdout=out, stderr=subprocess.STDOUT,
+        )  # fmt: skip
     try:
         for _ in range(240):
             if "Connect to the server" in log.read_text() or server.poll() is not None:
@@ -52,15 +60,17 @@ def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
             time.sleep(0.5)
         if "Connect to the server" not in log.read_text():
             pytest.fail(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
-        yield HOST
+        yield path.parent
     finally:
         server.terminate()
         server.wait(timeout=30)
 
 
-def test_locate_finds_a_board_4_mm_off_and_tilted_2_deg(board_server: str, tmp_path: Path) -> None:
+def test_locate_finds_a_board_4_mm_off_and_then_the_law_draws_on_it(
+    board_server: Path, tmp_path: Path
+) -> None:
     result = CliRunner().invoke(
-        cli, ["locate", "--host", board_server, *SIM, "--out", str(tmp_path), "--json"]
+        cli, ["locate", "--host", HOST, *SIM, "--out", str(tmp_path), "--json"]
     )
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
@@ -74,24 +84,46 @@ def test_locate_finds_a_board_4_mm_off_and_tilted_2_deg(board_server: str, tmp_p
     np.testing.assert_allclose(heights, 0.0, atol=3e-4)  # every point on the real board
     assert report["max_force_N"] < 10.0
     assert len(report["probes"]) == 5
+    # The simulator's own push at each contact (its ideal estimate of the external wrench).
+    assert max(p["robot_force_N"] for p in report["probes"]) < 10.0
     written = json.loads((tmp_path / "board.json").read_text())
     assert written["source"] == "located"
-    # And the drawing planned on it.
+    # The drawing planned on it, and drawn with the pen-force law on the real board.
+    board = tmp_path / "board.json"
     drawn = CliRunner().invoke(
-        cli, ["draw", "--robot", "fr3", "--text", "HI", "--board", str(tmp_path / "board.json"),
-              "--no-plot", "--out", str(tmp_path / "hi")],
+        cli, ["draw", "--robot", "fr3", "--text", "HI", "--board", str(board), "--no-plot",
+              "--out", str(tmp_path / "hi")],
     )  # fmt: skip
     assert drawn.exit_code == 0, drawn.output
+    forces = board_server / FORCES
+    forces.write_text("")
+    gc.collect()  # locate's connection closed: the server takes one client at a time
+    run = CliRunner().invoke(
+        cli, ["execute", str(tmp_path / "hi"), "--host", HOST, "--ignore-realtime-kernel",
+              "--yes", "--force-control", "--board", str(board), "--json"],
+    )  # fmt: skip
+    assert run.exit_code == 0, run.output
+    executed = json.loads(run.stdout)
+    assert executed["stopped"] is None
+    assert executed["force_control"]["touching_cycles"] > 5000
+    pushed = np.loadtxt(forces)
+    pressed = pushed[pushed > 1.0]
+    assert pressed.size > 5000
+    assert float(np.median(pressed)) == pytest.approx(5.0, abs=0.5)
+    assert float(pushed.max()) < 20.0
 
 
-def test_locate_refuses_when_no_board_is_within_the_band(board_server: str, tmp_path: Path) -> None:
+def test_locate_refuses_when_no_board_is_within_the_band(
+    board_server: Path, tmp_path: Path
+) -> None:
     from test_first_run import move_arm_to
 
-    move_arm_to(board_server, tuple(READY_POSE_RAD))
+    gc.collect()
+    move_arm_to(HOST, tuple(READY_POSE_RAD))
     # Typed 40 mm nearer than it is: the probes go 15 mm beyond the guess and feel nothing.
     origin = GUESS.origin_in_world + 0.04 * GUESS.normal_in_world
     result = CliRunner().invoke(
-        cli, ["locate", "--host", board_server, *SIM, "--points", "3", "--board-origin",
+        cli, ["locate", "--host", HOST, *SIM, "--points", "3", "--board-origin",
               ",".join(f"{v:.6f}" for v in origin), "--out", str(tmp_path)],
     )  # fmt: skip
     assert result.exit_code == 3, result.output

@@ -47,7 +47,19 @@ def _guess(options: dict[str, Any]) -> tuple[pp.Board, tuple[float, float], Path
 
 
 def run_locate(options: dict[str, Any]) -> Job:
-    """Probe the board, fit its plane, write board.json, summarise."""
+    """Probe the board, fit its plane, write board.json, summarise.
+
+    An error leaves without the frames that hold the robot (franky's connection closes
+    when its ``Robot`` goes; a traceback kept would keep the arm's only connection open).
+    """
+    try:
+        return _run_locate(options)
+    except pp.PandapenError as error:
+        raise error.with_traceback(None) from None
+
+
+def _run_locate(options: dict[str, Any]) -> Job:
+    """``run_locate``'s work."""
     from pandapen.io import OutputSet, board_file_text
     from pandapen.run import connect
     from pandapen.touch import ProbeSettings, fit_board, locate_board, probe_points
