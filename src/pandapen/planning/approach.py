@@ -53,6 +53,7 @@ __all__ = [
     "plan_retreat",
     "planned_route",
     "routes",
+    "straight_line",
 ]
 
 READY_POSE_RAD: tuple[float, ...] = (
@@ -249,11 +250,39 @@ def _normal_line(
     """The joints as the pen goes ``length_m`` straight up the board's normal from ``q``."""
     if length_m <= 0.0:
         return q_at_lift[None, :]
-    position, rotation = model.pen_tip_pose(q_at_lift)
-    piece = Segment(
-        np.stack([position, position + length_m * board.normal_in_world]), 0.1, False, -1
-    )
-    law = ramp_law(piece, LINE_ACCELERATION_M_S2, rate_hz)
+    position, _ = model.pen_tip_pose(q_at_lift)
+    end = position + length_m * board.normal_in_world
+    return straight_line(model, q_at_lift, board, end, 0.1, LINE_ACCELERATION_M_S2, rate_hz)
+
+
+def straight_line(
+    model: PenModel,
+    q_start_rad: FloatArray,
+    board: Board,
+    end_in_world: FloatArray,
+    speed_m_s: float,
+    acceleration_m_s2: float,
+    rate_hz: float,
+) -> FloatArray:
+    """The joints as the pen tip goes in a straight line from where it is at ``q_start``.
+
+    The pen keeps its orientation; the speed ramps up and down (``ramp_law``).
+
+    Args:
+        model: The model, every joint free.
+        q_start_rad: The joints at the line's start [rad].
+        board: The board the path is drawn near (the path's frame).
+        end_in_world: The line's end [m].
+        speed_m_s: Its cruise speed [m/s].
+        acceleration_m_s2: Its ramps' peak acceleration [m/s^2].
+        rate_hz: Sample rate [Hz].
+
+    Returns:
+        The tracked joints, (K, 7) [rad].
+    """
+    position, rotation = model.pen_tip_pose(q_start_rad)
+    piece = Segment(np.stack([position, np.asarray(end_in_world)]), speed_m_s, False, -1)
+    law = ramp_law(piece, acceleration_m_s2, rate_hz)
     point, tangent, _ = piece.at(law.s_m)
     count = len(law.s_m)
     path = PenPath(
@@ -267,7 +296,7 @@ def _normal_line(
         board=board,
         contact=np.zeros(count),
     )
-    return track(model, path, q_start=q_at_lift).q_rad
+    return track(model, path, q_start=q_start_rad).q_rad
 
 
 def planned_route(

@@ -19,13 +19,9 @@ from pandapen._validation import FloatArray
 from pandapen.checks.move import MoveReport, check_move
 from pandapen.drawing.board import Board
 from pandapen.errors import InfeasibleError, InvalidParameterError
-from pandapen.path.drawing_path import ramp_law
-from pandapen.path.pen_path import PenPath
-from pandapen.path.segments import Segment
-from pandapen.planning.approach import Move, first_feasible, joined_move
+from pandapen.planning.approach import Move, first_feasible, joined_move, straight_line
 from pandapen.robot.model import PenModel
 from pandapen.tracking.start import solve_starts
-from pandapen.tracking.track import track
 
 __all__ = ["ProbePath", "ProbeSettings", "probe_path"]
 
@@ -157,7 +153,9 @@ def probe_path(
     margin = [float(np.minimum(q - low, high - q).min()) for q in reached]
     roomy = [q for q, m in zip(reached, margin, strict=True) if m >= LIMIT_MARGIN_RAD]
     hover = min(roomy or reached, key=lambda q: float(np.abs(q - seed).max()))
-    descent = _line(model, guess, hover, top, bottom, settings.speed_m_s)
+    descent = straight_line(
+        model, hover, guess, bottom, settings.speed_m_s, DESCENT_ACCELERATION_M_S2, RATE_HZ
+    )
     _, heights = guess.to_board(model.pen_tip_positions(descent))
     t = np.arange(len(descent)) / RATE_HZ
     # Checked against the deepest board it looks for: meeting the board is its purpose.
@@ -177,31 +175,3 @@ def probe_path(
     return ProbePath(
         (float(along_m[0]), float(along_m[1])), move, descent, np.asarray(heights), report
     )
-
-
-def _line(
-    model: PenModel,
-    board: Board,
-    q_top: FloatArray,
-    top: FloatArray,
-    bottom: FloatArray,
-    speed_m_s: float,
-) -> FloatArray:
-    """The joints along the straight line from ``top`` to ``bottom`` at ``speed_m_s``."""
-    piece = Segment(np.stack([top, bottom]), speed_m_s, False, -1)
-    law = ramp_law(piece, DESCENT_ACCELERATION_M_S2, RATE_HZ)
-    point, tangent, _ = piece.at(law.s_m)
-    _, rotation = model.pen_tip_pose(q_top)
-    count = len(law.s_m)
-    path = PenPath(
-        t_s=np.arange(count) / RATE_HZ,
-        position_in_world=point,
-        velocity_in_world=tangent * law.rate_m_s[:, None],
-        acceleration_in_world=tangent * law.acceleration_m_s2[:, None],
-        rotation_in_world=rotation,
-        pen_down=np.zeros(count, dtype=bool),
-        stroke=np.full(count, -1, dtype=np.int64),
-        board=board,
-        contact=np.zeros(count),
-    )
-    return np.asarray(track(model, path, q_start=q_top).q_rad)
