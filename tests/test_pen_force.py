@@ -162,3 +162,25 @@ def test_a_compliant_pen_is_simulated_and_softens_the_push(word: Path) -> None:
     # The drag on a nearer board is far smaller through the spring than through the rigid pen.
     assert report["force_max_N"] < rigid["force_max_N"]
     assert report["drawing_contact_share"] > 0.9
+
+
+def test_an_offset_along_the_normal_lands_within_a_micrometre_where_one_step_does_not() -> None:
+    import pinocchio as pin
+
+    from pandapen.run.pen_force import offset_along_normal
+
+    model = pp.load_model(0.1, 0.0, {})
+    data = model.full.createData()
+    q = np.array([0.1, -0.3, 0.2, -2.0, 0.1, 2.0, 0.7])
+    normal = BOARD.normal_in_world
+    jacobian = pin.computeFrameJacobian(
+        model.full, data, q, model.full_pen_frame_id, pin.LOCAL_WORLD_ALIGNED
+    )[:3]
+    direction = np.linalg.pinv(jacobian) @ normal
+    start = model.pen_tip_pose(q)[0]
+    for offset in (-0.005, 0.002, 0.005):
+        moved = offset_along_normal(model, data, q, normal, offset, direction)
+        along = float(normal @ (model.pen_tip_pose(moved)[0] - start))
+        one_step = float(normal @ (model.pen_tip_pose(q + direction * offset)[0] - start))
+        assert abs(along - offset) < 1e-6
+        assert abs(along - offset) < 0.1 * abs(one_step - offset)

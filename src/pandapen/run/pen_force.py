@@ -40,6 +40,7 @@ __all__ = [
     "PenForceState",
     "SurfaceFit",
     "misplaced_board",
+    "offset_along_normal",
 ]
 
 RAISE_RATIO = 4.0
@@ -256,6 +257,43 @@ class SurfaceFit:
         return float(a + b * along_m[0] + c * along_m[1])
 
 
+def offset_along_normal(
+    model: Any,
+    data: Any,
+    q_plan_rad: Any,
+    normal_in_world: Any,
+    offset_m: float,
+    direction_rad: Any,
+) -> Any:
+    """Joints near ``q_plan_rad`` with the pen tip ``offset_m`` along the normal [rad].
+
+    A step along ``direction_rad`` (the joints' change per metre along the normal, from the
+    position Jacobian's pseudo-inverse), then one more from where that lands (forward
+    kinematics): a millimetres' offset through one linear step misses by tens of
+    micrometres, which a stiff joint controller turns into tens of newtons on the board.
+
+    Args:
+        model: The ``PenModel``.
+        data: Pinocchio data of its ``full`` model (overwritten).
+        q_plan_rad: The plan's joints [rad].
+        normal_in_world: The board's normal.
+        offset_m: The offset along it [m] (positive: away from the board).
+        direction_rad: Joints per metre along the normal, (7,) [rad/m].
+    """
+    import numpy as np
+    import pinocchio as pin
+
+    q = np.asarray(q_plan_rad, dtype=np.float64)
+    pin.framesForwardKinematics(model.full, data, q)
+    start = np.array(data.oMf[model.full_pen_frame_id].translation)
+    moved = q + np.asarray(direction_rad) * offset_m
+    pin.framesForwardKinematics(model.full, data, moved)
+    reached = float(
+        np.asarray(normal_in_world) @ (data.oMf[model.full_pen_frame_id].translation - start)
+    )
+    return moved + np.asarray(direction_rad) * (offset_m - reached)
+
+
 def misplaced_board(board: Board, offset_m: float, tilt_deg: float) -> Board:
     """A board moved ``offset_m`` along its normal and tilted ``tilt_deg`` about its right.
 
@@ -280,8 +318,8 @@ class ForceController:
 
     For ``execute``: at each control cycle of the drawing, the measured joints and the
     external force the arm estimates give the offset to add to the planned joints (the
-    pen's offset along the normal through the position Jacobian's pseudo-inverse) and the
-    torque to feed forward (the law's force, -J^T n f).
+    pen's offset along the normal, ``offset_along_normal``) and the torque to feed
+    forward (the law's force, -J^T n f).
 
     Args:
         model: The model the drawing was planned with.
@@ -340,5 +378,9 @@ class ForceController:
         jacobian = pin.computeFrameJacobian(
             full, data, self.q_plan[k], frame, pin.LOCAL_WORLD_ALIGNED
         )
-        dq = np.linalg.pinv(jacobian[:3]) @ (offset * n)
-        return dq, -force * (jacobian[:3].T @ n)
+        direction = np.linalg.pinv(jacobian[:3]) @ n
+        push = -force * (jacobian[:3].T @ n)
+        if offset == 0.0:
+            return np.zeros(7), push
+        moved = offset_along_normal(model, data, self.q_plan[k], n, offset, direction)
+        return moved - self.q_plan[k], push

@@ -30,7 +30,7 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.errors import MissingDependencyError
 from pandapen.robot.model import JOINT_NAMES, PenModel
-from pandapen.run.pen_force import PenForceLaw, PenForceState
+from pandapen.run.pen_force import PenForceLaw, PenForceState, offset_along_normal
 
 __all__ = [
     "SimulationResult",
@@ -330,18 +330,10 @@ def simulate(
         return np.asarray(pin.computeGeneralizedGravity(full, pin_data, data.qpos[arm]))
 
     def moved_along(k: int, offset_m: float) -> FloatArray:
-        """Joints near the plan's at sample k with the pen ``offset_m`` along the normal.
-
-        One step through the Jacobian's pseudo-inverse, then one more from where that
-        lands: a millimetres' offset through one linear step misses by tens of micrometres,
-        which the stiff joint feedback turns into tens of newtons against the board.
-        """
+        """Joints near the plan's at sample k with the pen ``offset_m`` along the normal."""
         mujoco.mj_jacSite(sim, data, position_jacobian, None, held_site)
-        inverse = np.linalg.pinv(position_jacobian[:, arm]) @ normal
-        moved = q[k] + inverse * offset_m
-        pin.framesForwardKinematics(full, pin_data, moved)
-        reached = float(normal @ (pin_data.oMf[frame].translation - planned_tip[k]))
-        return np.asarray(moved + inverse * (offset_m - reached))
+        direction = np.linalg.pinv(position_jacobian[:, arm]) @ normal
+        return np.asarray(offset_along_normal(model, pin_data, q[k], normal, offset_m, direction))
 
     def pen_on_board() -> float:
         total = 0.0
