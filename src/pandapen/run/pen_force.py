@@ -9,9 +9,10 @@ feed-forward, and a slow loop on the measured contact force.
   ``release_N`` for ``release_s``. A stiff contact rings at the simulator's step; a law
   that flips with each step's force pushes the pen into the board on one step and lets go
   on the next, a limit cycle of tens of newtons (what broke the law on the seed's board).
-- **In the air** the pen follows the plan moved along the normal to the board's surface as
-  last measured (``surface_m``: where the pen was while pressed, or where it met the board
-  nearer than known). A touch-down that ends on the planned board without touching goes on
+- **In the air** the pen follows the plan moved along the normal to the board as felt:
+  the plane through the points where it pressed (``SurfaceFit``), or the height last felt
+  (``surface_m``: where the pen was while pressed, or where it met the board nearer than
+  known). A touch-down that ends on the planned board without having touched it goes on
   at ``touch_m_s`` to find a board further than planned, at most ``max_search_m``.
 - **Pressed** by the plan and touching nothing, the reference goes towards the board at
   ``touch_m_s``, pushing nothing: the pen meets it at a touch speed.
@@ -146,9 +147,8 @@ class PenForceState:
         law = self.law
         self.force_N += dt_s / (law.filter_s + dt_s) * (measured_N - self.force_N)
         self._latch(dt_s)
-        touching = (
-            measured_N > law.touch_N
-        )  # this instant's contact: where the pen is, is the board
+        # This instant's contact: where the pen is, the board is.
+        touching = measured_N > law.touch_N
         if touching and (
             planned_share > 0.0 or self.surface_m is None or height_m > self.surface_m
         ):
@@ -156,10 +156,11 @@ class PenForceState:
             if along_m is not None:
                 self.felt.add(along_m, height_m, dt_s)
         if planned_share <= 0.0:
-            # In the air: the plan, moved along the normal to the surface last measured
-            # (the pen lands where the board is and hops clear of it); a touch-down that
-            # ends on the planned board (at rest, not touching) goes on at the touch speed
-            # to find a board further than planned.
+            # In the air: the plan, moved along the normal to the board as felt (the plane
+            # through the points pressed, or the height last felt), so that the pen lands
+            # where the board is and hops clear of it; a touch-down that ends on the
+            # planned board without having touched it goes on at the touch speed to find
+            # a board further than planned.
             self.correction_N = 0.0
             self.push_N = 0.0
             shift = 0.0 if self.surface_m is None else self.surface_m
