@@ -7,7 +7,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import click
 import numpy as np
 
 import pandapen as pp
@@ -21,6 +20,7 @@ from pandapen.planning.approach import READY_POSE_RAD
 from pandapen_cli.advice import what_helps
 from pandapen_cli.check import collision_lines, feasibility_summary
 from pandapen_cli.output import Job, check_outputs, counted, fmt, replaced_lines
+from pandapen_cli.params import given
 
 __all__ = [
     "board_from_options",
@@ -199,19 +199,11 @@ def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
 
 def _touch_band_m(options: dict[str, Any]) -> float:
     """--touch-band, or a board file's uncertainty when that is not given [m]."""
-    if options.get("board_file") is not None and not _given("touch_band"):
+    if options.get("board_file") is not None and not given("touch_band"):
         from pandapen.io import read_board_file
 
         return read_board_file(options["board_file"]).uncertainty_m
     return float(options["touch_band"]) * 1e-3
-
-
-def _given(name: str) -> bool:
-    """Whether the option was given on the command line (False outside one)."""
-    context = click.get_current_context(silent=True)
-    if context is None:
-        return False
-    return context.get_parameter_source(name) not in (None, click.core.ParameterSource.DEFAULT)
 
 
 def plan_options(options: dict[str, Any]) -> dict[str, Any]:

@@ -11,6 +11,7 @@ import numpy as np
 
 import pandapen as pp
 from pandapen_cli.output import Job, fmt
+from pandapen_cli.params import given
 
 __all__ = ["run_locate"]
 
@@ -28,21 +29,21 @@ def _guess(options: dict[str, Any]) -> tuple[pp.Board, tuple[float, float], Path
         area = options["area"] or DEFAULT_AREA_M
         out = options["out"] or Path("out")
         return board, (float(area[0]), float(area[1])), out, options["robot"] or "panda"
+    from pandapen.io import board_from_metadata
+
     path = folder / "drawing.json"
     try:
         metadata = json.loads(path.read_text())
-        data = metadata["board"]
-        board = pp.Board(data["origin"], data["normal"], data["up"], data["size"])
+        found = board_from_metadata(metadata["board"])
         strokes = [np.asarray(s, dtype=np.float64) for s in metadata["strokes"]]
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise pp.InvalidParameterError("FOLDER", str(folder), f"a drawing folder ({exc})") from None
+    if found is None:
+        raise pp.InvalidParameterError("FOLDER", str(folder), "a drawing folder with its board")
+    board = found
     ink = np.vstack(strokes) if strokes else np.zeros((1, 2))
     area = options["area"] or tuple(float(v) for v in np.ptp(ink, axis=0))
-    context = click.get_current_context(silent=True)
-    typed = context is not None and context.get_parameter_source("robot") not in (
-        None, click.core.ParameterSource.DEFAULT,
-    )  # fmt: skip
-    robot = options["robot"] if typed else str(metadata.get("robot", "panda"))
+    robot = options["robot"] if given("robot") else str(metadata.get("robot", "panda"))
     return board, (max(area[0], 0.02), max(area[1], 0.02)), options["out"] or folder, robot
 
 

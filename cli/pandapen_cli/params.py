@@ -248,8 +248,12 @@ START = Start()
 
 
 def given(name: str) -> bool:
-    """Whether the running command's option ``name`` was given (not its default)."""
-    source = click.get_current_context().get_parameter_source(name)
+    """Whether the running command's option ``name`` was given, not defaulted.
+
+    False outside a command (a library caller of the command's helpers).
+    """
+    context = click.get_current_context(silent=True)
+    source = None if context is None else context.get_parameter_source(name)
     return source not in (None, click.core.ParameterSource.DEFAULT)
 
 

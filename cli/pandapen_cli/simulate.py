@@ -36,7 +36,7 @@ def _misplaced_lines(options: dict[str, Any], law: bool, s: Any, other: Any) -> 
 
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
-    from pandapen.io import read_drawing_folder
+    from pandapen.io import board_from_metadata, read_drawing_folder
     from pandapen.run import SimulationSettings, contact_summary, simulate
     from pandapen.run.pen_force import PenForceLaw, misplaced_board
     from pandapen.viz import plot_simulation
@@ -44,10 +44,9 @@ def run_simulate(options: dict[str, Any]) -> Job:
 
     folder = options["out_dir"]
     metadata, header, table = read_drawing_folder(folder)
-    board_data = metadata["board"]
-    board = pp.Board(
-        board_data["origin"], board_data["normal"], board_data["up"], board_data["size"]
-    )
+    board = board_from_metadata(metadata.get("board"))
+    if board is None:
+        raise pp.InvalidParameterError("OUT_DIR", str(folder), "a drawing folder with its board")
     model = pp.load_model(
         metadata["pen_length_m"],
         metadata["pen_mass_kg"],

@@ -28,6 +28,7 @@ __all__ = [
     "ROBOT_RATE_HZ",
     "PlannedPause",
     "PlannedTrajectory",
+    "board_from_metadata",
     "check_for_robot",
     "check_samples_for_robot",
     "read_drawing_folder",
@@ -183,7 +184,7 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         approach_q_rad=moves["approach"],
         approach_line_start=int(approach.get("line_start", 0)),
         retreat_q_rad=moves["retreat"],
-        board=_board(board),
+        board=board_from_metadata(board),
         pen_mass_kg=float(metadata.get("pen_mass_kg", 0.0)),
         floor_z_m=float(metadata.get("floor_z_m", 0.0)),
         stroke=table[:, header.index("stroke")] if "stroke" in header else None,
@@ -230,7 +231,8 @@ def _verdict(metadata: dict[str, Any], drawing: dict[str, Any]) -> bool | None:
     return None if "feasible" not in drawing else bool(drawing["feasible"])
 
 
-def _board(data: Any) -> Board | None:
+def board_from_metadata(data: Any) -> Board | None:
+    """The board of drawing.json's ``board`` entry (None when it does not make one)."""
     if not isinstance(data, dict):
         return None
     try:
