@@ -24,6 +24,7 @@ ORDER: tuple[tuple[str, ...], ...] = (
     ("io",),
     ("run",),
     ("touch", "viz"),
+    ("studio",),
 )
 """The parts, lowest first; parts on one rank do not import each other."""
 

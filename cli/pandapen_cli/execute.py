@@ -347,7 +347,7 @@ def _force_controller(options: dict[str, Any], plan: Any) -> Any:
 
 def _start_sample(options: dict[str, Any], plan: Any) -> int | None:
     """Where the drawing goes on from: the journal's (--resume), a stroke's, or its start."""
-    from pandapen.run.journal import along_strokes, drawing_hash, read_journal, resume_sample
+    from pandapen.run.journal import resume_start
     from pandapen.run.resume import stroke_start
 
     if options["from_stroke"] is not None:
@@ -356,20 +356,7 @@ def _start_sample(options: dict[str, Any], plan: Any) -> int | None:
         return stroke_start(plan, options["from_stroke"])
     if not options["resume"]:
         return None
-    folder = options["out_dir"]
-    record = read_journal(folder)
-    if record.drawing_sha256 != drawing_hash(folder):
-        raise pp.InvalidParameterError(
-            "--resume",
-            "a drawing changed since it ran",
-            "the drawing the journal recorded (plan it again and run it whole, or --from-stroke N)",
-        )
-    if record.status == "finished":
-        raise pp.InvalidParameterError("--resume", "a finished drawing", "a stopped one")
-    if plan.stroke is None or plan.tip_in_world is None:
-        raise pp.InvalidParameterError("--resume", "a folder without strokes", "pandapen draw's")
-    along = along_strokes(plan.tip_in_world, plan.stroke)
-    return resume_sample(record, plan.stroke, along, options["resume_overlap"] * 1e-3)
+    return resume_start(options["out_dir"], plan, options["resume_overlap"] * 1e-3)
 
 
 def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:

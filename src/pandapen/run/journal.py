@@ -34,6 +34,7 @@ __all__ = [
     "drawing_hash",
     "read_journal",
     "resume_sample",
+    "resume_start",
 ]
 
 JOURNAL_NAME = "execute.journal.json"
@@ -252,3 +253,30 @@ def resume_sample(
     same = np.flatnonzero((stroke == stroke[k]) & (np.arange(len(stroke)) <= k))
     back = same[along_stroke_m[same] <= max(target, 0.0) + 1e-12]
     return int(back[-1]) if back.size else int(same[0])
+
+
+def resume_start(folder: Path | str, plan: Any, overlap_m: float) -> int:
+    """Where a stopped run of the drawing folder goes on: its journal's sample, backed off.
+
+    Args:
+        folder: The drawing folder.
+        plan: Its ``PlannedTrajectory`` (``io.read_planned``).
+        overlap_m: How far back along the stroke drawn last the pen goes on [m].
+
+    Raises:
+        InvalidParameterError: If the drawing changed since the journal was written, the
+            run finished, or the folder has no strokes.
+    """
+    record = read_journal(folder)
+    if record.drawing_sha256 != drawing_hash(folder):
+        raise InvalidParameterError(
+            "--resume",
+            "a drawing changed since it ran",
+            "the drawing the journal recorded (plan it again and run it whole, or --from-stroke N)",
+        )
+    if record.status == "finished":
+        raise InvalidParameterError("--resume", "a finished drawing", "a stopped one")
+    if plan.stroke is None or plan.tip_in_world is None:
+        raise InvalidParameterError("--resume", "a folder without strokes", "pandapen draw's")
+    along = along_strokes(plan.tip_in_world, plan.stroke)
+    return resume_sample(record, plan.stroke, along, overlap_m)

@@ -12,6 +12,7 @@ from pandapen.viz.animation import animate_trace, require_viewer
 from pandapen.viz.comparison import plot_comparison
 from pandapen.viz.drawing import plot_drawing
 from pandapen.viz.feasibility import plot_feasibility
+from pandapen.viz.geometry import visual_model
 from pandapen.viz.placement import plot_placement
 from pandapen.viz.simulation import plot_simulation
 from pandapen.viz.snapshot import plot_snapshot
@@ -29,4 +30,5 @@ __all__ = [
     "plot_torques",
     "plot_trace",
     "require_viewer",
+    "visual_model",
 ]

@@ -28,15 +28,14 @@ from pandapen.errors import InvalidParameterError, MissingDependencyError
 from pandapen.io.export import atomic_path
 from pandapen.robot.model import PenModel
 from pandapen.tracking.trace import Trace
+from pandapen.viz.geometry import visual_model
 
 __all__ = ["BACKGROUND_RGB", "animate_trace", "require_viewer"]
 
 BACKGROUND_RGB = (0.80, 0.84, 0.90)
 """The page's uniform background colour (the Panda's links are white)."""
 
-_PEN_RADIUS_M = 0.006
 _TRAIL_RADIUS_M = 0.003
-_ROD_RADIUS_M = 0.02
 _TRAIL_SEGMENTS = 240
 
 
@@ -88,7 +87,7 @@ def animate_trace(
     import pinocchio as pin
 
     full = model.full
-    visual = _visual_model(pin, model)
+    visual = visual_model(model)
     with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its server's URL
         viewer = meshcat.Visualizer()
     try:
@@ -169,79 +168,6 @@ def _in_order(html: str) -> str:
     return html[: first.start()] + script + body
 
 
-def _visual_model(pin: Any, model: PenModel) -> Any:
-    """The arm's visual geometry: URDF meshes and a pen, or a stick figure for seed-dh."""
-    coal = _coal()
-    if model.geometry == "urdf":
-        from pandapen_urdf import mesh_package_dir, urdf_path
-
-        visual = pin.buildGeomFromUrdf(
-            model.full,
-            str(urdf_path()),
-            pin.GeometryType.VISUAL,
-            package_dirs=[str(mesh_package_dir())],
-        )
-        frame = model.full.frames[model.full_pen_frame_id]
-        flange = model.full.frames[model.full.getFrameId("panda_link8")].placement
-        _rod(
-            pin,
-            coal,
-            visual,
-            "pen",
-            frame.parentJoint,
-            flange.translation,
-            frame.placement.translation,
-            _PEN_RADIUS_M,
-            (0.1, 0.1, 0.1, 1.0),
-        )
-        return visual
-    visual = pin.GeometryModel()
-    full = model.full
-    for joint in range(1, full.njoints):
-        children = [j for j in range(1, full.njoints) if full.parents[j] == joint]
-        ends = [full.jointPlacements[j].translation for j in children]
-        if joint == full.njoints - 1:
-            ends.append(full.frames[model.full_pen_frame_id].placement.translation)
-        for end in ends:
-            _rod(
-                pin,
-                coal,
-                visual,
-                f"link{joint}",
-                joint,
-                np.zeros(3),
-                end,
-                _ROD_RADIUS_M,
-                (0.95, 0.55, 0.1, 1.0),
-            )
-    return visual
-
-
-def _rod(
-    pin: Any,
-    coal: Any,
-    visual: Any,
-    name: str,
-    joint: int,
-    start: FloatArray,
-    end: FloatArray,
-    radius: float,
-    color: tuple[float, float, float, float],
-) -> None:
-    """Add a cylinder from ``start`` to ``end`` (in the joint's frame) to ``visual``."""
-    axis = np.asarray(end, dtype=np.float64) - np.asarray(start, dtype=np.float64)
-    length = float(np.linalg.norm(axis))
-    if length < 1e-9:
-        return
-    rotation = pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), axis / length)
-    placement = pin.SE3(rotation.matrix(), 0.5 * (np.asarray(start) + np.asarray(end)))
-    obj = pin.GeometryObject(
-        f"{name}_{visual.ngeoms}", joint, placement, coal.Cylinder(radius, length)
-    )
-    obj.meshColor = np.array(color)
-    visual.addGeometryObject(obj)
-
-
 def _stage(viewer: Any, geometry: Any, trace: Trace) -> None:
     """A plain background (the links are white), the board, a camera on arm and board."""
     viewer["/Grid"].set_property("visible", False)
@@ -313,14 +239,6 @@ def _translation(offset: FloatArray) -> FloatArray:
     transform = np.eye(4)
     transform[:3, 3] = offset
     return transform
-
-
-def _coal() -> Any:
-    try:
-        import coal
-    except ImportError:  # Pinocchio 3 before coal was renamed
-        import hppfcl as coal
-    return coal
 
 
 def _stop(viewer: Any) -> None:

@@ -1,0 +1,252 @@
+"""One run of a drawing folder on a robot at a time, stoppable from any page.
+
+``RobotRun`` does what ``execute`` does, in two steps a page can put a question between:
+``prepare`` reads and checks the folder, connects, and plans the approach from where the
+arm is (nothing moves); ``go`` plays the checked stream with its pauses (each one asks
+``ask``, a prompt on the page) and its journal, and records it beside the drawing.
+``stop`` may come from any thread at any time: it stops the arm at once (franky's
+``Robot.stop``, which preempts the running motion) and the run ends "stopped". A page
+that closes does not end a run; a page that opens shows it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pandapen._validation import FloatArray
+from pandapen.errors import InfeasibleError, PandapenError
+from pandapen.io import check_for_robot, new_record_path, read_planned, write_csv
+from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
+from pandapen.run import approach_from, connect, connected_arm, play, run_stream
+from pandapen.run.journal import Journal, along_strokes, resume_start
+from pandapen.run.pauses import StreamPause, play_with_pauses, stream_pauses
+from pandapen.run.preflight import RunStream
+
+__all__ = ["DRY_RUN_M", "Prepared", "RobotRun", "RunStatus"]
+
+DRY_RUN_M = 0.02
+"""How far above the board a dry run keeps the pen [m]."""
+RESUME_OVERLAP_M = 0.002
+"""How far back along the stroke a resumed run goes on [m]."""
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """A run checked and ready, nothing moved yet: the question to ask before it moves.
+
+    Attributes:
+        question: What will move, for how long, in words.
+        folder: The drawing folder.
+        plan: Its planned trajectory (raised for a dry run).
+        stream: The references from where the arm is to the retreat's end.
+        pauses: Where the stream waits for the user.
+        dry_run: Whether the pen stays ``DRY_RUN_M`` above the board.
+        start_sample: The drawing's sample it goes on from (None: from its start).
+    """
+
+    question: str
+    folder: Path
+    plan: PlannedTrajectory
+    stream: RunStream
+    pauses: tuple[StreamPause, ...]
+    dry_run: bool
+    start_sample: int | None
+
+
+@dataclass(frozen=True)
+class RunStatus:
+    """What a run is doing, for a page to show.
+
+    Attributes:
+        state: ``idle``, ``connecting``, ``ready`` (asked), ``running``, ``paused``,
+            ``finished``, ``stopped`` or ``failed``.
+        message: The last thing said, in words.
+        share: Share of the drawing's samples drawn, 0 to 1.
+        q_rad: The arm's measured joints, last seen [rad] (None before a connection).
+    """
+
+    state: str
+    message: str
+    share: float
+    q_rad: FloatArray | None
+
+
+class RobotRun:
+    """The studio's robot: at most one run at a time, and a stop that always works."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._robot: Any = None
+        self._host: str | None = None
+        self._journal: Journal | None = None
+        self._samples = 1
+        self._q: FloatArray | None = None
+        self._stopped = threading.Event()
+        self.state = "idle"
+        self.message = ""
+
+    def status(self) -> RunStatus:
+        """The run now."""
+        share = 0.0
+        if self._journal is not None:
+            share = min(max(self._journal.drawn + 1, 0) / self._samples, 1.0)
+        return RunStatus(self.state, self.message, share, self._q)
+
+    @property
+    def busy(self) -> bool:
+        """Whether a run is being prepared or is moving (another is refused)."""
+        return self.state in ("connecting", "running", "paused")
+
+    def prepare(
+        self,
+        folder: Path | str,
+        host: str,
+        *,
+        dry_run: bool = False,
+        resume: bool = False,
+        speed_factor: float = 0.5,
+        ignore_realtime_kernel: bool = False,
+    ) -> Prepared:
+        """Check the folder, connect, plan the approach from where the arm is; move nothing.
+
+        Raises:
+            PandapenError: If a run is on, the folder or the arm refuse it, or the approach
+                from where the arm is fails a check (the first failure is named).
+        """
+        with self._lock:
+            if self.busy:
+                raise InfeasibleError("a run is on: stop it or let it finish first")
+            self.state, self.message = "connecting", f"connecting to {host}"
+        try:
+            return self._prepare(Path(folder), host, dry_run, resume, speed_factor, ignore_realtime_kernel)
+        except PandapenError as error:
+            self.state, self.message = "failed", str(error)
+            raise
+
+    def _prepare(
+        self, folder: Path, host: str, dry: bool, resume: bool, factor: float, ignore: bool
+    ) -> Prepared:
+        plan = read_planned(folder)
+        if dry:
+            from pandapen.run.dry_run import raised_plan
+
+            plan = raised_plan(plan, DRY_RUN_M)
+        check_for_robot(plan, plan.robot, None)
+        if self._robot is None or self._host != host:
+            self._robot = connect(host, factor, ignore_realtime_kernel=ignore)
+            self._host = host
+        robot = self._robot
+        reported = connected_arm(robot)
+        if reported is not None and reported != plan.robot:
+            raise InfeasibleError(
+                f"the connected arm is an {reported}; the drawing is for the {plan.robot}"
+            )
+        q_now = np.asarray(robot.state.q, dtype=np.float64)
+        self._q = q_now
+        check_for_robot(plan, plan.robot, q_now)
+        start = resume_start(folder, plan, RESUME_OVERLAP_M) if resume else None
+        if start is None:
+            approach = approach_from(plan, q_now, speed_factor=factor)
+            stream = run_stream(plan, approach)
+        else:
+            from pandapen.run.resume import resumed_stream
+
+            stream, approach = resumed_stream(plan, q_now, start, speed_factor=factor)
+        if not approach.feasible:
+            raise InfeasibleError(
+                f"nothing moved: the {approach.first_failure} (planned from the arm's "
+                "configuration now; move the arm nearer the drawing's rest pose)"
+            )
+        pauses = tuple(stream_pauses(stream, plan))
+        drawing_s = float(np.count_nonzero(stream.phase == 1)) / ROBOT_RATE_HZ
+        retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1e3
+        how = f"a dry run, the pen {DRY_RUN_M * 1e3:g} mm above the board" if dry else "drawing"
+        waits = f", {len(pauses)} pause(s) for you" if pauses else ""
+        question = (
+            f"Move the {plan.robot} at {host}? Approach {approach.duration_s:.1f} s from where "
+            f"it is, {how} for {drawing_s:.1f} s{waits}, retreat {retreat_s:.1f} s."
+        )
+        self.state, self.message = "ready", question
+        return Prepared(question, folder, plan, stream, pauses, dry, start)
+
+    def go(self, prepared: Prepared, ask: Callable[[str], bool]) -> str:
+        """Play a prepared run to its end, or until it is stopped; its outcome in words.
+
+        Args:
+            prepared: What ``prepare`` returned (the user said yes to its question).
+            ask: Called at each pause with what to do (a pen change): True goes on.
+        """
+        with self._lock:
+            if self.busy or self._robot is None:
+                raise InfeasibleError("a run is on, or no arm is connected")
+            self.state, self.message = "running", "running"
+            self._stopped.clear()
+        robot, plan, stream = self._robot, prepared.plan, prepared.stream
+        self._samples = max(len(plan.q_rad), 1)
+        stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
+        tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
+        journal = Journal(
+            prepared.folder, plan.q_rad, stroke, along_strokes(tip, stroke), stream.plan_sample,
+            prepared.start_sample or 0, keep=not prepared.dry_run,
+        )  # fmt: skip
+        self._journal = journal
+
+        def on_cycle(k: int, q: Any) -> None:
+            journal.at(k, q)
+            self._q = np.asarray(q)
+
+        def on_pause(pause: StreamPause) -> bool:
+            if self._stopped.is_set():
+                return False
+            text = pause.planned.pause.describe()
+            journal.hold(text)
+            self.state, self.message = "paused", f"paused before stroke {pause.planned.pause.before_stroke}: {text}"
+            go_on = ask(text) and not self._stopped.is_set()
+            journal.hold(None)
+            self.state = "running"
+            return go_on
+
+        def play_part(part: RunStream, follow: Any) -> Any:
+            return play(robot, part, pen_force_N=plan.pen_force_N, on_cycle=follow)
+
+        try:
+            with journal:
+                record, _ = play_with_pauses(robot, stream, list(prepared.pauses), play_part, on_pause, on_cycle)
+                stopped = "stopped from the studio" if self._stopped.is_set() else record.stopped
+                journal.finish(stopped)
+        except PandapenError as error:
+            self.state, self.message = "failed", str(error)
+            raise
+        self._record(prepared, record)
+        if stopped is None:
+            self.state, self.message = "finished", "the drawing is done"
+        else:
+            self.state, self.message = "stopped", f"stopped: {stopped}"
+        return self.message
+
+    def _record(self, prepared: Prepared, record: Any) -> None:
+        """The cycles played, beside the drawing (as execute writes them)."""
+        stem = "executed-dry-run" if prepared.dry_run else "executed"
+        header = ["t", "sample", *[f"q{j}" for j in range(1, 8)]]
+        header += [f"q{j}_cmd" for j in range(1, 8)] + [f"tau{j}" for j in range(1, 8)]
+        table = np.column_stack(
+            [record.t_s, record.sample, record.q_rad, record.q_commanded_rad, record.tau_Nm]
+        )
+        write_csv(new_record_path(prepared.folder, stem), header, table)
+
+    def stop(self) -> None:
+        """Stop the arm now, whatever it is doing (safe to call at any time, any thread)."""
+        self._stopped.set()
+        robot = self._robot
+        if robot is not None:
+            with contextlib.suppress(Exception):  # no motion running, or the link gone
+                robot.stop()
+        if self.state in ("ready", "connecting"):
+            self.state, self.message = "stopped", "stopped before anything moved"
