@@ -77,6 +77,7 @@ class Studio:
         self._answer = threading.Event()
         self._go_on = False
         self._setting_slider = False
+        self.setting_board = False
         self._server: Any = None
         self._gate: Any = None
         self._threads: list[threading.Thread] = []
@@ -95,8 +96,12 @@ class Studio:
         except ImportError as exc:
             raise MissingDependencyError("viser", "studio", "pandapen studio") from exc
         inner = (self.host, self.port) if self.token is None else ("127.0.0.1", 0)
-        self._server = viser.ViserServer(host=inner[0], port=inner[1], verbose=False)
+        with contextlib.redirect_stdout(io.StringIO()):  # viser prints its addresses
+            self._server = viser.ViserServer(host=inner[0], port=inner[1], verbose=False)
         self._server.scene.set_up_direction("+z")
+        board = self.session.board.origin_in_world
+        self._server.initial_camera.position = (-0.35, -1.25, 1.05)
+        self._server.initial_camera.look_at = (0.5 * board[0], 0.5 * board[1], 0.45)
         self._build()
         if self.token is None:
             self.url = f"http://{self.host}:{self._server.get_port()}/"
@@ -192,10 +197,22 @@ class Studio:
         self.forget_plan()
         self.say_board()
 
+    def board_typed(self, origin_m: Any) -> None:
+        """The board's origin typed in the panel: the board moves there, turned as it was."""
+        from pandapen.drawing import Board
+
+        board = self.session.board
+        moved = Board(origin_m, board.normal_in_world, board.up_in_world, board.size_m)
+        self.move_board_to(moved)
+
     def say_board(self) -> None:
         """The board's pose in the panel."""
         board = self.session.board
         o, n = board.origin_in_world, board.normal_in_world
+        if tuple(self.gui.board_origin.value) != tuple(round(float(v), 3) for v in o):
+            self.setting_board = True
+            self.gui.board_origin.value = tuple(round(float(v), 3) for v in o)
+            self.setting_board = False
         self.gui.board_info.content = (
             f"origin ({o[0]:.3f}, {o[1]:.3f}, {o[2]:.3f}) m, normal "
             f"({n[0]:.2f}, {n[1]:.2f}, {n[2]:.2f}); drag the handle to move and turn it"

@@ -1,5 +1,7 @@
-"""The studio's control panel: Stop first, then the drawing, the board, the plan, the
-preview and the robot, each control wired to one action of ``app.Studio``.
+"""The studio's control panel: Stop first, then tabs for the drawing, the board and the
+plan, the preview and the robot, each control wired to one action of ``app.Studio``.
+
+The tabs keep the panel short: Stop, above them, never scrolls out of sight.
 
 Questions before motion and at pauses are modals shown on every open page; each has its
 own Stop. Nothing here decides anything: it reads the controls and calls the studio.
@@ -22,6 +24,7 @@ class Panel:
         self._gui = gui
         self.drawing_info: Any = None
         self.board_info: Any = None
+        self.board_origin: Any = None
         self.verdict: Any = None
         self.progress: Any = None
         self.plan: Any = None
@@ -102,7 +105,8 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     stop.on_click(lambda _e: studio.stop_everything())
     panel.stop_handlers.append(studio.stop_everything)
 
-    with gui.add_folder("Drawing"):
+    tabs = gui.add_tab_group()
+    with tabs.add_tab("Drawing"):
         text = gui.add_text("Text", "pandapen")
         font = gui.add_dropdown("Font", fonts(), initial_value="futural")
         draw_text = gui.add_button("Draw this text")
@@ -131,10 +135,10 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     rotate.on_update(_guarded(studio, set_size))
     upload.on_upload(uploaded)
 
-    with gui.add_folder("Board"):
+    with tabs.add_tab("Plan"):
+        origin = tuple(float(v) for v in studio.session.board.origin_in_world)
+        panel.board_origin = gui.add_vector3("Board origin [m]", origin, step=0.005)
         panel.board_info = gui.add_markdown("")
-
-    with gui.add_folder("Plan"):
         law = gui.add_dropdown("Timing", ("optimal", "constant"), initial_value="optimal")
         speed = gui.add_number("Pen speed [mm/s]", 50.0, min=5.0, max=300.0, step=5.0)
         factor = gui.add_slider("Speed factor", 0.1, 1.0, 0.05, 0.5)
@@ -152,13 +156,18 @@ def build_panel(gui: Any, studio: Any) -> Panel:
         )  # fmt: skip
         studio.forget_plan()
 
+    def typed() -> None:
+        if not studio.setting_board:
+            studio.board_typed(panel.board_origin.value)
+
+    panel.board_origin.on_update(_guarded(studio, typed))
     for control in (law, speed, factor):
         control.on_update(_guarded(studio, set_timing))
     panel.plan.on_click(_later(studio, "plan", studio.plan))
     panel.nearby.on_click(_later(studio, "nearby", studio.nearby))
     panel.nearby_apply.on_click(_guarded(studio, studio.apply_nearby))
 
-    with gui.add_folder("Preview"):
+    with tabs.add_tab("Preview"):
         panel.play = gui.add_button("Play", disabled=True)
         panel.slider = gui.add_slider("Time [s]", 0.0, 1.0, 0.01, 0.0, disabled=True)
         panel.speed = gui.add_slider("Playback speed", 0.25, 4.0, 0.25, 1.0)
@@ -166,7 +175,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     panel.play.on_click(_guarded(studio, studio.play))
     panel.slider.on_update(lambda _e: studio.slid())
 
-    with gui.add_folder("Robot"):
+    with tabs.add_tab("Robot"):
         panel.robot_host = gui.add_text("Robot address", studio.robot_host)
         panel.dry_run = gui.add_checkbox("Dry run (pen 20 mm above the board)", False)
         panel.write = gui.add_button("Write drawing folder", disabled=True)
