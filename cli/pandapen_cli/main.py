@@ -821,6 +821,42 @@ locate.params = [
 ]
 
 
+@cli.command()
+@click.option(
+    "--host", default="127.0.0.1", show_default=True,
+    help="The interface the page listens on. Another than loopback serves the page only at "
+    "an address with a token, printed at start.",
+)  # fmt: skip
+@click.option("--port", type=click.IntRange(0, 65535), default=8080, show_default=True)
+@click.option(
+    "--robot-host", metavar="HOST", help="The robot's address (FCI), shown in the page's Robot tab."
+)
+@click.option(
+    "--out", type=OutputPath(path_type=Path), default=Path("studio-drawings"), show_default=True,
+    help="Folder for the drawing folders the page writes (one per drawing).",
+)  # fmt: skip
+@click.option(
+    "--ignore-realtime-kernel", is_flag=True,
+    help="Connect without a real-time kernel: for a simulated robot (franky-sim) or a trial.",
+)  # fmt: skip
+def studio(**options: Any) -> None:
+    """Serve the studio: a web page to place, preview, plan and run a drawing.
+
+    Open the address it prints in a browser: the arm and the board in 3-D (drag the
+    board's handle to move and turn it), a drawing from text or an uploaded SVG, Plan (the
+    verdict, what binds, what works nearby), a preview played with its ink, and the run on
+    the robot at --robot-host, which asks before every motion; Stop is always on the page.
+    Listens on 127.0.0.1 unless --host says otherwise. Ctrl-C stops the arm and the server.
+    Needs the studio extra: pip install 'pandapen[studio]' (and the robot extra to run).
+    """
+    from pandapen_cli.studio import run_studio
+
+    run_studio(options)
+
+
+studio.params = [*studio.params, *[p for p in draw.params if p.name == "robot"]]
+
+
 def main() -> None:
     """Console-script entry point: SIGTERM cleans up like Ctrl-C; numpy stays quiet."""
     import signal

@@ -35,6 +35,8 @@ LOOPBACK = ("127.0.0.1", "localhost", "::1")
 """The addresses the page listens on without a token."""
 FRAME_S = 1.0 / 20.0
 """How often a playing preview or a run updates the page [s]."""
+INK_EVERY = 10
+"""A run's ink is sent to the page every this many frames."""
 
 
 class Studio:
@@ -169,8 +171,8 @@ class Studio:
             f"about {self.session.estimate_s():.0f} s at constant pen speed"
         ]
         if drawing.layers:
-            names = ", ".join(layer.name for layer in drawing.layers)
-            lines.append(f"layers: {names}")
+            names = ", ".join(layer.name or f"layer {layer.number}" for layer in drawing.layers)
+            lines.append(f"layers, drawn in this order: {names}")
         lines += [f"- {note}" for note in drawing.notes]
         self.gui.drawing_info.content = "\n\n".join(lines)
 
@@ -402,11 +404,16 @@ class Studio:
     def _follow_run(self) -> None:
         """While a run moves, the live arm, the progress and the state on the page."""
         shown = None
+        frame = 0
         while not self._closing.is_set():
+            frame += 1
             status = self.run.status()
             key = (status.state, status.message, round(status.share, 3))
             if status.state in ("running", "paused") and status.q_rad is not None:
                 self.arm.show(status.q_rad)
+                ink = self.run.ink() if frame % INK_EVERY == 0 else None
+                if ink is not None:
+                    show_ink(self._server.scene, ink[0], ink[1], self.session.board)
             if key != shown:
                 shown = key
                 self.gui.run_progress.value = 100.0 * status.share

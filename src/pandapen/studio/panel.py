@@ -1,5 +1,7 @@
-"""The studio's control panel: Stop first, then tabs for the drawing, the board and the
-plan, the preview and the robot, each control wired to one action of ``app.Studio``.
+"""The studio's control panel: Stop, then a tab for each step, wired to ``app.Studio``.
+
+Stop first, then tabs for the drawing, the board and the plan, the preview and the
+robot, each control wired to one action of the studio.
 
 The tabs keep the panel short: Stop, above them, never scrolls out of sight.
 

@@ -102,11 +102,12 @@ class Timeline:
     def margins_rad(self, index: int) -> FloatArray:
         """Each joint's distance to its nearer position limit at a sample, (7,) [rad]."""
         q = self.q_rad[index]
-        return np.minimum(q - self.lower_rad, self.upper_rad - q)
+        return np.asarray(np.minimum(q - self.lower_rad, self.upper_rad - q), dtype=np.float64)
 
     def worst_margins_rad(self) -> FloatArray:
         """Each joint's smallest distance to a position limit over the motion, (7,) [rad]."""
-        return np.minimum(self.q_rad - self.lower_rad, self.upper_rad - self.q_rad).min(axis=0)
+        margins = np.minimum(self.q_rad - self.lower_rad, self.upper_rad - self.q_rad)
+        return np.asarray(margins.min(axis=0), dtype=np.float64)
 
     def describe(self, index: int) -> str:
         """The sample's phase, time and the joint nearest its limit, in words."""

@@ -33,6 +33,8 @@ __all__ = ["DRY_RUN_M", "Prepared", "RobotRun", "RunStatus"]
 
 DRY_RUN_M = 0.02
 """How far above the board a dry run keeps the pen [m]."""
+ARMS = {"panda": "Panda", "fr3": "FR3"}
+"""The arms by their names in a question."""
 RESUME_OVERLAP_M = 0.002
 """How far back along the stroke a resumed run goes on [m]."""
 
@@ -88,6 +90,7 @@ class RobotRun:
         self._journal: Journal | None = None
         self._samples = 1
         self._q: FloatArray | None = None
+        self._plan: PlannedTrajectory | None = None
         self._stopped = threading.Event()
         self.state = "idle"
         self.message = ""
@@ -98,6 +101,25 @@ class RobotRun:
         if self._journal is not None:
             share = min(max(self._journal.drawn + 1, 0) / self._samples, 1.0)
         return RunStatus(self.state, self.message, share, self._q)
+
+    def ink(self, max_points: int = 4000) -> tuple[FloatArray, np.ndarray] | None:
+        """The planned pen tip up to the sample drawn, and where it is on the board.
+
+        Returns:
+            The tip (K, 3) [m] and whether each is on a stroke (K,), thinned to at most
+            ``max_points``; None before a run has drawn.
+        """
+        plan, journal = self._plan, self._journal
+        if plan is None or journal is None or plan.tip_in_world is None or plan.stroke is None:
+            return None
+        drawn = min(journal.drawn, len(plan.tip_in_world) - 1)
+        if drawn < 1:
+            return None
+        stride = max(1, -(-len(plan.tip_in_world) // max_points))
+        picks = np.arange(0, drawn + 1, stride)
+        on = plan.stroke >= 0
+        down = np.array([on[picks[max(j - 1, 0)] : k + 1].all() for j, k in enumerate(picks)])
+        return plan.tip_in_world[picks], down
 
     @property
     def busy(self) -> bool:
@@ -125,7 +147,9 @@ class RobotRun:
                 raise InfeasibleError("a run is on: stop it or let it finish first")
             self.state, self.message = "connecting", f"connecting to {host}"
         try:
-            return self._prepare(Path(folder), host, dry_run, resume, speed_factor, ignore_realtime_kernel)
+            return self._prepare(
+                Path(folder), host, dry_run, resume, speed_factor, ignore_realtime_kernel
+            )
         except PandapenError as error:
             self.state, self.message = "failed", str(error)
             raise
@@ -170,8 +194,8 @@ class RobotRun:
         how = f"a dry run, the pen {DRY_RUN_M * 1e3:g} mm above the board" if dry else "drawing"
         waits = f", {len(pauses)} pause(s) for you" if pauses else ""
         question = (
-            f"Move the {plan.robot} at {host}? Approach {approach.duration_s:.1f} s from where "
-            f"it is, {how} for {drawing_s:.1f} s{waits}, retreat {retreat_s:.1f} s."
+            f"Move the {ARMS.get(plan.robot, plan.robot)} at {host}? Approach "
+            f"{approach.duration_s:.1f} s from where it is, {how} for {drawing_s:.1f} s{waits}, retreat {retreat_s:.1f} s."
         )
         self.state, self.message = "ready", question
         return Prepared(question, folder, plan, stream, pauses, dry, start)
@@ -190,6 +214,7 @@ class RobotRun:
             self._stopped.clear()
         robot, plan, stream = self._robot, prepared.plan, prepared.stream
         self._samples = max(len(plan.q_rad), 1)
+        self._plan = plan
         stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
         tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
         journal = Journal(
@@ -207,7 +232,10 @@ class RobotRun:
                 return False
             text = pause.planned.pause.describe()
             journal.hold(text)
-            self.state, self.message = "paused", f"paused before stroke {pause.planned.pause.before_stroke}: {text}"
+            self.state, self.message = (
+                "paused",
+                f"paused before stroke {pause.planned.pause.before_stroke}: {text}",
+            )
             go_on = ask(text) and not self._stopped.is_set()
             journal.hold(None)
             self.state = "running"
@@ -218,7 +246,9 @@ class RobotRun:
 
         try:
             with journal:
-                record, _ = play_with_pauses(robot, stream, list(prepared.pauses), play_part, on_pause, on_cycle)
+                record, _ = play_with_pauses(
+                    robot, stream, list(prepared.pauses), play_part, on_pause, on_cycle
+                )
                 stopped = "stopped from the studio" if self._stopped.is_set() else record.stopped
                 journal.finish(stopped)
         except PandapenError as error:

@@ -10,6 +10,7 @@ handle; ``show_strokes`` the drawing where it will be drawn (pen-up moves fainte
 from __future__ import annotations
 
 import io
+import itertools
 from typing import Any
 
 import numpy as np
@@ -66,7 +67,7 @@ class ArmView:
             if obj.meshPath:
                 meshes = trimesh.load(obj.meshPath)
                 buffer = io.BytesIO()
-                meshes.export(buffer, file_type="glb")
+                meshes.export(buffer, file_type="glb")  # type: ignore[no-untyped-call]
                 handle = scene.add_glb(node, buffer.getvalue(), scale=tuple(obj.meshScale))
             else:  # the pen (or a rod of the stick figure): a cylinder along z
                 shape = obj.geometry
@@ -126,7 +127,7 @@ def show_strokes(scene: Any, drawing: Drawing) -> None:
     """The drawing on the board where it will be drawn, its pen-up moves fainter."""
     segments = [np.stack([s[:-1], s[1:]], axis=1) for s in drawing.strokes if len(s) > 1]
     strokes = drawing.strokes
-    jumps = [np.stack([a[-1], b[0]]) for a, b in zip(strokes[:-1], strokes[1:], strict=True)]
+    jumps = [np.stack([a[-1], b[0]]) for a, b in itertools.pairwise(strokes)]
     for name, pieces, colour, width in (
         ("/board/strokes", segments, PLAN_RGB, 2.0),
         ("/board/travel", jumps, TRAVEL_RGB, 1.0),

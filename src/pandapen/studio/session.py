@@ -56,12 +56,13 @@ class DrawingSource:
 
     def drawing(self) -> Drawing:
         """The drawing this source gives, placed at its height and rotation."""
-        place = {"height_m": self.height_m, "rotate_deg": self.rotate_deg}
         if self.svg_path is not None:
-            return svg_drawing(self.svg_path, **place)
+            return svg_drawing(self.svg_path, height_m=self.height_m, rotate_deg=self.rotate_deg)
         if not self.text or not self.text.strip():
             raise InvalidParameterError("text", self.text, "some text to draw")
-        return text_drawing(self.text, font=self.font, **place)
+        return text_drawing(
+            self.text, font=self.font, height_m=self.height_m, rotate_deg=self.rotate_deg
+        )
 
 
 @dataclass(frozen=True)

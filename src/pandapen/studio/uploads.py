@@ -47,7 +47,9 @@ def checked_svg(name: str, content: bytes) -> bytes:
         raise InvalidParameterError(shown, "an empty file", "an SVG file")
     if len(content) > MAX_UPLOAD_BYTES:
         raise InvalidParameterError(
-            shown, f"{len(content) / 1e6:.1f} MB", f"an SVG of at most {MAX_UPLOAD_BYTES / 1e6:g} MB"
+            shown,
+            f"{len(content) / 1e6:.1f} MB",
+            f"an SVG of at most {MAX_UPLOAD_BYTES / 1e6:g} MB",
         )
     try:
         root = safe_tree.fromstring(content, forbid_dtd=True)
