@@ -195,7 +195,8 @@ class RobotRun:
         waits = f", {len(pauses)} pause(s) for you" if pauses else ""
         question = (
             f"Move the {ARMS.get(plan.robot, plan.robot)} at {host}? Approach "
-            f"{approach.duration_s:.1f} s from where it is, {how} for {drawing_s:.1f} s{waits}, retreat {retreat_s:.1f} s."
+            f"{approach.duration_s:.1f} s from where it is, {how} for {drawing_s:.1f} s"
+            f"{waits}, retreat {retreat_s:.1f} s."
         )
         self.state, self.message = "ready", question
         return Prepared(question, folder, plan, stream, pauses, dry, start)
