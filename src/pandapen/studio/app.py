@@ -31,8 +31,8 @@ from pandapen.studio.uploads import MAX_UPLOAD_BYTES
 
 __all__ = ["LOOPBACK", "Studio"]
 
-LOOPBACK = ("127.0.0.1", "localhost", "::1")
-"""The addresses the page listens on without a token."""
+LOOPBACK = "127.0.0.1"
+"""Where the page listens by default, without a token."""
 FRAME_S = 1.0 / 20.0
 """How often a playing preview or a run updates the page [s]."""
 INK_EVERY = 10
@@ -49,14 +49,15 @@ class Studio:
         robot_host: The robot's address shown in the page (franky's FCI address).
         out_dir: Where the drawing folders are written (one per drawing).
         ignore_realtime_kernel: Connect to an arm without a real-time kernel (a simulator).
-        token: The token for another interface (a fresh one by default).
+        token: The token the page's address must carry; by default none on loopback and
+            a fresh one on any other interface.
     """
 
     def __init__(
         self,
         *,
         robot: str = "panda",
-        host: str = "127.0.0.1",
+        host: str = LOOPBACK,
         port: int = 8080,
         robot_host: str = "",
         out_dir: Path | str = "studio-drawings",
@@ -70,7 +71,7 @@ class Studio:
         self.host, self.port, self.robot_host = host, port, robot_host
         self.out_dir = Path(out_dir)
         self.ignore_realtime_kernel = ignore_realtime_kernel
-        self.token = None if host in LOOPBACK else (token or new_token())
+        self.token = token if token is not None or _loopback(host) else new_token()
         self.model = load_model(robot=robot, locked_joints={})
         self.timeline: Timeline | None = None
         self.folder: Path | None = None
@@ -420,6 +421,18 @@ class Studio:
                 self.gui.run_info.content = f"**{status.state}**: {status.message}"
                 self.gui.resume.disabled = status.state != "stopped"
             time.sleep(FRAME_S)
+
+
+def _loopback(host: str) -> bool:
+    """Whether ``host`` is this machine's loopback (only its own users reach it)."""
+    import ipaddress
+
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:  # a host name: another interface
+        return False
 
 
 def fonts() -> list[str]:

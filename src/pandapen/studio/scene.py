@@ -137,7 +137,9 @@ def show_strokes(scene: Any, drawing: Drawing) -> None:
             continue
         flat = np.asarray(np.concatenate(pieces) if name.endswith("strokes") else pieces)
         local = np.concatenate([flat, np.full((*flat.shape[:2], 1), 0.5e-3)], axis=2)
-        scene.add_line_segments(name, local, colors=colour, line_width=width)
+        scene.add_line_segments(
+            name, local, colors=colour, thickness=width, thickness_units="screen"
+        )
 
 
 def show_ink(scene: Any, tip_in_world: FloatArray, pen_down: FloatArray, board: Board) -> None:
@@ -150,7 +152,7 @@ def show_ink(scene: Any, tip_in_world: FloatArray, pen_down: FloatArray, board: 
         return
     lift = 1.0e-3 * np.asarray(board.normal_in_world)
     pairs = np.stack([tip[:-1][both], tip[1:][both]], axis=1) + lift
-    scene.add_line_segments("/ink", pairs, colors=INK_RGB, line_width=3.0)
+    scene.add_line_segments("/ink", pairs, colors=INK_RGB, thickness=3.0, thickness_units="screen")
 
 
 def show_markers(
