@@ -19,7 +19,6 @@ from typing import Any
 
 import numpy as np
 
-from pandapen.drawing import font_names
 from pandapen.errors import InvalidParameterError, MissingDependencyError, PandapenError
 from pandapen.io import write_drawing_folder
 from pandapen.robot import load_model
@@ -433,8 +432,3 @@ def _loopback(host: str) -> bool:
         return ipaddress.ip_address(host).is_loopback
     except ValueError:  # a host name: another interface
         return False
-
-
-def fonts() -> list[str]:
-    """The Hershey fonts the text can be in."""
-    return list(font_names())

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from pandapen.drawing import font_names
 from pandapen.errors import PandapenError
 
 __all__ = ["Panel", "build_panel"]
@@ -99,8 +100,6 @@ def _later(studio: Any, name: str, action: Callable[[], Any]) -> Callable[[Any],
 
 def build_panel(gui: Any, studio: Any) -> Panel:
     """Add the controls to the page and wire them to the studio."""
-    from pandapen.studio.app import fonts
-
     panel = Panel(gui)
     gui.configure_theme(control_width="large")
     stop = gui.add_button("Stop", color="red", hint="Stops the arm at once, from any page")
@@ -110,7 +109,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     tabs = gui.add_tab_group()
     with tabs.add_tab("Drawing"):
         text = gui.add_text("Text", "pandapen")
-        font = gui.add_dropdown("Font", fonts(), initial_value="futural")
+        font = gui.add_dropdown("Font", list(font_names()), initial_value="futural")
         draw_text = gui.add_button("Draw this text")
         upload = gui.add_upload_button("Upload SVG", mime_type="image/svg+xml")
         height = gui.add_number("Height [mm]", 40.0, min=5.0, max=500.0, step=1.0)
