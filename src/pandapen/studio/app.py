@@ -156,17 +156,21 @@ class Studio:
         return tuple(float(v) for v in READY_POSE_RAD)
 
     def notify(self, title: str, body: str, *, error: bool = False) -> None:
-        """A message on every open page."""
-        self._server.add_notification(
-            title, body, color="red" if error else "blue", auto_close_seconds=8.0
-        )
+        """A message on every open page, and the last one kept under Stop."""
+        self.gui.message.content = f"**{title}**: {body}"
+        for client in self._server.get_clients().values():
+            with contextlib.suppress(Exception):  # a page closing meanwhile
+                client.add_notification(
+                    title, body, color="red" if error else "blue", auto_close_seconds=10.0
+                )
 
     def say_drawing(self) -> None:
         """The drawing's facts in the panel: strokes, size, ink, layers, what is not drawn."""
         drawing = self.session.drawing
         width, height = drawing.size_m
+        name = self.session.source.svg_name or drawing.source
         lines = [
-            f"**{drawing.source}**: {len(drawing.strokes)} strokes, "
+            f"**{name}**: {len(drawing.strokes)} strokes, "
             f"{width * 1e3:.0f} x {height * 1e3:.0f} mm, ink {drawing.ink_length_m():.2f} m, "
             f"about {self.session.estimate_s():.0f} s at constant pen speed"
         ]
@@ -211,9 +215,9 @@ class Studio:
         """The board's pose in the panel."""
         board = self.session.board
         o, n = board.origin_in_world, board.normal_in_world
-        if tuple(self.gui.board_origin.value) != tuple(round(float(v), 3) for v in o):
+        if tuple(self.gui.board_origin.value) != tuple(round(float(v), 4) for v in o):
             self.setting_board = True
-            self.gui.board_origin.value = tuple(round(float(v), 3) for v in o)
+            self.gui.board_origin.value = tuple(round(float(v), 4) for v in o)
             self.setting_board = False
         self.gui.board_info.content = (
             f"origin ({o[0]:.3f}, {o[1]:.3f}, {o[2]:.3f}) m, normal "

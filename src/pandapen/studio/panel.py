@@ -25,6 +25,7 @@ class Panel:
 
     def __init__(self, gui: Any) -> None:
         self._gui = gui
+        self.message: Any = None
         self.drawing_info: Any = None
         self.board_info: Any = None
         self.board_origin: Any = None
@@ -105,6 +106,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     stop = gui.add_button("Stop", color="red", hint="Stops the arm at once, from any page")
     stop.on_click(lambda _e: studio.stop_everything())
     panel.stop_handlers.append(studio.stop_everything)
+    panel.message = gui.add_markdown("")
 
     tabs = gui.add_tab_group()
     with tabs.add_tab("Drawing"):
@@ -138,7 +140,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
 
     with tabs.add_tab("Plan"):
         origin = tuple(float(v) for v in studio.session.board.origin_in_world)
-        panel.board_origin = gui.add_vector3("Board origin [m]", origin, step=0.005)
+        panel.board_origin = gui.add_vector3("Board origin [m]", origin, step=0.001)
         panel.board_info = gui.add_markdown("")
         law = gui.add_dropdown("Timing", ("optimal", "constant"), initial_value="optimal")
         speed = gui.add_number("Pen speed [mm/s]", 50.0, min=5.0, max=300.0, step=5.0)
