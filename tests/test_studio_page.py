@@ -21,7 +21,7 @@ import pytest
 pytest.importorskip("viser")
 pytest.importorskip("vpype")
 
-from pandapen.studio import Studio  # noqa: E402
+from pandapen.studio import Studio
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
 CHROMIUM = shutil.which("chromium")
