@@ -24,7 +24,14 @@ from pandapen.io import write_drawing_folder
 from pandapen.robot import load_model
 from pandapen.studio.preview import Timeline
 from pandapen.studio.robot_run import Prepared, RobotRun
-from pandapen.studio.scene import ArmView, board_from_pose, show_board, show_ink, show_strokes
+from pandapen.studio.scene import (
+    ArmView,
+    board_from_pose,
+    show_board,
+    show_ink,
+    show_markers,
+    show_strokes,
+)
 from pandapen.studio.session import StudioSession
 from pandapen.studio.uploads import MAX_UPLOAD_BYTES
 
@@ -290,6 +297,34 @@ class Studio:
         gui.nearby.visible = not verdict.feasible
         gui.verdict.content = "\n\n".join(lines)
         gui.progress.visible = False
+
+    def place_map(self) -> None:
+        """The placement map around the board as markers; a click moves the board there."""
+        gui = self.gui
+        gui.place.disabled = True
+        gui.progress.visible, gui.progress.value = True, 0.0
+
+        def progress(stage: str, done: int, total: int) -> None:
+            gui.progress.value = 100.0 * done / max(total, 1)
+            gui.place_info.content = f"Placement map: {stage} {done} of {total}..."
+
+        try:
+            table = self.session.placement(progress)
+        finally:
+            gui.place.disabled = False
+            gui.progress.visible = False
+        rows = table.rows
+        markers = show_markers(self._server.scene, list(rows))
+        for marker, row in zip(markers, rows, strict=True):
+            marker.on_click(lambda _event, board=row.candidate.board: self.move_board_to(board))
+        feasible = sum(1 for row in rows if row.feasible)
+        reached = sum(1 for row in rows if row.screened)
+        gui.place_info.content = (
+            f"{len(rows)} boards around this one: the pen reaches the drawing on {reached}, "
+            f"{feasible} of the {sum(1 for row in rows if row.planned)} planned fully are "
+            "FEASIBLE. Green: feasible; red: planned, not feasible; yellow: reached, not "
+            "planned (larger: more margin); grey: out of reach. Click one to move the board."
+        )
 
     def nearby(self) -> None:
         """What works nearby: planned, with a button that applies it."""

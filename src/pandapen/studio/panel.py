@@ -29,6 +29,8 @@ class Panel:
         self.drawing_info: Any = None
         self.board_info: Any = None
         self.board_origin: Any = None
+        self.place: Any = None
+        self.place_info: Any = None
         self.verdict: Any = None
         self.progress: Any = None
         self.plan: Any = None
@@ -142,6 +144,8 @@ def build_panel(gui: Any, studio: Any) -> Panel:
         origin = tuple(float(v) for v in studio.session.board.origin_in_world)
         panel.board_origin = gui.add_vector3("Board origin [m]", origin, step=0.001)
         panel.board_info = gui.add_markdown("")
+        panel.place = gui.add_button("Map where it fits")
+        panel.place_info = gui.add_markdown("")
         law = gui.add_dropdown("Timing", ("optimal", "constant"), initial_value="optimal")
         speed = gui.add_number("Pen speed [mm/s]", 50.0, min=5.0, max=300.0, step=5.0)
         factor = gui.add_slider("Speed factor", 0.1, 1.0, 0.05, 0.5)
@@ -168,6 +172,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
         control.on_update(_guarded(studio, set_timing))
     panel.plan.on_click(_later(studio, "plan", studio.plan))
     panel.nearby.on_click(_later(studio, "nearby", studio.nearby))
+    panel.place.on_click(_later(studio, "place", studio.place_map))
     panel.nearby_apply.on_click(_guarded(studio, studio.apply_nearby))
 
     with tabs.add_tab("Preview"):

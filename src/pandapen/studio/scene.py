@@ -24,6 +24,8 @@ __all__ = [
     "ArmView",
     "board_from_pose",
     "board_pose",
+    "marker_colour",
+    "marker_radius_m",
     "show_board",
     "show_ink",
     "show_markers",
@@ -155,19 +157,33 @@ def show_ink(scene: Any, tip_in_world: FloatArray, pen_down: FloatArray, board: 
     scene.add_line_segments("/ink", pairs, colors=INK_RGB, thickness=3.0, thickness_units="screen")
 
 
-def show_markers(
-    scene: Any, origins_in_world: list[FloatArray], colours: list[tuple[int, int, int]]
-) -> list[Any]:
+def marker_colour(row: Any) -> tuple[int, int, int]:
+    """A placement row's colour: green feasible, red not, yellow reached, grey not."""
+    if row.planned:
+        return (40, 170, 60) if row.feasible else (210, 50, 40)
+    if row.screened:
+        return (230, 190, 40)
+    return (170, 170, 170)
+
+
+def marker_radius_m(row: Any) -> float:
+    """A placement row's sphere: larger the more margin its joints keep [m]."""
+    margin = row.worst_margin_rad
+    share = float(np.clip(margin / 1.0, 0.0, 1.0)) if np.isfinite(margin) else 0.0
+    return 0.006 + 0.01 * share
+
+
+def show_markers(scene: Any, rows: list[Any]) -> list[Any]:
     """The placement map: one sphere per board tried, coloured by its outcome.
 
     Returns:
-        The spheres' handles (clickable), in the order given.
+        The spheres' handles (clickable), in the order of ``rows``.
     """
     scene.remove_by_name("/place")
     return [
         scene.add_icosphere(
-            f"/place/{k:03d}", radius=0.012, color=colour, position=np.asarray(origin),
-            subdivisions=2,
+            f"/place/{k:03d}", radius=marker_radius_m(row), color=marker_colour(row),
+            position=np.asarray(row.candidate.origin_in_world), subdivisions=2,
         )
-        for k, (origin, colour) in enumerate(zip(origins_in_world, colours, strict=True))
+        for k, row in enumerate(rows)
     ]  # fmt: skip

@@ -22,7 +22,8 @@ import numpy as np
 from pandapen.drawing import Board, Drawing, svg_drawing, text_drawing
 from pandapen.errors import InvalidParameterError, PandapenError
 from pandapen.path import StrokeTiming, estimate_duration
-from pandapen.planning import BoardChange, Plan, nearest_board
+from pandapen.planning import BoardChange, PlacementRegion, PlacementTable, Plan, nearest_board
+from pandapen.planning import place as place_boards
 from pandapen.planning import plan as plan_task
 from pandapen.studio.uploads import checked_svg, save_upload
 
@@ -30,6 +31,12 @@ __all__ = ["DEFAULT_TIMING", "DrawingSource", "StudioSession", "Verdict"]
 
 DEFAULT_TIMING = StrokeTiming(rate_hz=1000.0, law="optimal", touch_band_m=0.005)
 """The studio plans for the robot: 1 kHz, the time-optimal law, a 5 mm soft landing."""
+PLACE_SPAN_M = 0.1
+"""The placement map looks this far around the board along each axis [m]."""
+PLACE_STEP_M = 0.05
+"""Its grid step [m]: 5 x 5 x 5 boards, turned as the board is."""
+PLACE_FULL = 3
+"""How many of the map's best boards are planned fully."""
 NEARBY_PLANS = 3
 """A refusal plans at most this many changes of the board when asked what works nearby."""
 
@@ -192,6 +199,26 @@ class StudioSession:
             plan.feasibility  # noqa: B018 (the checks run here, not when the page asks)
             self.plan = plan
             return verdict_of(plan)
+
+    def placement(
+        self, progress: Callable[[str, int, int], None] | None = None, jobs: int | None = None
+    ) -> PlacementTable:
+        """The map of ``place`` around the board: boards on a grid, tilted as it is.
+
+        Each is screened (does the pen reach the drawing), the best are planned fully.
+        """
+        origin = self.board.origin_in_world
+        normal_z = float(np.clip(self.board.normal_in_world[2], -1.0, 1.0))
+        tilt = float(np.degrees(np.arcsin(normal_z)))
+        span = [(float(v) - PLACE_SPAN_M, float(v) + PLACE_SPAN_M) for v in origin]
+        region = PlacementRegion(
+            "free", span[0], span[1], span[2], PLACE_STEP_M, (tilt, tilt), 15.0,
+            self.board.size_m,
+        )  # fmt: skip
+        return place_boards(
+            self.drawing, region, self.timing, full=PLACE_FULL, jobs=jobs, progress=progress,
+            start="auto", **self.options(),
+        )  # fmt: skip
 
     def nearby(self) -> BoardChange | None:
         """The smallest change of the board that works (planned), or None."""
