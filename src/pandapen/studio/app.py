@@ -108,9 +108,14 @@ class Studio:
         with contextlib.redirect_stdout(io.StringIO()):  # viser prints its addresses
             self._server = viser.ViserServer(host=inner[0], port=inner[1], verbose=False)
         self._server.scene.set_up_direction("+z")
-        board = self.session.board.origin_in_world
-        self._server.initial_camera.position = (-0.35, -1.25, 1.05)
-        self._server.initial_camera.look_at = (0.5 * board[0], 0.5 * board[1], 0.45)
+        # In front of the board, to the side of the arm: the drawing and the arm both seen.
+        board = self.session.board
+        origin, normal = board.origin_in_world, board.normal_in_world
+        side = np.cross(np.array([0.0, 0.0, 1.0]), normal)
+        side = side / max(float(np.linalg.norm(side)), 1e-9)
+        eye = origin + 0.75 * normal + 0.6 * side + np.array([0.0, 0.0, 0.2])
+        self._server.initial_camera.position = tuple(float(v) for v in eye)
+        self._server.initial_camera.look_at = tuple(float(v) for v in origin + 0.1 * normal)
         self._build()
         if self.token is None:
             self.url = f"http://{self.host}:{self._server.get_port()}/"

@@ -36,7 +36,7 @@ PLATE_M = 0.004
 """The board plate's thickness as drawn [m]."""
 INK_RGB = (31, 63, 191)
 TRAVEL_RGB = (240, 150, 40)
-PLAN_RGB = (150, 160, 190)
+PLAN_RGB = (70, 80, 120)
 
 
 def _wxyz(rotation: FloatArray) -> FloatArray:
@@ -92,16 +92,22 @@ class ArmView:
 
 
 def board_pose(board: Board) -> tuple[FloatArray, FloatArray]:
-    """The board's origin [m] and orientation (wxyz: right, up, normal as x, y, z)."""
-    return np.asarray(board.origin_in_world), _wxyz(board.rotation_in_world)
+    """The board's handle: at the middle of its top edge, its axes the board's (wxyz).
+
+    The handle is off the drawing (which is centred on the origin), so that it hides
+    none of it.
+    """
+    top = np.asarray(board.origin_in_world) + 0.5 * board.size_m[1] * board.up_in_world
+    return top, _wxyz(board.rotation_in_world)
 
 
 def board_from_pose(board: Board, position: Any, wxyz: Any) -> Board:
-    """The board moved to a pose (``board_pose``'s), its size kept."""
+    """The board whose handle is at a pose (``board_pose``'s), its size kept."""
     from viser import transforms
 
     rotation = np.asarray(transforms.SO3(np.asarray(wxyz, dtype=np.float64)).as_matrix())
-    return Board(np.asarray(position), rotation[:, 2], rotation[:, 1], board.size_m)
+    origin = np.asarray(position, dtype=np.float64) - 0.5 * board.size_m[1] * rotation[:, 1]
+    return Board(origin, rotation[:, 2], rotation[:, 1], board.size_m)
 
 
 def show_board(scene: Any, board: Board) -> Any:
@@ -116,10 +122,11 @@ def show_board(scene: Any, board: Board) -> Any:
     origin, wxyz = board_pose(board)
     width, height = board.size_m
     handle = scene.add_transform_controls(
-        "/board", scale=0.25, line_width=3.0, position=origin, wxyz=wxyz
+        "/board", scale=0.2, line_width=3.0, position=origin, wxyz=wxyz
     )
+    scene.add_frame("/board/face", show_axes=False, position=(0.0, -0.5 * height, 0.0))
     scene.add_box(
-        "/board/plate", color=(222, 214, 190), dimensions=(width, height, PLATE_M),
+        "/board/face/plate", color=(246, 246, 240), dimensions=(width, height, PLATE_M),
         position=(0.0, 0.0, -0.5 * PLATE_M), opacity=0.85,
     )  # fmt: skip
     return handle
@@ -131,8 +138,8 @@ def show_strokes(scene: Any, drawing: Drawing) -> None:
     strokes = drawing.strokes
     jumps = [np.stack([a[-1], b[0]]) for a, b in itertools.pairwise(strokes)]
     for name, pieces, colour, width in (
-        ("/board/strokes", segments, PLAN_RGB, 2.0),
-        ("/board/travel", jumps, TRAVEL_RGB, 1.0),
+        ("/board/face/strokes", segments, PLAN_RGB, 2.5),
+        ("/board/face/travel", jumps, TRAVEL_RGB, 1.0),
     ):
         if not pieces:
             scene.remove_by_name(name)
@@ -154,7 +161,7 @@ def show_ink(scene: Any, tip_in_world: FloatArray, pen_down: FloatArray, board: 
         return
     lift = 1.0e-3 * np.asarray(board.normal_in_world)
     pairs = np.stack([tip[:-1][both], tip[1:][both]], axis=1) + lift
-    scene.add_line_segments("/ink", pairs, colors=INK_RGB, thickness=3.0, thickness_units="screen")
+    scene.add_line_segments("/ink", pairs, colors=INK_RGB, thickness=4.0, thickness_units="screen")
 
 
 def marker_colour(row: Any) -> tuple[int, int, int]:
