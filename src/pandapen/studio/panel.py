@@ -118,6 +118,7 @@ def build_panel(gui: Any, studio: Any) -> Panel:
         upload = gui.add_upload_button("Upload SVG", mime_type="image/svg+xml")
         height = gui.add_number("Height [mm]", 40.0, min=5.0, max=500.0, step=1.0)
         rotate = gui.add_number("Rotation [deg]", 0.0, min=-180.0, max=180.0, step=1.0)
+        pen_change = gui.add_checkbox("Pen change between layers", False)
         panel.drawing_info = gui.add_markdown("")
 
     def set_text() -> None:
@@ -139,6 +140,12 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     height.on_update(_guarded(studio, set_size))
     rotate.on_update(_guarded(studio, set_size))
     upload.on_upload(uploaded)
+
+    def set_pen_change() -> None:
+        studio.session.set_pen_change(bool(pen_change.value))
+        studio.drawing_changed()
+
+    pen_change.on_update(_guarded(studio, set_pen_change))
 
     with tabs.add_tab("Plan"):
         origin = tuple(float(v) for v in studio.session.board.origin_in_world)

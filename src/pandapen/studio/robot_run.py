@@ -192,7 +192,8 @@ class RobotRun:
         drawing_s = float(np.count_nonzero(stream.phase == 1)) / ROBOT_RATE_HZ
         retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1e3
         how = f"a dry run, the pen {DRY_RUN_M * 1e3:g} mm above the board" if dry else "drawing"
-        waits = f", {len(pauses)} pause(s) for you" if pauses else ""
+        count = len(pauses)
+        waits = f", {count} pause{'s' if count > 1 else ''} for you" if pauses else ""
         question = (
             f"Move the {ARMS.get(plan.robot, plan.robot)} at {host}? Approach "
             f"{approach.duration_s:.1f} s from where it is, {how} for {drawing_s:.1f} s"

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from pandapen.drawing import Board, Drawing, svg_drawing, text_drawing
+from pandapen.drawing import Board, Drawing, svg_drawing, text_drawing, with_pauses
 from pandapen.errors import InvalidParameterError, PandapenError
 from pandapen.path import StrokeTiming, estimate_duration
 from pandapen.planning import BoardChange, PlacementRegion, PlacementTable, Plan, nearest_board
@@ -52,6 +52,8 @@ class DrawingSource:
         svg_name: The file's name as the browser gave it.
         height_m: The drawing's height on the board [m].
         rotate_deg: Its rotation on the board, counter-clockwise [deg].
+        pen_change: An SVG's layers drawn one after the other, with a pause for a pen
+            change before each but the first.
     """
 
     text: str | None = "pandapen"
@@ -60,11 +62,16 @@ class DrawingSource:
     svg_name: str = ""
     height_m: float = 0.04
     rotate_deg: float = 0.0
+    pen_change: bool = False
 
     def drawing(self) -> Drawing:
         """The drawing this source gives, placed at its height and rotation."""
         if self.svg_path is not None:
-            return svg_drawing(self.svg_path, height_m=self.height_m, rotate_deg=self.rotate_deg)
+            drawing = svg_drawing(
+                self.svg_path, height_m=self.height_m, rotate_deg=self.rotate_deg,
+                by_layer=self.pen_change,
+            )  # fmt: skip
+            return with_pauses(drawing, between_layers=self.pen_change)
         if not self.text or not self.text.strip():
             raise InvalidParameterError("text", self.text, "some text to draw")
         return text_drawing(
@@ -148,6 +155,10 @@ class StudioSession:
         if not 0.005 <= height_m <= 0.5:
             raise InvalidParameterError("height", height_m, "0.005 to 0.5 m")
         return self._use(dataclasses.replace(self.source, height_m=height_m, rotate_deg=rotate_deg))
+
+    def set_pen_change(self, pen_change: bool) -> Drawing:
+        """Draw an SVG's layers one by one, pausing for a pen change between them."""
+        return self._use(dataclasses.replace(self.source, pen_change=pen_change))
 
     def _use(self, source: DrawingSource) -> Drawing:
         drawing = source.drawing()  # raises before anything changes

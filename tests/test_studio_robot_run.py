@@ -1,0 +1,111 @@
+"""The studio's robot: one run at a time, a question before it moves, pen changes asked,
+and a stop from another thread, on franky-sim (CI starts it; skipped outside without it).
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+import pandapen as pp
+from pandapen.io import read_planned, write_drawing_folder
+from pandapen.run.journal import read_journal
+from pandapen.studio import RobotRun, StudioSession
+
+pytest.importorskip("vpype")
+pytest.importorskip("defusedxml")
+
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def simulated_robot() -> str:
+    host = os.environ.get("PANDAPEN_TEST_ROBOT")
+    if not host:
+        if os.environ.get("CI") == "true":
+            pytest.fail("no franky-sim server: .ci/run starts one and sets PANDAPEN_TEST_ROBOT")
+        pytest.skip("no simulated robot: set PANDAPEN_TEST_ROBOT (.ci/run does)")
+    gc.collect()  # no earlier test's connection left to close mid-run
+    return host
+
+
+@pytest.fixture(scope="module")
+def layered(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
+    """The two-layer test SVG for the FR3, 30 mm high, a pen change between its layers."""
+    session = StudioSession("fr3")
+    try:
+        session.upload_svg("layers.svg", (DATA / "layers.svg").read_bytes())
+        session.set_size(0.03, 0.0)
+        session.set_pen_change(True)
+        assert len(session.drawing.pauses) >= 1
+        verdict = session.make_plan()
+        assert verdict.feasible, verdict.headline
+        assert session.plan is not None
+        folder = tmp_path_factory.mktemp("layered") / "drawing"
+        write_drawing_folder(session.plan, folder)
+        yield folder
+    finally:
+        session.close()
+
+
+@pytest.fixture(scope="module")
+def robot_run() -> Iterator[RobotRun]:
+    run = RobotRun()
+    yield run
+    run.stop()
+
+
+def test_a_run_asks_before_moving_and_at_each_pen_change(
+    layered: Path, robot_run: RobotRun
+) -> None:
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    assert robot_run.status().state == "ready"
+    assert prepared.question.startswith(f"Move the FR3 at {host}?")
+    pauses = len(read_planned(layered).pauses)
+    assert pauses == 2  # three layers
+    assert f"{pauses} pauses for you" in prepared.question
+    asked: list[str] = []
+    outcome = robot_run.go(prepared, lambda text: asked.append(text) is None)
+    assert outcome == "the drawing is done"
+    assert len(asked) == len(prepared.pauses) == pauses
+    status = robot_run.status()
+    assert status.state == "finished"
+    assert status.share == 1.0
+    assert read_journal(layered).status == "finished"
+    assert (layered / "executed.csv").is_file()
+
+
+def test_a_pen_change_answered_no_stops_the_run_there(layered: Path, robot_run: RobotRun) -> None:
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    outcome = robot_run.go(prepared, lambda _text: False)
+    assert outcome.startswith("stopped: at the pause before stroke")
+    assert 0.0 < robot_run.status().share < 1.0
+
+
+def test_one_run_at_a_time_and_stop_from_another_thread(layered: Path, robot_run: RobotRun) -> None:
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True, dry_run=True)
+    assert "a dry run, the pen 20 mm above the board" in prepared.question
+    done: list[str] = []
+    thread = threading.Thread(target=lambda: done.append(robot_run.go(prepared, lambda _t: True)))
+    thread.start()
+    end = time.monotonic() + 60.0
+    while robot_run.status().share < 0.02 and time.monotonic() < end:
+        time.sleep(0.05)
+    assert robot_run.status().state in ("running", "paused")
+    with pytest.raises(pp.InfeasibleError, match="a run is on"):
+        robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    robot_run.stop()
+    thread.join(timeout=30.0)
+    assert not thread.is_alive()
+    assert done == ["stopped: stopped from the studio"]
+    assert robot_run.status().state == "stopped"
+    assert robot_run.status().share < 1.0
+    assert (layered / "executed-dry-run.csv").is_file()
