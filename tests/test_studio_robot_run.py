@@ -71,7 +71,12 @@ def test_a_run_asks_before_moving_and_at_each_pen_change(
     assert pauses == 2  # three layers
     assert f"{pauses} pauses for you" in prepared.question
     asked: list[str] = []
-    outcome = robot_run.go(prepared, lambda text: asked.append(text) is None)
+
+    def ask(text: str) -> bool:
+        asked.append(text)
+        return True
+
+    outcome = robot_run.go(prepared, ask)
     assert outcome == "the drawing is done"
     assert len(asked) == len(prepared.pauses) == pauses
     status = robot_run.status()

@@ -189,7 +189,9 @@ class Studio:
         if drawing.layers:
             names = ", ".join(layer.name or f"layer {layer.number}" for layer in drawing.layers)
             lines.append(f"layers, drawn in this order: {names}")
-        lines += [f"- pause before stroke {p.before_stroke}: {p.describe()}" for p in drawing.pauses]
+        lines += [
+            f"- pause before stroke {p.before_stroke}: {p.describe()}" for p in drawing.pauses
+        ]
         lines += [f"- {note}" for note in drawing.notes]
         self.gui.drawing_info.content = "\n\n".join(lines)
 
