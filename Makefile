@@ -57,6 +57,7 @@ docs-figures: $(STAMP)
 	cp $(OUT)/drawing.png docs/figures/drawing.png
 	$(BIN)/pandapen place examples/svg/logo.svg --width 0.12 --out $(OUT)
 	cp $(OUT)/place.png docs/figures/place.png
+	$(BIN)/python docs/studio_screenshots.py
 	rm -f docs/figures/*.csv
 
 clean:

@@ -3,6 +3,8 @@ site_description: A Franka arm that draws with a pen, on Pinocchio.
 docs_dir: docs
 site_dir: out/site
 strict: true
+exclude_docs: |
+  *.py
 theme:
   name: material
   features:
@@ -38,6 +40,7 @@ nav:
       - The physics replay: simulate.md
       - Watch it draw: animation.md
   - On a robot:
+      - The studio, in a browser: studio.md
       - Find the board: locate.md
       - Run it: execute.md
       - The robot in detail: robot.md

@@ -18,13 +18,14 @@ on the pen::
 
 Importing pandapen does not import Pinocchio or matplotlib; they load on first use.
 
-The top level holds what a library user needs. The library is nine parts, one
+The top level holds what a library user needs. The library is eleven parts, one
 subpackage each, in a one-way order (a part uses only those below it): ``robot`` and
 ``drawing`` (the arm; the board and the strokes), ``path`` (the pen path every task
 becomes), ``tracking`` (the tracker, the start's inverse kinematics, the Trace),
 ``checks`` (limits, torques, collisions, feasibility), ``timing`` (time-optimal laws),
 ``planning`` (the start search, the Plan), ``io`` (files), ``run`` (the robot through
-franky, the MuJoCo replay) and ``viz`` (figures, the animation). Each exports its own
+franky, the MuJoCo replay), ``touch`` (the board found by touch) and ``viz`` (figures,
+the animation), and ``studio`` (the web page, ``pandapen.studio.Studio``). Each exports its own
 public names, the helpers of the command line among them (``pandapen.io.OutputSet``,
 ``pandapen.tracking.solve_start``, ``pandapen.drawing.font_names``).
 """

@@ -426,7 +426,7 @@ class Studio:
             folder, host, dry_run=dry_run, resume=resume,
             ignore_realtime_kernel=self.ignore_realtime_kernel,
         )  # fmt: skip
-        self.gui.confirm(prepared.question, lambda: self._go(prepared))
+        self.gui.confirm(prepared.question, lambda: self._go(prepared), self.run.cancel)
 
     def _go(self, prepared: Prepared) -> None:
         def ask(text: str) -> bool:

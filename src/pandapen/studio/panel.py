@@ -50,7 +50,7 @@ class Panel:
         self.run_info: Any = None
         self.stop_handlers: list[Callable[[], None]] = []
 
-    def confirm(self, question: str, on_yes: Callable[[], None]) -> None:
+    def confirm(self, question: str, on_yes: Callable[[], None], on_no: Callable[[], None]) -> None:
         """Ask before a motion: Move or Cancel (and Stop), on every page."""
         gui = self._gui
         with gui.add_modal("Move the arm?") as modal:
@@ -61,8 +61,7 @@ class Panel:
 
         def answer(go: bool) -> None:
             modal.close()
-            if go:
-                on_yes()
+            (on_yes if go else on_no)()
 
         yes.on_click(lambda _e: answer(True))
         no.on_click(lambda _e: answer(False))

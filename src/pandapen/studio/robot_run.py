@@ -273,6 +273,11 @@ class RobotRun:
         )
         write_csv(new_record_path(prepared.folder, stem), header, table)
 
+    def cancel(self) -> None:
+        """The question was answered no: nothing moves, the run is set aside."""
+        if self.state == "ready":
+            self.state, self.message = "idle", "cancelled: nothing moved"
+
     def stop(self) -> None:
         """Stop the arm now, whatever it is doing (safe to call at any time, any thread)."""
         self._stopped.set()
