@@ -14,9 +14,14 @@ it listens.
 
 from __future__ import annotations
 
+import contextlib
 import json
+import subprocess
 import sys
+import time
 import xml.etree.ElementTree as ElementTree
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -104,6 +109,37 @@ def _estimate_the_push(sim: Any, robot: Any, normal: np.ndarray, forces_path: st
         return dataclasses.replace(snapshot, O_F_ext_hat_K=tuple(float(v) for v in wrench))
 
     type(robot).state = property(state)
+
+
+@contextlib.contextmanager
+def serving(folder: Path, host: str, board: Any, forces: Path | None = None) -> Iterator[Path]:
+    """This server on ``host`` with ``board`` (a ``pandapen.Board``) until the block ends.
+
+    Yields:
+        The scene's board file (in ``folder``, beside the server's log).
+    """
+    from pandapen.io import BoardRecord, board_file_text
+
+    path = folder / "true.json"
+    path.write_text(board_file_text(BoardRecord(board, "typed", 0.0)))
+    log = folder / "server.log"
+    arguments = [sys.executable, __file__, host, str(path)]
+    with open(log, "w") as out:
+        server = subprocess.Popen(
+            [*arguments, *([str(forces)] if forces is not None else [])],
+            stdout=out, stderr=subprocess.STDOUT,
+        )  # fmt: skip
+    try:
+        for _ in range(240):
+            if "Connect to the server" in log.read_text() or server.poll() is not None:
+                break
+            time.sleep(0.5)
+        if "Connect to the server" not in log.read_text():
+            raise RuntimeError(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
+        yield path
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
 
 
 if __name__ == "__main__":

@@ -11,9 +11,6 @@ from __future__ import annotations
 import gc
 import json
 import os
-import subprocess
-import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,7 +19,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from pandapen.io import BoardRecord, board_file_text
+from franky_board_server import serving
 from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.run.pen_force import misplaced_board
 from pandapen_cli.main import cli
@@ -44,26 +41,12 @@ def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
         pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
     pytest.importorskip("franky_sim")
-    path = tmp_path_factory.mktemp("scene") / "true.json"
-    path.write_text(board_file_text(BoardRecord(TRUE, "typed", 0.0)))
-    script = Path(__file__).with_name("franky_board_server.py")
-    log = path.with_name("server.log")
-    with open(log, "w") as out:
-        server = subprocess.Popen(
-            [sys.executable, str(script), HOST, str(path), str(path.with_name(FORCES))],
-            stdout=out, stderr=subprocess.STDOUT,
-        )  # fmt: skip
+    folder = tmp_path_factory.mktemp("scene")
     try:
-        for _ in range(240):
-            if "Connect to the server" in log.read_text() or server.poll() is not None:
-                break
-            time.sleep(0.5)
-        if "Connect to the server" not in log.read_text():
-            pytest.fail(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
-        yield path.parent
-    finally:
-        server.terminate()
-        server.wait(timeout=30)
+        with serving(folder, HOST, TRUE, folder / FORCES):
+            yield folder
+    except RuntimeError as error:
+        pytest.fail(str(error))
 
 
 def test_locate_finds_a_board_4_mm_off_and_then_the_law_draws_on_it(

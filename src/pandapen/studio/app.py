@@ -41,6 +41,8 @@ LOOPBACK = "127.0.0.1"
 """Where the page listens by default, without a token."""
 FRAME_S = 1.0 / 20.0
 """How often a playing preview or a run updates the page [s]."""
+MIN_PROBED_M = 0.05
+"""The probed area is at least this wide and high, whatever the drawing's size [m]."""
 INK_EVERY = 10
 """A run's ink is sent to the page every this many frames."""
 
@@ -427,6 +429,39 @@ class Studio:
             ignore_realtime_kernel=self.ignore_realtime_kernel,
         )  # fmt: skip
         self.gui.confirm(prepared.question, lambda: self._go(prepared), self.run.cancel)
+
+    def prepare_locate(self) -> None:
+        """Ask, then find the board by touch over the drawing's area (``RobotRun.locate``)."""
+        host = str(self.gui.robot_host.value).strip()
+        if not host:
+            raise InvalidParameterError("robot address", host, "the robot's address")
+        width, height = self.session.drawing.size_m
+        area = (max(width, MIN_PROBED_M), max(height, MIN_PROBED_M))
+        question = (
+            f"Probe the board with the arm at {host}? It moves, checked, above 5 points over "
+            f"{area[0] * 1e3:.0f} x {area[1] * 1e3:.0f} mm of the board and comes down its "
+            "normal at 8 mm/s until it feels it, then goes back up; a push above 10 N stops it."
+        )
+        self.gui.confirm(
+            question, lambda: self.in_background("locate", lambda: self._locate(host, area)),
+            self.run.cancel,
+        )  # fmt: skip
+
+    def _locate(self, host: str, area: tuple[float, float]) -> None:
+        from pandapen.io import OutputSet, board_file_text
+
+        location = self.run.locate(
+            host, self.model, self.session.board, area,
+            ignore_realtime_kernel=self.ignore_realtime_kernel,
+        )  # fmt: skip
+        record = location.record
+        self.move_board_to(record.board)
+        self.session.set_timing(touch_band_m=record.uncertainty_m)
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        with OutputSet() as outputs:
+            outputs.stage(self.out_dir / "board.json").write_text(board_file_text(record))
+            outputs.commit()
+        self.notify("Board found", f"{self.run.message}; wrote {self.out_dir / 'board.json'}")
 
     def _go(self, prepared: Prepared) -> None:
         def ask(text: str) -> bool:

@@ -192,11 +192,13 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     with tabs.add_tab("Robot"):
         panel.robot_host = gui.add_text("Robot address", studio.robot_host)
         panel.dry_run = gui.add_checkbox("Dry run (pen 20 mm above the board)", False)
+        locate = gui.add_button("Locate the board by touch")
         panel.write = gui.add_button("Write drawing folder", disabled=True)
         panel.run_button = gui.add_button("Run on the robot", color="green", disabled=True)
         panel.resume = gui.add_button("Resume", disabled=True)
         panel.run_progress = gui.add_progress_bar(0.0)
         panel.run_info = gui.add_markdown("")
+    locate.on_click(_later(studio, "locate", studio.prepare_locate))
     panel.write.on_click(_guarded(studio, studio.write))
     panel.run_button.on_click(
         _later(studio, "prepare", lambda: studio.prepare_run(dry_run=bool(panel.dry_run.value)))

@@ -16,7 +16,7 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -28,6 +28,11 @@ from pandapen.run import approach_from, connect, connected_arm, play, run_stream
 from pandapen.run.journal import Journal, along_strokes, resume_start
 from pandapen.run.pauses import StreamPause, play_with_pauses, stream_pauses
 from pandapen.run.preflight import RunStream
+
+if TYPE_CHECKING:
+    from pandapen.drawing import Board
+    from pandapen.robot import PenModel
+    from pandapen.touch import Location, ProbeSettings
 
 __all__ = ["DRY_RUN_M", "Prepared", "RobotRun", "RunStatus"]
 
@@ -68,7 +73,8 @@ class RunStatus:
 
     Attributes:
         state: ``idle``, ``connecting``, ``ready`` (asked), ``running``, ``paused``,
-            ``finished``, ``stopped`` or ``failed``.
+            ``finished``, ``stopped``, ``failed``, or ``locating`` and ``located`` (the
+            board probed).
         message: The last thing said, in words.
         share: Share of the drawing's samples drawn, 0 to 1.
         q_rad: The arm's measured joints, last seen [rad] (None before a connection).
@@ -124,7 +130,7 @@ class RobotRun:
     @property
     def busy(self) -> bool:
         """Whether a run is being prepared or is moving (another is refused)."""
-        return self.state in ("connecting", "running", "paused")
+        return self.state in ("connecting", "running", "paused", "locating")
 
     def prepare(
         self,
@@ -163,10 +169,7 @@ class RobotRun:
 
             plan = raised_plan(plan, DRY_RUN_M)
         check_for_robot(plan, plan.robot, None)
-        if self._robot is None or self._host != host:
-            self._robot = connect(host, factor, ignore_realtime_kernel=ignore)
-            self._host = host
-        robot = self._robot
+        robot = self._connected(host, factor, ignore)
         reported = connected_arm(robot)
         if reported is not None and reported != plan.robot:
             raise InfeasibleError(
@@ -272,6 +275,59 @@ class RobotRun:
             [record.t_s, record.sample, record.q_rad, record.q_commanded_rad, record.tau_Nm]
         )
         write_csv(new_record_path(prepared.folder, stem), header, table)
+
+    def locate(
+        self,
+        host: str,
+        model: PenModel,
+        guess: Board,
+        area_m: tuple[float, float],
+        *,
+        ignore_realtime_kernel: bool = False,
+        settings: ProbeSettings | None = None,
+    ) -> Location:
+        """Find the board by touch near ``guess`` (``touch.locate_board``): the run's arm.
+
+        The caller asks first (``locate_question``); Stop ends it as it ends a run.
+
+        Raises:
+            PandapenError: If a run is on, a probe's motion fails a check, no board is
+                felt, a push is too large, or the points are not on one plane.
+        """
+        from pandapen.touch import locate_board
+
+        with self._lock:
+            if self.busy:
+                raise InfeasibleError("a run is on: stop it or let it finish first")
+            self.state, self.message = "locating", f"probing the board near {host}"
+            self._stopped.clear()
+        try:
+            robot = self._connected(host, 0.5, ignore_realtime_kernel)
+            self._q = np.asarray(robot.state.q, dtype=np.float64)
+
+            def progress(done: int, total: int) -> None:
+                self.message = f"probing point {done + 1} of {total}"
+
+            location = locate_board(robot, model, guess, area_m, settings, progress=progress)
+        except PandapenError as error:
+            stopped = self._stopped.is_set()
+            self.state = "stopped" if stopped else "failed"
+            self.message = "stopped while probing" if stopped else str(error)
+            raise
+        offset, tilt = (location.record.offset_m or 0.0), (location.record.tilt_deg or 0.0)
+        self.state = "located"
+        self.message = (
+            f"board found {offset * 1e3:+.2f} mm along its normal from the one planned, "
+            f"tilted {tilt:.2f} deg (uncertainty {location.record.uncertainty_m * 1e3:g} mm)"
+        )
+        return location
+
+    def _connected(self, host: str, factor: float, ignore: bool) -> Any:
+        """The arm at ``host``, connected once and kept."""
+        if self._robot is None or self._host != host:
+            self._robot = connect(host, factor, ignore_realtime_kernel=ignore)
+            self._host = host
+        return self._robot
 
     def cancel(self) -> None:
         """The question was answered no: nothing moves, the run is set aside."""
