@@ -101,6 +101,18 @@ def upload(page: Any, name: str, content: bytes) -> None:
     chooser.value.set_files(files=[{"name": name, "mimeType": "image/svg+xml", "buffer": content}])
 
 
+def draw_text(page: Any, studio: Studio, text: str, height_mm: float) -> None:
+    """Type a text and its height in the Drawing tab, and draw it."""
+    page.get_by_role("tab", name="Drawing").click()
+    row(page, "Text").locator("input").fill(text)
+    height = row(page, "Height [mm]").locator("input")
+    height.fill(f"{height_mm:g}")
+    height.press("Enter")
+    page.get_by_role("button", name="Draw this text").click()
+    until(lambda: studio.session.source.text == text, 10, "the text")
+    until(lambda: abs(studio.session.source.height_m - height_mm * 1e-3) < 1e-9, 10, "the height")
+
+
 def plan_in_page(page: Any, studio: Studio) -> None:
     page.get_by_role("tab", name="Plan").click()
     page.get_by_role("button", name="Plan", exact=True).click()
@@ -156,13 +168,7 @@ def test_typing_the_boards_origin_moves_the_board(page: Any, studio: Studio) -> 
 
 
 def test_the_plan_reaches_feasible_and_the_preview_plays(page: Any, studio: Studio) -> None:
-    text = row(page, "Text").locator("input")
-    text.fill("Hi")
-    row(page, "Height [mm]").locator("input").fill("30")
-    row(page, "Height [mm]").locator("input").press("Enter")
-    page.get_by_role("button", name="Draw this text").click()
-    until(lambda: studio.session.source.text == "Hi", 10, "the text")
-    until(lambda: abs(studio.session.source.height_m - 0.03) < 1e-9, 10, "the height")
+    draw_text(page, studio, "Hi", 30)
     plan_in_page(page, studio)
     page.get_by_text("what binds").wait_for()
     page.get_by_role("tab", name="Preview").click()
@@ -204,12 +210,7 @@ def test_a_run_on_franky_sim_reaches_100_percent(page: Any, studio: Studio) -> N
 def test_stop_from_a_page_opened_mid_run_stops_it(browser: Any, page: Any, studio: Studio) -> None:
     simulated_robot()
     # A drawing long enough (about 30 s) to be still drawing when another page opens.
-    row(page, "Text").locator("input").fill("pandapen")
-    row(page, "Height [mm]").locator("input").fill("40")
-    row(page, "Height [mm]").locator("input").press("Enter")
-    page.get_by_role("button", name="Draw this text").click()
-    until(lambda: studio.session.source.text == "pandapen", 10, "the text")
-    until(lambda: abs(studio.session.source.height_m - 0.04) < 1e-9, 10, "the height")
+    draw_text(page, studio, "pandapen", 40)
     plan_in_page(page, studio)
     start_run(page, studio)
     drawing = lambda: studio.run.status().state == "running" and studio.run.status().share > 0.05  # noqa: E731

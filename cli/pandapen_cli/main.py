@@ -17,6 +17,7 @@ from typing import Any
 import click
 
 from pandapen_cli.options import (
+    IGNORE_REALTIME_KERNEL,
     circle_options,
     condition_options,
     drawing_condition_options,
@@ -678,12 +679,7 @@ def simulate(**options: Any) -> None:
     help="Run a drawing its planner found infeasible (written with draw --allow-infeasible). "
     "The robot's own position and rate limits are still checked.",
 )  # fmt: skip
-@click.option(
-    "--ignore-realtime-kernel", is_flag=True,
-    help="Connect without a real-time kernel (libfranka's RealtimeConfig.Ignore): for a "
-    "simulated robot (franky-sim) or a trial. Off by default: libfranka then refuses a "
-    "machine whose kernel cannot keep its 1 kHz loop, where missed cycles stop a real arm.",
-)  # fmt: skip
+@IGNORE_REALTIME_KERNEL
 @click.option(
     "--resume", is_flag=True,
     help="Go on where the last run stopped (its journal, execute.journal.json): a checked "
@@ -779,10 +775,7 @@ place.params = [*[param for param in draw.params if param.name in PLACE_SHARES],
     help="By hand, for an arm in guiding mode: move the pen's tip onto each point and press "
     "Enter; nothing moves by itself.",
 )  # fmt: skip
-@click.option(
-    "--ignore-realtime-kernel", is_flag=True,
-    help="Connect without a real-time kernel: for a simulated robot (franky-sim) or a trial.",
-)  # fmt: skip
+@IGNORE_REALTIME_KERNEL
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option(
     "--out", type=OutputPath(path_type=Path),
@@ -835,10 +828,7 @@ locate.params = [
     "--out", type=OutputPath(path_type=Path), default=Path("studio-drawings"), show_default=True,
     help="Folder for the drawing folders the page writes (one per drawing).",
 )  # fmt: skip
-@click.option(
-    "--ignore-realtime-kernel", is_flag=True,
-    help="Connect without a real-time kernel: for a simulated robot (franky-sim) or a trial.",
-)  # fmt: skip
+@IGNORE_REALTIME_KERNEL
 def studio(**options: Any) -> None:
     """Serve the studio: a web page to place, preview, plan and run a drawing.
 

@@ -18,9 +18,23 @@ from pandapen_cli.params import (
     OutputPath,
 )
 
-__all__ = ["circle_options", "condition_options", "drawing_condition_options", "wrench_options"]
+__all__ = [
+    "IGNORE_REALTIME_KERNEL",
+    "circle_options",
+    "condition_options",
+    "drawing_condition_options",
+    "wrench_options",
+]
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+IGNORE_REALTIME_KERNEL = click.option(
+    "--ignore-realtime-kernel", is_flag=True,
+    help="Connect without a real-time kernel (libfranka's RealtimeConfig.Ignore): for a "
+    "simulated robot (franky-sim) or a trial. Off by default: libfranka then refuses a "
+    "machine whose kernel cannot keep its 1 kHz loop, where missed cycles stop a real arm.",
+)  # fmt: skip
+"""``--ignore-realtime-kernel``, for every command that connects to a robot."""
 
 
 def circle_options(
