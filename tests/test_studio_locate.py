@@ -50,6 +50,7 @@ def test_locate_through_the_studios_robot_finds_the_board(board_server: None) ->
     assert location.max_force_N < 10.0
     status = run.status()
     assert status.state == "located"
+    assert record.offset_m is not None
     assert f"{record.offset_m * 1e3:+.2f} mm along its normal" in status.message
     # The connection is the run's: a run could follow on it, and a second probe is refused
     # while one is on (here none is: it is done).
