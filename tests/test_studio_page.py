@@ -193,12 +193,24 @@ def start_run(page: Any, studio: Studio) -> None:
     page.get_by_role("button", name="Move", exact=True).click()
 
 
-def test_a_run_on_franky_sim_reaches_100_percent(page: Any, studio: Studio) -> None:
+SMALL = {"width": 900, "height": 560}
+"""A page seen while the arm moves: software WebGL's cost grows with its pixels, and the
+machine's two cores also run the robot's 1 kHz loop and the simulator."""
+
+
+def test_a_run_on_franky_sim_reaches_100_percent(browser: Any, page: Any, studio: Studio) -> None:
     simulated_robot()
     if studio.session.plan is None:
         plan_in_page(page, studio)
     start_run(page, studio)
-    page.get_by_text("the drawing is done").wait_for(timeout=600_000)
+    # The run is the server's: the page that started it closes, a new one shows the end.
+    page.close()
+    until(lambda: studio.run.status().state not in ("ready", "running"), 600, "the run's end")
+    again = browser.new_page(viewport=SMALL)
+    again.goto(studio.url)
+    again.get_by_role("tab", name="Robot").click()
+    again.get_by_text("the drawing is done").wait_for(timeout=60_000)
+    again.close()
     status = studio.run.status()
     assert status.state == "finished"
     assert status.share == 1.0
@@ -213,17 +225,16 @@ def test_stop_from_a_page_opened_mid_run_stops_it(browser: Any, page: Any, studi
     draw_text(page, studio, "pandapen", 40)
     plan_in_page(page, studio)
     start_run(page, studio)
+    page.close()  # the tab closes: the run goes on
     drawing = lambda: studio.run.status().state == "running" and studio.run.status().share > 0.05  # noqa: E731
     until(drawing, 120, "the run drawing", studio.run.status)
-    page.close()  # the tab closes: the run goes on
-    time.sleep(1.0)
-    assert studio.run.status().state == "running"
-    again = browser.new_page(viewport={"width": 1400, "height": 900})
+    again = browser.new_page(viewport=SMALL)
     again.goto(studio.url)
     again.get_by_role("tab", name="Robot").click()
     again.get_by_text("running").first.wait_for(timeout=60_000)
     again.get_by_role("button", name="Stop", exact=True).click()
     until(lambda: studio.run.status().state == "stopped", 30, "the stop", studio.run.status)
+    assert studio.run.status().message == "stopped: stopped from the studio"
     share = studio.run.status().share
     assert share < 1.0
     again.get_by_text("stopped").first.wait_for(timeout=10_000)

@@ -94,6 +94,21 @@ def test_a_pen_change_answered_no_stops_the_run_there(layered: Path, robot_run: 
     assert 0.0 < robot_run.status().share < 1.0
 
 
+def test_resume_goes_on_from_where_a_stopped_run_left_off(
+    layered: Path, robot_run: RobotRun
+) -> None:
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    robot_run.go(prepared, lambda _text: False)  # stopped at the first pen change
+    stopped_at = read_journal(layered).drawn_sample
+    resumed = robot_run.prepare(layered, host, ignore_realtime_kernel=True, resume=True)
+    assert resumed.start_sample is not None
+    assert 0 < resumed.start_sample <= stopped_at + 1
+    outcome = robot_run.go(resumed, lambda _text: True)
+    assert outcome == "the drawing is done"
+    assert read_journal(layered).status == "finished"
+
+
 def test_one_run_at_a_time_and_stop_from_another_thread(layered: Path, robot_run: RobotRun) -> None:
     host = simulated_robot()
     prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True, dry_run=True)

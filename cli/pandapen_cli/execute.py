@@ -34,18 +34,9 @@ def run_execute(options: dict[str, Any]) -> Job:
 
 def _run_execute(options: dict[str, Any]) -> Job:
     from pandapen.io import check_for_robot, read_planned
-    from pandapen.run import (
-        approach_from,
-        best_lag,
-        check_playback,
-        compare_execution,
-        connect,
-        connected_arm,
-        pen_depth,
-        play,
-        run_stream,
-    )
-    from pandapen.run.pauses import AT_A_PAUSE, play_with_pauses, stream_pauses
+    from pandapen.run import best_lag, check_playback, compare_execution, connect, pen_depth, play
+    from pandapen.run.checked_run import check_run, record_table, run_journal
+    from pandapen.run.pauses import AT_A_PAUSE, play_with_pauses
 
     folder = options["out_dir"]
     plan = read_planned(folder)
@@ -76,45 +67,27 @@ def _run_execute(options: dict[str, Any]) -> Job:
     robot = connect(
         options["host"], factor, ignore_realtime_kernel=options["ignore_realtime_kernel"]
     )
-    reported = connected_arm(robot)
-    if reported is not None and reported != robot_name:
-        raise pp.InfeasibleError(
-            f"the connected arm is an {_arm(reported)} (as franky reports it); the drawing is "
-            f"for the {_arm(robot_name)}: plan it for this arm (draw --robot {reported})"
-        )
-    q_now = np.asarray(robot.state.q, dtype=np.float64)
-    check_for_robot(plan, robot_name, q_now, allow_infeasible=allowed)
-    start = _start_sample(options, plan)
-    if start is None:
-        approach = approach_from(plan, q_now, speed_factor=factor)
-        stream = run_stream(plan, approach)
-    else:
-        from pandapen.run.resume import resumed_stream
-
-        stream, approach = resumed_stream(plan, q_now, start, speed_factor=factor)
-    if not approach.feasible and not allowed:
-        raise pp.InfeasibleError(
-            f"nothing moved: the {approach.first_failure} (planned from the arm's "
-            "configuration now; move the arm nearer the drawing's rest pose, or plan the "
-            "drawing with --from the arm's configuration)"
-        )
-    retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1000.0
+    checked = check_run(
+        robot, plan, robot_name, start_sample=_start_sample(options, plan),
+        speed_factor=factor, allow_infeasible=allowed,
+    )  # fmt: skip
+    stream, approach, start = checked.stream, checked.approach, checked.start_sample
+    reported = checked.reported_arm
     arm = (
         f"the {_arm(robot_name)} at {options['host']} (franky reports an {_arm(reported)})"
         if reported is not None
         else f"the arm at {options['host']}: franky cannot tell a Panda from an FR3, the "
         f"drawing is for an {_arm(robot_name)}; is it one"
     )
-    drawing_s = float(np.count_nonzero(stream.phase == 1)) / 1000.0
     going_on = "" if start is None else f" from the drawing's sample {start}"
-    pauses = stream_pauses(stream, plan)
+    pauses = list(checked.pauses)
     waits = ""
     if pauses:
         count = len(pauses)
         waits = f" with {count} pause{'s' if count > 1 else ''} (it waits for you at each)"
     question = (
         f"{arm}: approach {approach.duration_s:.1f} s from where it is, draw for "
-        f"{drawing_s:.1f} s{going_on}{waits}, retreat {retreat_s:.1f} s?"
+        f"{checked.drawing_s:.1f} s{going_on}{waits}, retreat {checked.retreat_s:.1f} s?"
     )
     if not options["yes"] and not click.confirm(question, default=False, err=True):
         return Job({"moved": False, "files": []}, ["nothing moved"])
@@ -128,7 +101,8 @@ def _run_execute(options: dict[str, Any]) -> Job:
             press=options["press"], on_cycle=follow, force_control=controller,
         )  # fmt: skip
 
-    with _journal(folder, plan, stream, start, dry) as journal, _shown(options, plan, journal):
+    journal = run_journal(folder, plan, stream, start, keep=not dry)
+    with journal, _shown(options, plan, journal):
         record, waited = play_with_pauses(
             robot, stream, pauses, play_part, _asker(options, plan, journal), journal.at
         )
@@ -161,11 +135,7 @@ def _run_execute(options: dict[str, Any]) -> Job:
             plan.board_normal_in_world,
             round(lag_s * 1000.0),
         )
-    table = np.column_stack(
-        [record.t_s, record.sample, phase, record.q_rad, record.q_commanded_rad, record.tau_Nm]
-    )
-    header = ["t", "sample", "phase", *[f"q{j}" for j in range(1, 8)]]
-    header += [f"q{j}_cmd" for j in range(1, 8)] + [f"tau{j}" for j in range(1, 8)]
+    header, table = record_table(record, stream)
     record_path = new_record_path(folder, "executed-dry-run" if dry else "executed")
     with OutputSet() as outputs:
         write_csv(outputs.stage(record_path), header, table)
@@ -379,18 +349,6 @@ def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:
     return watched(
         len(plan.q_rad), "  drawing", shown(options["as_json"]),
         lambda: max(journal.drawn + 1, 0), stroke, eta=False,
-    )  # fmt: skip
-
-
-def _journal(folder: Any, plan: Any, stream: Any, start: int | None, dry: bool) -> Any:
-    """The journal of this run, in the drawing folder (a dry run's is not kept)."""
-    from pandapen.run.journal import Journal, along_strokes
-
-    stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
-    tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
-    return Journal(
-        folder, plan.q_rad, stroke, along_strokes(tip, stroke), stream.plan_sample,
-        0 if start is None else start, keep=not dry,
     )  # fmt: skip
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import io
 import re
+import socket
 import threading
 import time
 from pathlib import Path
@@ -43,8 +44,13 @@ FRAME_S = 1.0 / 20.0
 """How often a playing preview or a run updates the page [s]."""
 MIN_PROBED_M = 0.05
 """The probed area is at least this wide and high, whatever the drawing's size [m]."""
+RUN_FRAME_S = 0.2
+"""How often a run updates the page [s]: seldom, for the robot's 1 kHz callback shares
+this process (and its interpreter lock) with the page's updates."""
 INK_EVERY = 10
-"""A run's ink is sent to the page every this many frames."""
+"""A run's ink is sent to the page every this many of its frames."""
+RUN_INK_POINTS = 1500
+"""A run's ink on the page is thinned to this many points."""
 
 
 class Studio:
@@ -125,8 +131,15 @@ class Studio:
             from pandapen.studio.gate import Gate
 
             self._gate = Gate(self.host, self.port, self._server.get_port(), self.token)
-            self._gate.start()
-            self.url = f"http://{self.host}:{self._gate.port}/{self.token}/"
+            try:
+                self._gate.start()
+            except OSError as error:
+                self.stop()
+                raise InvalidParameterError(
+                    "--port", self.port, f"a port free on {self.host} ({error})"
+                ) from None
+            shown = socket.gethostname() if self.host in ("0.0.0.0", "::") else self.host
+            self.url = f"http://{shown}:{self._gate.port}/{self.token}/"
         self._spawn(self._follow_run, "pandapen-studio-run-view")
         return self.url
 
@@ -260,6 +273,9 @@ class Studio:
                 work()
             except PandapenError as error:
                 self.notify("Refused", str(error), error=True)
+            except Exception as error:  # the page goes on; whatever moved is stopped
+                self.run.stop()
+                self.notify("Failed", f"{type(error).__name__}: {error}", error=True)
 
         self._spawn(run, f"pandapen-studio-{name}")
 
@@ -490,10 +506,10 @@ class Studio:
         while not self._closing.is_set():
             frame += 1
             status = self.run.status()
-            key = (status.state, status.message, round(status.share, 3))
+            key = (status.state, status.message, round(status.share, 2))
             if status.state in ("running", "paused") and status.q_rad is not None:
                 self.arm.show(status.q_rad)
-                ink = self.run.ink() if frame % INK_EVERY == 0 else None
+                ink = self.run.ink(RUN_INK_POINTS) if frame % INK_EVERY == 0 else None
                 if ink is not None:
                     show_ink(self._server.scene, ink[0], ink[1], self.session.board)
             if key != shown:
@@ -501,7 +517,7 @@ class Studio:
                 self.gui.run_progress.value = 100.0 * status.share
                 self.gui.run_info.content = f"**{status.state}**: {status.message}"
                 self.gui.resume.disabled = status.state != "stopped"
-            time.sleep(FRAME_S)
+            time.sleep(RUN_FRAME_S)
 
 
 def _loopback(host: str) -> bool:

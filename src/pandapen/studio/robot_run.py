@@ -23,10 +23,11 @@ import numpy as np
 from pandapen._validation import FloatArray
 from pandapen.errors import InfeasibleError, PandapenError
 from pandapen.io import check_for_robot, new_record_path, read_planned, write_csv
-from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
-from pandapen.run import approach_from, connect, connected_arm, play, run_stream
-from pandapen.run.journal import Journal, along_strokes, resume_start
-from pandapen.run.pauses import StreamPause, play_with_pauses, stream_pauses
+from pandapen.io.planned import PlannedTrajectory
+from pandapen.run import connect, play
+from pandapen.run.checked_run import ARM_NAMES, check_run, record_table, run_journal
+from pandapen.run.journal import Journal, resume_start
+from pandapen.run.pauses import StreamPause, play_with_pauses
 from pandapen.run.preflight import RunStream
 
 if TYPE_CHECKING:
@@ -38,8 +39,6 @@ __all__ = ["DRY_RUN_M", "Prepared", "RobotRun", "RunStatus"]
 
 DRY_RUN_M = 0.02
 """How far above the board a dry run keeps the pen [m]."""
-ARMS = {"panda": "Panda", "fr3": "FR3"}
-"""The arms by their names in a question."""
 RESUME_OVERLAP_M = 0.002
 """How far back along the stroke a resumed run goes on [m]."""
 
@@ -170,40 +169,19 @@ class RobotRun:
             plan = raised_plan(plan, DRY_RUN_M)
         check_for_robot(plan, plan.robot, None)
         robot = self._connected(host, factor, ignore)
-        reported = connected_arm(robot)
-        if reported is not None and reported != plan.robot:
-            raise InfeasibleError(
-                f"the connected arm is an {reported}; the drawing is for the {plan.robot}"
-            )
-        q_now = np.asarray(robot.state.q, dtype=np.float64)
-        self._q = q_now
-        check_for_robot(plan, plan.robot, q_now)
+        self._q = np.asarray(robot.state.q, dtype=np.float64)
         start = resume_start(folder, plan, RESUME_OVERLAP_M) if resume else None
-        if start is None:
-            approach = approach_from(plan, q_now, speed_factor=factor)
-            stream = run_stream(plan, approach)
-        else:
-            from pandapen.run.resume import resumed_stream
-
-            stream, approach = resumed_stream(plan, q_now, start, speed_factor=factor)
-        if not approach.feasible:
-            raise InfeasibleError(
-                f"nothing moved: the {approach.first_failure} (planned from the arm's "
-                "configuration now; move the arm nearer the drawing's rest pose)"
-            )
-        pauses = tuple(stream_pauses(stream, plan))
-        drawing_s = float(np.count_nonzero(stream.phase == 1)) / ROBOT_RATE_HZ
-        retreat_s = 0.0 if plan.retreat_q_rad is None else (len(plan.retreat_q_rad) - 1) / 1e3
+        checked = check_run(robot, plan, plan.robot, start_sample=start, speed_factor=factor)
         how = f"a dry run, the pen {DRY_RUN_M * 1e3:g} mm above the board" if dry else "drawing"
-        count = len(pauses)
-        waits = f", {count} pause{'s' if count > 1 else ''} for you" if pauses else ""
+        count = len(checked.pauses)
+        waits = f", {count} pause{'s' if count > 1 else ''} for you" if count else ""
         question = (
-            f"Move the {ARMS.get(plan.robot, plan.robot)} at {host}? Approach "
-            f"{approach.duration_s:.1f} s from where it is, {how} for {drawing_s:.1f} s"
-            f"{waits}, retreat {retreat_s:.1f} s."
+            f"Move the {ARM_NAMES.get(plan.robot, plan.robot)} at {host}? Approach "
+            f"{checked.approach.duration_s:.1f} s from where it is, {how} for "
+            f"{checked.drawing_s:.1f} s{waits}, retreat {checked.retreat_s:.1f} s."
         )
         self.state, self.message = "ready", question
-        return Prepared(question, folder, plan, stream, pauses, dry, start)
+        return Prepared(question, folder, plan, checked.stream, checked.pauses, dry, start)
 
     def go(self, prepared: Prepared, ask: Callable[[str], bool]) -> str:
         """Play a prepared run to its end, or until it is stopped; its outcome in words.
@@ -220,12 +198,9 @@ class RobotRun:
         robot, plan, stream = self._robot, prepared.plan, prepared.stream
         self._samples = max(len(plan.q_rad), 1)
         self._plan = plan
-        stroke = plan.stroke if plan.stroke is not None else np.full(len(plan.q_rad), -1.0)
-        tip = plan.tip_in_world if plan.tip_in_world is not None else np.zeros((len(plan.q_rad), 3))
-        journal = Journal(
-            prepared.folder, plan.q_rad, stroke, along_strokes(tip, stroke), stream.plan_sample,
-            prepared.start_sample or 0, keep=not prepared.dry_run,
-        )  # fmt: skip
+        journal = run_journal(
+            prepared.folder, plan, stream, prepared.start_sample, keep=not prepared.dry_run
+        )
         self._journal = journal
 
         def on_cycle(k: int, q: Any) -> None:
@@ -259,6 +234,10 @@ class RobotRun:
         except PandapenError as error:
             self.state, self.message = "failed", str(error)
             raise
+        except BaseException as error:  # a bug or an interrupt: the arm stopped, then it goes on
+            self.stop()
+            self.state, self.message = "failed", f"{type(error).__name__}: {error}"
+            raise
         self._record(prepared, record)
         if stopped is None:
             self.state, self.message = "finished", "the drawing is done"
@@ -269,11 +248,7 @@ class RobotRun:
     def _record(self, prepared: Prepared, record: Any) -> None:
         """The cycles played, beside the drawing (as execute writes them)."""
         stem = "executed-dry-run" if prepared.dry_run else "executed"
-        header = ["t", "sample", *[f"q{j}" for j in range(1, 8)]]
-        header += [f"q{j}_cmd" for j in range(1, 8)] + [f"tau{j}" for j in range(1, 8)]
-        table = np.column_stack(
-            [record.t_s, record.sample, record.q_rad, record.q_commanded_rad, record.tau_Nm]
-        )
+        header, table = record_table(record, prepared.stream)
         write_csv(new_record_path(prepared.folder, stem), header, table)
 
     def locate(
