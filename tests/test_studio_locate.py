@@ -55,3 +55,4 @@ def test_locate_through_the_studios_robot_finds_the_board(board_server: None) ->
     # The connection is the run's: a run could follow on it, and a second probe is refused
     # while one is on (here none is: it is done).
     assert not run.busy
+    run.close()

@@ -11,6 +11,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import pandapen as pp
@@ -57,7 +58,7 @@ def layered(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
 def robot_run() -> Iterator[RobotRun]:
     run = RobotRun()
     yield run
-    run.stop()
+    run.close()
 
 
 def test_a_run_asks_before_moving_and_at_each_pen_change(
@@ -102,8 +103,15 @@ def test_resume_goes_on_from_where_a_stopped_run_left_off(
     robot_run.go(prepared, lambda _text: False)  # stopped at the first pen change
     stopped_at = read_journal(layered).drawn_sample
     resumed = robot_run.prepare(layered, host, ignore_realtime_kernel=True, resume=True)
-    assert resumed.start_sample is not None
-    assert 0 < resumed.start_sample <= stopped_at + 1
+    start = resumed.start_sample
+    assert start is not None
+    # Stopped pen up at the pause: it goes on at the next stroke's first sample, no ink
+    # skipped between.
+    stroke = read_planned(layered).stroke
+    assert stroke is not None
+    assert start > stopped_at
+    assert stroke[start] >= 0
+    assert np.all(stroke[stopped_at + 1 : start] < 0)
     outcome = robot_run.go(resumed, lambda _text: True)
     assert outcome == "the drawing is done"
     assert read_journal(layered).status == "finished"

@@ -144,8 +144,8 @@ class Studio:
         return self.url
 
     def stop(self) -> None:
-        """Stop the arm if it moves, stop serving, remove the uploads."""
-        self.run.stop()
+        """Stop the arm if it moves, let the robot go, stop serving, remove the uploads."""
+        self.run.close()
         self._closing.set()
         self._answer.set()
         self._playing.clear()

@@ -12,6 +12,7 @@ that closes does not end a run; a page that opens shows it.
 from __future__ import annotations
 
 import contextlib
+import gc
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -303,6 +304,12 @@ class RobotRun:
             self._robot = connect(host, factor, ignore_realtime_kernel=ignore)
             self._host = host
         return self._robot
+
+    def close(self) -> None:
+        """Stop the arm and let its connection go (a robot server takes one client)."""
+        self.stop()
+        self._robot, self._host = None, None
+        gc.collect()  # franky closes the connection when its Robot is collected
 
     def cancel(self) -> None:
         """The question was answered no: nothing moves, the run is set aside."""
