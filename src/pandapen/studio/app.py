@@ -22,19 +22,21 @@ import numpy as np
 
 from pandapen.errors import InvalidParameterError, MissingDependencyError, PandapenError
 from pandapen.io import write_drawing_folder
+from pandapen.planning import PLAN_STAGES
+from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.robot import load_model
 from pandapen.studio.preview import Timeline
 from pandapen.studio.robot_run import Prepared, RobotRun
 from pandapen.studio.scene import (
     ArmView,
     board_from_pose,
+    board_pose,
     show_board,
     show_ink,
     show_markers,
     show_strokes,
 )
 from pandapen.studio.session import StudioSession
-from pandapen.studio.uploads import MAX_UPLOAD_BYTES
 
 __all__ = ["LOOPBACK", "Studio"]
 
@@ -169,18 +171,13 @@ class Studio:
         scene = self._server.scene
         scene.add_grid("/floor", width=2.0, height=2.0, cell_size=0.1, section_size=0.5)
         self.arm = ArmView(scene, self.model)
-        self.arm.show(np.asarray(self._rest_pose()))
+        self.arm.show(np.asarray(READY_POSE_RAD, dtype=np.float64))
         self.board_handle = show_board(scene, self.session.board)
         self.board_handle.on_update(lambda _event: self._board_dragged())
         show_strokes(scene, self.session.drawing)
         self.gui = build_panel(self._server.gui, self)
         self.say_drawing()
         self.say_board()
-
-    def _rest_pose(self) -> tuple[float, ...]:
-        from pandapen.planning.approach import READY_POSE_RAD
-
-        return tuple(float(v) for v in READY_POSE_RAD)
 
     def notify(self, title: str, body: str, *, error: bool = False) -> None:
         """A message on every open page, and the last one kept under Stop."""
@@ -257,8 +254,6 @@ class Studio:
     def move_board_to(self, board: Any) -> None:
         """Put the board (and its handle) somewhere a search found."""
         self.session.use_board(board)
-        from pandapen.studio.scene import board_pose
-
         self.board_handle.position, self.board_handle.wxyz = board_pose(board)
         self.forget_plan()
         self.say_board()
@@ -281,8 +276,6 @@ class Studio:
 
     def upload(self, name: str, content: bytes) -> None:
         """An SVG from the page, checked (``uploads``), drawn on the board."""
-        if len(content) > MAX_UPLOAD_BYTES:
-            raise InvalidParameterError(name, "too large", f"at most {MAX_UPLOAD_BYTES} bytes")
         self.session.upload_svg(name, content)
         self.drawing_changed()
 
@@ -291,10 +284,9 @@ class Studio:
         gui = self.gui
         gui.plan.disabled = True
         gui.progress.visible, gui.progress.value = True, 5.0
-        stages = ("the start", "the time law", "the moves")
 
         def progress(stage: str) -> None:
-            gui.progress.value = 10.0 + 80.0 * stages.index(stage) / len(stages)
+            gui.progress.value = 10.0 + 80.0 * PLAN_STAGES.index(stage) / len(PLAN_STAGES)
             gui.verdict.content = f"Planning: {stage}..."
 
         try:
