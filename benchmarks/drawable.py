@@ -108,7 +108,7 @@ def plan_case(
     board = pp.Board(board_case.origin, board_case.normal, board_case.up)
     try:
         if kind == "svg":
-            drawing = pp.svg_drawing(what, width_m=width)
+            drawing = pp.svg_drawing(what, width_m=width, fills="outline")
         else:
             drawing = pp.text_drawing(what, width_m=width)
         plan = pp.plan_drawing(drawing, board)

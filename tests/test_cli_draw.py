@@ -163,7 +163,7 @@ def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None
         "--snapshot", str(snapshot), "--out", str(tmp_path / "out"),
     )  # fmt: skip
     assert code == 0, stderr
-    assert "warning: 1 filled shape: its fill is not drawn, only its outline" in stderr
+    assert "warning: 1 filled shape hatched every 0.50 mm at 45 deg" in stderr
     assert snapshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

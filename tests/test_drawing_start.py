@@ -168,7 +168,7 @@ def test_a_drawing_no_joint3_sampled_start_holds_is_searched_with_every_joint_fr
     # the condition number's halt band near the board's centre (joints 1 and 3 nearly in
     # line); starts solved with all seven joints from random guesses draw it at about 11.
     board = pp.Board((0.55, 0.0, 0.3), (-1, 0, 1), (1, 0, 1))
-    drawing = pp.svg_drawing(GEAR, width_m=0.08)
+    drawing = pp.svg_drawing(GEAR, width_m=0.08, fills="outline")  # the gear's outline
     model = pp.load_model(locked_joints={})
     timing = pp.StrokeTiming()
     from pandapen.path.drawing_path import geometric_path, segments

@@ -23,7 +23,7 @@ def board_of_svg(x: float, y: float, width_m: float = 0.15) -> np.ndarray:
 
 
 def test_svg_strokes_land_scaled_centred_and_not_mirrored() -> None:
-    drawing = pp.svg_drawing(SHAPES, width_m=0.15)
+    drawing = pp.svg_drawing(SHAPES, width_m=0.15, fills="outline")
     assert len(drawing.strokes) == 2
     np.testing.assert_allclose(drawing.size_m, [0.15, 0.15 * 80 / 150], atol=1e-12)
     ell = next(s for s in drawing.strokes if len(s) == 3)
@@ -39,11 +39,20 @@ def test_svg_strokes_land_scaled_centred_and_not_mirrored() -> None:
     )  # the fill is not drawn, the outline is
     np.testing.assert_allclose(square.min(axis=0), board_of_svg(150, 90), atol=1e-12)
     np.testing.assert_allclose(square.max(axis=0), board_of_svg(170, 70), atol=1e-12)
+    # By default the square's fill is hatched too, inside its outline.
+    hatched = pp.svg_drawing(SHAPES, width_m=0.15)
+    added = [s for s in hatched.strokes if not any(
+        s.shape == d.shape and np.allclose(s, d) for d in drawing.strokes)]  # fmt: skip
+    assert added
+    inside = np.vstack(added)
+    assert np.all(inside >= board_of_svg(150, 90) - 1e-9)
+    assert np.all(inside <= board_of_svg(170, 70) + 1e-9)
 
 
 def test_rotation_turns_the_drawing_counter_clockwise_and_the_width_is_the_turned_one() -> None:
-    straight = pp.svg_drawing(SHAPES, height_m=0.075)
-    turned = pp.svg_drawing(SHAPES, width_m=0.075, rotate_deg=90.0)
+    # Outlines alone: hatching keeps its own angle on the board, whatever the rotation.
+    straight = pp.svg_drawing(SHAPES, height_m=0.075, fills="outline")
+    turned = pp.svg_drawing(SHAPES, width_m=0.075, rotate_deg=90.0, fills="outline")
     # The size applies to the drawing as it lies on the board: turned by 90 degrees, its
     # width is the straight one's height.
     assert turned.size_m[0] == pytest.approx(0.075, abs=1e-12)

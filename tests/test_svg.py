@@ -42,7 +42,7 @@ def test_only_what_shows_is_drawn_and_placed() -> None:
 
 
 @pytest.mark.parametrize(
-    ("fills", "outlines", "hatched"), [("auto", 1, 1), ("outline", 1, 0), ("none", 0, 0)]
+    ("fills", "outlines", "hatched"), [("hatch", 1, 1), ("outline", 1, 0), ("none", 0, 0)]
 )
 def test_a_file_of_fills_alone_is_filled_unless_told_not(
     tmp_path: Path, fills: str, outlines: int, hatched: int
@@ -53,18 +53,26 @@ def test_a_file_of_fills_alone_is_filled_unless_told_not(
         assert ink.outlines == 1
         assert ink.hatched == hatched
         assert ink.hatch_length == pytest.approx(hatched * 80.0 * 80.0, rel=0.05)  # and joins
-        assert any("outline" in note for note in ink.notes)
+        assert any("--fills hatch fills them" in note for note in ink.notes) == (not hatched)
     else:
         with pytest.raises(pp.InvalidParameterError, match="a visible stroke or fill"):
             read_svg_ink(svg, fills=fills)
 
 
-def test_beside_strokes_fills_are_drawn_only_when_asked(tmp_path: Path) -> None:
+def test_beside_strokes_fills_are_hatched_by_default_as_a_browser_shows_them(
+    tmp_path: Path,
+) -> None:
     body = '<path d="M10 10 H90" stroke="black"/><circle cx="50" cy="50" r="20" fill="#124"/>'
     svg = write(tmp_path, body)
-    assert read_svg_ink(svg).outlines == 0
-    assert read_svg_ink(svg, fills="outline").outlines == 1
-    assert any("without a stroke not drawn" in note for note in read_svg_ink(svg).notes)
+    ink = read_svg_ink(svg, hatch=Hatch(1.0))
+    assert (ink.strokes, ink.outlines, ink.hatched) == (1, 1, 1)
+    assert ink.hatch_length == pytest.approx(np.pi * 20.0**2, rel=0.05)
+    assert not any("not drawn" in note for note in ink.notes)
+    outlined = read_svg_ink(svg, fills="outline", hatch=Hatch(1.0))
+    assert (outlined.outlines, outlined.hatched) == (1, 0)
+    bare = read_svg_ink(svg, fills="none")
+    assert (bare.outlines, bare.hatched) == (0, 0)
+    assert any("without a stroke not drawn" in note for note in bare.notes)
 
 
 def test_lines_stay_exact_and_arcs_are_flattened_within_the_tolerance(tmp_path: Path) -> None:

@@ -122,7 +122,7 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
     else:
         spacing = options.get("hatch_spacing")
         drawing = pp.svg_drawing(
-            options["svg"], fills=options.get("fills", "auto"), by_layer=layers, size=size,
+            options["svg"], fills=options.get("fills", "hatch"), by_layer=layers, size=size,
             pen_width_m=options.get("pen_width", 0.5) * 1e-3,
             hatch_spacing_m=None if spacing is None else spacing * 1e-3,
             hatch_angle_deg=options.get("hatch_angle", 45.0),

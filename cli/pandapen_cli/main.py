@@ -412,12 +412,11 @@ def compare(**options: Any) -> None:
     "it seven joints is the default).",
 )  # fmt: skip
 @click.option(
-    "--fills", type=click.Choice(["auto", "hatch", "outline", "none"]), default="auto",
+    "--fills", type=click.Choice(["hatch", "outline", "none"]), default="hatch",
     show_default=True,
     help="An SVG's filled shapes: hatch fills each visible fill with lines at the pen's "
-    "width (and draws its outline); auto hatches them when the file has no visible stroke "
-    "(a logo or an icon of fills) and leaves them out beside strokes; outline draws their "
-    "outlines; none leaves them out. Strokes that show are always drawn.",
+    "width (and draws its outline), as a browser shows it filled; outline draws their "
+    "outlines alone; none leaves them out. Strokes that show are always drawn.",
 )  # fmt: skip
 @click.option(
     "--pen-width", type=click.FloatRange(0.05, 50.0), default=0.5, show_default=True,

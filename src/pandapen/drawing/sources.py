@@ -72,7 +72,7 @@ def svg_drawing(
     height_m: float | None = None,
     rotate_deg: float = 0.0,
     tolerance_m: float = DEFAULT_TOLERANCE_M,
-    fills: str = "auto",
+    fills: str = "hatch",
     by_layer: bool = False,
     size: str = "fit",
     pen_width_m: float = DEFAULT_PEN_WIDTH_M,
@@ -83,8 +83,8 @@ def svg_drawing(
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
-    What a browser shows as a line is drawn (``svg.read_svg_ink``: visible strokes, and
-    the outlines of visible fills as ``fills`` says), fitted and centred on that ink
+    What a browser shows is drawn (``svg.read_svg_ink``: visible strokes, and visible
+    fills hatched or outlined as ``fills`` says), fitted and centred on that ink
     alone. The file is read twice: once to find the ink's extent, so that the scale to
     the board is known, then with curves flattened to ``tolerance_m`` on the board;
     straight segments stay exact.
@@ -95,8 +95,8 @@ def svg_drawing(
         height_m: Height of the content on the board [m].
         rotate_deg: Rotation on the board, counter-clockwise [deg].
         tolerance_m: Curve flattening tolerance on the board [m].
-        fills: ``"auto"`` (the outlines of fills when nothing is stroked), ``"outline"``
-            or ``"none"``.
+        fills: ``"hatch"`` (each visible fill hatched at ``hatch_spacing_m`` and
+            outlined), ``"outline"`` (outlined alone) or ``"none"``.
         by_layer: Draw the file's layers (vpype's: ``drawing.layers``) one after the
             other, each ordered on its own, and keep them in the drawing (for a pen
             change between them); by default all the ink is ordered as one.
@@ -105,8 +105,8 @@ def svg_drawing(
             ``width`` and ``height`` in mm, cm, in, pt or px at 96 per inch), its page
             centred on the origin, as a pen plotter draws it.
         pen_width_m: The width of the pen's line on the board [m].
-        hatch_spacing_m: Distance between hatch lines on the board (``fills="hatch"``)
-            [m]; the pen's width by default.
+        hatch_spacing_m: Distance between hatch lines on the board [m]; the pen's
+            width by default.
         hatch_angle_deg: The hatch lines' direction on the board, from its u axis
             counter-clockwise [deg].
         crosshatch: Hatch each fill twice, at right angles.

@@ -4,11 +4,10 @@ svgelements reads the file (its CSS, ``<use>``, transforms and inherited styles;
 leaves out what ``display: none`` hides and what lives in ``<defs>``, masks and clip
 paths). A shape's stroke is ink when it shows: a colour (not ``none``, not white: a
 white line on a white board is no line), some opacity (its own, its stroke's, its
-groups'), a width, and not ``visibility: hidden``. A shape's fill is ink only as its
-outline and only when asked for (``fills``): ``"auto"`` (default) draws the outlines of
-visible fills when the file has no visible stroke at all (an icon or a logo made of fills
-alone), ``"outline"`` always, ``"none"`` never. Text elements are not drawn (they need
-converting to paths), and counted.
+groups'), a width, and not ``visibility: hidden``. A visible fill is ink as ``fills``
+says: ``"hatch"`` (default) fills its area with hatching and draws its outline, as a
+browser shows it filled; ``"outline"`` draws its outline alone; ``"none"`` leaves it out.
+Text elements are not drawn (they need converting to paths), and counted.
 
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
 flattened by bisection until every chord is within the tolerance of the curve, on the
@@ -34,10 +33,9 @@ from pandapen.errors import InvalidParameterError, MissingDependencyError, Reade
 
 __all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
-FILLS = ("auto", "hatch", "outline", "none")
-"""What a visible fill gives: ``auto``, hatching and its outline when the file has no
-visible stroke (a logo or an icon of fills), nothing beside strokes; ``hatch``, hatching
-at the pen's width and its outline; ``outline``, its outline; ``none``, nothing."""
+FILLS = ("hatch", "outline", "none")
+"""What a visible fill gives: ``hatch``, hatching at the pen's width and its outline;
+``outline``, its outline; ``none``, nothing."""
 
 OPAQUE = 0.5
 """A paint at least this opaque hides what is beneath it (a fainter one lets it show)."""
@@ -177,7 +175,7 @@ def read_svg_ink(
     path: Path | str,
     *,
     tolerance_per_unit: float | None = None,
-    fills: str = "auto",
+    fills: str = "hatch",
     hatch: Hatch | None = None,
     occlusion: bool = True,
 ) -> SvgInk:
@@ -187,7 +185,7 @@ def read_svg_ink(
         path: The SVG file.
         tolerance_per_unit: Largest distance of a chord from its curve, in the file's
             units; by default a thousandth of the ink's extent.
-        fills: ``"auto"``, ``"hatch"``, ``"outline"`` or ``"none"`` (``FILLS``).
+        fills: ``"hatch"``, ``"outline"`` or ``"none"`` (``FILLS``).
         hatch: How ``"hatch"`` fills, its spacing in the file's units; None: fills are
             drawn as their outlines only (an extent's first read).
         occlusion: Leave out what a later shape paints over (``regions.visible_parts``).
@@ -238,8 +236,8 @@ def read_svg_ink(
         covers_fill = _has_area(element) and _paints(element.fill, opacity, fill_alpha)
         if stroke or fill or covers_stroke or covers_fill:
             covering.append((element, covers_stroke, covers_fill))
-    outline = fills in ("outline", "hatch") or (fills == "auto" and not stroked)
-    hatching = fills == "hatch" or (fills == "auto" and not stroked)  # a logo of fills
+    outline = fills in ("outline", "hatch")
+    hatching = fills == "hatch"
     shapes = stroked + (filled if outline else [])
     if not shapes:
         raise InvalidParameterError(
@@ -308,12 +306,6 @@ def read_svg_ink(
         notes.append(
             f"the file has fills and no strokes: the outlines of its {len(filled)} filled "
             f"shape{_s(len(filled))} are drawn (--fills hatch fills them)"
-        )
-    elif filled and not stroked and fills == "auto":
-        notes.append(
-            f"the file has fills and no strokes: its {len(filled)} filled "
-            f"shape{_s(len(filled))} {'are' if len(filled) > 1 else 'is'} filled with "
-            "hatching (--fills outline draws the outlines alone)"
         )
     interiors = painted + (len(filled) if outline and stroked else 0)
     if interiors and not hatching:
