@@ -73,9 +73,13 @@ def test_an_even_grey_is_inked_at_the_tone_at_or_below_its_darkness(
     darkness = 1.0 - grey / 255.0
     levels = [0.0, *tone_thresholds(PEN_M, 4 * PEN_M)]
     expected = max(level for level in levels if level <= darkness)
-    # k sets of lines ink k w / s before their crossings: 1 - (1 - w/s)^k after them.
+    # k sets of lines ink k w / s before their crossings: 1 - (1 - w/s)^k after them; the
+    # steps that join a set's lines back and forth add one spacing per 60 mm line.
     count = levels.index(expected)
-    assert ink_share(drawing, 0.06 * 0.06) == pytest.approx(count * 0.25, rel=0.08, abs=0.02)
+    joins = 1.0 + 4 * PEN_M / 0.06
+    assert ink_share(drawing, 0.06 * 0.06) == pytest.approx(
+        count * 0.25 * joins, rel=0.08, abs=0.02
+    )
 
 
 def test_the_picture_s_box_is_sized_like_an_svg_s(tmp_path: Path) -> None:
@@ -119,3 +123,26 @@ def test_draw_takes_a_picture_where_it_takes_an_svg(tmp_path: Path) -> None:
     refused = CliRunner().invoke(cli, ["draw", str(path), "--size", "document"])
     assert refused.exit_code == 2
     assert "fit for a picture" in refused.output
+
+
+def test_a_dark_area_s_lines_are_joined_into_few_strokes_that_never_cross_the_light(
+    tmp_path: Path,
+) -> None:
+    # Two black squares on white, 10 mm apart: each tone's lines go back and forth over
+    # a square (it is convex: a stroke or two per tone and square), never across the gap.
+    pixels = np.full((100, 200), 255.0)
+    pixels[20:80, 20:80] = 0.0
+    pixels[20:80, 120:180] = 0.0
+    width = 0.1
+    drawing = pp.picture_drawing(save(tmp_path, pixels), width_m=width, pen_width_m=PEN_M)
+    lines = sum(len(s) // 2 for s in drawing.strokes)
+    assert len(drawing.strokes) <= 2 * 4 * 2  # 4 tones, 2 squares, a corner split off
+    assert lines > 5 * len(drawing.strokes)
+    scale = width / 200.0  # m per pixel
+    gap_u = ((80 - 100) * scale, (120 - 100) * scale)  # the white gap between the squares
+    for stroke in drawing.strokes:
+        inside = (stroke[:, 0] > gap_u[0] + 1e-9) & (stroke[:, 0] < gap_u[1] - 1e-9)
+        assert not inside.any()
+        assert np.all(stroke[:, 0] <= gap_u[0] + 1e-9) or np.all(stroke[:, 0] >= gap_u[1] - 1e-9)
+    # The joins ink the square's edge: the ink's share stays the tones' own.
+    assert ink_share(drawing, 2 * (60 * scale) ** 2) == pytest.approx(1.0, rel=0.1)

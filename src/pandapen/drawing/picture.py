@@ -7,7 +7,9 @@ share follows the darkness) the parts darker than it are hatched by a set of par
 lines of its own direction (0, 90, 45 and 135 degrees from the board's right axis, the
 darkest crossed four times). Each set's lines
 are the rows of a grid the picture is sampled on, kept where the picture is dark enough,
-a run shorter than ``MIN_RUN_PENS`` pen widths left out (a speck is no line).
+a run shorter than ``MIN_RUN_PENS`` pen widths left out (a speck is no line), and joined
+back and forth from one line to the next where the step between them stays on the
+dark part, so that a dark area is a few strokes, not one per line.
 
 The picture's size on the board is set like an SVG's (its width, or its height, or
 both as a box), its pixels square; it is centred on the board origin, and the drawing's
@@ -125,7 +127,7 @@ def picture_drawing(
     note = (
         f"a {grey.width} x {grey.height} px picture drawn {box_w * 1e3:.1f} x "
         f"{box_h * 1e3:.1f} mm, hatched by tone: {len(TONE_DIRECTIONS_DEG)} tones, lines every "
-        f"{spacing * 1e3:.2f} mm, {len(lines)} lines, {ink:.2f} m of ink"
+        f"{spacing * 1e3:.2f} mm, {len(lines)} strokes, {ink:.2f} m of ink"
     )
     return dataclasses.replace(order_strokes(placed), notes=(note,))
 
@@ -147,7 +149,10 @@ def _tone_lines(
     """Lines of one direction, ``spacing`` apart, where ``dark`` is True, on the board.
 
     ``dark`` is sampled on the picture's grid (row 0 at the top); the lines are in board
-    coordinates centred on the picture, y up.
+    coordinates centred on the picture, y up. A line's run goes on into a run of the next
+    line back and forth, as a fill's hatching does, where the step between them crosses
+    only the dark part and is short beside both runs (``JOIN_SHARE``): the pen lifts
+    where the tone's shape makes it, not at every line.
     """
     angle = math.radians(degrees)
     direction = np.array([math.cos(angle), math.sin(angle)])
@@ -155,18 +160,69 @@ def _tone_lines(
     reach = 0.5 * math.hypot(width, height)
     step = 0.5 * min(width / dark.shape[1], height / dark.shape[0])
     along = np.arange(-reach, reach + step, step)
-    found: list[FloatArray] = []
+    strokes: list[list[FloatArray]] = []
     shortest = MIN_RUN_PENS * pen
+    ends: list[int] = []  # the strokes that ended on the previous line
     for offset in np.arange(-reach + 0.5 * spacing, reach, spacing):
         points = offset * normal + along[:, None] * direction
-        column = np.floor((points[:, 0] + 0.5 * width) / width * dark.shape[1]).astype(int)
-        row = np.floor((0.5 * height - points[:, 1]) / height * dark.shape[0]).astype(int)
-        inside = (column >= 0) & (column < dark.shape[1]) & (row >= 0) & (row < dark.shape[0])
-        on = np.zeros(len(points), dtype=bool)
-        on[inside] = dark[row[inside], column[inside]]
+        on = _is_dark(dark, points, width, height)
         edges = np.flatnonzero(np.diff(np.r_[0, on.astype(np.int8), 0]))
+        free, reached = list(ends), []
         for start, end in zip(edges[::2], edges[1::2], strict=True):
             a, b = points[start], points[end - 1]
-            if float(np.linalg.norm(b - a)) >= shortest:
-                found.append(np.array([a, b]))
-    return found
+            if float(np.linalg.norm(b - a)) < shortest:
+                continue
+            joined = None
+            for index in free:
+                last = strokes[index][-1]
+                near, far = (
+                    (a, b) if np.linalg.norm(last - a) <= np.linalg.norm(last - b) else (b, a)
+                )
+                run = min(
+                    float(np.linalg.norm(b - a)), float(np.linalg.norm(last - strokes[index][-2]))
+                )
+                if _dark_step(dark, last, near, width, height, step, JOIN_SHARE * run):
+                    strokes[index] += [near, far]
+                    joined = index
+                    break
+            if joined is None:
+                strokes.append([a, b])
+                joined = len(strokes) - 1
+            else:
+                free.remove(joined)
+            reached.append(joined)
+        ends = reached
+    return [np.array(stroke) for stroke in strokes]
+
+
+JOIN_SHARE = 0.5
+"""A join's step is at most this share of the runs it joins: the step inks too, so a
+narrow dark part's short runs are not doubled by their joins."""
+
+
+def _is_dark(dark: np.ndarray, points: FloatArray, width: float, height: float) -> np.ndarray:
+    """Whether each board point (n, 2) falls on a dark pixel (False outside the picture)."""
+    column = np.floor((points[:, 0] + 0.5 * width) / width * dark.shape[1]).astype(int)
+    row = np.floor((0.5 * height - points[:, 1]) / height * dark.shape[0]).astype(int)
+    inside = (column >= 0) & (column < dark.shape[1]) & (row >= 0) & (row < dark.shape[0])
+    on = np.zeros(len(points), dtype=bool)
+    on[inside] = dark[row[inside], column[inside]]
+    return on
+
+
+def _dark_step(
+    dark: np.ndarray,
+    a: FloatArray,
+    b: FloatArray,
+    width: float,
+    height: float,
+    step: float,
+    longest: float,
+) -> bool:
+    """Whether the step from ``a`` to ``b`` is at most ``longest``, on dark pixels alone."""
+    length = float(np.linalg.norm(b - a))
+    if length > longest:
+        return False
+    count = max(math.ceil(length / step), 1) + 1
+    samples = a + np.linspace(0.0, 1.0, count)[:, None] * (b - a)
+    return bool(_is_dark(dark, samples, width, height).all())
