@@ -81,6 +81,20 @@ def test_the_speed_factor_scales_the_duration() -> None:
     assert slow.feasibility.feasible
 
 
+def test_doubling_every_joint_limit_never_makes_a_word_slower() -> None:
+    # "qu" at 0.1 m/s: its curves used to be slowed down at k = 1 where a law made to the
+    # whole acceleration limit broke the 1 kHz prediction's 90% margin (4.58 s against
+    # 4.18 s at k = 0.5); a law is now made to at most LAW_CEILING of the limits.
+    word = pp.text_drawing("qu", height_m=0.03)
+    durations = []
+    for k in (0.5, 1.0):
+        timing = pp.StrokeTiming(law="optimal", speed_factor=k, pen_speed_m_s=0.1, rate_hz=1000.0)
+        planned = pp.plan_drawing(word, timing=timing)
+        assert planned.feasible
+        durations.append(planned.path.duration_s)
+    assert durations[1] <= durations[0]
+
+
 def test_the_optimal_circle_is_faster_than_smooth_and_within_the_limits_at_1khz() -> None:
     optimal = pp.plan_circle(pp.CircleSpec(timing="optimal"), start="auto")
     trace = optimal.trace

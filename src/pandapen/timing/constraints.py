@@ -24,7 +24,6 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.errors import MissingDependencyError
-from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds, velocity_envelope
 
@@ -100,14 +99,16 @@ def bend_caps(
     dynamics: PathDynamics,
     jerk: FloatArray,
     speed_cap_m_s: float | FloatArray,
+    torque_rate: FloatArray,
 ) -> FloatArray:
     """The pen's speed cap at each grid point, where the path's bend changes fast [m/s].
 
     At a speed v along the path the joints' acceleration q_ss v^2 changes at the rate
     q_sss v^3 (a tight corner's rounding passed at speed): a jerk, and through the mass
-    matrix M a torque rate M q_sss v^3. Each is held within ``BEND_SHARE`` of its limit,
-    v <= cbrt(share limit / |q_sss|) and cbrt(share rate / |M |q_sss||), with q_sss the
-    third derivative of the path's spline along s (M x is ``rnea(q, 0, x) - g``).
+    matrix M a torque rate M q_sss v^3. Each is held within ``BEND_SHARE`` of the jerk and
+    the torque rate given, v <= cbrt(share jerk / |q_sss|) and cbrt(share rate / |M |q_sss||),
+    with q_sss the third derivative of the path's spline along s (M x is
+    ``rnea(q, 0, x) - g``).
     """
     import pinocchio as pin
 
@@ -119,7 +120,6 @@ def bend_caps(
         np.array([pin.rnea(full, data, q[k], zero, third[k]) for k in range(len(q))])
         - dynamics.gravity
     )
-    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
     tiny = 1e-300
     caps = np.minimum(
         np.cbrt(BEND_SHARE * jerk / np.maximum(third, tiny)).min(axis=1),

@@ -56,7 +56,14 @@ GRID_STEP_M = 1e-3
 ACCELERATION_MARGIN = 0.95
 """Share of the (scaled) acceleration limits TOPP-RA may use; the rest absorbs smoothing."""
 JERK_MARGIN = 1.0
-"""Share of the (scaled) jerk limits the smoothing is sized for."""
+"""Share of the jerk and torque-rate budgets the smoothing is sized for."""
+LAW_CEILING = 0.85
+"""Share of the published joint limits a law is made to at most, whatever the speed factor:
+the 1 kHz samples are held to 0.9 of them (``timing.prediction.MARGIN``), and the
+samples between the grid's points and the smoothing's onset need the rest. Without it, a
+speed factor near 1 gave laws whose samples broke the prediction's margin everywhere, and
+slowing them down there made k = 1 slower than k = 0.5. (The torque rate, which no speed
+factor scales, keeps its whole limit: its breaks are the bends', ``bend_caps``.)"""
 CARTESIAN_SPEED_M_S = 1.7
 """Franka's Cartesian speed limit [m/s]: off the board, the pen goes at most this times
 the speed factor."""
@@ -220,7 +227,13 @@ def toppra_law(
     Returns:
         The smoothed law, and TOPP-RA's own duration [s].
     """
-    velocity, acceleration, jerk = limits_k
+    published = published_limits(model.robot)
+    velocity = np.minimum(limits_k[0], LAW_CEILING * np.asarray(model.velocity_limits_rad_s))
+    acceleration = np.minimum(
+        ACCELERATION_MARGIN * limits_k[1], LAW_CEILING * np.asarray(published.qdd_max_rad_s2)
+    )
+    jerk = np.minimum(limits_k[2], LAW_CEILING * np.asarray(published.jerk_max_rad_s3))
+    torque_rate = np.asarray(published.tau_rate_max_Nm_s)
     toppra = toppra_package()
     toppra.setup_logging("CRITICAL")
     s_grid = np.asarray(s_grid, dtype=np.float64)
@@ -229,12 +242,10 @@ def toppra_law(
     path = toppra.SplineInterpolator(s_grid, np.column_stack([q, s_grid]))
     q_s, q_ss = path(s_grid, 1)[:, :7], path(s_grid, 2)[:, :7]
     dynamics = path_dynamics(model, q, q_s, q_ss, wrench)
-    caps = bend_caps(model, q, s_grid, q_ss, dynamics, jerk, speed_cap_m_s)
+    caps = bend_caps(model, q, s_grid, q_ss, dynamics, jerk, speed_cap_m_s, torque_rate)
     limits = [
         velocity_constraint(model, q, q_s, velocity, caps),
-        toppra.constraint.JointAccelerationConstraint(
-            np.r_[ACCELERATION_MARGIN * acceleration, 1e9]
-        ),
+        toppra.constraint.JointAccelerationConstraint(np.r_[acceleration, 1e9]),
         torque_constraint(dynamics, np.asarray(model.effort_limits_Nm, dtype=np.float64)),
     ]
     instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
@@ -257,7 +268,6 @@ def toppra_law(
     # long the moving average must be for the jerk and the torque rate to stay bounded.
     qdd = np.abs(q_s[:-1] * sdd[:, None]) + np.abs(q_ss[:-1] * sd[:-1, None] ** 2)
     inertial = dynamics.a[:-1] * sdd[:, None] + dynamics.b[:-1] * sd[:-1, None] ** 2
-    torque_rate = np.asarray(published_limits(model.robot).tau_rate_max_Nm_s)
     width_s = max(
         float((2.0 * qdd.max(axis=0) / (JERK_MARGIN * jerk)).max()),
         float((2.0 * np.abs(inertial).max(axis=0) / (JERK_MARGIN * torque_rate)).max()),
