@@ -6,6 +6,9 @@ speed, plus each pen-up move, lift, travel and lower, from rest to rest at Frank
 Cartesian limits 1.7 m/s and 13 m/s^2), whether every limit holds at 1 kHz, and how far
 the pen strays from the text's polylines; then the CPU ``pandapen draw`` costs (imports and
 figures included) for it and for a 64-character text in four lines. Medians of three.
+Each drawing's time is also set against a pen plotter's on the same strokes, stroke by
+stroke: saxi's planner with its default AxiDraw profile at 0.05 m/s and its fast one at
+0.1 m/s (``plotter_model``).
 
 Run: ``python benchmarks/drawing_speed.py [--repeats N]``.
 """
@@ -24,6 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from plotter_model import PROFILES, stroke_times_s
 
 import pandapen as pp
 
@@ -96,6 +100,35 @@ def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> 
         f"{ink_error_m(plan, drawing) * 1e3:.3f} mm; "
         f"library planning {statistics.median(cpu):.2f} s CPU"
     )
+    name = "default" if pen_speed_m_s <= PROFILES["default"].down_speed_m_s else "fast"
+    plotter = stroke_times_s(list(drawing.strokes), PROFILES[name])
+    arm = arm_stroke_times_s(plan)
+    print(
+        f"  against saxi's {name} AxiDraw profile on the same strokes: {sum(plotter):.2f} s, "
+        f"the arm {duration / sum(plotter):.2f}x; stroke by stroke (the move to it, then "
+        "it), arm / plotter [s]:"
+    )
+    pairs = enumerate(zip(arm, plotter, strict=True))
+    cells = [f"{k + 1:2d} {a:4.2f}/{b:4.2f}" for k, (a, b) in pairs]
+    for row in range(0, len(cells), 6):
+        print("    " + "  ".join(cells[row : row + 6]))
+
+
+def arm_stroke_times_s(plan: pp.Plan) -> list[float]:
+    """Each stroke's share of the drawing's time: the pen-up moves to it, then it [s].
+
+    The last lift goes to the last stroke.
+    """
+    stroke = np.asarray(plan.path.stroke).copy()
+    following = int(stroke.max())
+    for k in range(len(stroke) - 1, -1, -1):  # a pen-up sample belongs to the next stroke
+        if stroke[k] >= 0:
+            following = int(stroke[k])
+        else:
+            stroke[k] = following
+    assert plan.timing is not None
+    counts = np.bincount(stroke, minlength=following + 1)
+    return [float(c) / plan.timing.rate_hz for c in counts]
 
 
 def vpype_order(drawing: pp.Drawing, two_opt: bool) -> list[np.ndarray]:

@@ -85,8 +85,7 @@ def path_s(points: np.ndarray, profile: Profile) -> float:
     a, vmax = profile.down_acceleration_m_s2, profile.down_speed_m_s
     junction = [0.0]
     junction += [
-        corner_speed_m_s(directions[k], directions[k + 1], profile)
-        for k in range(len(lengths) - 1)
+        corner_speed_m_s(directions[k], directions[k + 1], profile) for k in range(len(lengths) - 1)
     ]
     junction.append(0.0)
     v = np.array(junction)
