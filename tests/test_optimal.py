@@ -95,6 +95,25 @@ def test_doubling_every_joint_limit_never_makes_a_word_slower() -> None:
     assert durations[1] <= durations[0]
 
 
+def test_a_touch_down_takes_its_band_over_its_speed_and_little_more() -> None:
+    # 5 mm at 10 mm/s: 0.5 s. The ramps from and to rest are a fraction of a millimetre;
+    # on a grid of whole millimetres they took one each, and the touch-down 0.7 s.
+    timing = pp.StrokeTiming(
+        law="optimal", rate_hz=1000.0, touch_band_m=0.005, touch_speed_m_s=0.01
+    )
+    planned = pp.plan_drawing(DRAWING, BOARD, timing)
+    from pandapen.path.drawing_path import segments
+
+    assert planned.optimal is not None
+    assert planned.timing is not None
+    pieces = segments(BOARD, DRAWING, planned.timing)
+    touches = [law for piece, law in zip(pieces, planned.optimal.laws, strict=True) if piece.touch]
+    assert len(touches) == len(DRAWING.strokes)
+    for law in touches:
+        assert 0.5 <= (len(law.s_m) - 1) / 1000.0 <= 0.53
+        assert law.rate_m_s.max() <= 0.01 + 1e-9
+
+
 def test_the_optimal_circle_is_faster_than_smooth_and_within_the_limits_at_1khz() -> None:
     optimal = pp.plan_circle(pp.CircleSpec(timing="optimal"), start="auto")
     trace = optimal.trace

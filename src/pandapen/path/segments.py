@@ -186,6 +186,8 @@ class Segment:
             count = max(math.ceil(density[-1] - 1e-9), 4) + 1
             grid = np.interp(np.linspace(0.0, density[-1], count), density, s_table)
             grid[0], grid[-1] = 0.0, length
+            if step_m <= REFINED_STEP_M:
+                grid = _with_refined_ends(grid)
             self._curve[key] = grid
         return np.asarray(self._curve[key], dtype=np.float64)
 
@@ -297,6 +299,30 @@ def _hop(
         points.append(arc[1:])
     points.append(_line(points[-1][-1], corners[3]))
     return [np.concatenate(points)]
+
+
+END_SHARES = (0.01, 0.03, 0.1, 0.3)
+"""A time law's grid also has points this share of its first and last steps from its
+ends: the law starts and ends at rest, and the ramp from rest to a touch-down's or a
+stroke's speed is a fraction of a step long (TOPP-RA's acceleration is constant over a
+step, so a ramp held to a whole step takes up to twice as long as it needs)."""
+
+
+def _with_refined_ends(grid: FloatArray) -> FloatArray:
+    """The grid with ``END_SHARES`` of its first and last steps inserted at its ends."""
+    if len(grid) < 3:
+        return grid
+    shares = np.asarray(END_SHARES)
+    first, last = grid[1] - grid[0], grid[-1] - grid[-2]
+    return np.concatenate(
+        [
+            grid[:1],
+            grid[0] + shares * first,
+            grid[1:-1],
+            (grid[-1] - shares * last)[::-1],
+            grid[-1:],
+        ]
+    )
 
 
 def _line(start: FloatArray, end: FloatArray) -> FloatArray:
