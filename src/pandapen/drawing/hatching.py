@@ -14,6 +14,7 @@ Everything is in the units the region is given in; shapely does the geometry.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -21,7 +22,7 @@ import numpy as np
 from pandapen._validation import FloatArray
 from pandapen.errors import InvalidParameterError
 
-__all__ = ["LINE_WIDTH_RANGE_M", "check_line_width", "hatch", "outline"]
+__all__ = ["LINE_WIDTH_RANGE_M", "check_line_width", "hatch", "join_back_and_forth", "outline"]
 
 LINE_WIDTH_RANGE_M = (5e-5, 0.05)
 """A pen's width and a hatching's spacing are within these [m]: below, the lines of a
@@ -102,10 +103,10 @@ def _one_way(region: Any, spacing: float, angle_rad: float) -> list[FloatArray]:
     )  # fmt: skip
     cut = shapely.intersection(rays, turned)
     inside = prep(turned.buffer(JOIN_TOLERANCE * spacing))
-    strokes: list[list[tuple[float, float]]] = []
-    ends: list[int] = []  # strokes that ended on the previous row
+    rows = []
     for row, piece in enumerate(cut):
-        pieces = sorted(
+        y = float(offsets[row])
+        runs = sorted(
             (
                 sorted(np.asarray(part.coords)[:, 0].tolist())
                 for part in shapely.get_parts(piece)
@@ -113,17 +114,47 @@ def _one_way(region: Any, spacing: float, angle_rad: float) -> list[FloatArray]:
             ),
             key=lambda xs: xs[0],
         )
-        y = float(offsets[row])
-        reached: list[int] = []
-        free = list(ends)
-        for xs in pieces:
-            a, b = (xs[0], y), (xs[-1], y)
+        rows.append([(np.array([xs[0], y]), np.array([xs[-1], y])) for xs in runs])
+
+    def joinable(last: FloatArray, near: FloatArray, *_: FloatArray) -> bool:
+        return bool(inside.covers(shapely.LineString([last, near])))
+
+    strokes = join_back_and_forth(rows, joinable)
+    radians = math.radians(degrees)
+    turn = np.array(
+        [[math.cos(radians), -math.sin(radians)], [math.sin(radians), math.cos(radians)]]
+    )
+    return [stroke @ turn.T for stroke in strokes]
+
+
+def join_back_and_forth(
+    rows: Sequence[Sequence[tuple[FloatArray, FloatArray]]],
+    joinable: Callable[[FloatArray, FloatArray, FloatArray, FloatArray], bool],
+) -> list[FloatArray]:
+    """Parallel runs, row after row, joined back and forth into as few polylines as allowed.
+
+    Each run of a row goes on from the end of a polyline that ended on the row before (the
+    nearest first), entering at its nearer end, when ``joinable(last, near, far,
+    previous)`` says so: ``last`` the polyline's end, ``near`` and ``far`` the run's ends,
+    ``previous`` the start of the polyline's last run. A run no polyline takes starts one.
+
+    Args:
+        rows: Each row's runs, as their two ends (2,) each.
+        joinable: Whether the step from ``last`` to ``near`` may be drawn.
+
+    Returns:
+        The polylines, (n, 2) each.
+    """
+    strokes: list[list[FloatArray]] = []
+    ends: list[int] = []  # the polylines that ended on the previous row
+    for runs in rows:
+        free, reached = list(ends), []
+        for a, b in runs:
             joined = None
-            for index in sorted(free, key=lambda i: min(_gap(strokes[i][-1], a),
-                                                        _gap(strokes[i][-1], b))):  # fmt: skip
+            for index in sorted(free, key=lambda i: _nearest(strokes[i][-1], a, b)):
                 last = strokes[index][-1]
                 near, far = (a, b) if _gap(last, a) <= _gap(last, b) else (b, a)
-                if inside.covers(shapely.LineString([last, near])):
+                if joinable(last, near, far, strokes[index][-2]):
                     strokes[index] += [near, far]
                     joined = index
                     break
@@ -134,12 +165,12 @@ def _one_way(region: Any, spacing: float, angle_rad: float) -> list[FloatArray]:
                 free.remove(joined)
             reached.append(joined)
         ends = reached
-    radians = math.radians(degrees)
-    turn = np.array(
-        [[math.cos(radians), -math.sin(radians)], [math.sin(radians), math.cos(radians)]]
-    )
-    return [np.asarray(stroke, dtype=np.float64) @ turn.T for stroke in strokes]
+    return [np.asarray(stroke, dtype=np.float64) for stroke in strokes]
 
 
-def _gap(a: tuple[float, float], b: tuple[float, float]) -> float:
-    return math.hypot(a[0] - b[0], a[1] - b[1])
+def _nearest(last: FloatArray, a: FloatArray, b: FloatArray) -> float:
+    return min(_gap(last, a), _gap(last, b))
+
+
+def _gap(a: FloatArray, b: FloatArray) -> float:
+    return math.hypot(float(a[0] - b[0]), float(a[1] - b[1]))

@@ -26,7 +26,7 @@ import numpy as np
 
 from pandapen._validation import FloatArray, finite_float, positive_float
 from pandapen.drawing.drawing import DEFAULT_DRAWING_WIDTH_M, Drawing, drawing_from_polylines
-from pandapen.drawing.hatching import check_line_width
+from pandapen.drawing.hatching import check_line_width, join_back_and_forth
 from pandapen.errors import InvalidParameterError
 
 __all__ = ["PICTURE_SUFFIXES", "picture_drawing", "tone_thresholds"]
@@ -160,39 +160,20 @@ def _tone_lines(
     reach = 0.5 * math.hypot(width, height)
     step = 0.5 * min(width / dark.shape[1], height / dark.shape[0])
     along = np.arange(-reach, reach + step, step)
-    strokes: list[list[FloatArray]] = []
     shortest = MIN_RUN_PENS * pen
-    ends: list[int] = []  # the strokes that ended on the previous line
+    rows = []
     for offset in np.arange(-reach + 0.5 * spacing, reach, spacing):
         points = offset * normal + along[:, None] * direction
         on = _is_dark(dark, points, width, height)
         edges = np.flatnonzero(np.diff(np.r_[0, on.astype(np.int8), 0]))
-        free, reached = list(ends), []
-        for start, end in zip(edges[::2], edges[1::2], strict=True):
-            a, b = points[start], points[end - 1]
-            if float(np.linalg.norm(b - a)) < shortest:
-                continue
-            joined = None
-            for index in free:
-                last = strokes[index][-1]
-                near, far = (
-                    (a, b) if np.linalg.norm(last - a) <= np.linalg.norm(last - b) else (b, a)
-                )
-                run = min(
-                    float(np.linalg.norm(b - a)), float(np.linalg.norm(last - strokes[index][-2]))
-                )
-                if _dark_step(dark, last, near, width, height, step, JOIN_SHARE * run):
-                    strokes[index] += [near, far]
-                    joined = index
-                    break
-            if joined is None:
-                strokes.append([a, b])
-                joined = len(strokes) - 1
-            else:
-                free.remove(joined)
-            reached.append(joined)
-        ends = reached
-    return [np.array(stroke) for stroke in strokes]
+        runs = [(points[a], points[b - 1]) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+        rows.append([(a, b) for a, b in runs if float(np.linalg.norm(b - a)) >= shortest])
+
+    def joinable(last: FloatArray, near: FloatArray, far: FloatArray, previous: FloatArray) -> bool:
+        run = min(float(np.linalg.norm(far - near)), float(np.linalg.norm(last - previous)))
+        return _dark_step(dark, last, near, width, height, step, JOIN_SHARE * run)
+
+    return join_back_and_forth(rows, joinable)
 
 
 JOIN_SHARE = 0.5
