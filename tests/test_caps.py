@@ -21,8 +21,7 @@ def test_a_joint_that_would_go_too_fast_slows_its_piece_to_its_limit() -> None:
     step = 1e-3
     along = [0.0]  # the arc length at every grid sample, pieces sharing their ends
     for piece in pieces:
-        grid = np.linspace(0.0, piece.length_m, grid_count(piece, step))
-        along += list(along[-1] + grid[1:])
+        along += list(along[-1] + piece.grid(step)[1:])
     total = len(along)
     q = np.tile(model.seed_start(), (total, 1))
     q[:, 1] = 0.2  # keep q2 off zero, away from its limit
@@ -50,8 +49,7 @@ def test_a_joint_path_that_bends_slows_its_piece_for_the_acceleration() -> None:
                       pp.StrokeTiming())  # fmt: skip
     along = [0.0]
     for piece in pieces:
-        grid = np.linspace(0.0, piece.length_m, grid_count(piece, 1e-3))
-        along += list(along[-1] + grid[1:])
+        along += list(along[-1] + piece.grid(1e-3)[1:])
     s = np.array(along)
     q = np.tile(model.seed_start(), (len(s), 1))
     q[:, 1] = 0.2

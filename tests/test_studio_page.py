@@ -109,8 +109,10 @@ def draw_text(page: Any, studio: Studio, text: str, height_mm: float) -> None:
     height.fill(f"{height_mm:g}")
     height.press("Enter")
     page.get_by_role("button", name="Draw this text").click()
-    until(lambda: studio.session.source.text == text, 10, "the text")
-    until(lambda: abs(studio.session.source.height_m - height_mm * 1e-3) < 1e-9, 10, "the height")
+    # The page's actions reach the server one after the other: the height's redraw of the
+    # drawing before (an SVG's two reads) may still run on a machine the tests keep busy.
+    until(lambda: studio.session.source.text == text, 60, "the text")
+    until(lambda: abs(studio.session.source.height_m - height_mm * 1e-3) < 1e-9, 60, "the height")
 
 
 def plan_in_page(page: Any, studio: Studio) -> None:
