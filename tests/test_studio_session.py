@@ -154,3 +154,32 @@ def test_a_drawing_no_start_can_follow_is_a_verdict_not_an_error() -> None:
         assert verdict.first_failure
     finally:
         session.close()
+
+
+def test_two_edits_at_once_each_keep_what_the_other_changed(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # The page's handlers run at once: a typed height, then a text drawn while the
+    # height's drawing is still being made. Each must change what the other left.
+    import threading
+    import time
+
+    from pandapen.studio.session import DrawingSource
+
+    session = StudioSession()
+    made = DrawingSource.drawing
+
+    def slow(source: DrawingSource) -> pp.Drawing:
+        time.sleep(0.2)
+        return made(source)
+
+    monkeypatch.setattr(DrawingSource, "drawing", slow)
+    resize = threading.Thread(target=session.set_size, args=(0.03, 0.0))
+    resize.start()
+    time.sleep(0.05)
+    retext = threading.Thread(target=session.set_text, args=("Hi",))
+    retext.start()
+    resize.join()
+    retext.join()
+    assert session.source.text == "Hi"
+    assert session.source.height_m == pytest.approx(0.03)

@@ -119,6 +119,7 @@ class StudioSession:
         self._count = 0
         self.lock = threading.Lock()
         """Held while the session plans (one plan at a time)."""
+        self._editing = threading.Lock()  # the page's handlers may run at once
 
     def close(self) -> None:
         """Remove the uploads' folder."""
@@ -133,10 +134,11 @@ class StudioSession:
 
     def set_text(self, text: str, font: str | None = None) -> Drawing:
         """Draw a line of text (in ``font``, the current one by default)."""
-        source = dataclasses.replace(
-            self.source, text=text, font=font or self.source.font, svg_path=None, svg_name=""
+        return self._edit(
+            lambda s: dataclasses.replace(
+                s, text=text, font=font or s.font, svg_path=None, svg_name=""
+            )
         )
-        return self._use(source)
 
     def upload_svg(self, name: str, content: bytes) -> Drawing:
         """Draw an uploaded SVG, once it is checked (``uploads.checked_svg``).
@@ -147,23 +149,31 @@ class StudioSession:
         checked = checked_svg(name, content)
         self._count += 1
         path = save_upload(Path(self._uploads.name), self._count, checked)
-        source = dataclasses.replace(self.source, text=None, svg_path=path, svg_name=name)
-        return self._use(source)
+        return self._edit(lambda s: dataclasses.replace(s, text=None, svg_path=path, svg_name=name))
 
     def set_size(self, height_m: float, rotate_deg: float) -> Drawing:
         """Resize or turn the drawing on the board."""
         if not 0.005 <= height_m <= 0.5:
             raise InvalidParameterError("height", height_m, "0.005 to 0.5 m")
-        return self._use(dataclasses.replace(self.source, height_m=height_m, rotate_deg=rotate_deg))
+        return self._edit(
+            lambda s: dataclasses.replace(s, height_m=height_m, rotate_deg=rotate_deg)
+        )
 
     def set_pen_change(self, pen_change: bool) -> Drawing:
         """Draw an SVG's layers one by one, pausing for a pen change between them."""
-        return self._use(dataclasses.replace(self.source, pen_change=pen_change))
+        return self._edit(lambda s: dataclasses.replace(s, pen_change=pen_change))
 
-    def _use(self, source: DrawingSource) -> Drawing:
-        drawing = source.drawing()  # raises before anything changes
-        self.source, self._drawing, self.plan = source, drawing, None
-        return drawing
+    def _edit(self, change: Callable[[DrawingSource], DrawingSource]) -> Drawing:
+        """The current source changed and drawn, one edit at a time.
+
+        Two of the page's handlers may run at once (a height typed, then a text drawn):
+        each changes what the other left, never a copy from before it.
+        """
+        with self._editing:
+            source = change(self.source)
+            drawing = source.drawing()  # raises before anything changes
+            self.source, self._drawing, self.plan = source, drawing, None
+            return drawing
 
     def move_board(self, origin_in_world: Any, rotation_in_world: Any) -> Board:
         """Put the board at an origin with its axes (right, up, normal) as columns."""
