@@ -153,8 +153,9 @@ class Segment:
         At most ``step_m`` apart, from 0 to the length, at least 5 points, and closer where
         it bends: for a grid of at most ``REFINED_STEP_M`` (the time laws') at most
         ``GRID_RADIUS_SHARE`` of the radius of curvature apart (not closer than
-        ``GRID_FINEST_M``); for a coarser one (a search's) at most ``COARSE_RADIUS_SHARE``
-        of it (not closer than a quarter of the step).
+        ``GRID_FINEST_M``, and with ``END_SHARES`` of its first and last steps at its
+        ends); for a coarser one (a search's) at most ``COARSE_RADIUS_SHARE`` of it (not
+        closer than a quarter of the step).
         """
         key = f"grid {step_m!r}"
         if key not in self._curve:
