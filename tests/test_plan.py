@@ -183,3 +183,24 @@ def test_a_drawing_sure_to_be_too_long_is_refused_before_planning(
     drawing = pp.drawing_from_polylines([zigzag])
     with pytest.raises(pp.InvalidParameterError, match=r"at least 4[0-9]{3} s at 1000 Hz"):
         pp.plan_drawing(drawing, pp.Board(), pp.StrokeTiming(rate_hz=1000.0))
+
+
+def test_every_touch_down_keeps_its_touch_speed_at_constant_speed() -> None:
+    # The constant-speed law caps each piece from its joint path; a touch-down's own
+    # speed (10 mm/s through the 5 mm band) is its nominal, not the pen-up travel speed.
+    from pandapen.path.drawing_path import segments
+
+    timing = pp.StrokeTiming(rate_hz=1000.0, touch_band_m=0.005, touch_speed_m_s=0.01)
+    planned = pp.plan_drawing(DRAWING, TILTED, timing, from_rad=None)
+    path = planned.path
+    assert path.piece is not None
+    touch = [i for i, piece in enumerate(segments(TILTED, DRAWING, timing)) if piece.touch]
+    assert len(touch) == len(DRAWING.strokes)
+    speed = np.linalg.norm(np.diff(path.position_in_world, axis=0), axis=1) / path.dt_s
+    for index in touch:
+        inside = np.flatnonzero(path.piece[:-1] == index)
+        assert speed[inside].max() <= 0.01 * (1.0 + 1e-6)
+        # 5 mm at 10 mm/s, with its ramps from and to rest (the first one then rests
+        # where the board should be, its search, which is not motion).
+        moving = np.count_nonzero(speed[inside] > 1e-6) * path.dt_s
+        assert 0.5 <= moving <= 0.56

@@ -1,7 +1,7 @@
 """The constant-speed law where the arm must slow down: each piece's speed from q(s).
 
 The pen's speed along a piece is the drawing's (``pen_speed`` on the strokes,
-``travel_speed`` off them) unless a joint would then move faster than its velocity limit
+``travel_speed`` off them, a touch-down's own touch speed through the board's band) unless a joint would then move faster than its velocity limit
 (an FR3's at its position) or accelerate harder than its acceleration limit: from the
 joint path q(s) tracked along the piece's arc length, the pen may go at most
 ``share * limit / |dq/ds|`` anywhere on it; a joint's acceleration, q' s'' + q'' s'^2,
@@ -94,7 +94,13 @@ def piece_speeds(
         count = grid_count(piece, step_m)
         part, kappa = q_rad[row : row + count], condition[row : row + count]
         row += count - 1
-        nominal = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
+        nominal = (
+            piece.speed
+            if piece.touch
+            else timing.pen_speed_m_s
+            if piece.pen_down
+            else timing.travel_speed_m_s
+        )
         ds = np.maximum(np.diff(piece.grid(step_m)), 1e-12)[:, None]
         slope = np.abs(np.diff(part, axis=0)) / ds
         mid = 0.5 * (ds[1:] + ds[:-1])
