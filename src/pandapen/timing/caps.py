@@ -1,9 +1,10 @@
 """The constant-speed law where the arm must slow down: each piece's speed from q(s).
 
 The pen's speed along a piece is the drawing's (``pen_speed`` on the strokes,
-``travel_speed`` off them, a touch-down's own touch speed through the board's band) unless a joint would then move faster than its velocity limit
-(an FR3's at its position) or accelerate harder than its acceleration limit: from the
-joint path q(s) tracked along the piece's arc length, the pen may go at most
+``travel_speed`` off them, a touch-down's own touch speed through the board's band)
+unless a joint would then move faster than its velocity limit (an FR3's at its position)
+or accelerate harder than its acceleration limit: from the joint path q(s) tracked along
+the piece's arc length, the pen may go at most
 ``share * limit / |dq/ds|`` anywhere on it; a joint's acceleration, q' s'' + q'' s'^2,
 is given half its limit for each part: the pen goes at most
 ``sqrt(share / 2 * limit / |d2q/ds2|)`` and its ramps accelerate at most
