@@ -9,7 +9,8 @@ drawing in contact, the ink's largest error in the board's plane, and whether th
 bounds hold (median within 0.5 N of 5 N, peak under 10 N, contact at least 95%, ink within
 0.5 mm).
 
-    python benchmarks/force_law.py [--text HI] [--robot panda]
+    python benchmarks/force_law.py [--text HI] [--robot panda] [--timing optimal]
+        [--touch-speed MM_S]
 """
 
 from __future__ import annotations
@@ -44,17 +45,24 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--text", default="HI")
     parser.add_argument("--robot", default="panda")
+    parser.add_argument("--timing", default="optimal", choices=["optimal", "constant"])
+    parser.add_argument("--touch-speed", default=None, help="draw's --touch-speed [mm/s]")
     args = parser.parse_args()
     held = total = 0
-    print(f"'{args.text}' 40 mm high at 5 N on a {args.robot}, time-optimal at 1 kHz")
+    touch = [] if args.touch_speed is None else ["--touch-speed", args.touch_speed]
+    print(
+        f"'{args.text}' 40 mm high at 5 N on a {args.robot}, {args.timing} timing at 1 kHz"
+        + ("" if args.touch_speed is None else f", touch speed {args.touch_speed} mm/s")
+    )
     print(f"{'board':16} {'offset':>7} {'tilt':>5} {'median':>8} {'peak':>8} {'contact':>8} "
           f"{'ink':>8}  holds")  # fmt: skip
     with tempfile.TemporaryDirectory() as tmp:
         for name, board in BOARDS.items():
             folder = Path(tmp) / name.split()[0]
             pandapen(
-                "draw", "--text", args.text, "--height", "0.04", "--timing", "optimal",
-                "--robot", args.robot, *board, "--no-plot", "--json", "--out", str(folder),
+                "draw", "--text", args.text, "--height", "0.04", "--timing", args.timing,
+                "--robot", args.robot, *board, *touch, "--no-plot", "--json", "--out",
+                str(folder),
             )  # fmt: skip
             for offset, tilt in CASES:
                 r = pandapen(

@@ -15,25 +15,27 @@ TILTED = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
 
 
 @pytest.mark.parametrize(
-    ("source", "board", "slowed"),
+    ("source", "board", "slowed", "touch_band_m"),
     [
-        ("HI", pp.Board(), False),
-        ("logo.svg", pp.Board(), False),
-        ("flowchart.svg", TILTED, False),
+        ("HI", pp.Board(), False, 0.0),
+        # The CLI's soft landing: every touch-down at its touch speed, in both.
+        ("HI", pp.Board(), False, 0.005),
+        ("logo.svg", pp.Board(), False, 0.0),
+        ("flowchart.svg", TILTED, False, 0.0),
         # On a table the script's tight curves bring joints near their speed limits: the
         # plan slows those pieces (by a third here), which only planning knows.
-        ("lettering.svg", pp.Board((0.45, 0.0, 0.2), (0, 0, 1), (1, 0, 0)), True),
+        ("lettering.svg", pp.Board((0.45, 0.0, 0.2), (0, 0, 1), (1, 0, 0)), True, 0.0),
     ],
 )
 def test_the_estimate_is_the_plan_s_time_less_what_the_arm_slows(
-    source: str, board: pp.Board, slowed: bool
+    source: str, board: pp.Board, slowed: bool, touch_band_m: float
 ) -> None:
     drawing = (
         pp.svg_drawing(EXAMPLES / source, width_m=0.12)
         if source.endswith(".svg")
         else pp.text_drawing(source, height_m=0.04)
     )
-    timing = pp.StrokeTiming(rate_hz=1000.0)
+    timing = pp.StrokeTiming(rate_hz=1000.0, touch_band_m=touch_band_m)
     estimate = pp.estimate_duration(board, drawing, timing)
     plan = pp.plan_drawing(drawing, board, timing, from_rad=None)
     assert plan.feasible

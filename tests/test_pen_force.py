@@ -107,6 +107,36 @@ def test_a_touch_down_ending_on_the_planned_board_goes_on_searching_beyond_it() 
     assert state.surface_m == pytest.approx(-0.002)
 
 
+def test_a_search_that_found_nothing_is_remembered_by_the_next_landing() -> None:
+    # The first touch-down searched 3 mm beyond the planned board and found nothing: the
+    # board is at least that far, so the next landing goes there, not to the plan's board.
+    law = PenForceLaw(touch_m_s=0.01)
+    state = PenForceState(law)
+    for _ in range(300):  # 0.3 s at 10 mm/s: 3 mm
+        state.step(0.0, 5.0, 0.0, 0.0, 0.0, 1e-3)
+    np.testing.assert_allclose(state.searched_m, -0.003, rtol=1e-9)
+    for _ in range(400):  # the plan lifts the pen 10 mm for a hop: the offset follows it
+        state.step(0.0, 5.0, 0.01, 0.01, 0.0, 1e-3)
+    np.testing.assert_allclose(state.offset_m, -0.003, rtol=1e-9)
+    assert state.surface_m is None
+
+
+def test_where_a_landing_touched_the_reference_goes_no_deeper_until_the_pen_lifts() -> None:
+    # A plane fitted deeper than the board is here (a tilted board): once the pen has
+    # touched, the reference must not be pushed into the board, neither while it touches
+    # nor when the stiff contact lets go for a moment; the next hop forgets it.
+    law = PenForceLaw()
+    state = PenForceState(law)
+    state.felt.add((0.0, 0.0), -0.001, 1.0)  # felt 1 mm further than planned, elsewhere
+    state.surface_m, state.offset_m = -0.001, -0.0002
+    for force in [4.0] * 20 + [0.0] * 200:  # touched 0.2 mm further than planned, then not
+        state.step(0.0, 5.0, -0.0002, 0.0, force, 2.5e-4, (0.0, 0.0))
+        assert state.offset_m >= -0.0002 - 1e-12
+    for _ in range(400):  # lifted for a hop: the felt plane again
+        state.step(0.0, 5.0, 0.01, 0.01, 0.0, 2.5e-4, (0.0, 0.0))
+    np.testing.assert_allclose(state.offset_m, -0.001, atol=1e-6)
+
+
 @pytest.fixture(scope="module")
 def word(panda_hi: Path) -> Path:
     return panda_hi
@@ -132,6 +162,8 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     assert report["travel_free_share"] >= 0.95
     assert report["ink_in_plane_max_m"] <= 0.5e-3
     assert report["force_peak_N"] >= report["force_max_N"]
+    # Landings included: the default touch speed (2.5 mm/s) meets a rigid board softly.
+    assert report["force_peak_N"] < 10.0
     # Without the law the same board is far off: the pen floats, or drags on the board.
     without = report["with_the_other"]
     if offset_mm == 0 and tilt_deg == 0:
@@ -142,6 +174,40 @@ def test_the_law_presses_the_planned_force_on_a_misplaced_board(
         or abs(without["force_median_N"] - 5.0) > 0.5
         or without["ink_in_plane_max_m"] > 0.5e-3
     )
+
+
+@pytest.fixture(scope="module")
+def desk_word(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """ "HI" 40 mm high on a low 45 deg desk, time-optimal at 1 kHz, the default landing."""
+    from conftest import drawn_folder
+
+    return drawn_folder(
+        tmp_path_factory.mktemp("desk"), "--text", "HI", "--height", "0.04", "--timing",
+        "optimal", "--board-origin", "0.55,0,0.3", "--board-normal", "-1,0,1", "--board-up",
+        "1,0,1",
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(("offset_mm", "tilt_deg"), [(-5, 0), (0, 2)])
+def test_a_desk_off_its_plan_is_landed_on_under_10_n(
+    desk_word: Path, offset_mm: float, tilt_deg: float
+) -> None:
+    # On the desk the arm meets the board with more of its mass than on the vertical
+    # board. The compensation of the reference's speed, low-passed over 5 ms, went on
+    # pushing the pen in after it met the board (15.7 N for the board 5 mm further, 18.2 N
+    # tilted 2 deg, with the same law); it is dropped along the normal where the pen lands
+    # and where the law changes what the reference is.
+    pytest.importorskip("mujoco")
+    result = CliRunner().invoke(
+        cli,
+        ["simulate", str(desk_word), "--board-offset", str(offset_mm), "--board-tilt-error",
+         str(tilt_deg), "--no-plot", "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["force_median_N"] == pytest.approx(5.0, abs=0.5)
+    assert report["drawing_contact_share"] >= 0.95
+    assert report["force_peak_N"] < 10.0
 
 
 def test_a_compliant_pen_is_simulated_and_softens_the_push(word: Path) -> None:

@@ -303,7 +303,7 @@ def _force_controller(options: dict[str, Any], plan: Any) -> Any:
     """The pen-force law for this run (``--force-control``), or None."""
     if not options["force_control"]:
         return None
-    from pandapen.run.pen_force import ForceController
+    from pandapen.run.pen_force import ForceController, PenForceLaw
 
     if options["playback"] != "references" or options["dry_run"] is not None:
         raise pp.InvalidParameterError(
@@ -312,7 +312,9 @@ def _force_controller(options: dict[str, Any], plan: Any) -> Any:
     if plan.board is None or plan.contact is None:
         raise pp.InvalidParameterError("--force-control", "no board", "a drawing folder's")
     model = pp.load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
-    return ForceController(model, plan.board, plan.q_rad, plan.contact, plan.pen_force_N)
+    speed = plan.touch_speed_m_s
+    law = PenForceLaw() if speed is None else PenForceLaw(touch_m_s=speed)
+    return ForceController(model, plan.board, plan.q_rad, plan.contact, plan.pen_force_N, law)
 
 
 def _start_sample(options: dict[str, Any], plan: Any) -> int | None:

@@ -357,9 +357,11 @@ def compare(**options: Any) -> None:
     "it; about 1 on a located board, 0 for none. Below --lift.",
 )  # fmt: skip
 @click.option(
-    "--touch-speed", type=click.FloatRange(0.0, 50.0, min_open=True), default=10.0,
+    "--touch-speed", type=click.FloatRange(0.0, 50.0, min_open=True), default=2.5,
     show_default=True, metavar="MM/S",
-    help="The touch-down's speed [mm/s], up to 50: the pen meets the board at most this fast.",
+    help="The touch-down's speed [mm/s], up to 50: the pen meets the board at most this fast "
+    "(and the force law searches beyond the planned board at it). At 10 a rigid pen meeting "
+    "a board off its plan peaks at 15-35 N in simulate, at 2.5 under 10 N.",
 )  # fmt: skip
 @click.option(
     "--pen-force", type=NONNEGATIVE_FLOAT, default=5.0, show_default=True,

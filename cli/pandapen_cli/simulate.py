@@ -36,7 +36,7 @@ def _misplaced_lines(options: dict[str, Any], law: bool, s: Any, other: Any) -> 
 
 def run_simulate(options: dict[str, Any]) -> Job:
     """Replay OUT_DIR's drawing, write simulated.csv and simulated.png, summarise."""
-    from pandapen.io import board_from_metadata, read_drawing_folder
+    from pandapen.io import board_from_metadata, read_drawing_folder, touch_speed_of
     from pandapen.run import SimulationSettings, contact_summary, simulate
     from pandapen.run.pen_force import PenForceLaw, misplaced_board
     from pandapen.viz import plot_simulation
@@ -80,12 +80,14 @@ def run_simulate(options: dict[str, Any]) -> Job:
     planned_tip = table[:, [column["x"], column["y"], column["z"]]]
 
     report = stage_progress(shown(options["as_json"]))
+    # The law searches for a board further than planned at the plan's own touch speed.
+    touch_speed = touch_speed_of(metadata) or PenForceLaw.touch_m_s
 
     def run(with_law: bool) -> Any:
         stage = "simulating" + (" with the pen-force law" if with_law else "")
         result = simulate(
             model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings,
-            real_board=real, law=PenForceLaw() if with_law else None,
+            real_board=real, law=PenForceLaw(touch_m_s=touch_speed) if with_law else None,
             progress=None if report is None else lambda k, n: report(stage, k, n),
         )  # fmt: skip
         band = float(metadata.get("touch_band_m") or 0.0)

@@ -51,6 +51,7 @@ from pandapen.io.planned import (
     check_for_robot,
     read_drawing_folder,
     read_planned,
+    touch_speed_of,
 )
 from pandapen.io.ros2 import joint_trajectory_yaml
 
@@ -89,6 +90,7 @@ __all__ = [
     "robot_records",
     "stage_drawing_folder",
     "torque_table",
+    "touch_speed_of",
     "trace_table",
     "write_csv",
     "write_drawing_folder",

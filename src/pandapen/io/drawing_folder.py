@@ -52,7 +52,7 @@ def _touch(plan: Plan) -> dict[str, Any]:
         return {}
     pieces = segments(plan.board, plan.drawing, timing)
     touches = [i for i, piece in enumerate(pieces) if piece.touch]
-    search = round(timing.touch_band_m / timing.touch_speed_m_s * timing.rate_hz) if touches else 0
+    search = timing.touch_search_samples if touches else 0
     return {
         "touch_band_m": timing.touch_band_m,
         "touch_speed_m_s": timing.touch_speed_m_s,

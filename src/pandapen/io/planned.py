@@ -33,6 +33,7 @@ __all__ = [
     "check_samples_for_robot",
     "read_drawing_folder",
     "read_planned",
+    "touch_speed_of",
 ]
 
 ROBOT_RATE_HZ = 1000.0
@@ -83,6 +84,8 @@ class PlannedTrajectory:
         stroke: Each sample's stroke (-1 off the board), (N + 1,), when the folder has it.
         tip_in_world: The pen tip planned at each sample, (N + 1, 3) [m].
         pauses: Where the pen rests, up, until the user goes on (a pen change, a refill).
+        touch_speed_m_s: The soft landing's touch speed [m/s], where the plan has one (the
+            pen-force law searches for the board at it); None without.
     """
 
     t_s: FloatArray
@@ -105,6 +108,7 @@ class PlannedTrajectory:
     stroke: FloatArray | None = None
     tip_in_world: FloatArray | None = None
     pauses: tuple[PlannedPause, ...] = ()
+    touch_speed_m_s: float | None = None
 
     @property
     def rate_hz(self) -> float:
@@ -171,6 +175,7 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
         robot=str(metadata.get("robot", "panda")),
         speed_factor=None if factor is None else float(factor),
         pen_force_N=float(metadata.get("pen_force_N", 0.0)),
+        touch_speed_m_s=touch_speed_of(metadata),
         contact_torque_Nm=table[:, [header.index(name) for name in contact]]
         if all(name in header for name in contact)
         else None,
@@ -342,3 +347,9 @@ def check_samples_for_robot(q_rad: FloatArray, robot: str, what: str = "the moti
                 f"{what}: q{j + 1} {name} leaves the {robot}'s limit at t = "
                 f"{max(k - 1, 0) * dt:.3f} s"
             )
+
+
+def touch_speed_of(metadata: dict[str, Any]) -> float | None:
+    """A drawing.json's soft-landing touch speed [m/s], or None where it plans none."""
+    band, speed = metadata.get("touch_band_m"), metadata.get("touch_speed_m_s")
+    return float(speed) if band and speed else None

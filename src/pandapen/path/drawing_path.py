@@ -90,7 +90,7 @@ class StrokeTiming:
     law: str = "constant"
     speed_factor: float = 0.5
     touch_band_m: float = 0.0
-    touch_speed_m_s: float = 0.01
+    touch_speed_m_s: float = 0.0025
 
     def __post_init__(self) -> None:
         positive_float("lift", self.lift_m)
@@ -115,6 +115,14 @@ class StrokeTiming:
             )
         if not positive_float("touch_speed", self.touch_speed_m_s) <= 0.05:
             raise InvalidParameterError("touch_speed", self.touch_speed_m_s, "up to 0.05 [m/s]")
+
+    @property
+    def touch_search_samples(self) -> int:
+        """The samples the first touch-down rests while the force law searches beyond it.
+
+        The band over the touch speed, on the planned board; 0 without a band.
+        """
+        return round(self.touch_band_m / self.touch_speed_m_s * self.rate_hz)
 
 
 @dataclass(frozen=True)
@@ -208,7 +216,7 @@ def drawing_path(
     if len(laws) != len(pieces):
         raise InvalidParameterError("laws", len(laws), f"one per segment ({len(pieces)})")
     dwell = round(nonnegative_float("force_ramp_s", force_ramp_s) * timing.rate_hz)
-    search = round(timing.touch_band_m / timing.touch_speed_m_s * timing.rate_hz) if dwell else 0
+    search = timing.touch_search_samples if dwell else 0
     laws = _with_dwells(pieces, laws, dwell, search)
     count = sum(len(law.s_m) - 1 for law in laws) + 1
     if count > MAX_SAMPLES:

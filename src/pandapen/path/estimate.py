@@ -2,7 +2,8 @@
 
 Planning a drawing tracks every sample with the arm; its time, at constant pen speed, is
 already fixed by the pieces (``segments``: lowering, strokes, lifts, hops) and their
-ramps (``ramp_law``), with the force's rests at each stroke's ends. Only where the arm's
+ramps (``ramp_law``), with the force's rests at each stroke's ends and the first
+touch-down's search (``StrokeTiming.touch_search_samples``). Only where the arm's
 joints would be too fast does planning slow a piece down (``timing.caps``), and the
 time-optimal law is faster. ``estimate_duration`` sums those laws in closed form, without
 sampling them: a preview of a drawing of thousands of strokes in a fraction of a second.
@@ -57,6 +58,8 @@ def estimate_duration(
     rate = timing.rate_hz
     dwell = round(force_ramp_s(pen_force_N) * rate) / rate
     down = up = 0.0
+    if dwell > 0.0 and any(piece.touch for piece in pieces):
+        up += timing.touch_search_samples / rate  # the first touch-down's search
     for index, piece in enumerate(pieces):
         speed, tau = ramp_profile(piece.speed, piece.length_m, timing.acceleration_m_s2)
         total = 2.0 * tau + (piece.length_m - speed * tau) / speed

@@ -13,12 +13,17 @@ feed-forward, and a slow loop on the measured contact force.
   the plane through the points where it pressed (``SurfaceFit``), or the height last felt
   (``surface_m``: where the pen was while pressed, or where it met the board nearer than
   known). A touch-down that ends on the planned board without having touched it goes on
-  at ``touch_m_s`` to find a board further than planned, at most ``max_search_m``.
+  at ``touch_m_s`` (the plan's touch speed) to find a board further than planned, at most
+  ``max_search_m``; until the first touch the next landing starts from as far as that
+  search went (``searched_m``). Where a landing has touched, the reference goes no
+  deeper until the pen lifts for the next hop (``floor_m``): a plane fitted elsewhere on a
+  tilted board can lie beyond the board here.
 - **Pressed** by the plan and touching nothing, the reference goes towards the board at
   ``touch_m_s``, pushing nothing: the pen meets it at a touch speed.
 - **In contact** the normal is left free (the reference follows the pen's measured
   height) and the feed-forward is the planned force plus an integral of its error
-  (``gain_per_s``); the push is taken up and let go at ``push_rate_N_s`` at most.
+  (``gain_per_s``); the push is taken up at ``push_rate_N_s`` at most and let go
+  ``RAISE_RATIO`` times faster.
 - **Safe lift**: where the force leaves its band (above ``band_ratio`` times the planned),
   the integral is reset and nothing pushes, so that the pen yields to the board.
 
@@ -45,7 +50,7 @@ __all__ = [
 ]
 
 RAISE_RATIO = 4.0
-"""The reference moves away from the board this many times faster than towards it."""
+"""The reference moves away from the board, and a push is let go, this many times faster."""
 
 
 @dataclass(frozen=True)
@@ -79,7 +84,7 @@ class PenForceLaw:
     gain_per_s: float = 20.0
     band_ratio: float = 3.0
     clearance_m: float = 1e-3
-    touch_m_s: float = 0.01
+    touch_m_s: float = 0.0025
     offset_rate_m_s: float = 0.05
     max_search_m: float = 0.01
     push_rate_N_s: float = 250.0
@@ -105,6 +110,11 @@ class PenForceState:
         push_N: The push fed forward at the last step [N].
         landed: Whether the pen has touched the board since the plan last lowered it
             (a landing that has not searches on beyond the plan's board).
+        searched_m: Before the first touch, the deepest offset searched without meeting
+            the board [m]: the board is at least that far, so the next landing goes there
+            at the plan's speed, and searches on from there.
+        floor_m: The shallowest offset this landing has touched the board at [m] (-inf
+            before it touches): the reference goes no deeper until the plan lifts the pen.
     """
 
     law: PenForceLaw = field(default_factory=PenForceLaw)
@@ -118,6 +128,8 @@ class PenForceState:
     quiet_s: float = 0.0
     push_N: float = 0.0
     landed: bool = False
+    searched_m: float = 0.0
+    floor_m: float = -math.inf
 
     def step(
         self,
@@ -163,16 +175,23 @@ class PenForceState:
             # a board further than planned.
             self.correction_N = 0.0
             self.push_N = 0.0
-            shift = 0.0 if self.surface_m is None else self.surface_m
+            shift = self.searched_m if self.surface_m is None else self.surface_m
             if along_m is not None and self.felt.weight_s > 0.0:
                 shift = self.felt.height_m(along_m)
+            if touching:
+                # The board is where the pen is: the reference goes no deeper (a plane
+                # fitted deeper than a tilted board's here would push the pen into it as
+                # the plan lifts it off), for the rest of this landing too.
+                self.floor_m = max(self.floor_m, height_m - planned_height_m)
             if planned_height_m > law.clearance_m:
-                self.landed = False
+                self.landed, self.floor_m = False, -math.inf
             elif touching:
                 self.landed = True
+            shift = max(shift, self.floor_m)
             if planned_height_m <= 1e-6 and not self.landed:
                 shift = max(min(self.offset_m, shift) - law.touch_m_s * dt_s, -law.max_search_m)
                 self.offset_m = shift
+                self._searched()
             self._toward(shift, dt_s)
             self.reference_m = planned_height_m + self.offset_m
             return 0.0, False
@@ -181,6 +200,7 @@ class PenForceState:
             # Pressed by the plan, touching nothing: go and find the board, slowly.
             self.correction_N = 0.0
             self.offset_m = max(self.offset_m - law.touch_m_s * dt_s, -law.max_search_m)
+            self._searched()
             self.reference_m = planned_height_m + self.offset_m
             return self._pushing(0.0, dt_s), False
         self.offset_m = height_m - planned_height_m  # free along the normal: it is where it is
@@ -195,10 +215,19 @@ class PenForceState:
         return self._pushing(wanted + self.correction_N, dt_s), True
 
     def _pushing(self, goal_N: float, dt_s: float) -> float:
-        """The push towards ``goal_N``, at most ``push_rate_N_s`` faster or slower."""
+        """The push towards ``goal_N``, taken up at most ``push_rate_N_s``.
+
+        It is let go ``RAISE_RATIO`` times faster: a push left on after the pen has lost
+        the board drives it back into the board harder than the search would.
+        """
         step = self.law.push_rate_N_s * dt_s
-        self.push_N += max(-step, min(goal_N - self.push_N, step))
+        self.push_N += max(-RAISE_RATIO * step, min(goal_N - self.push_N, step))
         return self.push_N
+
+    def _searched(self) -> None:
+        """Before the first touch, keep how far the search has gone without a board."""
+        if self.surface_m is None:
+            self.searched_m = min(self.searched_m, self.offset_m)
 
     def _latch(self, dt_s: float) -> None:
         """Contact from the low-passed force, with hysteresis in force and time."""

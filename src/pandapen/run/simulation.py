@@ -300,6 +300,7 @@ def simulate(
     feed_forward = np.empty_like(q)
     free_motion = np.empty_like(q)
     push = np.empty_like(q)  # -J^T n: the torques of a unit push into the board
+    normal_speed = np.empty(len(q))  # the plan's tip speed along the normal [m/s]
     for k in range(len(q)):
         # Gravity is compensated at the measured joints, as a Franka arm's controller does
         # (``gravity``, each step): the plan's feed-forward is its motion's alone. At the
@@ -311,6 +312,7 @@ def simulate(
         feed_forward[k] = tau - jac.T @ wrench_in_world[k] + damping * velocity[k]
         free_motion[k] = tau + damping * velocity[k]
         push[k] = -jac[:3].T @ board.normal_in_world
+        normal_speed[k] = float(board.normal_in_world @ (jac[:3] @ velocity[k]))
     planned_tip = np.array([model.pen_tip_pose(row)[0] for row in q])
     pressed = np.abs(wrench_in_world[:, :3]).sum(axis=1) > 0.0
     normal, right, up = board.normal_in_world, board.right_in_world, board.up_in_world
@@ -329,10 +331,15 @@ def simulate(
         """The gravity torques at the measured joints [Nm]."""
         return np.asarray(pin.computeGeneralizedGravity(full, pin_data, data.qpos[arm]))
 
+    def along_normal() -> tuple[FloatArray, FloatArray]:
+        """The held tip's position Jacobian (3, 7) and the joints per metre along the normal."""
+        mujoco.mj_jacSite(sim, data, position_jacobian, None, held_site)
+        tip_jacobian = np.array(position_jacobian[:, arm])
+        return tip_jacobian, np.linalg.pinv(tip_jacobian) @ normal
+
     def moved_along(k: int, offset_m: float) -> FloatArray:
         """Joints near the plan's at sample k with the pen ``offset_m`` along the normal."""
-        mujoco.mj_jacSite(sim, data, position_jacobian, None, held_site)
-        direction = np.linalg.pinv(position_jacobian[:, arm]) @ normal
+        direction = along_normal()[1]
         return np.asarray(offset_along_normal(model, pin_data, q[k], normal, offset_m, direction))
 
     def pen_on_board() -> float:
@@ -352,6 +359,7 @@ def simulate(
     last = 0.0
     joint_offset = np.zeros(7)
     reference_speed = np.zeros(7)
+    touched = was_free = False
     for k in range(len(q)):
         if progress is not None and k % PROGRESS_EVERY == 0:
             progress(k, len(q))
@@ -363,6 +371,12 @@ def simulate(
                 relative = tip - board.origin_in_world
                 height = float(normal @ relative)
                 along = (float(right @ relative), float(up @ relative))
+                landing = (
+                    last > state.law.touch_N
+                    and not touched
+                    and not state.in_contact
+                    and share[k] <= 0.0
+                )
                 force_N, free = state.step(
                     float(share[k]), planned_force, height, float(height_planned[k]), last,
                     settings.timestep_s, along,
@@ -382,6 +396,21 @@ def simulate(
                 reference_speed += REFERENCE_SPEED_SHARE * (
                     moved_offset / settings.timestep_s - reference_speed
                 )
+                if landing or free != was_free:
+                    # The low-passed speed along the normal is stale when the pen meets the
+                    # board (the law stops the reference there: the compensation of the
+                    # plan's and its own speed into the board would go on pushing the pen
+                    # in for milliseconds, most of a landing's peak) and when the law
+                    # changes what the target is (the pen's height, the plan moved).
+                    tip_jacobian, direction = along_normal()
+                    speed = float(normal @ (tip_jacobian @ reference_speed))
+                    into = normal_speed[k] + speed
+                    if free != was_free:
+                        reference_speed -= speed * direction
+                    elif into < 0.0:
+                        reference_speed -= into * direction
+                was_free = free
+                touched = last > state.law.touch_N
                 data.qfrc_applied[arm] = (
                     free_motion[k] + damping * reference_speed + force_N * push[k] + gravity()
                 )
