@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -142,20 +143,25 @@ def word(panda_hi: Path) -> Path:
     return panda_hi
 
 
+def replayed(folder: Path, offset_mm: float, tilt_deg: float) -> dict[str, Any]:
+    """``simulate FOLDER`` against the board moved and tilted, with the law: its report."""
+    pytest.importorskip("mujoco")
+    result = CliRunner().invoke(
+        cli,
+        ["simulate", str(folder), "--board-offset", str(offset_mm), "--board-tilt-error",
+         str(tilt_deg), "--force-law", "--no-plot", "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    return dict(json.loads(result.stdout))
+
+
 @pytest.mark.parametrize(
     ("offset_mm", "tilt_deg"), [(-5, 0), (-2, 0), (0, 0), (2, 0), (5, 0), (0, 2)]
 )
 def test_the_law_presses_the_planned_force_on_a_misplaced_board(
     word: Path, offset_mm: float, tilt_deg: float
 ) -> None:
-    pytest.importorskip("mujoco")
-    result = CliRunner().invoke(
-        cli,
-        ["simulate", str(word), "--board-offset", str(offset_mm), "--board-tilt-error",
-         str(tilt_deg), "--force-law", "--no-plot", "--json"],
-    )  # fmt: skip
-    assert result.exit_code == 0, result.output
-    report = json.loads(result.stdout)
+    report = replayed(word, offset_mm, tilt_deg)
     assert report["force_law"] is True
     assert report["force_median_N"] == pytest.approx(5.0, abs=0.5)
     assert report["drawing_contact_share"] >= 0.95
@@ -197,14 +203,7 @@ def test_a_desk_off_its_plan_is_landed_on_under_10_n(
     # pushing the pen in after it met the board (15.7 N for the board 5 mm further, 18.2 N
     # tilted 2 deg, with the same law); it is dropped along the normal where the pen lands
     # and where the law changes what the reference is.
-    pytest.importorskip("mujoco")
-    result = CliRunner().invoke(
-        cli,
-        ["simulate", str(desk_word), "--board-offset", str(offset_mm), "--board-tilt-error",
-         str(tilt_deg), "--no-plot", "--json"],
-    )  # fmt: skip
-    assert result.exit_code == 0, result.output
-    report = json.loads(result.stdout)
+    report = replayed(desk_word, offset_mm, tilt_deg)
     assert report["force_median_N"] == pytest.approx(5.0, abs=0.5)
     assert report["drawing_contact_share"] >= 0.95
     assert report["force_peak_N"] < 10.0

@@ -185,3 +185,60 @@ def test_a_suggested_board_never_reads_minus_zero() -> None:
     from pandapen.planning.place import _xyz
 
     assert _xyz(np.array([-1e-9, -0.004, 0.7071])) == "0.00,0.00,0.71"
+
+
+def test_the_places_on_a_fixed_board_keep_its_plane_and_the_drawing_on_it() -> None:
+    board = pp.Board((0.55, 0.0, 0.35), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0), (0.3, 0.2))
+    region = pp.PlacementRegion(step_m=0.05, on_board=board)
+    found = candidates(region, (0.1, 0.05))
+    # Right: (0.3 - 0.1) / 2 = 0.1 either way, 5 places; up: (0.2 - 0.05) / 2 = 0.075, 3.
+    assert len(found) == 15
+    assert any(np.allclose(c.board.origin_in_world, board.origin_in_world) for c in found)
+    for c in found:
+        moved = c.board
+        np.testing.assert_allclose(moved.normal_in_world, board.normal_in_world, atol=1e-12)
+        np.testing.assert_allclose(moved.up_in_world, board.up_in_world, atol=1e-12)
+        shift = moved.origin_in_world - board.origin_in_world
+        assert abs(float(shift @ board.normal_in_world)) < 1e-12  # in the board's plane
+        u, v = float(shift @ board.right_in_world), float(shift @ board.up_in_world)
+        assert abs(u) <= 0.1 + 1e-12 and abs(v) <= 0.075 + 1e-12  # the drawing stays on it
+        # The candidate covers the whole fixed board (its collision model is all of it).
+        assert moved.size_m[0] >= 0.3 + 2 * abs(u) - 1e-12
+        assert moved.size_m[1] >= 0.2 + 2 * abs(v) - 1e-12
+        np.testing.assert_allclose(c.tilt_deg, 45.0, atol=1e-9)
+    # A drawing as large as the board has one place: the board's own.
+    assert len(candidates(region, (0.3, 0.2))) == 1
+
+
+def test_place_on_a_located_board_prints_a_place_that_check_accepts_with_the_file(
+    tmp_path: Path,
+) -> None:
+    from pandapen.io import BoardRecord, board_file_text
+
+    located = tmp_path / "board.json"
+    board = pp.Board((0.5, 0.0, 0.6), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.2, 0.1))
+    located.write_text(board_file_text(BoardRecord(board, "located", 0.001)))
+    runner = CliRunner()
+    common = ["--text", "o", "--height", "0.02", "--rate", "50"]
+    placed = runner.invoke(
+        cli,
+        ["place", *common, "--board", str(located), "--step", "0.05", "--full", "1",
+         "--jobs", "1", "--no-plot", "--out", str(tmp_path / "place")],
+    )  # fmt: skip
+    assert placed.exit_code == 0, placed.output
+    assert f"places on the board of {located}" in placed.output
+    line = next(x for x in placed.output.splitlines() if "draw it with:" in x)
+    arguments = shlex.split(line.split("draw it with:")[1])
+    assert "--touch-band" in arguments and arguments[arguments.index("--touch-band") + 1] == "1"
+    drawn = runner.invoke(
+        cli,
+        ["draw", *common, *arguments, "--rate", "1000", "--no-plot", "--out",
+         str(tmp_path / "draw")],
+    )  # fmt: skip
+    assert drawn.exit_code == 0, drawn.output
+    checked = runner.invoke(cli, ["check", str(tmp_path / "draw"), "--board", str(located)])
+    assert checked.exit_code == 0, checked.output
+    # The file is the region: a region's own options with it are refused.
+    refused = runner.invoke(cli, ["place", *common, "--board", str(located), "--x", "0.5"])
+    assert refused.exit_code == 2
+    assert "--board with --x" in refused.stderr

@@ -517,7 +517,7 @@ def draw(**options: Any) -> int:
 
 
 PLACE_SHARES = (
-    "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
+    "board_file", "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
     "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "pause_between_layers",
     "split_every", "board_size", "lift", "touch_band", "touch_speed",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
@@ -574,11 +574,20 @@ def place(**options: Any) -> None:
     grid, tilts) is screened cheaply (the pen reaches the drawing's corners within the
     position limits, one coarse trace follows it); the --full most promising are planned
     as draw plans them. Prints the best placement as draw's --board-* options; writes
-    place.csv (one row a board) and place.png (the map).
+    place.csv (one row a board) and place.png (the map). With --board FILE (a located
+    board) the region is that board: the drawing's places on it, on the grid of --step.
     """
     from pandapen_cli.output import emit
     from pandapen_cli.place import run_place
 
+    if options["board_file"] is not None:
+        region = [n for n in ("kind", "x", "y", "z", "tilt", "tilt_step", "board_size") if given(n)]
+        if region:
+            option = "--" + region[0].replace("_", "-")
+            raise click.UsageError(
+                f"--board with {option}: the file's board is the region (--step sets the "
+                "grid of places on it)"
+            )
     if given("tilt") and options["kind"] != "free":
         kind = options["kind"]
         angle = "0 deg, upright" if kind == "vertical" else "90 deg, flat"

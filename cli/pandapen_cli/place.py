@@ -24,6 +24,11 @@ HEADER = [
 def run_place(options: dict[str, Any]) -> Job:
     """Screen and plan the region's boards, write place.csv and place.png."""
     drawing = drawing_from_options(options)
+    located = None
+    if options.get("board_file") is not None:
+        from pandapen.io import read_board_file
+
+        located = read_board_file(options["board_file"])
     region = pp.PlacementRegion(
         kind=options["kind"],
         x_m=options["x"],
@@ -33,6 +38,7 @@ def run_place(options: dict[str, Any]) -> Job:
         tilt_deg=options["tilt"],
         tilt_step_deg=options["tilt_step"],
         size_m=options["board_size"] or (0.6, 0.4),
+        on_board=None if located is None else located.board,
     )
     plan = plan_options(options)
     progress = stage_progress(shown(options["as_json"]))
@@ -58,12 +64,24 @@ def run_place(options: dict[str, Any]) -> Job:
             pp.plot_placement(table, outputs.stage(out / "place.png"))
         files = outputs.commit()
     best = table.best
+    arguments = "" if best is None else board_arguments(best.candidate.board)
+    if best is not None and located is not None:
+        # The same plane as the file's: check and execute --board FILE accept the plan.
+        width, height = best.candidate.board.size_m
+        arguments += (
+            f" --board-size {width:.4g},{height:.4g} --touch-band "
+            f"{located.uncertainty_m * 1e3:g}"
+        )
     screened = sum(1 for r in table.rows if r.screened)
     feasible = sum(1 for r in table.rows if r.feasible)
+    boards = (
+        f"{len(table.rows)} {region.kind} boards"
+        if located is None
+        else f"{len(table.rows)} places on the board of {options['board_file']}"
+    )
     summary = [
-        f"place {drawing.source}: {len(table.rows)} {region.kind} boards, {screened} where the "
-        f"pen reaches the drawing, the best {table.planned} planned fully, {feasible} hold "
-        "every limit",
+        f"place {drawing.source}: {boards}, {screened} where the pen reaches the drawing, "
+        f"the best {table.planned} planned fully, {feasible} hold every limit",
     ]
     if best is None:
         summary.append(
@@ -75,7 +93,7 @@ def run_place(options: dict[str, Any]) -> Job:
             f"  best: origin {_xyz(best.candidate.origin_in_world)} m, tilt "
             f"{best.candidate.tilt_deg:g} deg; margin {best.worst_margin_rad:.3f} rad to the "
             f"position limits, the drawing takes {best.duration_s:.1f} s",
-            f"  draw it with: {board_arguments(best.candidate.board)}",
+            f"  draw it with: {arguments}",
         ]
     summary.append("  wrote " + ", ".join(str(f) for f in files))
     payload = {
@@ -92,7 +110,7 @@ def run_place(options: dict[str, Any]) -> Job:
             "up": best.candidate.board.up_in_world.tolist(),
             "worst_margin_rad": best.worst_margin_rad,
             "duration_s": best.duration_s,
-            "draw_arguments": board_arguments(best.candidate.board),
+            "draw_arguments": arguments,
         },
         "files": [str(f) for f in files],
     }

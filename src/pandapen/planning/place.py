@@ -87,7 +87,7 @@ def place(
     timing = StrokeTiming() if timing is None else timing
     if full < 0:
         raise InvalidParameterError("full", full, "0 or more")
-    found = candidates(region)
+    found = candidates(region, drawing.size_m)
     if not found:
         raise InvalidParameterError("region", "no candidate", "a region of one board at least")
     tell = progress or (lambda stage, done, total: None)

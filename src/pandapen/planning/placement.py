@@ -64,6 +64,10 @@ class PlacementRegion:
             board, (90, 90) for a table, unless given.
         tilt_step_deg: Grid step of the tilts [deg].
         size_m: The boards' width and height [m].
+        on_board: A board whose plane is fixed (one located by touch): the candidates are
+            the drawing's places on it, its origin moved along its right and up on the
+            grid of ``step_m`` with the drawing kept inside it; ``kind``, the ranges and
+            the tilts are then not used.
     """
 
     kind: str = "vertical"
@@ -74,6 +78,7 @@ class PlacementRegion:
     tilt_deg: tuple[float, float] | None = None
     tilt_step_deg: float = 15.0
     size_m: tuple[float, float] = (0.6, 0.4)
+    on_board: Board | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in BOARD_KINDS:
@@ -167,8 +172,16 @@ def board_at(
     return Board(origin, normal, up, size_m)
 
 
-def candidates(region: PlacementRegion) -> list[Candidate]:
-    """Every board of the region, tilts innermost, then z, y and x."""
+def candidates(
+    region: PlacementRegion, drawing_size_m: Sequence[float] = (0.0, 0.0)
+) -> list[Candidate]:
+    """Every board of the region, tilts innermost, then z, y and x.
+
+    On a fixed board (``region.on_board``): the drawing (``drawing_size_m``, width and
+    height [m]) at every grid point of the board where it stays inside, up innermost.
+    """
+    if region.on_board is not None:
+        return _places_on(region.on_board, region.step_m, drawing_size_m)
     found: list[Candidate] = []
     low, high = region.tilts_range
     for x in _span(*region.x_m, region.step_m):
@@ -179,6 +192,34 @@ def candidates(region: PlacementRegion) -> list[Candidate]:
                     board = board_at(origin, float(tilt), region.size_m)
                     found.append(Candidate(len(found), origin, float(tilt), board))
     return found
+
+
+def _places_on(board: Board, step_m: float, drawing_size_m: Sequence[float]) -> list[Candidate]:
+    """The drawing's places on a fixed board: its origin moved in its plane (``candidates``).
+
+    Each candidate board is centred on the drawing's place, and as large as it takes to
+    cover the whole fixed board from there (the arm's clearance is checked against all of
+    it, and a little more).
+    """
+    width, height = board.size_m
+    tilt = math.degrees(math.asin(max(-1.0, min(1.0, float(board.normal_in_world[2])))))
+    found: list[Candidate] = []
+    for u in _centred_span(0.5 * (width - float(drawing_size_m[0])), step_m):
+        for v in _centred_span(0.5 * (height - float(drawing_size_m[1])), step_m):
+            origin = board.origin_in_world + u * board.right_in_world + v * board.up_in_world
+            size = (width + 2.0 * abs(u), height + 2.0 * abs(v))
+            moved = Board(origin, board.normal_in_world, board.up_in_world, size)
+            xyz = (float(origin[0]), float(origin[1]), float(origin[2]))
+            found.append(Candidate(len(found), xyz, tilt, moved))
+    return found
+
+
+def _centred_span(reach: float, step: float) -> FloatArray:
+    """Offsets -reach..reach on a grid of ``step`` through 0 (0 alone when reach <= 0)."""
+    if reach <= 0.0:
+        return np.zeros(1)
+    half = math.floor(reach / step + 1e-9)
+    return np.asarray(step * np.arange(-half, half + 1), dtype=np.float64)
 
 
 @functools.cache
