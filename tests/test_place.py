@@ -201,7 +201,8 @@ def test_the_places_on_a_fixed_board_keep_its_plane_and_the_drawing_on_it() -> N
         shift = moved.origin_in_world - board.origin_in_world
         assert abs(float(shift @ board.normal_in_world)) < 1e-12  # in the board's plane
         u, v = float(shift @ board.right_in_world), float(shift @ board.up_in_world)
-        assert abs(u) <= 0.1 + 1e-12 and abs(v) <= 0.075 + 1e-12  # the drawing stays on it
+        assert abs(u) <= 0.1 + 1e-12  # the drawing stays on it
+        assert abs(v) <= 0.075 + 1e-12
         # The candidate covers the whole fixed board (its collision model is all of it).
         assert moved.size_m[0] >= 0.3 + 2 * abs(u) - 1e-12
         assert moved.size_m[1] >= 0.2 + 2 * abs(v) - 1e-12
@@ -229,7 +230,8 @@ def test_place_on_a_located_board_prints_a_place_that_check_accepts_with_the_fil
     assert f"places on the board of {located}" in placed.output
     line = next(x for x in placed.output.splitlines() if "draw it with:" in x)
     arguments = shlex.split(line.split("draw it with:")[1])
-    assert "--touch-band" in arguments and arguments[arguments.index("--touch-band") + 1] == "1"
+    assert "--touch-band" in arguments
+    assert arguments[arguments.index("--touch-band") + 1] == "1"
     drawn = runner.invoke(
         cli,
         ["draw", *common, *arguments, "--rate", "1000", "--no-plot", "--out",
