@@ -69,8 +69,7 @@ def run_place(options: dict[str, Any]) -> Job:
         # The same plane as the file's: check and execute --board FILE accept the plan.
         width, height = best.candidate.board.size_m
         arguments += (
-            f" --board-size {width:.4g},{height:.4g} --touch-band "
-            f"{located.uncertainty_m * 1e3:g}"
+            f" --board-size {width:.4g},{height:.4g} --touch-band {located.uncertainty_m * 1e3:g}"
         )
     screened = sum(1 for r in table.rows if r.screened)
     feasible = sum(1 for r in table.rows if r.feasible)
