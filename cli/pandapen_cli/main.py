@@ -18,6 +18,7 @@ import click
 
 from pandapen_cli.options import (
     IGNORE_REALTIME_KERNEL,
+    board_file_option,
     circle_options,
     condition_options,
     drawing_condition_options,
@@ -224,12 +225,10 @@ CIRCLE_ONLY = (
 @circle_options(default_period_s=5.0, out=None)
 @wrench_options
 @condition_options
-@click.option(
-    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
-    metavar="FILE",
-    help="With DRAWING_DIR: where the board is (board.json from 'pandapen locate'); a "
-    "drawing planned on another board (further than its uncertainty, or turned) does not hold.",
-)  # fmt: skip
+@board_file_option(
+    "With DRAWING_DIR: where the board is (board.json from 'pandapen locate'); a "
+    "drawing planned on another board (further than its uncertainty, or turned) does not hold."
+)
 def check(**options: Any) -> int:
     """Could a real Panda draw this circle, or DRAWING_DIR's drawing? Exit 3 if not.
 
@@ -303,12 +302,10 @@ def compare(**options: Any) -> None:
     "--rotate", type=FINITE_FLOAT, default=0.0, show_default=True,
     help="Rotation on the board, counter-clockwise seen from the robot [deg].",
 )  # fmt: skip
-@click.option(
-    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
-    metavar="FILE",
-    help="The board of a board file (board.json from 'pandapen locate'): its origin, normal, "
-    "up and size, and its uncertainty as the --touch-band unless that is given.",
-)  # fmt: skip
+@board_file_option(
+    "The board of a board file (board.json from 'pandapen locate'): its origin, normal, "
+    "up and size, and its uncertainty as the --touch-band unless that is given."
+)
 @click.option(
     "--board-origin", type=VECTOR3,
     help="Board origin X,Y,Z [m, world]; default 0.6735,0,0.7195 (the seed's circle centre).",
@@ -603,12 +600,10 @@ def place(**options: Any) -> None:
     "--normal-feedback", is_flag=True,
     help="Let the joint feedback also act along the board's normal while the pen is down.",
 )  # fmt: skip
-@click.option(
-    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
-    metavar="FILE",
-    help="The real board is the one of this board file (board.json from 'pandapen locate'), "
-    "not the planned one: the replay's board.",
-)  # fmt: skip
+@board_file_option(
+    "The real board is the one of this board file (board.json from 'pandapen locate'), "
+    "not the planned one: the replay's board."
+)
 @click.option(
     "--board-offset", type=FINITE_FLOAT, default=0.0, show_default=True, metavar="MM",
     help="The real board this far from the planned one along its normal, towards the "
@@ -711,12 +706,10 @@ def simulate(**options: Any) -> None:
     help="Rehearse: the whole drawing with the pen HEIGHT [m] above the board (the plan "
     "raised along the normal and checked again); nothing presses, no journal is kept.",
 )  # fmt: skip
-@click.option(
-    "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
-    metavar="FILE",
-    help="Where the board is (board.json from 'pandapen locate'): a drawing planned on "
-    "another board, further than the file's uncertainty or turned, is refused.",
-)  # fmt: skip
+@board_file_option(
+    "Where the board is (board.json from 'pandapen locate'): a drawing planned on "
+    "another board, further than the file's uncertainty or turned, is refused."
+)
 @click.option("--yes", is_flag=True, help="Do not ask for confirmation before moving.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def execute(**options: Any) -> None:

@@ -20,6 +20,7 @@ from pandapen_cli.params import (
 
 __all__ = [
     "IGNORE_REALTIME_KERNEL",
+    "board_file_option",
     "circle_options",
     "condition_options",
     "drawing_condition_options",
@@ -35,6 +36,14 @@ IGNORE_REALTIME_KERNEL = click.option(
     "machine whose kernel cannot keep its 1 kHz loop, where missed cycles stop a real arm.",
 )  # fmt: skip
 """``--ignore-realtime-kernel``, for every command that connects to a robot."""
+
+
+def board_file_option(help_text: str) -> Callable[[F], F]:
+    """``--board FILE``: a board file (board.json from ``locate``), as each command uses it."""
+    return click.option(
+        "--board", "board_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+        metavar="FILE", help=help_text,
+    )  # fmt: skip
 
 
 def circle_options(
