@@ -312,8 +312,7 @@ def _force_controller(options: dict[str, Any], plan: Any) -> Any:
     if plan.board is None or plan.contact is None:
         raise pp.InvalidParameterError("--force-control", "no board", "a drawing folder's")
     model = pp.load_model(plan.pen_length_m, plan.pen_mass_kg, {}, robot=plan.robot)
-    speed = plan.touch_speed_m_s
-    law = PenForceLaw() if speed is None else PenForceLaw(touch_m_s=speed)
+    law = PenForceLaw.for_plan(plan.touch_speed_m_s)
     return ForceController(model, plan.board, plan.q_rad, plan.contact, plan.pen_force_N, law)
 
 

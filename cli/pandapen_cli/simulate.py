@@ -81,13 +81,13 @@ def run_simulate(options: dict[str, Any]) -> Job:
 
     report = stage_progress(shown(options["as_json"]))
     # The law searches for a board further than planned at the plan's own touch speed.
-    touch_speed = touch_speed_of(metadata) or PenForceLaw.touch_m_s
+    pen_law = PenForceLaw.for_plan(touch_speed_of(metadata))
 
     def run(with_law: bool) -> Any:
         stage = "simulating" + (" with the pen-force law" if with_law else "")
         result = simulate(
             model, q, dt, wrench, board, floor_z_m=metadata["floor_z_m"], settings=settings,
-            real_board=real, law=PenForceLaw(touch_m_s=touch_speed) if with_law else None,
+            real_board=real, law=pen_law if with_law else None,
             progress=None if report is None else lambda k, n: report(stage, k, n),
         )  # fmt: skip
         band = float(metadata.get("touch_band_m") or 0.0)

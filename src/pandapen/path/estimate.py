@@ -58,8 +58,8 @@ def estimate_duration(
     rate = timing.rate_hz
     dwell = round(force_ramp_s(pen_force_N) * rate) / rate
     down = up = 0.0
-    if dwell > 0.0 and any(piece.touch for piece in pieces):
-        up += timing.touch_search_samples / rate  # the first touch-down's search
+    if dwell > 0.0:  # the first touch-down's search, as the path rests it (0 without a band)
+        up += timing.touch_search_samples / rate
     for index, piece in enumerate(pieces):
         speed, tau = ramp_profile(piece.speed, piece.length_m, timing.acceleration_m_s2)
         total = 2.0 * tau + (piece.length_m - speed * tau) / speed

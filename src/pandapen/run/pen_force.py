@@ -89,6 +89,11 @@ class PenForceLaw:
     max_search_m: float = 0.01
     push_rate_N_s: float = 250.0
 
+    @classmethod
+    def for_plan(cls, touch_speed_m_s: float | None) -> PenForceLaw:
+        """The law for a plan: it searches at the plan's touch speed [m/s] (None: its own)."""
+        return cls() if touch_speed_m_s is None else cls(touch_m_s=touch_speed_m_s)
+
 
 @dataclass
 class PenForceState:
