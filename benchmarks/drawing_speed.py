@@ -46,13 +46,22 @@ def rest_to_rest_s(distance_m: float) -> float:
     return distance_m / v + v / a
 
 
-def lower_bound_s(drawing: pp.Drawing, pen_speed_m_s: float, lift_m: float) -> float:
-    """Ink at the pen speed, plus each lift, travel and lower at the Cartesian limits [s]."""
+def lower_bound_s(drawing: pp.Drawing, timing: pp.StrokeTiming) -> float:
+    """Ink at the pen speed, plus each lift, travel and lower at the Cartesian limits [s].
+
+    The hops rise as high as the timing has them (``hop_height_m``), the first lowering
+    and the last lift the whole lift.
+    """
+    from pandapen.path.segments import hop_height_m
+
     strokes = drawing.strokes
-    hops = sum(
-        rest_to_rest_s(float(np.linalg.norm(b[0] - a[-1]))) for a, b in itertools.pairwise(strokes)
-    )
-    return drawing.ink_length_m() / pen_speed_m_s + hops + 2 * len(strokes) * rest_to_rest_s(lift_m)
+    hops = 0.0
+    for a, b in itertools.pairwise(strokes):
+        jump = float(np.linalg.norm(b[0] - a[-1]))
+        height = hop_height_m(jump, timing.lift_m, timing.touch_band_m, timing.hop_m)
+        hops += rest_to_rest_s(jump) + 2 * rest_to_rest_s(height)
+    ink = drawing.ink_length_m() / timing.pen_speed_m_s
+    return ink + hops + 2 * rest_to_rest_s(timing.lift_m)
 
 
 def ink_error_m(plan: pp.Plan, drawing: pp.Drawing) -> float:
@@ -78,12 +87,30 @@ def ink_error_m(plan: pp.Plan, drawing: pp.Drawing) -> float:
     return worst
 
 
-def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> None:
-    """The drawing's time against the bound, its feasibility at 1 kHz and its ink error."""
+LEVERS = {
+    "defaults": {},
+    "hops sized from 2 mm (--hop 2)": {"hop_m": 0.002},
+    "and corners within the plotter's own cornering (--corner-tolerance 0.127)": {
+        "hop_m": 0.002, "corner_tolerance_m": 1.27e-4,
+    },
+}  # fmt: skip
+"""The robot-time levers, each measured on its own line: the library's defaults, the hops
+sized to their jumps, and the strokes' corners cut as far as saxi's default cornering."""
+
+
+def drawing_figures(
+    pen_speed_m_s: float, speed_factor: float, repeats: int, lever: str = "defaults"
+) -> float:
+    """The drawing's time against the bound, its feasibility at 1 kHz and its ink error.
+
+    Returns:
+        The drawing's time [s].
+    """
     drawing = pp.text_drawing(TEXT, height_m=HEIGHT_M)
     timing = pp.StrokeTiming(
-        law="optimal", speed_factor=speed_factor, pen_speed_m_s=pen_speed_m_s, rate_hz=1000.0
-    )
+        law="optimal", speed_factor=speed_factor, pen_speed_m_s=pen_speed_m_s, rate_hz=1000.0,
+        **LEVERS[lever],
+    )  # fmt: skip
     cpu, plan = [], None
     for _ in range(repeats):
         start = time.process_time()
@@ -91,11 +118,11 @@ def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> 
         plan.feasibility  # noqa: B018 (the checks are part of planning)
         cpu.append(time.process_time() - start)
     assert plan is not None
-    bound = lower_bound_s(drawing, pen_speed_m_s, timing.lift_m)
+    bound = lower_bound_s(drawing, timing)
     duration = plan.path.duration_s
     print(
-        f"'{TEXT}' pen {pen_speed_m_s:g} m/s, k={speed_factor:g}: {duration:6.2f} s against "
-        f"a bound of {bound:5.2f} s = {duration / bound:4.2f}x; every limit at 1 kHz "
+        f"'{TEXT}' pen {pen_speed_m_s:g} m/s, k={speed_factor:g}, {lever}: {duration:6.2f} s "
+        f"against a bound of {bound:5.2f} s = {duration / bound:4.2f}x; every limit at 1 kHz "
         f"{'holds' if plan.feasible else 'BROKEN: ' + str(plan.first_failure)}; ink within "
         f"{ink_error_m(plan, drawing) * 1e3:.3f} mm; "
         f"library planning {statistics.median(cpu):.2f} s CPU"
@@ -112,6 +139,7 @@ def drawing_figures(pen_speed_m_s: float, speed_factor: float, repeats: int) -> 
     cells = [f"{k + 1:2d} {a:4.2f}/{b:4.2f}" for k, (a, b) in pairs]
     for row in range(0, len(cells), 6):
         print("    " + "  ".join(cells[row : row + 6]))
+    return duration
 
 
 def arm_stroke_times_s(plan: pp.Plan) -> list[float]:
@@ -237,9 +265,11 @@ def main() -> None:
     repeats = arguments.repeats
     order_figures()
     if not arguments.skip_drawing:
-        for pen_speed in (0.05, 0.1):
-            drawing_figures(pen_speed, 0.5, repeats)
-        drawing_figures(0.1, 1.0, 1)
+        for lever in LEVERS:
+            for pen_speed in (0.05, 0.1):
+                half = drawing_figures(pen_speed, 0.5, repeats, lever)
+            whole = drawing_figures(0.1, 1.0, 1, lever)
+            print(f"  {lever}: at pen 0.1 m/s, k = 1 takes {whole / half:.2f}x of k = 0.5")
     screening_figures(repeats)
     for case, words in draw_cases().items():
         cpu = statistics.median(process_cpu_s(words) for _ in range(repeats))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -15,6 +16,7 @@ from pandapen.path.segments import (
     Segment,
     _blended,
     drawing_segments,
+    hop_height_m,
 )
 
 BOARD = pp.Board()
@@ -105,3 +107,50 @@ def test_the_timing_grid_is_finer_where_the_path_bends() -> None:
 def test_the_tolerance_leaves_room_for_the_spline_s_own_stray() -> None:
     assert DEFAULT_CORNER_TOLERANCE_M > PATH_TOLERANCE_M
     assert BLEND_MIN_RADIUS_M > 0.0
+
+
+@pytest.mark.parametrize(
+    ("jump_mm", "band_mm", "hop_mm", "height_mm"),
+    [
+        (5.0, 0.0, 2.0, 2.0),  # a short jump: the least clearance
+        (50.0, 0.0, 2.0, 5.0),  # a long one: a tenth of it
+        (50.0, 3.0, 2.0, 8.0),  # over the band where the board may be
+        (200.0, 0.0, 2.0, 10.0),  # never above the lift
+        (5.0, 0.0, 0.0, 10.0),  # 0: the lift, whatever the jump
+    ],
+)
+def test_a_hop_sized_to_its_jump_rises_the_band_and_its_clearance(
+    jump_mm: float, band_mm: float, hop_mm: float, height_mm: float
+) -> None:
+    height = hop_height_m(jump_mm * 1e-3, 0.01, band_mm * 1e-3, hop_mm * 1e-3)
+    np.testing.assert_allclose(height, height_mm * 1e-3, rtol=1e-12)
+
+
+def test_sized_hops_rise_to_their_height_and_the_ends_to_the_lift() -> None:
+    strokes = [np.array([[0.0, 0.0], [0.01, 0.0]]), np.array([[0.014, 0.0], [0.02, 0.0]]),
+               np.array([[0.08, 0.0], [0.09, 0.0]])]  # fmt: skip
+    drawing = pp.drawing_from_polylines(strokes, "test")
+    pieces = drawing_segments(
+        BOARD, drawing, lift_m=0.01, pen_speed_m_s=0.05, travel_speed_m_s=0.1,
+        corner_deg=15.0, touch_band_m=0.001, hop_m=0.002,
+    )  # fmt: skip
+    heights = [float(BOARD.to_board(p.points)[1].max()) for p in pieces if not p.pen_down]
+    lower, *touches_and_hops, lift = heights
+    np.testing.assert_allclose([lower, lift], [0.01, 0.01], rtol=1e-12)
+    touches, hops = touches_and_hops[::2], touches_and_hops[1::2]
+    np.testing.assert_allclose(touches, [0.001] * 3, rtol=1e-12)
+    np.testing.assert_allclose(hops, [0.001 + 0.002, 0.001 + 0.006], rtol=1e-9)  # 4, 60 mm
+
+
+def test_a_hop_higher_than_the_lift_is_refused() -> None:
+    with pytest.raises(pp.InvalidParameterError, match="hop"):
+        pp.StrokeTiming(hop_m=0.02)
+
+
+def test_lower_hops_shorten_the_estimated_drawing() -> None:
+    drawing = pp.text_drawing("Sphinx", height_m=0.03)
+    timing = pp.StrokeTiming(law="optimal", rate_hz=1000.0)
+    lift = pp.estimate_duration(BOARD, drawing, timing)
+    sized = pp.estimate_duration(BOARD, drawing, dataclasses.replace(timing, hop_m=0.002))
+    assert sized.pen_up_s < 0.9 * lift.pen_up_s
+    np.testing.assert_allclose(sized.pen_down_s, lift.pen_down_s, rtol=1e-12)

@@ -194,7 +194,16 @@ def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
         speed_factor=options["speed_factor"],
         touch_band_m=_touch_band_m(options),
         touch_speed_m_s=options["touch_speed"] * 1e-3,
+        hop_m=options["hop"] * 1e-3,
     )
+
+
+def _hops(timing: pp.StrokeTiming) -> str:
+    """How high the hops rise, where they are sized to their jumps (--hop)."""
+    if timing.hop_m <= 0.0:
+        return ""
+    least = (timing.touch_band_m + timing.hop_m) * 1e3
+    return f" (hops {least:g} mm and up, with their jumps)"
 
 
 def _touch_band_m(options: dict[str, Any]) -> float:
@@ -270,7 +279,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         f"{board.size_m[0] * 1e3:.0f} x {board.size_m[1] * 1e3:.0f} mm",
         *_fit_lines(fit),
         f"  {path.samples} samples at {timing.rate_hz:g} Hz, {path.duration_s:.2f} s "
-        f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm, "
+        f"(pen down {path.pen_down.mean():.0%}), lift {timing.lift_m * 1e3:g} mm"
+        f"{_hops(timing)}, "
         f"pen speed {timing.pen_speed_m_s:g} m/s, pen force {options['pen_force']:g} N",
         *_duration_lines(plan, metadata),
         *_touch_lines(metadata),

@@ -332,6 +332,12 @@ def compare(**options: Any) -> None:
     help="Pen-up height above the board between strokes [m].",
 )  # fmt: skip
 @click.option(
+    "--hop", type=click.FloatRange(0.0), default=0.0, show_default=True, metavar="MM",
+    help="Hops sized to their jumps [mm]: each hop between two strokes rises the touch band "
+    "plus the larger of this and a tenth of the jump, at most --lift (a short jump then "
+    "takes about 0.1 s less at the speed factor 1); 0: every hop rises --lift.",
+)  # fmt: skip
+@click.option(
     "--pen-speed", type=POSITIVE_FLOAT, default=0.05, show_default=True,
     help="Pen speed along the strokes [m/s] (it slows through rounded corners and stops "
     "at those too sharp to round within --corner-tolerance).",
@@ -516,7 +522,7 @@ def draw(**options: Any) -> int:
 PLACE_SHARES = (
     "board_file", "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
     "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "pause_between_layers",
-    "split_every", "board_size", "lift", "touch_band", "touch_speed",
+    "split_every", "board_size", "lift", "hop", "touch_band", "touch_speed",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
     "slowdown_condition", "halt_condition",

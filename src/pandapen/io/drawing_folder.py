@@ -106,6 +106,7 @@ def drawing_metadata(plan: Plan, *, fit_residual_m: float | None = None) -> dict
         },
         "pen_force_N": plan.pen_force_N,
         "lift_m": timing.lift_m,
+        "hop_m": timing.hop_m,
         **_touch(plan),
         "q_start": listed(trace.q_rad[0]),
         "start_choice": None if plan.start is None else plan.start.reason,

@@ -78,6 +78,9 @@ class StrokeTiming:
             the board, and the first ends with the pen at rest on the planned board as long
             as the force law takes to search the band beyond it (0: neither).
         touch_speed_m_s: The touch-down's speed [m/s].
+        hop_m: A hop's least clearance over the touch band [m]: each hop between two
+            strokes rises the band plus the larger of this and a tenth of its jump, at
+            most ``lift_m`` (``segments.hop_height_m``); 0: every hop rises ``lift_m``.
     """
 
     lift_m: float = 0.01
@@ -91,6 +94,7 @@ class StrokeTiming:
     speed_factor: float = 0.5
     touch_band_m: float = 0.0
     touch_speed_m_s: float = 0.0025
+    hop_m: float = 0.0
 
     def __post_init__(self) -> None:
         positive_float("lift", self.lift_m)
@@ -115,6 +119,8 @@ class StrokeTiming:
             )
         if not positive_float("touch_speed", self.touch_speed_m_s) <= 0.05:
             raise InvalidParameterError("touch_speed", self.touch_speed_m_s, "up to 0.05 [m/s]")
+        if not nonnegative_float("hop", self.hop_m) <= self.lift_m:
+            raise InvalidParameterError("hop", self.hop_m, f"0 to the lift, {self.lift_m:g} [m]")
 
     @property
     def touch_search_samples(self) -> int:
@@ -148,7 +154,7 @@ def _shape_of(timing: StrokeTiming) -> tuple[float, ...]:
     """What of the timing the pieces depend on (not the time law, rate or speed factor)."""
     return (
         timing.lift_m, timing.pen_speed_m_s, timing.travel_speed_m_s, timing.corner_deg,
-        timing.corner_tolerance_m, timing.touch_band_m, timing.touch_speed_m_s,
+        timing.corner_tolerance_m, timing.touch_band_m, timing.touch_speed_m_s, timing.hop_m,
     )  # fmt: skip
 
 
@@ -172,6 +178,7 @@ def segments(board: Board, drawing: Drawing, timing: StrokeTiming) -> list[Segme
         corner_tolerance_m=timing.corner_tolerance_m,
         touch_band_m=timing.touch_band_m,
         touch_speed_m_s=timing.touch_speed_m_s,
+        hop_m=timing.hop_m,
     )
     _LAST_SEGMENTS[:] = [(board, drawing, shape, pieces)]
     return list(pieces)

@@ -44,6 +44,8 @@ HOP_CORNER_SHARE = 0.45
 """A hop's corners are rounded over this share of the shorter of the lift and the jump."""
 HOP_SHORTEST = 0.2
 """A jump shorter than this share of the lift goes straight up and down instead."""
+HOP_RISE_SHARE = 0.1
+"""A hop sized to its jump (``hop_m`` > 0) rises at least this share of the jump."""
 
 DEFAULT_CORNER_TOLERANCE_M = 5e-5
 """How far a rounded corner may pass from its vertex, the spline's own stray included
@@ -204,6 +206,7 @@ def drawing_segments(
     corner_tolerance_m: float = DEFAULT_CORNER_TOLERANCE_M,
     touch_band_m: float = 0.0,
     touch_speed_m_s: float = 0.01,
+    hop_m: float = 0.0,
 ) -> list[Segment]:
     """Lower, stroke pieces, a hop between each two strokes, and lift, in drawing order.
 
@@ -222,6 +225,8 @@ def drawing_segments(
             board, where the board may be [m] (0: none, the pen comes down at travel speed
             onto the board).
         touch_speed_m_s: The touch-down's speed [m/s].
+        hop_m: A hop's least clearance over the band [m] (``hop_height_m``); 0: every
+            hop rises to ``lift_m``.
     """
     segments: list[Segment] = []
     paused = {pause.before_stroke for pause in drawing.pauses}
@@ -241,7 +246,9 @@ def drawing_segments(
             )
             segments.append(Segment(down, travel_speed_m_s, False, -1))
         else:
-            for hop in _hop(board, drawing.strokes[index - 1][-1], stroke[0], lift_m, touch):
+            a, b = drawing.strokes[index - 1][-1], stroke[0]
+            height = hop_height_m(float(np.linalg.norm(b - a)), lift_m, touch, hop_m)
+            for hop in _hop(board, a, b, height, touch):
                 segments.append(Segment(hop, travel_speed_m_s, False, -1))
         if touch > 0.0:
             down = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([touch, 0.0]))
@@ -253,6 +260,25 @@ def drawing_segments(
     lift = board.to_world(np.stack([last, last]), np.array([0.0, lift_m]))
     segments.append(Segment(lift, travel_speed_m_s, False, -1))
     return [s for s in segments if s.length_m > 0.0]
+
+
+def hop_height_m(jump_m: float, lift_m: float, touch_band_m: float, hop_m: float) -> float:
+    """How high above the board a hop between two strokes rises [m].
+
+    Sized to its jump: the band where the board may be, plus the larger of ``hop_m`` and
+    ``HOP_RISE_SHARE`` of the jump, at most the lift. A short jump then rises a few
+    millimetres instead of the whole lift: the normal is where the arm accelerates the
+    pen least (joints 2 and 4), so the hop's time is mostly its rise and fall.
+
+    Args:
+        jump_m: The distance between the two strokes' ends on the board [m].
+        lift_m: The highest a hop rises [m].
+        touch_band_m: Where the board may be, either side of the planned one [m].
+        hop_m: The least clearance over the band [m]; 0: the lift, whatever the jump.
+    """
+    if hop_m <= 0.0:
+        return lift_m
+    return min(lift_m, touch_band_m + max(hop_m, HOP_RISE_SHARE * jump_m))
 
 
 def _up_across_down(
