@@ -204,3 +204,32 @@ def test_every_touch_down_keeps_its_touch_speed_at_constant_speed() -> None:
         # where the board should be, its search, which is not motion).
         moving = np.count_nonzero(speed[inside] > 1e-6) * path.dt_s
         assert 0.5 <= moving <= 0.56
+
+
+def test_a_constant_speed_plan_goes_along_the_joint_path_its_caps_were_found_on() -> None:
+    # The caps come from the joint path tracked at every millimetre of the drawing; the
+    # timed samples are read on that same path (then corrected onto the pen's pose), not
+    # tracked again step by step, which wanders from it by tens of microradians.
+    from pandapen.path.drawing_path import geometric_path, segments
+    from pandapen.planning.drawing_start import FINE_STEP_M
+    from pandapen.planning.locked_start import given_drawing_start
+    from pandapen.tracking.along import joint_path_at
+    from pandapen.tracking.track import track
+
+    drawing = pp.text_drawing("Hi", height_m=0.03)
+    timing = pp.StrokeTiming(rate_hz=500.0)
+    found = pp.plan_drawing(drawing, TILTED, timing, from_rad=None)
+    start = [float(v) for v in found.trace.q_rad[0]]
+    plan = pp.plan_drawing(drawing, TILTED, timing, start=start, from_rad=None)
+    _, q_start, roll = given_drawing_start(start, TILTED, drawing, timing, (0.1, 0.0), "urdf",
+                                           "panda")  # fmt: skip
+    pieces = segments(TILTED, drawing, timing)
+    fine = geometric_path(TILTED, drawing, timing, roll, FINE_STEP_M, pieces)
+    q_grid = track(plan.model, fine, q_start=q_start, velocity_limited=False).q_rad
+    path = plan.path
+    assert path.piece is not None
+    assert path.piece_s_m is not None
+    grids = [piece.grid(FINE_STEP_M) for piece in pieces]
+    on_path = joint_path_at(grids, q_grid, path.piece, path.piece_s_m)
+    np.testing.assert_allclose(plan.trace.q_rad, on_path, atol=1e-5)
+    assert plan.feasible

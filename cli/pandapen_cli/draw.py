@@ -327,7 +327,8 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         files = outputs.commit()
     payload |= {
         "sample_columns": header,
-        "samples": table.tolist(),
+        # Only --json prints them: as Python numbers they take ten times their array's memory.
+        **({"samples": table.tolist()} if options.get("as_json") else {}),
         "files": [str(f) for f in files],
         "replaced": [str(f) for f in outputs.replaced],
     }

@@ -229,9 +229,11 @@ def plan_drawing(
             model, pieces, geometric.q_rad, geometric.task_condition_number, timing,
             FINE_STEP_M, (slowdown, halt),
         )  # fmt: skip
+        grids = [piece.grid(FINE_STEP_M) for piece in pieces]
         plan = _capped_plan(
-            model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll, bands
-        )
+            model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll, bands,
+            (grids, geometric.q_rad),
+        )  # fmt: skip
     elif timing.law == "constant":
         path = drawing_path(
             board, drawing, timing, roll, pieces=pieces, force_ramp_s=force_ramp_s(force)
@@ -334,30 +336,32 @@ def _capped_plan(
     timing: StrokeTiming,
     roll: float,
     bands: tuple[float, float, float],
+    joint_path: tuple[Sequence[FloatArray], FloatArray],
 ) -> Plan:
     """The constant-speed law at the pieces' capped speeds, slowed where a rate still breaks.
 
-    Where the redundancy's resolution bends the joint path sharply (a joint nearing its
-    limit is held in its box), the joint rates at the path's sample rate can still break
+    The timed path goes along the joint path the caps were found on (``joint_path``: the
+    pieces' grids and q on them, read by ``tracking.along``, all samples at once), so
+    that timing it again costs no step-by-step tracking at the sample rate. Where the
+    joint path bends sharply, the joint rates at the path's sample rate can still break
     a limit the 1 mm grid did not show: the pieces where one breaks are slowed by
     ``SLOWDOWN`` and the drawing timed again, at most ``MAX_SLOWDOWNS`` times.
     """
     from pandapen.timing.caps import capped_laws, slowed
 
     speeds = list(speeds)
-    plan: Plan | None = None
-    for _ in range(MAX_SLOWDOWNS + 1):
+    ramp = force_ramp_s(float(wrench.force_in_world_N @ board.normal_in_world))
+    for attempt in range(MAX_SLOWDOWNS + 1):
         laws = capped_laws(pieces, speeds, timing.rate_hz)
-        ramp = force_ramp_s(float(wrench.force_in_world_N @ board.normal_in_world))
         path = drawing_path(board, drawing, timing, roll, laws, pieces=pieces, force_ramp_s=ramp)
-        trace = _followed(follow, path, choice)
+        trace = _along(model, path, *joint_path, lambda timed: _followed(follow, timed, choice))
         plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
         broken = _pieces_breaking_rates(plan)
-        if not broken:
+        if not broken or attempt == MAX_SLOWDOWNS:
             return plan
         speeds = [slowed(s, SLOWDOWN) if i in broken else s for i, s in enumerate(speeds)]
-    assert plan is not None
-    return plan
+        del plan, trace, path  # the next timing's samples replace these rather than join them
+    raise AssertionError("unreachable")  # pragma: no cover
 
 
 def _pieces_breaking_rates(plan: Plan) -> set[int]:
