@@ -98,6 +98,31 @@ def test_screening_that_stops_at_a_joint_bound_keeps_the_same_best_starts(
         np.testing.assert_array_equal(q_kept, q_best)
 
 
+def test_screening_in_batches_scores_every_start_as_screening_them_at_once(
+    screening: tuple[Any, ...], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # A long drawing's candidates are followed a batch at a time (their traces let go in
+    # between): each start's outcome is its own, whatever batch it is followed in.
+    model, coarse, candidates, pieces, timing, rest, halt = screening
+    args = (model, coarse, candidates, pieces, timing, rest, halt)
+    at_once, furthest, held = search._screen(*args, stop_early=True)
+    three = 3 * coarse.samples * search.TRACE_BYTES_PER_SAMPLE
+    monkeypatch.setattr(search, "SCREEN_BYTES", three)  # three starts per batch
+    batched, furthest_batched, held_batched = search._screen(*args, stop_early=True)
+    assert len(candidates) > 3
+    # The same starts scored alike (a batch's own arithmetic differs by rounding only).
+    assert [key[:2] for key, _, _ in batched] == [key[:2] for key, _, _ in at_once]
+    np.testing.assert_allclose([key[2] for key, _, _ in batched],
+                               [key[2] for key, _, _ in at_once], rtol=1e-9)  # fmt: skip
+    for (_, q_batched, _), (_, q, _) in zip(batched, at_once, strict=True):
+        np.testing.assert_array_equal(q_batched, q)
+    assert [q.tolist() for q, _ in held_batched] == [q.tolist() for q, _ in held]
+    assert str(furthest_batched) == str(furthest)
+    assert furthest is not None
+    # Returned as a value, a failure holds no frames (they would hold its batch's arrays).
+    assert furthest.__traceback__ is None
+
+
 def test_a_screening_trace_stops_early_with_the_whole_trace_s_outcome(
     screening: tuple[Any, ...],
 ) -> None:

@@ -67,6 +67,12 @@ CONFIRMED = 6
 """Candidates confirmed on the fine grid, best first, before settling."""
 WIDER_GUESSES = 25
 """Random guesses per roll, all seven joints solved, when no sampled start holds."""
+SCREEN_BYTES = 2.5e8
+"""The most memory the coarse traces screened at once may take [bytes]: a long drawing's
+candidates are followed in batches of this size, each scored and let go."""
+TRACE_BYTES_PER_SAMPLE = 8 * (6 * 7 + 6 * 7 + 6 + 3 + 7 + 7 + 1)
+"""What a trace keeps per sample: its Jacobian, task rows, errors, pen axis, joints and
+steps, and position error, as float64 [bytes]."""
 
 
 @dataclass(frozen=True)
@@ -265,6 +271,9 @@ def _screen(
 ]:
     """The candidates' coarse traces scored, the furthest failure, the starts held.
 
+    The candidates are followed at once, in batches of at most ``SCREEN_BYTES`` of traces
+    (all of them but for a drawing of many metres).
+
     Returns:
         Each candidate whose trace holds, scored; of those that failed, the trace that
         went furthest; and the candidates stopped where they ran into a joint's bound
@@ -273,20 +282,22 @@ def _screen(
     scored: list[tuple[tuple[bool, bool, float], FloatArray, float]] = []
     furthest: TrackingError | None = None
     held: list[tuple[FloatArray, float]] = []
-    traces = _traces(
-        model, coarse, [q for q, _ in candidates], correct=False, stop_early=stop_early
-    )
-    for (q, roll), trace in zip(candidates, traces, strict=True):
-        if isinstance(trace, BoundHeldError):
-            held.append((q, roll))
-            continue
-        if isinstance(trace, TrackingError):
-            if furthest is None or trace.sample > furthest.sample:
-                furthest = trace
-            continue
-        if trace is not None:
-            score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
-            scored.append((score.key(halt), q, roll))
+    size = max(1, int(SCREEN_BYTES // (coarse.samples * TRACE_BYTES_PER_SAMPLE)))
+    for first in range(0, len(candidates), size):
+        batch = candidates[first : first + size]
+        traces = _traces(model, coarse, [q for q, _ in batch], correct=False, stop_early=stop_early)
+        for (q, roll), trace in zip(batch, traces, strict=True):
+            if isinstance(trace, BoundHeldError):
+                held.append((q, roll))
+                continue
+            if isinstance(trace, TrackingError):
+                if furthest is None or trace.sample > furthest.sample:
+                    furthest = trace
+                continue
+            if trace is not None:
+                score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
+                scored.append((score.key(halt), q, roll))
+        del traces  # scored: the next batch's traces replace these
     return scored, furthest, held
 
 

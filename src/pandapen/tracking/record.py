@@ -94,7 +94,8 @@ def finished_trace(
             joints_at_bounds=at_bounds(q_out, model.lower_limits_rad, model.upper_limits_rad),
         )
     except TrackingError as failure:
-        return failure
+        # Returned, not raised: without its frames, which hold the whole record's arrays.
+        return failure.with_traceback(None)
     dq_out[:-1] = np.diff(q_out, axis=0)  # the steps taken, corrections included
     return Trace(
         path=path,
