@@ -16,6 +16,7 @@ Run: ``python benchmarks/drawing_speed.py [--repeats N]``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import itertools
 import math
 import resource
@@ -24,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -233,6 +235,29 @@ RUN = "import sys; sys.argv[0] = 'pandapen'; from pandapen_cli.main import main;
 ROOT = Path(__file__).resolve().parent.parent
 
 
+@contextlib.contextmanager
+def revision_tree(revision: str) -> Iterator[Path]:
+    """A source tree of ``revision``: a temporary git worktree, removed afterwards."""
+    with tempfile.TemporaryDirectory() as folder:
+        tree = Path(folder) / "earlier"
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), revision],
+            check=True, capture_output=True,
+        )  # fmt: skip
+        try:
+            yield tree
+        finally:
+            subprocess.run(
+                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
+                check=False, capture_output=True,
+            )  # fmt: skip
+
+
+def tree_environment(tree: Path) -> dict[str, str]:
+    """The environment of a ``pandapen`` process run from a source tree (``RUN``)."""
+    return {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
+
+
 def draw_cases() -> dict[str, list[str]]:
     """``pandapen draw``'s arguments for the 16 characters and for the 64 at their width."""
     width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
@@ -246,7 +271,7 @@ def draw_cases() -> dict[str, list[str]]:
 
 def process_cpu_s(arguments: list[str], tree: Path = ROOT) -> float:
     """CPU (user + system) of one ``pandapen`` process run from a source tree [s]."""
-    environment = {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
+    environment = tree_environment(tree)
     with tempfile.TemporaryDirectory() as out:
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         subprocess.run(

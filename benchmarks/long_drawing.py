@@ -22,7 +22,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from drawing_speed import ROOT, RUN
+from drawing_speed import ROOT, RUN, revision_tree, tree_environment
 
 DISC = (
     '<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" '
@@ -32,19 +32,18 @@ DISC = (
 
 def measured(tree: Path, arguments: list[str]) -> tuple[float, float, str]:
     """CPU [s], peak resident memory [GB] and the summary's samples line of one run."""
-    environment = {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
     with tempfile.TemporaryDirectory() as out:
         svg = Path(out) / "disc.svg"
         svg.write_text(DISC)
         process = subprocess.Popen(
             [sys.executable, "-c", RUN, "draw", str(svg), *arguments, "--out", f"{out}/d"],
-            env=environment, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            env=tree_environment(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            text=True,
         )  # fmt: skip
         assert process.stdout is not None
         printed = process.stdout.read()
-        _, status, usage = os.wait4(process.pid, 0)
-        process.returncode = os.waitstatus_to_exitcode(status)
-    if process.returncode not in (0, 3):
+        _, status, usage = os.wait4(process.pid, 0)  # this process's own usage
+    if os.waitstatus_to_exitcode(status) not in (0, 3):
         raise SystemExit(f"{tree}: draw failed:\n{printed}")
     samples = next((line.strip() for line in printed.splitlines() if " samples at " in line), "")
     return usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1e6, samples
@@ -65,20 +64,9 @@ def main() -> None:
         "--rate",
         f"{options.rate:g}",
     ]
-    with tempfile.TemporaryDirectory() as folder:
-        earlier = Path(folder) / "earlier"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(earlier), options.against],
-            check=True, capture_output=True,
-        )  # fmt: skip
-        try:
-            before = measured(earlier, arguments)
-            now = measured(ROOT, arguments)
-        finally:
-            subprocess.run(
-                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(earlier)],
-                check=False, capture_output=True,
-            )  # fmt: skip
+    with revision_tree(options.against) as earlier:
+        before = measured(earlier, arguments)
+        now = measured(ROOT, arguments)
     print(f"a disc 100 mm across hatched with {options.lines} lines at {options.rate:g} Hz:")
     print(f"  {now[2]}")
     for name, (cpu, memory, _) in ((options.against, before), ("this checkout", now)):

@@ -13,11 +13,8 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import subprocess
-import tempfile
-from pathlib import Path
 
-from drawing_speed import ROOT, draw_cases, process_cpu_s
+from drawing_speed import ROOT, draw_cases, process_cpu_s, revision_tree
 
 
 def main() -> None:
@@ -25,28 +22,16 @@ def main() -> None:
     parser.add_argument("--against", default="5b781e1")
     parser.add_argument("--repeats", type=int, default=3)
     arguments = parser.parse_args()
-    with tempfile.TemporaryDirectory() as folder:
-        earlier = Path(folder) / "earlier"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(earlier),
-             arguments.against],
-            check=True, capture_output=True,
-        )  # fmt: skip
-        try:
-            trees = {arguments.against: earlier, "this checkout": ROOT}
-            cases = draw_cases()
-            times: dict[tuple[str, str], list[float]] = {
-                (tree, case): [] for tree in trees for case in cases
-            }
-            for _ in range(arguments.repeats):
-                for case, words in cases.items():
-                    for tree, path in trees.items():
-                        times[(tree, case)].append(process_cpu_s(words, path))
-        finally:
-            subprocess.run(
-                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(earlier)],
-                check=False, capture_output=True,
-            )  # fmt: skip
+    cases = draw_cases()
+    with revision_tree(arguments.against) as earlier:
+        trees = {arguments.against: earlier, "this checkout": ROOT}
+        times: dict[tuple[str, str], list[float]] = {
+            (tree, case): [] for tree in trees for case in cases
+        }
+        for _ in range(arguments.repeats):
+            for case, words in cases.items():
+                for tree, path in trees.items():
+                    times[(tree, case)].append(process_cpu_s(words, path))
     for case in cases:
         before = statistics.median(times[(arguments.against, case)])
         now = statistics.median(times[("this checkout", case)])

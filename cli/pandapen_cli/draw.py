@@ -200,9 +200,11 @@ def timing_from_options(options: dict[str, Any]) -> pp.StrokeTiming:
 
 def _hops(timing: pp.StrokeTiming) -> str:
     """How high the hops rise, where they are sized to their jumps (--hop)."""
+    from pandapen.path.segments import hop_height_m
+
     if timing.hop_m <= 0.0:
         return ""
-    least = (timing.touch_band_m + timing.hop_m) * 1e3
+    least = hop_height_m(0.0, timing.lift_m, timing.touch_band_m, timing.hop_m) * 1e3
     return f" (hops {least:g} mm and up, with their jumps)"
 
 

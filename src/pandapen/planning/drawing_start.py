@@ -389,7 +389,8 @@ def _trace(
             max_position_error_m=error_m, stop_early=stop_early,
         )  # fmt: skip
     except TrackingError as error:
-        return error
+        # Returned, not raised: without its frames, which hold the whole trace's arrays.
+        return error.with_traceback(None)
     except PandapenError:
         return None
 
