@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.drawing.sources import order_strokes
+from pandapen.drawing.order import order_strokes
 
 SHAPES = Path(__file__).parent / "data" / "shapes.svg"
 # The SVG's content: an L (20,10)-(20,60)-(60,60) and a square 150..170 x 70..90 (y down).
@@ -108,3 +108,39 @@ def test_an_svg_with_nothing_to_draw_is_refused(tmp_path: Path) -> None:
     empty.write_text('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"></svg>')
     with pytest.raises(pp.InvalidParameterError, match="a visible stroke or fill"):
         pp.svg_drawing(empty)
+
+
+def test_strokes_shorter_than_the_least_length_once_merged_are_left_out_and_counted() -> None:
+    halves = [[(0.0, 0.0), (3e-4, 0.0)], [(3e-4, 0.0), (6e-4, 0.0)]]  # 0.6 mm once merged
+    lone = [[(0.02, 0.0), (0.02, 3e-4)]]  # 0.3 mm
+    line = [[(0.04, 0.0), (0.05, 0.0)]]
+    drawing = pp.drawing_from_polylines(halves + lone + line)
+    kept = order_strokes(drawing, min_length_m=5e-4)
+    assert len(kept.strokes) == 2
+    assert kept.ink_length_m() == pytest.approx(drawing.ink_length_m() - 3e-4, abs=1e-12)
+    assert kept.notes == ("1 stroke shorter than 0.5 mm left out (--min-length 0 keeps them)",)
+    everything = order_strokes(drawing)
+    assert len(everything.strokes) == 3
+    assert everything.notes == ()
+
+
+def test_a_least_length_above_every_stroke_is_refused_with_the_longest() -> None:
+    drawing = pp.drawing_from_polylines([[(0.0, 0.0), (1e-3, 0.0)], [(0.01, 0.0), (0.01, 2e-3)]])
+    with pytest.raises(pp.InvalidParameterError, match="longest stroke's 2 mm"):
+        order_strokes(drawing, min_length_m=3e-3)
+
+
+def test_an_svg_leaves_out_strokes_shorter_than_the_pen_by_default(tmp_path: Path) -> None:
+    source = tmp_path / "specks.svg"
+    source.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" '
+        'viewBox="0 0 100 100"><g stroke="black" fill="none">'
+        '<path d="M10,10 L90,10"/><path d="M10,90 L90,90"/><path d="M50,50 L50.2,50"/>'
+        "</g></svg>"
+    )
+    default = pp.svg_drawing(source, size="document")  # 0.2 mm speck, 0.5 mm pen
+    assert len(default.strokes) == 2
+    assert any("1 stroke shorter than 0.5 mm left out" in note for note in default.notes)
+    assert len(pp.svg_drawing(source, size="document", min_length_m=0.0).strokes) == 3
+    finer = pp.svg_drawing(source, size="document", pen_width_m=1e-4)
+    assert len(finer.strokes) == 3

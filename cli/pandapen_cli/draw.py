@@ -107,10 +107,12 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
         )
     layers = bool(options.get("pause_between_layers"))
     size = options.get("size", "fit")
+    given = options.get("min_length")
+    shortest = {} if given is None else {"min_length_m": given * 1e-3}
     if options["text"] is not None:
         if size != "fit":
             raise pp.InvalidParameterError("--size", size, "fit for --text (text has no page)")
-        drawing = pp.text_drawing(options["text"], font=options["font"], **place)
+        drawing = pp.text_drawing(options["text"], font=options["font"], **shortest, **place)
     elif Path(options["svg"]).suffix.lower() in pp.PICTURE_SUFFIXES:
         if size != "fit":
             raise pp.InvalidParameterError("--size", size, "fit for a picture (it has no page)")
@@ -127,7 +129,7 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
             hatch_spacing_m=None if spacing is None else spacing * 1e-3,
             hatch_angle_deg=options.get("hatch_angle", 45.0),
             crosshatch=bool(options.get("crosshatch")),
-            occlusion=not options.get("no_occlusion"), **place,
+            occlusion=not options.get("no_occlusion"), **shortest, **place,
         )  # fmt: skip
     drawing = pp.with_pauses(
         drawing, between_layers=layers, split_every_m=options.get("split_every")

@@ -429,6 +429,13 @@ def compare(**options: Any) -> None:
     "hatching's spacing.",
 )  # fmt: skip
 @click.option(
+    "--min-length", type=click.FloatRange(0.0, 50.0), metavar="MM",
+    help="Leave out the strokes shorter than this once those that touch are merged [mm] "
+    "(vpype's filter --min-length): a stroke shorter than the pen's line is wide draws a "
+    "dot, not a line, and costs a whole hop. Default: the --pen-width for an SVG, 0.5 for "
+    "--text; 0 keeps every stroke.",
+)  # fmt: skip
+@click.option(
     "--hatch-spacing", type=click.FloatRange(0.05, 50.0), metavar="MM",
     help="Distance between hatch lines [mm], 0.05 to 50 (default: the pen's width; for a "
     "picture, between the lines of one tone, four pen widths).",
@@ -521,8 +528,8 @@ def draw(**options: Any) -> int:
 
 PLACE_SHARES = (
     "board_file", "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
-    "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "pause_between_layers",
-    "split_every", "board_size", "lift", "hop", "touch_band", "touch_speed",
+    "min_length", "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion",
+    "pause_between_layers", "split_every", "board_size", "lift", "hop", "touch_band", "touch_speed",
     "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
     "slowdown_condition", "halt_condition",

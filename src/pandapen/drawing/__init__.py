@@ -16,13 +16,13 @@ from pandapen.drawing.drawing import (
     fit_drawing,
 )
 from pandapen.drawing.layers import Layer, Pause
+from pandapen.drawing.order import order_strokes
 from pandapen.drawing.pauses import with_pauses
 from pandapen.drawing.picture import PICTURE_SUFFIXES, picture_drawing
 from pandapen.drawing.sources import (
     DEFAULT_FONT,
     circle_drawing,
     font_names,
-    order_strokes,
     svg_drawing,
     text_drawing,
 )

@@ -1,4 +1,7 @@
-"""A stroke order for the robot's time: 2-opt on what each pen-up hop costs it.
+"""Strokes merged, cleaned and ordered for the robot's time: 2-opt on what each hop costs.
+
+``order_strokes`` merges the strokes whose ends touch and leaves out those then too short
+to draw a line (vpype's ``linemerge`` and ``filter --min-length``), then orders them.
 
 Between two strokes the pen hops: up, across, down. The ups and downs cost the same
 whatever the order; what the order changes is how far it goes across, and an arm pays
@@ -11,14 +14,28 @@ length, and by moving one stroke elsewhere (Or-opt: either way round) while that
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from pandapen._validation import FloatArray
+from pandapen._validation import FloatArray, nonnegative_float, positive_float
+from pandapen.drawing.drawing import Drawing, drawing_from_polylines
+from pandapen.errors import InvalidParameterError, MissingDependencyError
 
-__all__ = ["HOP_ACCELERATION_M_S2", "HOP_SPEED_M_S", "hop_time_s", "order_time_s", "two_opt"]
+__all__ = [
+    "HOP_ACCELERATION_M_S2",
+    "HOP_SPEED_M_S",
+    "MERGE_TOLERANCE_M",
+    "WINDOW",
+    "hop_time_s",
+    "order_strokes",
+    "order_time_s",
+    "two_opt",
+    "vpype_package",
+]
 
 HOP_SPEED_M_S = 0.5
 """The pen's top speed across a hop, for the cost [m/s] (about what a Panda's joints give
@@ -32,6 +49,21 @@ WINDOW = 400
 in the order, in at most ``LARGE_PASSES`` passes: each pass then costs in proportion to
 the strokes, not to their square (10,000 two-point paths in seconds, not an hour)."""
 LARGE_PASSES = 2
+MERGE_TOLERANCE_M = 1e-4
+"""Strokes whose ends are closer than this on the board are merged into one [m]."""
+
+
+def vpype_package() -> Any:
+    """vpype, or the extra to install for it.
+
+    Raises:
+        MissingDependencyError: If vpype is not installed.
+    """
+    try:
+        import vpype
+    except ImportError:
+        raise MissingDependencyError("vpype", "draw", "drawing SVG files and text") from None
+    return vpype
 
 
 def hop_time_s(distance_m: FloatArray) -> FloatArray:
@@ -174,3 +206,100 @@ def _relocated(
         flipped[:] = np.insert(keep[3], k, flipped[m] ^ reverse)
         moved = True
     return moved
+
+
+def order_strokes(
+    drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M, min_length_m: float = 0.0
+) -> Drawing:
+    """Merge strokes whose ends touch, drop the shortest, then order them for short travel.
+
+    vpype's ``LineCollection.merge`` joins strokes (reversing them where that helps);
+    strokes then shorter than ``min_length_m`` are left out (vpype's ``filter
+    --min-length``: a stroke shorter than the pen's line is wide draws a dot, not a line,
+    and costs a whole hop), and a note says how many. The order is vpype's greedy
+    nearest-neighbour sort over its ``LineIndex`` (its ``linesort``), from the stroke that
+    starts nearest the top left, then improved by 2-opt on the time the robot's hops take
+    (``order.two_opt``); the merged strokes' own order is improved likewise, and the order
+    whose hops take less time is kept (of more than ``order.WINDOW`` strokes, only the
+    better of the two is improved). A drawing with layers is ordered layer by layer, the
+    layers kept in their order.
+
+    Args:
+        drawing: The placed drawing [m].
+        merge_tolerance_m: Largest gap between stroke ends that are merged [m].
+        min_length_m: Strokes shorter than this once merged are left out [m]; 0 keeps
+            every stroke.
+
+    Returns:
+        The drawing with merged, ordered strokes, its notes kept and one added when
+        strokes are left out.
+
+    Raises:
+        InvalidParameterError: On a bad tolerance, or when every stroke is shorter than
+            ``min_length_m``.
+    """
+    tolerance = positive_float("merge_tolerance", merge_tolerance_m)
+    shortest = nonnegative_float("min_length", min_length_m)
+    layers = drawing.layer_of if drawing.layers else (0,) * len(drawing.strokes)
+    lines: list[FloatArray] = []
+    layer_of: list[int] = []
+    dropped = 0
+    for layer in range(max(len(drawing.layers), 1)):
+        own = [s for s, k in zip(drawing.strokes, layers, strict=True) if k == layer]
+        ordered, left_out = _ordered(own, tolerance, shortest) if own else ([], 0)
+        lines += ordered
+        layer_of += [layer] * len(ordered)
+        dropped += left_out
+    if not lines:
+        longest = max(_length_m(stroke) for stroke in drawing.strokes)
+        raise InvalidParameterError(
+            "min_length", f"{shortest * 1e3:g} mm",
+            f"at most the longest stroke's {longest * 1e3:.3g} mm (every stroke is shorter)",
+        )  # fmt: skip
+    notes = drawing.notes
+    if dropped:
+        notes += (
+            f"{dropped} stroke{'s' if dropped > 1 else ''} shorter than {shortest * 1e3:g} mm "
+            "left out (--min-length 0 keeps them)",
+        )
+    if not drawing.layers:
+        return dataclasses.replace(drawing_from_polylines(lines, drawing.source), notes=notes)
+    layered = drawing_from_polylines(
+        lines, drawing.source, layers=drawing.layers, layer_of=layer_of
+    )
+    return dataclasses.replace(layered, notes=notes)
+
+
+def _length_m(stroke: FloatArray) -> float:
+    """A polyline's length [m]."""
+    return float(np.linalg.norm(np.diff(stroke, axis=0), axis=1).sum())
+
+
+def _ordered(
+    strokes: Sequence[FloatArray], tolerance_m: float, min_length_m: float
+) -> tuple[list[FloatArray], int]:
+    """Strokes merged, the shortest left out, the rest ordered, and how many were left out."""
+    vpype = vpype_package()
+    collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in strokes])
+    collection.merge(tolerance=tolerance_m, flip=True)
+    merged_count = len(collection)
+    collection.filter(lambda line: float(np.abs(np.diff(line)).sum()) >= min_length_m)
+    left_out = merged_count - len(collection)
+    lines = list(collection)
+    if not lines:
+        return [], left_out
+    first = min(range(len(lines)), key=lambda i: lines[i][0].real - lines[i][0].imag)
+    ordered = [lines.pop(first)]
+    if lines:
+        index = vpype.LineIndex(lines, reverse=True)
+        while len(index) > 0:
+            found, reverse = index.find_nearest(ordered[-1][-1])
+            line = index.pop(found)
+            if line is not None:
+                ordered.append(np.flip(line) if reverse else line)
+    merged = [np.column_stack([line.real, line.imag]) for line in collection]
+    greedy = [np.column_stack([line.real, line.imag]) for line in ordered]
+    if len(merged) > WINDOW:  # 2-opt from the better of the two orders alone
+        return two_opt(min(greedy, merged, key=order_time_s)), left_out
+    # 2-opt from the greedy order and from the merged strokes' own: the better of the two.
+    return min(two_opt(greedy), two_opt(merged), key=order_time_s), left_out

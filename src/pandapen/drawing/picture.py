@@ -73,7 +73,7 @@ def picture_drawing(
     """
     from PIL import Image, ImageOps, UnidentifiedImageError
 
-    from pandapen.drawing.sources import order_strokes
+    from pandapen.drawing.order import order_strokes
 
     source = Path(path)
     if source.suffix.lower() not in PICTURE_SUFFIXES or not source.is_file():

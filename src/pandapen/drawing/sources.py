@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -19,8 +18,8 @@ import numpy as np
 
 from pandapen._validation import FloatArray, finite_float, positive_float
 from pandapen.drawing.drawing import Drawing, drawing_from_polylines, fit_drawing, fit_scale
-from pandapen.drawing.order import order_time_s, two_opt
-from pandapen.errors import InvalidParameterError, MissingDependencyError
+from pandapen.drawing.order import order_strokes, vpype_package
+from pandapen.errors import InvalidParameterError
 
 __all__ = [
     "DEFAULT_FONT",
@@ -29,7 +28,6 @@ __all__ = [
     "circle_drawing",
     "font_names",
     "missing_characters",
-    "order_strokes",
     "svg_drawing",
     "text_drawing",
 ]
@@ -40,24 +38,14 @@ DEFAULT_TOLERANCE_M = 2.5e-5
 corner tolerance, the other half being the pen path's (``path.segments``)."""
 CIRCLE_STEP_M = 5e-4
 """Largest segment of ``circle_drawing``'s polygon [m] (0.3 um from a 0.1 m circle)."""
-MERGE_TOLERANCE_M = 1e-4
-"""Strokes whose ends are closer than this on the board are merged into one [m]."""
 MAX_TEXT_LENGTH = 10_000
 DEFAULT_PEN_WIDTH_M = 5e-4
 """The width of a whiteboard marker's fine line on the board [m]: hatching's spacing."""
 
 
-def _vpype() -> Any:
-    try:
-        import vpype
-    except ImportError:
-        raise MissingDependencyError("vpype", "draw", "drawing SVG files and text") from None
-    return vpype
-
-
 def font_names() -> tuple[str, ...]:
     """The Hershey fonts vpype ships (``futural`` is the default)."""
-    return tuple(_vpype().FONT_NAMES)
+    return tuple(vpype_package().FONT_NAMES)
 
 
 def _flipped(lines: Any) -> list[FloatArray]:
@@ -80,6 +68,7 @@ def svg_drawing(
     hatch_angle_deg: float = 45.0,
     crosshatch: bool = False,
     occlusion: bool = True,
+    min_length_m: float | None = None,
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
@@ -112,6 +101,8 @@ def svg_drawing(
         crosshatch: Hatch each fill twice, at right angles.
         occlusion: Leave out what a later shape paints over, as a browser shows it
             (False: every shape's ink as if alone).
+        min_length_m: Strokes shorter than this once merged are left out [m]
+            (``order_strokes``); the pen's width by default, 0 keeps every stroke.
 
     Returns:
         The drawing, centred on the board origin, strokes merged and ordered; its notes
@@ -181,7 +172,9 @@ def svg_drawing(
     else:
         placed = fit_drawing(read, width_m=width_m, height_m=height_m, rotate_deg=rotate_deg)
         notes += placed.notes + _document_note(first.page_px, raw, placed)
-    return dataclasses.replace(order_strokes(placed), notes=notes)
+    shortest = pen if min_length_m is None else min_length_m
+    ordered = order_strokes(placed, min_length_m=shortest)
+    return dataclasses.replace(ordered, notes=notes + ordered.notes[len(placed.notes) :])
 
 
 SIZES = ("fit", "document")
@@ -243,7 +236,7 @@ def missing_characters(text: str, font: str = DEFAULT_FONT) -> tuple[str, ...]:
     Raises:
         MissingDependencyError: If vpype is not installed.
     """
-    vpype = _vpype()
+    vpype = vpype_package()
     missing = []
     for character in dict.fromkeys(text):
         if character.isspace() and character in " \n\r":
@@ -260,6 +253,7 @@ def text_drawing(
     width_m: float | None = None,
     height_m: float | None = None,
     rotate_deg: float = 0.0,
+    min_length_m: float = DEFAULT_PEN_WIDTH_M,
 ) -> Drawing:
     """A line of single-stroke Hershey text, placed on the board and ordered.
 
@@ -269,13 +263,15 @@ def text_drawing(
         width_m: Width of the text's bounding box [m].
         height_m: Height of the text's bounding box [m] (ascenders to descenders).
         rotate_deg: Rotation on the board, counter-clockwise [deg].
+        min_length_m: Strokes shorter than this once merged are left out [m]
+            (``order_strokes``); 0 keeps every stroke.
 
     Raises:
         InvalidParameterError: If the text is empty or has nothing to draw, or the font
             is unknown.
         MissingDependencyError: If vpype is not installed.
     """
-    vpype = _vpype()
+    vpype = vpype_package()
     if not isinstance(text, str) or not text.strip():
         raise InvalidParameterError("text", text, "a non-empty text")
     if len(text) > MAX_TEXT_LENGTH:
@@ -302,7 +298,7 @@ def text_drawing(
         height_m=height_m,
         rotate_deg=rotate_deg,
     )
-    return order_strokes(placed)
+    return order_strokes(placed, min_length_m=min_length_m)
 
 
 def circle_drawing(radius_m: float, *, tolerance_m: float = CIRCLE_STEP_M) -> Drawing:
@@ -312,63 +308,7 @@ def circle_drawing(radius_m: float, *, tolerance_m: float = CIRCLE_STEP_M) -> Dr
         radius_m: Radius [m].
         tolerance_m: Largest segment length [m].
     """
-    vpype = _vpype()
+    vpype = vpype_package()
     radius = positive_float("radius", radius_m)
     line = vpype.circle(0.0, 0.0, radius, positive_float("tolerance", tolerance_m))
     return drawing_from_polylines([np.column_stack([line.real, line.imag])], f"circle r={radius}")
-
-
-def order_strokes(drawing: Drawing, merge_tolerance_m: float = MERGE_TOLERANCE_M) -> Drawing:
-    """Merge strokes whose ends touch, then order them for short pen-up travel.
-
-    vpype's ``LineCollection.merge`` joins strokes (reversing them where that helps); the
-    order is vpype's greedy nearest-neighbour sort over its ``LineIndex`` (its
-    ``linesort``), from the stroke that starts nearest the top left, then improved by
-    2-opt on the time the robot's hops take (``order.two_opt``); the merged strokes' own
-    order is improved likewise, and the order whose hops take less time is kept. A
-    drawing with layers is ordered layer by layer, the layers kept in their order.
-
-    Args:
-        drawing: The placed drawing [m].
-        merge_tolerance_m: Largest gap between stroke ends that are merged [m].
-
-    Returns:
-        The drawing with merged, ordered strokes, its notes kept.
-    """
-    tolerance = positive_float("merge_tolerance", merge_tolerance_m)
-    if not drawing.layers:
-        flat = drawing_from_polylines(_ordered(drawing.strokes, tolerance), drawing.source)
-        return dataclasses.replace(flat, notes=drawing.notes)
-    lines: list[FloatArray] = []
-    layer_of: list[int] = []
-    for layer in range(len(drawing.layers)):
-        own = [s for s, k in zip(drawing.strokes, drawing.layer_of, strict=True) if k == layer]
-        ordered = _ordered(own, tolerance) if own else []
-        lines += ordered
-        layer_of += [layer] * len(ordered)
-    layered = drawing_from_polylines(
-        lines, drawing.source, layers=drawing.layers, layer_of=layer_of
-    )
-    return dataclasses.replace(layered, notes=drawing.notes)
-
-
-def _ordered(strokes: Sequence[FloatArray], tolerance_m: float) -> list[FloatArray]:
-    """Strokes merged where their ends touch and ordered (``order_strokes``)."""
-    vpype = _vpype()
-    collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in strokes])
-    collection.merge(tolerance=tolerance_m, flip=True)
-    lines = list(collection)
-    first = min(range(len(lines)), key=lambda i: lines[i][0].real - lines[i][0].imag)
-    ordered = [lines.pop(first)]
-    if lines:
-        index = vpype.LineIndex(lines, reverse=True)
-        while len(index) > 0:
-            found, reverse = index.find_nearest(ordered[-1][-1])
-            line = index.pop(found)
-            if line is not None:
-                ordered.append(np.flip(line) if reverse else line)
-    merged = [np.column_stack([line.real, line.imag]) for line in collection]
-    # 2-opt from the greedy order and from the merged strokes' own: the better of the two.
-    candidates = [two_opt([np.column_stack([line.real, line.imag]) for line in ordered])]
-    candidates.append(two_opt(merged))
-    return min(candidates, key=order_time_s)
