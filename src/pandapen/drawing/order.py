@@ -45,10 +45,12 @@ HOP_ACCELERATION_M_S2 = 1.5
 MAX_PASSES = 50
 """2-opt passes at most."""
 WINDOW = 400
-"""A drawing of more strokes than this tries each move only among the strokes this near
-in the order, in at most ``LARGE_PASSES`` passes: each pass then costs in proportion to
-the strokes, not to their square (10,000 two-point paths in seconds, not an hour)."""
-LARGE_PASSES = 2
+"""A drawing of more strokes than this tries each 2-opt move only among the strokes this
+near in the order, in ``LARGE_PASSES`` passes and without the Or-opt moves: a pass then
+costs in proportion to the strokes, not to their square. 10,000 two-point paths are
+ordered in under a second, their hops 2.5% shorter than the greedy order's; two passes
+with the Or-opt moves took 6 s for 2.4% more, 0.04% of the drawing's time."""
+LARGE_PASSES = 1
 MERGE_TOLERANCE_M = 1e-4
 """Strokes whose ends are closer than this on the board are merged into one [m]."""
 
@@ -93,7 +95,7 @@ def two_opt(strokes: Sequence[FloatArray]) -> list[FloatArray]:
     and the hop out of it leaves from stroke i's start; the hops inside keep their
     lengths. Each pass tries every i with every j at once (numpy) and applies the best
     move for each i; then every stroke is tried at every other place, either way round
-    (``_relocated``); at most ``MAX_PASSES`` passes of both.
+    (``_relocated``, of at most ``WINDOW`` strokes); at most ``MAX_PASSES`` passes of both.
 
     Args:
         strokes: Polylines (n_i, 2) [m], in order.
@@ -140,7 +142,7 @@ def two_opt(strokes: Sequence[FloatArray]) -> list[FloatArray]:
                 start[i : k + 1][::-1].copy(),
             )
             improved = True
-        relocated = _relocated(start, end, order, flipped, cost, window)
+        relocated = count <= WINDOW and _relocated(start, end, order, flipped, cost, window)
         if not (improved or relocated):
             break
     return [
