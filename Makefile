@@ -39,6 +39,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/drawing_speed.py
 	$(BIN)/python benchmarks/planning_cpu.py
 	$(BIN)/python benchmarks/placement.py
+	$(BIN)/python benchmarks/preview.py
 
 docs-figures: $(STAMP)
 	$(BIN)/pandapen trace --out docs/figures
