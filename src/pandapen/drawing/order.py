@@ -47,9 +47,10 @@ MAX_PASSES = 50
 WINDOW = 400
 """A drawing of more strokes than this tries each 2-opt move only among the strokes this
 near in the order, in ``LARGE_PASSES`` passes and without the Or-opt moves: a pass then
-costs in proportion to the strokes, not to their square. 10,000 two-point paths are
-ordered in under a second, their hops 2.5% shorter than the greedy order's; two passes
-with the Or-opt moves took 6 s for 2.4% more, 0.04% of the drawing's time."""
+costs in proportion to the strokes, not to their square. From the greedy order of 10,000
+two-point paths, one such pass took 0.8 s and made the hops 1.4% shorter; two passes with
+the Or-opt moves took 6.1 s for 2.4% (in one run): the 1% between is 0.014% of the
+drawing's time."""
 LARGE_PASSES = 1
 MERGE_TOLERANCE_M = 1e-4
 """Strokes whose ends are closer than this on the board are merged into one [m]."""
