@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -100,3 +104,33 @@ def on_a_terminal(arguments: list[str]) -> tuple[str, str]:
         stdout = output.read()
     assert process.returncode == 0, shown.decode(errors="replace")
     return stdout, shown.decode(errors="replace")
+
+
+CHROMIUM = shutil.which("chromium")
+BROWSER_ARGS = [
+    "--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader",
+    "--disable-background-networking", "--disable-component-update", "--no-first-run",
+]  # fmt: skip
+"""Software WebGL in a container with no screen; none of chromium's own connections."""
+
+
+def in_ci_or_skip(reason: str) -> None:
+    """Fail in CI (which provides what is missing), skip elsewhere."""
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{reason} (.ci/run provides it)")
+    pytest.skip(f"{reason}: the browser tests run in CI")
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    """The system's chromium, headless, driven by playwright (one per test module)."""
+    if CHROMIUM is None:
+        in_ci_or_skip("chromium is not installed")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        in_ci_or_skip("playwright is not installed")
+    with sync_playwright() as driver:
+        launched = driver.chromium.launch(executable_path=CHROMIUM, args=BROWSER_ARGS)
+        yield launched
+        launched.close()

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import os
-import shutil
-import socketserver
-import subprocess
+import io
+import re
 import sys
-import threading
-from collections.abc import Iterator
+import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -21,61 +20,46 @@ from pandapen.viz.animation import BACKGROUND_RGB
 from pandapen.viz.snapshot import stick_points
 from pandapen_cli.main import cli
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
-# Domains of Chrome's own background services (sign-in, time, component and hint updates,
-# safe browsing): the browser contacts hosts under them whatever the page, even with
-# --disable-background-networking, and which ones varies from run to run (an exact host
-# list made this test fail now and then). A page request goes anywhere else.
-BROWSER_SERVICE_DOMAINS = ("google.com", "googleapis.com", "gvt1.com", "gstatic.com")
-
-
-def browser_service(name: str) -> bool:
-    """Whether ``name`` is a host of the browser's own services."""
-    return any(name == d or name.endswith("." + d) for d in BROWSER_SERVICE_DOMAINS)
+def in_the_middle_the_arm(pixels: np.ndarray) -> bool:
+    """Whether the picture shows the arm and the board, with background below them."""
+    background = np.array(BACKGROUND_RGB) * 255
+    scene = pixels[30:, :]  # below the controls bar
+    drawn = np.abs(scene - background).sum(axis=2) > 30
+    height, width = drawn.shape
+    middle = drawn[: height * 2 // 3, width // 4 : width * 4 // 5]
+    white = (scene > 225).all(axis=2).sum()  # the Panda's white links
+    return bool(middle.mean() > 0.03 and drawn[height * 3 // 4 :, :].mean() < 0.01 and white > 1000)
 
 
-class _Recorder(socketserver.ThreadingTCPServer):
-    """A proxy that answers nothing and records every request the browser makes."""
-
-    daemon_threads = True
-    allow_reuse_address = True
-
-    def __init__(self) -> None:
-        self.requests: list[str] = []
-        super().__init__(("127.0.0.1", 0), _RecordRequest)
+def ink(pixels: np.ndarray) -> int:
+    """Pixels of the ink trail (bluish, shaded)."""
+    red, green, blue = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    return int(((blue - red > 10) & (blue - green > 10) & (red < 140)).sum())
 
 
-class _RecordRequest(socketserver.StreamRequestHandler):
-    def handle(self) -> None:
-        line = self.rfile.readline().decode("latin-1").strip()
-        assert isinstance(self.server, _Recorder)
-        self.server.requests.append(line)
-        self.wfile.write(b"HTTP/1.1 403 Forbidden\r\nContent-Length: 0\r\n\r\n")
+def pixels_of(opened: Any) -> np.ndarray:
+    return np.asarray(Image.open(io.BytesIO(opened.screenshot())).convert("RGB"), dtype=np.int64)
 
 
-def host(request_line: str) -> str:
-    """The host of ``CONNECT host:443 ...`` or ``GET http://host/... ...``."""
-    target = request_line.split()[1]
-    target = target.split("://", 1)[-1]
-    return target.split("/", 1)[0].rsplit(":", 1)[0]
+def first(opened: Any, condition: Callable[[np.ndarray], bool], what: str) -> np.ndarray:
+    """The first screenshot that meets ``condition``.
+
+    The page is judged by what it shows: the meshes decode and the animation plays at the
+    pace the machine allows, so the only bound is a generous one on a hung browser.
+    """
+    end = time.monotonic() + PATIENCE_S
+    while True:
+        pixels = pixels_of(opened)
+        if condition(pixels):
+            return pixels
+        if time.monotonic() > end:
+            pytest.fail(f"{what} did not show within {PATIENCE_S:g} s")
+        time.sleep(0.25)
 
 
-def page_hosts(proxy: _Recorder) -> set[str]:
-    """Hosts requested beyond the browser's own services, and forget the requests."""
-    hosts = {host(line) for line in proxy.requests if line}
-    proxy.requests.clear()
-    return {name for name in hosts if not browser_service(name)}
-
-
-@pytest.fixture(scope="module")
-def proxy() -> Iterator[_Recorder]:
-    server = _Recorder()
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield server
-    server.shutdown()
-    server.server_close()
+PATIENCE_S = 300.0
+NETWORK = re.compile(r"^(https?|wss?|ftp)://")
 
 
 @pytest.fixture(scope="module")
@@ -84,62 +68,22 @@ def page(tmp_path_factory: pytest.TempPathFactory, model: pp.PenModel) -> Path:
     return pp.animate_trace(model, trace, tmp_path_factory.mktemp("page") / "draw.html")
 
 
-def screenshot(page: Path, proxy: _Recorder, folder: Path, time_ms: int) -> np.ndarray:
-    """Open ``page`` in headless chromium, every request sent to ``proxy``; return the pixels."""
-    if CHROMIUM is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("chromium is not installed (.ci/run installs Debian's chromium)")
-        pytest.skip("chromium is not installed: the browser tests run in CI (.ci/run installs it)")
-    shot = folder / f"shot_{time_ms}.png"
-    port = proxy.server_address[1]
-    # Without a session bus chromium's D-Bus calls fail at once instead of waiting; a run
-    # that still hangs (seen once in several full test runs, at start-up) is killed and
-    # run once more with a fresh profile.
-    environment = {**os.environ, "DBUS_SESSION_BUS_ADDRESS": "disabled:"}
-    for attempt in range(2):
-        try:
-            _chromium(
-                page, shot, folder / f"profile_{time_ms}_{attempt}", port, time_ms, environment
-            )
-            break
-        except subprocess.TimeoutExpired:
-            if attempt == 1:
-                raise
-    return np.asarray(Image.open(shot).convert("RGB"), dtype=np.int64)
+def opened_recording(browser: Any, page: Path) -> tuple[Any, list[str]]:
+    """``page`` opened in the browser, with the list every request it makes goes to."""
+    opened = browser.new_page(viewport={"width": 800, "height": 600})
+    requests: list[str] = []
+    opened.on("request", lambda request: requests.append(request.url))
+    opened.on("websocket", lambda socket: requests.append(socket.url))
+    opened.route(NETWORK, lambda route: route.abort())  # recorded, never sent
+    opened.goto(page.as_uri(), wait_until="load", timeout=PATIENCE_S * 1000)
+    return opened, requests
 
 
-def _chromium(
-    page: Path, shot: Path, profile: Path, port: int, time_ms: int, environment: dict[str, str]
-) -> None:
-    assert CHROMIUM is not None
-    subprocess.run(
-        [
-            CHROMIUM,
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--no-first-run",
-            "--disable-sync",
-            "--disable-domain-reliability",
-            "--disable-features=NetworkTimeServiceQuerying,OptimizationHints,MediaRouter",
-            f"--user-data-dir={profile}",
-            "--enable-unsafe-swiftshader",
-            "--use-angle=swiftshader",
-            # Every request, loopback included, goes to the recorder.
-            f"--proxy-server=http://127.0.0.1:{port}",
-            "--proxy-bypass-list=<-loopback>",
-            "--window-size=800,600",
-            f"--virtual-time-budget={time_ms}",
-            f"--screenshot={shot}",
-            page.as_uri(),
-        ],
-        check=True,
-        capture_output=True,
-        timeout=90,
-        env=environment,
-    )
+def outside(requests: list[str], page: Path) -> list[str]:
+    """The requests for anything but the page itself and the data it carries."""
+    return [
+        url for url in requests if url != page.as_uri() and not url.startswith(("data:", "blob:"))
+    ]
 
 
 def test_the_page_is_one_self_contained_file(page: Path) -> None:
@@ -152,43 +96,34 @@ def test_the_page_is_one_self_contained_file(page: Path) -> None:
     assert html.count('fetch("data:') == 1
 
 
-def test_the_browser_draws_the_arm_and_makes_no_request(
-    page: Path, proxy: _Recorder, tmp_path: Path
-) -> None:
-    # The meshes decode while the page runs: give it time, then compare two instants.
-    early = screenshot(page, proxy, tmp_path, 1500)
-    late = screenshot(page, proxy, tmp_path, 4500)
-    assert page_hosts(proxy) == set()
-    background = np.array(BACKGROUND_RGB) * 255
-    for pixels in (early, late):
-        scene = pixels[30:, :]  # below the controls bar
-        drawn = np.abs(scene - background).sum(axis=2) > 30
-        # The arm and the board stand in the middle of the picture.
-        height, width = drawn.shape
-        middle = drawn[: height * 2 // 3, width // 4 : width * 4 // 5]
-        assert middle.mean() > 0.03
-        assert drawn[height * 3 // 4 :, :].mean() < 0.01  # nothing but background below
-        white = (scene > 225).all(axis=2).sum()  # the Panda's white links
-        assert white > 1000
-
-    # The ink trail (bluish, shaded) grows between the two instants.
-    def ink(pixels: np.ndarray) -> int:
-        red, green, blue = pixels[..., 0], pixels[..., 1], pixels[..., 2]
-        return int(((blue - red > 10) & (blue - green > 10) & (red < 140)).sum())
-
+def test_the_browser_draws_the_arm_and_makes_no_request(browser: Any, page: Path) -> None:
+    opened, requests = opened_recording(browser, page)
+    try:
+        early = first(opened, in_the_middle_the_arm, "the arm and the board")
+        # It plays: the ink trail grows and the arm moves.
+        late = first(
+            opened,
+            lambda pixels: (
+                in_the_middle_the_arm(pixels)
+                and ink(pixels) > ink(early) + 30
+                and (np.abs(early - pixels).sum(axis=2) > 60).sum() > 200
+            ),
+            "a longer ink trail and the arm moved",
+        )
+    finally:
+        opened.close()
     assert ink(late) > ink(early) + 30
-    # It plays: the arm has moved between the two instants.
-    moved = np.abs(early - late).sum(axis=2) > 60
-    assert moved.sum() > 200
+    assert requests, "the page made no request at all"
+    assert outside(requests, page) == []
 
 
-def test_the_recorder_would_catch_a_request_of_the_page(proxy: _Recorder, tmp_path: Path) -> None:
+def test_the_recording_would_catch_a_request_of_the_page(browser: Any, tmp_path: Path) -> None:
     # The control: a page that loads one image from the network.
     leaky = tmp_path / "leaky.html"
     leaky.write_text('<html><body><img src="https://cdn.example.org/x.png"></body></html>')
-    proxy.requests.clear()
-    screenshot(leaky, proxy, tmp_path, 500)
-    assert page_hosts(proxy) == {"cdn.example.org"}
+    opened, requests = opened_recording(browser, leaky)
+    opened.close()
+    assert outside(requests, leaky) == ["https://cdn.example.org/x.png"]
 
 
 def test_cli_animate_writes_the_page(tmp_path: Path) -> None:

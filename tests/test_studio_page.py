@@ -10,7 +10,6 @@ chromium and starts franky-sim) and skip outside it without them.
 from __future__ import annotations
 
 import os
-import shutil
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -18,41 +17,17 @@ from typing import Any
 
 import pytest
 
+from conftest import in_ci_or_skip
+
 pytest.importorskip("viser")
 pytest.importorskip("vpype")
 
 from pandapen.studio import Studio
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
-CHROMIUM = shutil.which("chromium")
-ARGS = [
-    "--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader",
-    "--disable-background-networking", "--disable-component-update", "--no-first-run",
-]  # fmt: skip
-"""Software WebGL in a container with no screen; none of chromium's own connections."""
 BOMB = b"""<?xml version="1.0"?>
 <!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;">]>
 <svg xmlns="http://www.w3.org/2000/svg"><text>&lol2;</text></svg>"""
-
-
-def in_ci_or_skip(reason: str) -> None:
-    if os.environ.get("CI") == "true":
-        pytest.fail(f"{reason} (.ci/run provides it)")
-    pytest.skip(f"{reason}: the browser tests run in CI")
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    if CHROMIUM is None:
-        in_ci_or_skip("chromium is not installed")
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        in_ci_or_skip("playwright is not installed")
-    with sync_playwright() as driver:
-        launched = driver.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-        yield launched
-        launched.close()
 
 
 @pytest.fixture(scope="module")
