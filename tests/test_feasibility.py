@@ -90,6 +90,24 @@ def test_seed_task_fails_q5_and_q7_position_at_2_275_s(
     )
 
 
+def test_the_smallest_singular_value_is_also_given_where_the_condition_number_peaks(
+    model: pp.PenModel, seed_trace: pp.Trace
+) -> None:
+    # A slice of the seed's circle where the two extremes fall at different samples.
+    condition = seed_trace.task_condition_number[400:700]
+    sigma = seed_trace.task_singular_values[400:700, -1]
+    k = int(np.argmax(condition))
+    assert k != int(np.argmin(sigma))
+    c = dataclasses.replace(
+        pp.check_feasibility(model, seed_trace).conditioning,
+        condition_number=condition,
+        smallest_singular_value=sigma,
+    )
+    least = np.linalg.svd(seed_trace.jacobian[400 + k], compute_uv=False)[-1]
+    assert c.sigma_at_condition_max == pytest.approx(least, rel=1e-9)
+    assert c.sigma_at_condition_max > float(sigma.min())
+
+
 def test_conditioning_thresholds_are_validated(model: pp.PenModel, seed_trace: pp.Trace) -> None:
     with pytest.raises(pp.InvalidParameterError, match="slowdown_condition"):
         pp.check_feasibility(model, seed_trace, slowdown_condition=40.0, halt_condition=30.0)

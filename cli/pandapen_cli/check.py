@@ -87,8 +87,14 @@ def feasibility_summary(report: pp.FeasibilityReport, *, verdict: bool = True) -
         )
     c = report.conditioning
     lines += [
-        f"  Jacobian: smallest singular value {c.sigma_min:.4g} (t = {c.sigma_min_time_s:.3f} s), "
-        f"condition number up to {c.condition_max:.3g} (t = {c.condition_max_time_s:.3f} s)",
+        f"  Jacobian: condition number up to {c.condition_max:.3g} at t = "
+        f"{c.condition_max_time_s:.3f} s, where the smallest singular value is "
+        f"{c.sigma_at_condition_max:.4g}"
+        + (
+            " (the least along the path)"
+            if c.sigma_min_time_s == c.condition_max_time_s
+            else f" (least along the path: {c.sigma_min:.4g}, at t = {c.sigma_min_time_s:.3f} s)"
+        ),
         f"    slow-down band from {c.slowdown_condition:g}: first {_time(c.first_slowdown_time_s)};"
         f" halt at {c.halt_condition:g}: first {_time(c.first_halt_time_s)}",
     ]

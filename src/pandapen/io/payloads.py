@@ -33,6 +33,7 @@ def feasibility_payload(report: FeasibilityReport) -> dict[str, Any]:
         "sigma_min_time_s": c.sigma_min_time_s,
         "condition_max": c.condition_max,
         "condition_max_time_s": c.condition_max_time_s,
+        "sigma_at_condition_max": c.sigma_at_condition_max,
         "slowdown_condition": c.slowdown_condition,
         "halt_condition": c.halt_condition,
         "first_slowdown_time_s": c.first_slowdown_time_s,

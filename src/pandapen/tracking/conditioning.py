@@ -69,6 +69,15 @@ class Conditioning:
     condition_number: FloatArray
     smallest_singular_value: FloatArray
 
+    @property
+    def sigma_at_condition_max(self) -> float:
+        """The smallest singular value where the condition number peaks.
+
+        The condition number is the largest singular value over the smallest, so its peak
+        need not fall where the smallest singular value is least.
+        """
+        return float(self.smallest_singular_value[int(np.argmax(self.condition_number))])
+
 
 def condition_band(slowdown_condition: float, halt_condition: float) -> tuple[float, float]:
     """Validate a slow-down and halt pair of condition numbers.
