@@ -16,20 +16,16 @@ Run: ``python benchmarks/drawing_speed.py [--repeats N]``.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import itertools
 import math
-import resource
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 from plotter_model import PROFILES, stroke_times_s
+from trees import ROOT, run_pandapen
 
 import pandapen as pp
 
@@ -230,34 +226,6 @@ def screening_figures(repeats: int) -> None:
     )
 
 
-RUN = "import sys; sys.argv[0] = 'pandapen'; from pandapen_cli.main import main; main()"
-"""A ``pandapen`` process from a source tree's ``src`` and ``cli`` (``PYTHONPATH``)."""
-ROOT = Path(__file__).resolve().parent.parent
-
-
-@contextlib.contextmanager
-def revision_tree(revision: str) -> Iterator[Path]:
-    """A source tree of ``revision``: a temporary git worktree, removed afterwards."""
-    with tempfile.TemporaryDirectory() as folder:
-        tree = Path(folder) / "earlier"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), revision],
-            check=True, capture_output=True,
-        )  # fmt: skip
-        try:
-            yield tree
-        finally:
-            subprocess.run(
-                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
-                check=False, capture_output=True,
-            )  # fmt: skip
-
-
-def tree_environment(tree: Path) -> dict[str, str]:
-    """The environment of a ``pandapen`` process run from a source tree (``RUN``)."""
-    return {"PYTHONPATH": f"{tree / 'src'}:{tree / 'cli'}", "PATH": "/usr/bin:/bin"}
-
-
 def draw_cases() -> dict[str, list[str]]:
     """``pandapen draw``'s arguments for the 16 characters and for the 64 at their width."""
     width = pp.text_drawing(TEXT, height_m=HEIGHT_M).size_m[0]
@@ -271,15 +239,11 @@ def draw_cases() -> dict[str, list[str]]:
 
 def process_cpu_s(arguments: list[str], tree: Path = ROOT) -> float:
     """CPU (user + system) of one ``pandapen`` process run from a source tree [s]."""
-    environment = tree_environment(tree)
     with tempfile.TemporaryDirectory() as out:
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        subprocess.run(
-            [sys.executable, "-c", RUN, *arguments, "--out", out],
-            env=environment, check=True, capture_output=True,
-        )  # fmt: skip
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
+        ran = run_pandapen(tree, [*arguments, "--out", out], with_stderr=True)
+    if ran.exit_code != 0:
+        raise SystemExit(f"{tree}: pandapen {' '.join(arguments)} failed:\n{ran.printed}")
+    return ran.cpu_s
 
 
 def main() -> None:

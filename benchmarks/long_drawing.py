@@ -16,13 +16,10 @@ path step by step.
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
-from drawing_speed import ROOT, RUN, revision_tree, tree_environment
+from trees import ROOT, revision_tree, run_pandapen
 
 DISC = (
     '<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" '
@@ -35,18 +32,13 @@ def measured(tree: Path, arguments: list[str]) -> tuple[float, float, str]:
     with tempfile.TemporaryDirectory() as out:
         svg = Path(out) / "disc.svg"
         svg.write_text(DISC)
-        process = subprocess.Popen(
-            [sys.executable, "-c", RUN, "draw", str(svg), *arguments, "--out", f"{out}/d"],
-            env=tree_environment(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-            text=True,
-        )  # fmt: skip
-        assert process.stdout is not None
-        printed = process.stdout.read()
-        _, status, usage = os.wait4(process.pid, 0)  # this process's own usage
-    if os.waitstatus_to_exitcode(status) not in (0, 3):
-        raise SystemExit(f"{tree}: draw failed:\n{printed}")
-    samples = next((line.strip() for line in printed.splitlines() if " samples at " in line), "")
-    return usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1e6, samples
+        ran = run_pandapen(tree, ["draw", str(svg), *arguments, "--out", f"{out}/d"], True)
+    if ran.exit_code not in (0, 3):
+        raise SystemExit(f"{tree}: draw failed:\n{ran.printed}")
+    samples = next(
+        (line.strip() for line in ran.printed.splitlines() if " samples at " in line), ""
+    )
+    return ran.cpu_s, ran.peak_memory_gb, samples
 
 
 def main() -> None:

@@ -14,7 +14,8 @@ from __future__ import annotations
 import argparse
 import statistics
 
-from drawing_speed import ROOT, draw_cases, process_cpu_s, revision_tree
+from drawing_speed import draw_cases, process_cpu_s
+from trees import ROOT, revision_tree
 
 
 def main() -> None:

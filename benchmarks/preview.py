@@ -14,16 +14,12 @@ the default revision, 6aeaa49, is the last before the windowed order of large dr
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
-from drawing_speed import ROOT, RUN, revision_tree, tree_environment
+from trees import ROOT, revision_tree, run_pandapen
 
 
 def paths_svg(count: int, seed: int = 0) -> str:
@@ -43,19 +39,10 @@ def paths_svg(count: int, seed: int = 0) -> str:
 
 def previewed(tree: Path, svg: Path) -> tuple[float, float, str]:
     """Wall time [s], CPU [s] and the estimate's line of one preview."""
-    start = time.perf_counter()
-    process = subprocess.Popen(
-        [sys.executable, "-c", RUN, "draw", str(svg), "--preview"],
-        env=tree_environment(tree), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-        text=True,
-    )  # fmt: skip
-    assert process.stdout is not None
-    printed = process.stdout.read()
-    _, status, usage = os.wait4(process.pid, 0)
-    wall = time.perf_counter() - start
-    if os.waitstatus_to_exitcode(status) != 0:
-        raise SystemExit(f"{tree}: the preview failed:\n{printed}")
-    return wall, usage.ru_utime + usage.ru_stime, " / ".join(printed.strip().splitlines())
+    ran = run_pandapen(tree, ["draw", str(svg), "--preview"])
+    if ran.exit_code != 0:
+        raise SystemExit(f"{tree}: the preview failed:\n{ran.printed}")
+    return ran.wall_s, ran.cpu_s, " / ".join(ran.printed.strip().splitlines())
 
 
 def main() -> None:

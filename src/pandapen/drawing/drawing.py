@@ -34,6 +34,11 @@ MAX_STROKE_POINTS = 1_000_000
 """Most points a drawing may hold, over all its strokes (a bound on memory)."""
 
 
+def polyline_length_m(points: FloatArray) -> float:
+    """The length of a polyline, (n, 2) or (n, 3) points [m] (0 for one point)."""
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
 @dataclass(frozen=True)
 class Drawing:
     """Pen strokes in board coordinates, in the order they are drawn.
@@ -96,7 +101,7 @@ class Drawing:
 
     def ink_length_m(self) -> float:
         """Total length of the strokes [m]."""
-        return float(sum(np.linalg.norm(np.diff(s, axis=0), axis=1).sum() for s in self.strokes))
+        return float(sum(polyline_length_m(s) for s in self.strokes))
 
     def travel_length_m(self) -> float:
         """Total in-plane distance from each stroke's end to the next stroke's start [m]."""

@@ -22,7 +22,7 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray, nonnegative_float, positive_float
-from pandapen.drawing.drawing import Drawing, drawing_from_polylines
+from pandapen.drawing.drawing import Drawing, drawing_from_polylines, polyline_length_m
 from pandapen.errors import InvalidParameterError, MissingDependencyError
 
 __all__ = [
@@ -254,7 +254,7 @@ def order_strokes(
         layer_of += [layer] * len(ordered)
         dropped += left_out
     if not lines:
-        longest = max(_length_m(stroke) for stroke in drawing.strokes)
+        longest = max(polyline_length_m(stroke) for stroke in drawing.strokes)
         raise InvalidParameterError(
             "min_length", f"{shortest * 1e3:g} mm",
             f"at most the longest stroke's {longest * 1e3:.3g} mm (every stroke is shorter)",
@@ -273,11 +273,6 @@ def order_strokes(
     return dataclasses.replace(layered, notes=notes)
 
 
-def _length_m(stroke: FloatArray) -> float:
-    """A polyline's length [m]."""
-    return float(np.linalg.norm(np.diff(stroke, axis=0), axis=1).sum())
-
-
 def _ordered(
     strokes: Sequence[FloatArray], tolerance_m: float, min_length_m: float
 ) -> tuple[list[FloatArray], int]:
@@ -286,7 +281,7 @@ def _ordered(
     collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in strokes])
     collection.merge(tolerance=tolerance_m, flip=True)
     merged_count = len(collection)
-    collection.filter(lambda line: float(np.abs(np.diff(line)).sum()) >= min_length_m)
+    collection.filter(lambda line: vpype.line_length(line) >= min_length_m)
     left_out = merged_count - len(collection)
     lines = list(collection)
     if not lines:

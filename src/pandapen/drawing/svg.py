@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
+from pandapen.drawing.drawing import polyline_length_m
 from pandapen.drawing.hatching import hatch as hatch_region
 from pandapen.drawing.layers import Layer, layer_number
 from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
@@ -273,7 +274,7 @@ def read_svg_ink(
                     part.region, hatch.spacing, math.radians(hatch.angle_deg), cross=hatch.cross
                 )
                 hatched += 1
-                hatch_length += sum(_length(row) for row in rows)
+                hatch_length += sum(polyline_length_m(row) for row in rows)
                 fill_lines += rows
         for line, colour in [(x, _hex(shape.stroke)) for x in lines] + [
             (x, _hex(shape.fill)) for x in fill_lines
@@ -281,7 +282,7 @@ def read_svg_ink(
             polylines.append(line)
             layer_of.append(number)
             ink = inked.setdefault(number, {})
-            ink[colour] = ink.get(colour, 0.0) + _length(line)
+            ink[colour] = ink.get(colour, 0.0) + polyline_length_m(line)
     if not polylines:
         raise InvalidParameterError(
             "SVG file", str(source), "an SVG whose visible ink is not all painted over"
@@ -408,10 +409,6 @@ def _colour(paint: Any) -> str:
     if paint is None or getattr(paint, "value", None) is None:
         return "none"
     return _hex(paint)
-
-
-def _length(line: FloatArray) -> float:
-    return float(np.linalg.norm(np.diff(line, axis=0), axis=1).sum())
 
 
 def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, str | None]]:
