@@ -9,15 +9,8 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.path.segments import (
-    BLEND_MIN_RADIUS_M,
-    DEFAULT_CORNER_TOLERANCE_M,
-    PATH_TOLERANCE_M,
-    Segment,
-    _blended,
-    drawing_segments,
-    hop_height_m,
-)
+from pandapen.path.segments import Segment, drawing_segments, hop_height_m
+from pandapen.path.stroke_pieces import DEFAULT_CORNER_TOLERANCE_M
 
 BOARD = pp.Board()
 
@@ -37,29 +30,6 @@ def _pieces(stroke: np.ndarray, tolerance_m: float) -> list[Segment]:
         BOARD, drawing, lift_m=0.01, pen_speed_m_s=0.05, travel_speed_m_s=0.1,
         corner_deg=15.0, corner_tolerance_m=tolerance_m,
     )  # fmt: skip
-
-
-@pytest.mark.parametrize("turn_deg", [20.0, 30.0, 45.0, 60.0, 90.0])
-def test_a_rounding_passes_as_near_its_vertex_as_the_closed_form_says(turn_deg: float) -> None:
-    turn = math.radians(turn_deg)
-    heading_in, heading_out = np.array([1.0, 0.0]), np.array([math.cos(turn), math.sin(turn)])
-    arc = _blended(np.zeros(2), heading_in, heading_out, 0.01, 0.01, 2.5e-5)
-    if arc is None:  # too tight to round within the tolerance: a stop
-        return
-    # A dense evaluation of the same quintic: its nearest point to the vertex.
-    np.testing.assert_allclose(np.linalg.norm(arc, axis=1).min(), 2.5e-5, rtol=2e-3)
-    # It leaves and meets the chords tangentially: its ends lie on them.
-    np.testing.assert_allclose(arc[0, 1], 0.0, atol=1e-15)
-    np.testing.assert_allclose(arc[-1] @ np.array([-heading_out[1], heading_out[0]]), 0.0,
-                               atol=1e-15)  # fmt: skip
-
-
-def test_a_cusp_is_a_stop_and_no_tolerance_rounds_nothing() -> None:
-    back = _blended(np.zeros(2), np.array([1.0, 0.0]), np.array([-1.0, 1e-3]), 0.01, 0.01, 2.5e-5)
-    assert back is None
-    assert (
-        _blended(np.zeros(2), np.array([1.0, 0.0]), np.array([0.0, 1.0]), 0.01, 0.01, 0.0) is None
-    )
 
 
 def test_gentle_corners_are_rounded_and_sharp_ones_stop() -> None:
@@ -102,11 +72,6 @@ def test_the_timing_grid_is_finer_where_the_path_bends() -> None:
     coarse = np.diff(piece.grid(4e-3))
     assert coarse.min() >= 0.9e-3  # (the count of points rounds up)
     assert coarse.max() <= 4e-3 + 1e-12
-
-
-def test_the_tolerance_leaves_room_for_the_spline_s_own_stray() -> None:
-    assert DEFAULT_CORNER_TOLERANCE_M > PATH_TOLERANCE_M
-    assert BLEND_MIN_RADIUS_M > 0.0
 
 
 @pytest.mark.parametrize(
