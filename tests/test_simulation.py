@@ -15,7 +15,8 @@ from pandapen_cli.main import cli
 
 mujoco = pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 
-from pandapen.run.simulation import build_mujoco_model, simulate  # noqa: E402
+from pandapen.run.mujoco_scene import build_mujoco_model  # noqa: E402
+from pandapen.run.simulation import simulate  # noqa: E402
 
 BOARD = pp.Board((0.5, 0.1, 0.45), (-1.0, 0.0, 1.0), (1.0, 0.0, 1.0))
 

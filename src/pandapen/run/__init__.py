@@ -16,13 +16,9 @@ from pandapen.run.execution_report import (
     compare_execution,
     pen_depth,
 )
+from pandapen.run.mujoco_scene import SimulationSettings, build_mujoco_model
 from pandapen.run.preflight import RunStream, approach_from, connected_arm, run_stream
-from pandapen.run.simulation import (
-    SimulationResult,
-    SimulationSettings,
-    build_mujoco_model,
-    simulate,
-)
+from pandapen.run.simulation import SimulationResult, simulate
 from pandapen.run.simulation_report import ContactSummary, contact_summary
 
 __all__ = [
