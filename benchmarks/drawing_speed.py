@@ -204,6 +204,7 @@ def screening_figures(repeats: int) -> None:
     """The start search's screening of the 16 characters: whole traces against early stops."""
     from pandapen.path.drawing_path import geometric_path, segments
     from pandapen.planning import drawing_start as search
+    from pandapen.planning.start_candidates import ROLLS_RAD, start_candidates
 
     model = pp.load_model(locked_joints={})
     board, timing = pp.Board(), pp.StrokeTiming(law="optimal")
@@ -211,7 +212,7 @@ def screening_figures(repeats: int) -> None:
     pieces = segments(board, drawing, timing)
     coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
     rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
-    starts = search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0)
+    starts = start_candidates(model, board, coarse, ROLLS_RAD, rest, 0)
     arguments = (model, coarse, starts, pieces, timing, rest, 100.0)
     times: dict[bool, list[float]] = {False: [], True: []}
     for _ in range(repeats):

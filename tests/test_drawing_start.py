@@ -11,6 +11,7 @@ import pytest
 import pandapen as pp
 from pandapen.planning import drawing_start as search
 from pandapen.planning.drawing_start import _Score
+from pandapen.planning.start_candidates import ROLLS_RAD, start_candidates
 
 LOGO = Path(__file__).resolve().parents[1] / "examples" / "svg" / "logo.svg"
 
@@ -79,7 +80,7 @@ def screening() -> tuple[Any, ...]:
     pieces = segments(board, drawing, timing)
     coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M, pieces)
     rest = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
-    candidates = search._candidates(model, board, coarse, search.ROLLS_RAD, rest, 0)
+    candidates = start_candidates(model, board, coarse, ROLLS_RAD, rest, 0)
     return (model, coarse, candidates, pieces, timing, rest, 100.0)
 
 
@@ -200,7 +201,7 @@ def test_a_drawing_no_joint3_sampled_start_holds_is_searched_with_every_joint_fr
 
     coarse = geometric_path(board, drawing, timing, 0.0, search.COARSE_STEP_M,
                             segments(board, drawing, timing))  # fmt: skip
-    swept = search._candidates(model, board, coarse, search.ROLLS_RAD, None, 0)
+    swept = start_candidates(model, board, coarse, ROLLS_RAD, None, 0)
     found = search.search_drawing_start(
         model, board, drawing, timing, rest_rad=None, halt_condition=100.0
     )

@@ -1,24 +1,18 @@
 """Where a seven-joint drawing starts: a search over the pen's roll and the arm's self-motion.
 
-With the pen's roll free and seven joints, the configurations that put the pen above the
-first stroke, pointing into the board, form a family two numbers wide: the pen's roll
-about its axis and the arm's self-motion (the elbow's swing about the shoulder-wrist
-line). The search samples both: rolls in steps of 45 degrees, and the self-motion by
-solving the pose with joint 3 held at values across its range, from several guesses
-(every inverse-kinematics branch it finds); when no start found so holds, with all
-seven joints solved from many random guesses as well. From each distinct configuration it tracks
-the whole drawing on a coarse grid of its arc length with all seven joints, and ranks
-the starts by their worst margin over the drawing: to the position limits, to the
-velocity limits at the drawing's speeds (where the drawing is slowed instead, a start
-that needs it less is better) and to the conditioning's halt band, preferring, among
-starts whose margins are alike, one near the rest pose (a short approach). The best are
-confirmed on the fine grid; a start beyond the halt band is kept only when none below
-it exists.
+The candidates are ``start_candidates``' (rolls, and joint 3 held across its range); when
+no start found so holds, ``wider_start_candidates``' as well (all seven joints from many
+random guesses). From each distinct configuration the search tracks the whole drawing on
+a coarse grid of its arc length with all seven joints, and ranks the starts by their
+worst margin over the drawing: to the position limits, to the velocity limits at the
+drawing's speeds (where the drawing is slowed instead, a start that needs it less is
+better) and to the conditioning's halt band, preferring, among starts whose margins are
+alike, one near the rest pose (a short approach). The best are confirmed on the fine
+grid; a start beyond the halt band is kept only when none below it exists.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -37,11 +31,17 @@ from pandapen.errors import (
 from pandapen.path.drawing_path import StrokeTiming, geometric_path, grid_count, segments
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
+from pandapen.planning.start_candidates import (
+    LOCK_VALUES_RAD,
+    ROLLS_RAD,
+    WIDER_GUESSES,
+    start_candidates,
+    wider_start_candidates,
+)
 from pandapen.planning.start_search import StartChoice
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
 from pandapen.tracking.square import DEFAULT_MAX_POSITION_ERROR_M
-from pandapen.tracking.start import solve_starts
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import track
 
@@ -53,20 +53,12 @@ COARSE_ERROR_M = 3e-3
 """How far the pen may stray from the path on the coarse grid, uncorrected [m]."""
 FINE_STEP_M = 1e-3
 """Arc length between the samples the chosen start is confirmed on [m]."""
-ROLLS_RAD = tuple(math.radians(d) for d in range(0, 360, 45))
-"""Pen rolls about its axis the search starts from [rad]."""
-LOCK_VALUES_RAD = tuple(float(v) for v in np.linspace(-2.7, 2.7, 10))
-"""Joint-3 values that sample the arm's self-motion [rad]."""
-GUESSES = 3
-"""Random inverse-kinematics guesses per roll and joint-3 value, besides the rest pose."""
 MARGIN_SCALE_RAD = 0.5
 """A position margin this large counts as full: beyond it more margin does not rank [rad]."""
 NEAR_WEIGHT = 0.1
 """How much each radian from the rest pose costs a start, against its margins."""
 CONFIRMED = 6
 """Candidates confirmed on the fine grid, best first, before settling."""
-WIDER_GUESSES = 25
-"""Random guesses per roll, all seven joints solved, when no sampled start holds."""
 SCREEN_BYTES = 2.5e8
 """The most memory the coarse traces screened at once may take [bytes]: a long drawing's
 candidates are followed in batches of this size, each scored and let go."""
@@ -165,10 +157,10 @@ def search_drawing_start(
     pieces = segments(board, drawing, timing)
     coarse = geometric_path(board, drawing, timing, 0.0, COARSE_STEP_M, pieces)
     rest = None if rest_rad is None else np.asarray(rest_rad, dtype=np.float64)
-    candidates = _candidates(model, board, coarse, rolls_rad, rest, seed)
+    candidates = start_candidates(model, board, coarse, rolls_rad, rest, seed)
     widened = not candidates
     if widened:
-        candidates = _wider_candidates(model, board, coarse, rolls_rad, [], seed)
+        candidates = wider_start_candidates(model, board, coarse, rolls_rad, [], seed)
     if not candidates:
         raise InfeasibleError(
             "no configuration puts the pen above the first stroke pointing into the board: "
@@ -185,7 +177,9 @@ def search_drawing_start(
         # None holds: the self-motion sampled more widely (every joint free, from random
         # guesses), then the starts held at a bound followed to the end.
         wider = (
-            [] if widened else _wider_candidates(model, board, coarse, rolls_rad, candidates, seed)
+            []
+            if widened
+            else wider_start_candidates(model, board, coarse, rolls_rad, candidates, seed)
         )
         candidates += wider
         more, further, more_held = _screen(
@@ -299,72 +293,6 @@ def _screen(
                 scored.append((score.key(halt), q, roll))
         del traces  # scored: the next batch's traces replace these
     return scored, furthest, held
-
-
-def _candidates(
-    model: PenModel,
-    board: Board,
-    path: PenPath,
-    rolls_rad: Sequence[float],
-    rest: FloatArray | None,
-    seed: int,
-) -> list[tuple[FloatArray, float]]:
-    """Distinct configurations that put the pen at the path's first point, each roll."""
-    rng = np.random.default_rng(seed)
-    q3 = JOINT_NAMES.index("q3")
-    found: list[tuple[FloatArray, float]] = []
-    position = path.position_in_world[0]
-    for value in LOCK_VALUES_RAD:
-        locked = load_model(
-            model.pen_length_m, model.pen_mass_kg, {"q3": value}, model.geometry, robot=model.robot
-        )
-        guesses = [locked.seed_start()] + [
-            rng.uniform(locked.lower_limits_rad, locked.upper_limits_rad) for _ in range(GUESSES)
-        ]
-        if rest is not None:
-            guesses.insert(0, rest.copy())
-        for guess in guesses:
-            guess[q3] = value
-        pairs = [(roll, guess) for roll in rolls_rad for guess in guesses]
-        rotations = [board.pen_rotation(roll) for roll, _ in pairs]
-        solved = solve_starts(locked, [g for _, g in pairs], position, rotations)
-        for (roll, _), q in zip(pairs, solved, strict=True):
-            if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in found):
-                continue
-            found.append((q, float(roll)))
-    return found
-
-
-def _wider_candidates(
-    model: PenModel,
-    board: Board,
-    path: PenPath,
-    rolls_rad: Sequence[float],
-    known: Sequence[tuple[FloatArray, float]],
-    seed: int,
-) -> list[tuple[FloatArray, float]]:
-    """More configurations at the path's first point, the ones not among ``known``.
-
-    All seven joints solved from random guesses (``WIDER_GUESSES`` per roll).
-
-    Sweeping joint 3 misses branches whose joint 3 lies between its values or that its
-    few guesses per value do not converge to; a drawing no sampled start can draw is
-    searched again this way before it is refused.
-    """
-    rng = np.random.default_rng(seed + 1)
-    pairs = [
-        (roll, rng.uniform(model.lower_limits_rad, model.upper_limits_rad))
-        for roll in rolls_rad
-        for _ in range(WIDER_GUESSES)
-    ]
-    rotations = [board.pen_rotation(roll) for roll, _ in pairs]
-    solved = solve_starts(model, [g for _, g in pairs], path.position_in_world[0], rotations)
-    found: list[tuple[FloatArray, float]] = []
-    for (roll, _), q in zip(pairs, solved, strict=True):
-        if q is None or any(np.abs(q - other).max() < 1e-3 for other, _ in [*known, *found]):
-            continue
-        found.append((q, float(roll)))
-    return found
 
 
 def _further(a: TrackingError | None, b: TrackingError | None) -> TrackingError | None:
