@@ -182,3 +182,17 @@ def test_a_fitted_svg_says_its_own_size_and_document_needs_one(tmp_path: Path) -
         pp.svg_drawing(document_svg(tmp_path), size="document", width_m=0.1)
     with pytest.raises(pp.InvalidParameterError, match="give --width or --height"):
         pp.svg_drawing(document_svg(tmp_path, "width='100%'"), size="document")
+
+
+@pytest.mark.parametrize("name", ["cartoon.svg", "logo.svg", "lettering.svg", "plot.svg"])
+def test_a_file_parsed_once_reads_as_the_file_read_anew(name: str) -> None:
+    from pandapen.drawing.svg import parse_svg
+
+    parsed = parse_svg(EXAMPLES / name)
+    for tolerance, hatch in [(None, None), (0.01, Hatch(2.0)), (None, None)]:
+        again = read_svg_ink(parsed, tolerance_per_unit=tolerance, hatch=hatch)
+        anew = read_svg_ink(EXAMPLES / name, tolerance_per_unit=tolerance, hatch=hatch)
+        assert len(again.polylines) == len(anew.polylines)
+        for a, b in zip(again.polylines, anew.polylines, strict=True):
+            np.testing.assert_allclose(a, b, rtol=0.0, atol=0.0)
+        assert (again.notes, again.layers, again.page_px) == (anew.notes, anew.layers, anew.page_px)

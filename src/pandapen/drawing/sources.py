@@ -113,7 +113,7 @@ def svg_drawing(
             nothing visible to draw.
         MissingDependencyError: If vpype or svgelements is not installed.
     """
-    from pandapen.drawing.svg import Hatch, read_svg_ink
+    from pandapen.drawing.svg import Hatch, parse_svg, read_svg_ink
 
     tolerance = positive_float("tolerance", tolerance_m)
     if size not in SIZES:
@@ -126,7 +126,8 @@ def svg_drawing(
     )  # fmt: skip
     angle = finite_float("hatch_angle", hatch_angle_deg)
     source = Path(path)
-    first = read_svg_ink(source, fills=fills, occlusion=occlusion)
+    parsed = parse_svg(source)  # once: its extent's read and its ink's read share it
+    first = read_svg_ink(parsed, fills=fills, occlusion=occlusion)
     raw = drawing_from_polylines(_down_to_up(first.polylines), source.name)
     turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
     if size == "document":
@@ -137,7 +138,7 @@ def svg_drawing(
     # in the file; the drawing's own rotation turns the hatching with it.
     hatch = Hatch(spacing / scale, -(angle - rotate_deg), crosshatch)
     ink = read_svg_ink(
-        source, tolerance_per_unit=tolerance / scale, fills=fills, hatch=hatch,
+        parsed, tolerance_per_unit=tolerance / scale, fills=fills, hatch=hatch,
         occlusion=occlusion,
     )  # fmt: skip
     notes = ink.notes

@@ -32,7 +32,7 @@ from pandapen.drawing.layers import Layer, layer_number
 from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
 from pandapen.errors import InvalidParameterError, MissingDependencyError, ReaderError
 
-__all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
+__all__ = ["FILLS", "Hatch", "SvgDocument", "SvgInk", "parse_svg", "read_svg_ink"]
 
 FILLS = ("hatch", "outline", "none")
 """What a visible fill gives: ``hatch``, hatching at the pen's width and its outline;
@@ -172,8 +172,46 @@ def _check_svg_document(source: Path) -> tuple[float, float] | None:
     return None if width is None or height is None else (width, height)
 
 
+@dataclass(frozen=True)
+class SvgDocument:
+    """An SVG file parsed once (svgelements), to be read as often as asked.
+
+    Attributes:
+        source: The file.
+        page_px: The document's physical size [px], if it says (``SvgInk.page_px``).
+        document: svgelements' parsed document.
+        elements: Its elements, in the file's order.
+    """
+
+    source: Path
+    page_px: tuple[float, float] | None
+    document: Any
+    elements: tuple[Any, ...]
+
+
+def parse_svg(path: Path | str) -> SvgDocument:
+    """Parse an SVG file once: ``read_svg_ink`` reads its ink at any tolerance from it.
+
+    Raises:
+        InvalidParameterError: If the file is missing or not an SVG document.
+        ReaderError: If the SVG reader (svgelements) fails on a well-formed document.
+        MissingDependencyError: If svgelements (the draw extra) is not installed.
+    """
+    svgelements = _svgelements()
+    source = Path(path)
+    if not source.is_file():
+        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
+    page = _check_svg_document(source)
+    try:
+        document = svgelements.SVG.parse(str(source))
+        elements = tuple(document.elements())
+    except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
+        raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
+    return SvgDocument(source, page, document, elements)
+
+
 def read_svg_ink(
-    path: Path | str,
+    path: Path | str | SvgDocument,
     *,
     tolerance_per_unit: float | None = None,
     fills: str = "hatch",
@@ -183,7 +221,7 @@ def read_svg_ink(
     """The visible ink of an SVG file as polylines in its user units.
 
     Args:
-        path: The SVG file.
+        path: The SVG file, or the file parsed once (``parse_svg``).
         tolerance_per_unit: Largest distance of a chord from its curve, in the file's
             units; by default a thousandth of the ink's extent.
         fills: ``"hatch"``, ``"outline"`` or ``"none"`` (``FILLS``).
@@ -200,18 +238,11 @@ def read_svg_ink(
     svgelements = _svgelements()
     if fills not in FILLS:
         raise InvalidParameterError("fills", fills, " or ".join(FILLS))
-    source = Path(path)
-    if not source.is_file():
-        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
-    page = _check_svg_document(source)
-    try:
-        document = svgelements.SVG.parse(str(source))
-        elements = list(document.elements())
-    except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
-        raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
+    parsed = path if isinstance(path, SvgDocument) else parse_svg(path)
+    source, page, document = parsed.source, parsed.page_px, parsed.document
     stroked, filled, texts, hidden, painted = [], [], 0, 0, 0
     covering: list[tuple[Any, bool, bool]] = []  # (shape, its stroke covers, its fill covers)
-    for element in elements:
+    for element in parsed.elements:
         if isinstance(element, svgelements.Text):
             texts += 1
             continue
