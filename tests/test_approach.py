@@ -7,7 +7,8 @@ import pytest
 
 import pandapen as pp
 from pandapen.checks.move import check_move
-from pandapen.planning.approach import READY_POSE_RAD, joint_move, plan_approach
+from pandapen.planning.approach import READY_POSE_RAD, plan_approach
+from pandapen.planning.joint_moves import joint_move
 from pandapen.robot.limits import published_limits
 
 BOARD = pp.Board((0.5, 0.1, 0.45), normal_in_world=(-1, 0, 1), up_in_world=(1, 0, 1))

@@ -10,14 +10,9 @@ import pytest
 import pandapen as pp
 from pandapen.checks.clearance import Scene
 from pandapen.errors import InfeasibleError
-from pandapen.planning.approach import (
-    READY_POSE_RAD,
-    departure,
-    joined_move,
-    plan_approach,
-    plan_retreat,
-)
+from pandapen.planning.approach import READY_POSE_RAD, joined_move, plan_approach, plan_retreat
 from pandapen.planning.free_space import EDGE_RESOLUTION_RAD, MIN_MARGIN_M, free_path
+from pandapen.planning.pen_lines import departure
 from pandapen.tracking.start import solve_start
 
 pytest.importorskip("ompl")

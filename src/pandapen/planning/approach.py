@@ -4,10 +4,9 @@ An approach is a jerk-limited joint motion from the rest pose (Franka's ready po
 default) to a hover pose ``hover_m`` above the drawing's first stroke, along the board's
 normal, then a straight line of the pen down that normal to the lift height where the
 drawing starts. A retreat is the same backwards from the drawing's end. The joint motion
-is a straight line in joint space timed by ruckig (one jerk-limited law along it, within
-every joint's velocity, acceleration and jerk limits times the speed factor, an FR3's
-envelope and the torque rate);
-the line is tracked like the drawing. Each move is checked like the drawing
+is ``joint_moves``' (a straight line in joint space timed by ruckig, or a motion
+planner's waypoints timed the same way where the straight ones collide); the line is
+``pen_lines``', tracked like the drawing. Each move is checked like the drawing
 (``checks.move``); when the direct one collides, the joint motion meets the normal
 higher above the board (``VIA_HEIGHTS_M``), so that the pen comes straight at the board
 from further away.
@@ -26,34 +25,22 @@ import numpy.typing as npt
 
 from pandapen._validation import FloatArray, finite_vector, positive_float
 from pandapen.checks.collisions import DEFAULT_FLOOR_Z_M
-from pandapen.checks.limits import torque_rate_of
-from pandapen.checks.move import MoveReport, check_move, full_dynamics
+from pandapen.checks.move import MoveReport, check_move
 from pandapen.drawing.board import Board
 from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
-from pandapen.path.drawing_path import ramp_law
-from pandapen.path.pen_path import PenPath
-from pandapen.path.segments import Segment
-from pandapen.planning.free_space import free_path
-from pandapen.robot.limits import published_limits
+from pandapen.planning.joint_moves import planned_route, routes
+from pandapen.planning.pen_lines import departure, normal_line
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
-from pandapen.robot.velocity_limits import robot_velocity_bounds
-from pandapen.timing.travel import rest_to_rest_1d
-from pandapen.tracking.track import track
 
 __all__ = [
     "DEFAULT_HOVER_M",
     "READY_POSE_RAD",
     "VIA_HEIGHTS_M",
     "Move",
-    "departure",
     "first_feasible",
     "joined_move",
-    "joint_move",
     "plan_approach",
     "plan_retreat",
-    "planned_route",
-    "routes",
-    "straight_line",
 ]
 
 READY_POSE_RAD: tuple[float, ...] = (
@@ -70,17 +57,6 @@ DEFAULT_HOVER_M = 0.05
 """How far above the first stroke the approach reaches the board's normal [m]."""
 VIA_HEIGHTS_M = (0.15, 0.3)
 """Heights above the board the joint motion meets the normal at when a lower one collides [m]."""
-LINE_SPEED_M_S = 0.1
-LINE_ACCELERATION_M_S2 = 0.5
-"""The pen's cruise speed and peak acceleration along the normal line [m/s], [m/s^2]."""
-ENVELOPE_SLOWDOWN = 0.7
-"""A joint motion breaking an FR3's position-dependent velocity limits is slowed by this."""
-TORQUE_RATE_SHARE = 0.8
-"""A joint motion's jerk is softened until its torque rate is at most this share of the limit."""
-CONTACT_BAND_M = 1e-3
-"""A pen tip this near the board's surface, or behind it, is on it (a lift's start) [m]."""
-MAX_ATTEMPTS = 10
-"""Times a joint motion is planned again, slower or softer, before it is checked as is."""
 
 
 @dataclass(frozen=True)
@@ -125,231 +101,6 @@ class Move:
             return None
         around = "" if self.note is None else f"; the planner found no way around it: {self.note}"
         return f"{self.name}: {failure}{around}"
-
-
-SAMPLED_MARGIN = 0.95
-"""Share of the (scaled) acceleration and jerk limits a joint move is planned to: at
-speed factor 1 its samples at 1 kHz must keep within the limits themselves."""
-
-
-def joint_move(
-    model: PenModel,
-    q_from_rad: Sequence[float] | FloatArray,
-    q_to_rad: Sequence[float] | FloatArray,
-    *,
-    speed_factor: float,
-    rate_hz: float,
-) -> FloatArray:
-    """A jerk-limited joint motion from rest to rest, every joint on one straight line.
-
-    Args:
-        model: The model (its robot's limits).
-        q_from_rad: Full start configuration [rad].
-        q_to_rad: Full end configuration [rad].
-        speed_factor: Share of the velocity, acceleration and jerk limits, 0 < k <= 1.
-        rate_hz: Sample rate [Hz].
-
-    Returns:
-        The samples, (K, 7) [rad], the first ``q_from``, the last ``q_to``.
-
-    Raises:
-        MissingDependencyError: If ruckig is not installed.
-        InfeasibleError: If ruckig finds no motion.
-    """
-    start = finite_vector("q_from", q_from_rad, len(JOINT_NAMES))
-    end = finite_vector("q_to", q_to_rad, len(JOINT_NAMES))
-    k = positive_float("speed_factor", speed_factor)
-    published = published_limits(model.robot)
-    span = np.abs(end - start)
-    if not span.max() > 0.0:
-        return np.vstack([start, end])
-    moving = span > 0.0
-    # One law s(t) from 0 to 1 along the line q = start + s (end - start): each joint's
-    # limit divided by its share of the line bounds s's rate, acceleration and jerk.
-    velocity = k * np.asarray(model.velocity_limits_rad_s)
-    # ruckig's law reaches its limits exactly; sampled, its finite differences overshoot.
-    acceleration = SAMPLED_MARGIN * k * np.asarray(published.qdd_max_rad_s2)
-    jerk = SAMPLED_MARGIN * k * np.asarray(published.jerk_max_rad_s3)
-    q = np.vstack([start, end])
-    for _ in range(MAX_ATTEMPTS):
-        law = rest_to_rest_1d(
-            1.0,
-            float((velocity[moving] / span[moving]).min()),
-            float((acceleration[moving] / span[moving]).min()),
-            float((jerk[moving] / span[moving]).min()),
-        )
-        count = math.ceil(law.duration * rate_hz - 1e-9) + 1
-        t = np.minimum(np.arange(count) / rate_hz, law.duration)
-        s = np.clip([law.at_time(float(time))[0][0] for time in t], 0.0, 1.0)
-        s[-1] = 1.0
-        q = start + np.outer(s, end - start)
-        q[0], q[-1] = start, end
-        # An FR3 lowers its velocity limits near its position limits: slow down there.
-        step = np.diff(q, axis=0) * rate_hz
-        low, high = robot_velocity_bounds(model.robot, q[:-1], published.qd_max_rad_s)
-        if ((step < low) | (step > high)).any():
-            velocity = ENVELOPE_SLOWDOWN * velocity
-            continue
-        # The torque's rate follows the jerk (the inertia times it, and more): soften
-        # the jerk until the torque rate keeps within its limits.
-        if not model.has_inertia or len(q) < 3:
-            break
-        rate = torque_rate_of(t, full_dynamics(model, t, q))
-        peak = float((np.abs(rate) / published.tau_rate_max_Nm_s).max())
-        if peak <= TORQUE_RATE_SHARE:
-            break
-        jerk = jerk * TORQUE_RATE_SHARE / peak
-    return np.asarray(q, dtype=np.float64)
-
-
-def routes(
-    model: PenModel,
-    rest: FloatArray,
-    top: FloatArray,
-    name: str,
-    *,
-    speed_factor: float,
-    rate_hz: float,
-) -> list[FloatArray]:
-    """The joint motions tried between the rest pose and the normal, in order.
-
-    Straight from one to the other; then, turning the base first at the rest pose (the
-    arm folded, far from the board) and reaching out after (for a retreat: drawing back
-    first, then turning): the arm then comes at the board from the front, not across it.
-
-    Args:
-        model: The model.
-        rest: The rest pose [rad].
-        top: Where the move meets the board's normal [rad].
-        name: ``"approach"`` (rest to top) or ``"retreat"`` (top to rest).
-        speed_factor: Share of the joint limits.
-        rate_hz: Sample rate [Hz].
-
-    Returns:
-        Each motion's samples, (K, 7), from its first configuration to its last.
-    """
-    turned = rest.copy()
-    turned[0] = top[0]
-    legs = [[rest, top]]
-    if abs(turned[0] - rest[0]) > 1e-6:
-        legs.append([rest, turned, top])
-    found = []
-    for leg in legs:
-        points = leg if name == "approach" else leg[::-1]
-        pieces = [
-            joint_move(model, a, b, speed_factor=speed_factor, rate_hz=rate_hz)
-            for a, b in itertools.pairwise(points)
-        ]
-        found.append(np.vstack([pieces[0], *(piece[1:] for piece in pieces[1:])]))
-    return found
-
-
-def _normal_line(
-    model: PenModel, q_at_lift: FloatArray, board: Board, length_m: float, rate_hz: float
-) -> FloatArray:
-    """The joints as the pen goes ``length_m`` straight up the board's normal from ``q``."""
-    if length_m <= 0.0:
-        return q_at_lift[None, :]
-    position, _ = model.pen_tip_pose(q_at_lift)
-    end = position + length_m * board.normal_in_world
-    return straight_line(model, q_at_lift, board, end, 0.1, LINE_ACCELERATION_M_S2, rate_hz)
-
-
-def straight_line(
-    model: PenModel,
-    q_start_rad: FloatArray,
-    board: Board,
-    end_in_world: FloatArray,
-    speed_m_s: float,
-    acceleration_m_s2: float,
-    rate_hz: float,
-) -> FloatArray:
-    """The joints as the pen tip goes in a straight line from where it is at ``q_start``.
-
-    The pen keeps its orientation; the speed ramps up and down (``ramp_law``).
-
-    Args:
-        model: The model, every joint free.
-        q_start_rad: The joints at the line's start [rad].
-        board: The board the path is drawn near (the path's frame).
-        end_in_world: The line's end [m].
-        speed_m_s: Its cruise speed [m/s].
-        acceleration_m_s2: Its ramps' peak acceleration [m/s^2].
-        rate_hz: Sample rate [Hz].
-
-    Returns:
-        The tracked joints, (K, 7) [rad].
-    """
-    position, rotation = model.pen_tip_pose(q_start_rad)
-    piece = Segment(np.stack([position, np.asarray(end_in_world)]), speed_m_s, False, -1)
-    law = ramp_law(piece, acceleration_m_s2, rate_hz)
-    point, tangent, _ = piece.at(law.s_m)
-    count = len(law.s_m)
-    path = PenPath(
-        t_s=np.arange(count) / rate_hz,
-        position_in_world=point,
-        velocity_in_world=tangent * law.rate_m_s[:, None],
-        acceleration_in_world=tangent * law.acceleration_m_s2[:, None],
-        rotation_in_world=rotation,
-        pen_down=np.zeros(count, dtype=bool),
-        stroke=np.full(count, -1, dtype=np.int64),
-        board=board,
-        contact=np.zeros(count),
-    )
-    return track(model, path, q_start=q_start_rad).q_rad
-
-
-def planned_route(
-    model: PenModel,
-    q_from: FloatArray,
-    q_to: FloatArray,
-    board: Board | None,
-    *,
-    speed_factor: float,
-    rate_hz: float,
-    floor_z_m: float,
-) -> FloatArray:
-    """A joint motion around what is in the way: the planner's waypoints, timed.
-
-    ``free_space.free_path``'s waypoints joined by rest-to-rest straight joint motions
-    (``joint_move``), so the samples lie on the planner's checked edges.
-
-    Raises:
-        InfeasibleError: If the planner finds no path (naming what is in the way).
-        MissingDependencyError: If OMPL or ruckig is not installed.
-    """
-    waypoints = free_path(model, q_from, q_to, board, floor_z_m=floor_z_m)
-    pieces = [
-        joint_move(model, a, b, speed_factor=speed_factor, rate_hz=rate_hz)
-        for a, b in itertools.pairwise(waypoints)
-    ]
-    return np.vstack([pieces[0], *(piece[1:] for piece in pieces[1:])])
-
-
-def departure(
-    model: PenModel, q_rad: FloatArray, board: Board, *, hover_m: float, rate_hz: float
-) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
-    """The lift off the board from where the pen is, when it is on or near it.
-
-    A pen nearer the board than ``hover_m`` over its plate (on it after a stop mid-stroke,
-    or pressed past where the plan put its surface) first rises straight up the board's
-    normal to ``hover_m``; elsewhere the move starts where the arm is.
-
-    Returns:
-        The lift's joints, (K, 7) [rad] (one sample when there is none), and which
-        samples have the pen on or behind the board's planned surface (a contact the
-        plan itself makes, allowed by the checks), (K,).
-    """
-    tip = model.pen_tip_positions(q_rad[None, :])
-    uv, height = board.to_board(tip)
-    width, tall = board.size_m
-    over = abs(uv[0, 0]) <= 0.5 * width and abs(uv[0, 1]) <= 0.5 * tall
-    if not over or float(height[0]) >= hover_m:
-        return q_rad[None, :], np.zeros(1, dtype=bool)
-    line = _normal_line(model, q_rad, board, hover_m - float(height[0]), rate_hz)
-    _, heights = board.to_board(model.pen_tip_positions(line))
-    touching = heights <= CONTACT_BAND_M
-    return line, np.asarray(np.maximum.accumulate(touching[::-1])[::-1], dtype=bool)
 
 
 def joined_move(
@@ -445,7 +196,7 @@ def _plan(
     lines = []
     for height in heights:
         try:
-            lines.append(_normal_line(free, q_drawing, board, height - lift_m, rate_hz))
+            lines.append(normal_line(free, q_drawing, board, height - lift_m, rate_hz))
         except PandapenError:
             continue  # the pen cannot go that far up the normal from here
     if not lines:

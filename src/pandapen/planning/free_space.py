@@ -7,7 +7,7 @@ everything ``checks.clearance.Scene`` knows (the floor, the board's plate, the a
 pen, and the pen tip in front of the board), each edge checked every
 ``EDGE_RESOLUTION_RAD``; OMPL's simplifier then shortens it (shortcuts and smoothing, the
 same checks). The waypoints are joined by straight joint motions timed from rest to rest
-(``planning.approach.joint_move``: every velocity, acceleration, jerk and torque-rate
+(``planning.joint_moves.joint_move``: every velocity, acceleration, jerk and torque-rate
 limit), so the timed motion runs exactly along the checked edges; the caller checks the
 timed motion as every move is checked (``checks.move``).
 """

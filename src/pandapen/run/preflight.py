@@ -21,7 +21,8 @@ import numpy.typing as npt
 from pandapen._validation import FloatArray, finite_vector
 from pandapen.errors import InfeasibleError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
-from pandapen.planning.approach import Move, departure, first_feasible, joined_move
+from pandapen.planning.approach import Move, first_feasible, joined_move
+from pandapen.planning.pen_lines import departure
 from pandapen.robot.limits import ROBOTS
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
 

@@ -19,7 +19,8 @@ from pandapen._validation import FloatArray
 from pandapen.checks.move import MoveReport, check_move
 from pandapen.drawing.board import Board
 from pandapen.errors import InfeasibleError, InvalidParameterError
-from pandapen.planning.approach import Move, first_feasible, joined_move, straight_line
+from pandapen.planning.approach import Move, first_feasible, joined_move
+from pandapen.planning.pen_lines import straight_line
 from pandapen.robot.model import PenModel
 from pandapen.tracking.start import solve_starts
 
