@@ -186,7 +186,7 @@ def test_a_fitted_svg_says_its_own_size_and_document_needs_one(tmp_path: Path) -
 
 @pytest.mark.parametrize("name", ["cartoon.svg", "logo.svg", "lettering.svg", "plot.svg"])
 def test_a_file_parsed_once_reads_as_the_file_read_anew(name: str) -> None:
-    from pandapen.drawing.svg import parse_svg
+    from pandapen.drawing.svg_document import parse_svg
 
     parsed = parse_svg(EXAMPLES / name)
     for tolerance, hatch in [(None, None), (0.01, Hatch(2.0)), (None, None)]:

@@ -113,7 +113,8 @@ def svg_drawing(
             nothing visible to draw.
         MissingDependencyError: If vpype or svgelements is not installed.
     """
-    from pandapen.drawing.svg import Hatch, parse_svg, read_svg_ink
+    from pandapen.drawing.svg import Hatch, read_svg_ink
+    from pandapen.drawing.svg_document import parse_svg
 
     tolerance = positive_float("tolerance", tolerance_m)
     if size not in SIZES:

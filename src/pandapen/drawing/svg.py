@@ -23,23 +23,21 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from pandapen._validation import FloatArray
 from pandapen.drawing.drawing import polyline_length_m
 from pandapen.drawing.hatching import hatch as hatch_region
 from pandapen.drawing.layers import Layer, layer_number
 from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
-from pandapen.errors import InvalidParameterError, MissingDependencyError, ReaderError
+from pandapen.drawing.svg_document import SvgDocument, parse_svg, svgelements_package
+from pandapen.drawing.svg_geometry import extent, flatten, has_area
+from pandapen.drawing.svg_paint import fill_shows, hex_colour, paint_colour, paints, shows
+from pandapen.errors import InvalidParameterError
 
-__all__ = ["FILLS", "Hatch", "SvgDocument", "SvgInk", "parse_svg", "read_svg_ink"]
+__all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
 FILLS = ("hatch", "outline", "none")
 """What a visible fill gives: ``hatch``, hatching at the pen's width and its outline;
 ``outline``, its outline; ``none``, nothing."""
-
-OPAQUE = 0.5
-"""A paint at least this opaque hides what is beneath it (a fainter one lets it show)."""
 
 
 @dataclass(frozen=True)
@@ -56,12 +54,6 @@ class Hatch:
     spacing: float
     angle_deg: float = 45.0
     cross: bool = False
-
-
-WHITE_LUMINANCE = 0.95
-"""A colour this bright (relative luminance) does not show on a whiteboard."""
-MAX_DEPTH = 16
-"""Bisections at most of one curve (2^16 chords): a bound on a degenerate curve's cost."""
 
 
 @dataclass(frozen=True)
@@ -95,121 +87,6 @@ class SvgInk:
     """The hatching's ink, in the file's units."""
 
 
-def _svgelements() -> Any:
-    try:
-        import svgelements
-    except ImportError:
-        raise MissingDependencyError("svgelements", "draw", "drawing SVG files") from None
-    return svgelements
-
-
-def _alpha(color: Any, *opacities: Any) -> float:
-    """A paint's opacity, its colour's alpha times the opacities that apply (0: no paint)."""
-    if color is None or getattr(color, "value", None) is None:
-        return 0.0
-    alpha = float(color.alpha) / 255.0
-    for opacity in opacities:
-        if opacity is not None:
-            try:
-                alpha *= float(opacity)
-            except (TypeError, ValueError):
-                continue
-    return alpha
-
-
-def _shows(color: Any, *opacities: Any) -> bool:
-    """Whether a paint shows on a white board: a colour, not white, not transparent."""
-    if _alpha(color, *opacities) <= 0.0:
-        return False
-    red, green, blue = (float(c) / 255.0 for c in (color.red, color.green, color.blue))
-    luminance = 0.2126 * red + 0.7152 * green + 0.0722 * blue
-    return luminance < WHITE_LUMINANCE
-
-
-PHYSICAL_UNITS_PX = {"px": 1.0, "in": 96.0, "cm": 96.0 / 2.54, "mm": 96.0 / 25.4,
-                     "pt": 96.0 / 72.0, "pc": 16.0, "q": 96.0 / 101.6}  # fmt: skip
-"""CSS's absolute lengths in px (96 per inch), as an SVG's ``width`` and ``height`` use them."""
-
-
-def _physical_px(length: str | None) -> float | None:
-    """An absolute CSS length (``100mm``, ``4in``, ``377.95``) in px; None for none or %."""
-    import re
-
-    if length is None:
-        return None
-    found = re.fullmatch(r"\s*([0-9.]+(?:[eE][-+]?[0-9]+)?)\s*([a-zA-Z]*)\s*", length)
-    if found is None:
-        return None
-    unit = found.group(2).lower() or "px"
-    factor = PHYSICAL_UNITS_PX.get(unit)
-    value = float(found.group(1)) * factor if factor is not None else None
-    return value if value is not None and value > 0.0 else None
-
-
-def _check_svg_document(source: Path) -> tuple[float, float] | None:
-    """Raise unless the file is well-formed XML whose root is an ``<svg>`` element.
-
-    Returns:
-        The document's physical width and height [px], where both are given.
-
-    Raises:
-        InvalidParameterError: If it is not XML, or not an SVG document.
-    """
-    from xml.etree import ElementTree
-
-    try:
-        root = ElementTree.parse(source).getroot()
-    except (ElementTree.ParseError, UnicodeDecodeError, ValueError) as exc:
-        raise InvalidParameterError(
-            "SVG file", str(source), f"an SVG document, well-formed XML ({exc})"
-        ) from None
-    if root.tag.rsplit("}", 1)[-1] != "svg":
-        tag = root.tag.rsplit("}", 1)[-1]
-        raise InvalidParameterError(
-            "SVG file", str(source), f"an SVG document (its root element is <{tag}>)"
-        )
-    width, height = _physical_px(root.get("width")), _physical_px(root.get("height"))
-    return None if width is None or height is None else (width, height)
-
-
-@dataclass(frozen=True)
-class SvgDocument:
-    """An SVG file parsed once (svgelements), to be read as often as asked.
-
-    Attributes:
-        source: The file.
-        page_px: The document's physical size [px], if it says (``SvgInk.page_px``).
-        document: svgelements' parsed document.
-        elements: Its elements, in the file's order.
-    """
-
-    source: Path
-    page_px: tuple[float, float] | None
-    document: Any
-    elements: tuple[Any, ...]
-
-
-def parse_svg(path: Path | str) -> SvgDocument:
-    """Parse an SVG file once: ``read_svg_ink`` reads its ink at any tolerance from it.
-
-    Raises:
-        InvalidParameterError: If the file is missing or not an SVG document.
-        ReaderError: If the SVG reader (svgelements) fails on a well-formed document.
-        MissingDependencyError: If svgelements (the draw extra) is not installed.
-    """
-    svgelements = _svgelements()
-    source = Path(path)
-    if not source.is_file():
-        raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
-    page = _check_svg_document(source)
-    try:
-        document = svgelements.SVG.parse(str(source))
-        elements = tuple(document.elements())
-    except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
-        raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
-    return SvgDocument(source, page, document, elements)
-
-
 def read_svg_ink(
     path: Path | str | SvgDocument,
     *,
@@ -235,7 +112,7 @@ def read_svg_ink(
         ReaderError: If the SVG reader (svgelements) fails on a well-formed document.
         MissingDependencyError: If svgelements (the draw extra) is not installed.
     """
-    svgelements = _svgelements()
+    svgelements = svgelements_package()
     if fills not in FILLS:
         raise InvalidParameterError("fills", fills, " or ".join(FILLS))
     parsed = path if isinstance(path, SvgDocument) else parse_svg(path)
@@ -254,8 +131,8 @@ def read_svg_ink(
             continue
         opacity = values.get("opacity")
         width = float(getattr(element, "stroke_width", 1.0) or 0.0)
-        fill = _shows(element.fill, opacity, values.get("fill-opacity")) and _has_area(element)
-        stroke = width > 0.0 and _shows(element.stroke, opacity, values.get("stroke-opacity"))
+        fill = shows(element.fill, opacity, values.get("fill-opacity")) and has_area(element)
+        stroke = width > 0.0 and shows(element.stroke, opacity, values.get("stroke-opacity"))
         if stroke:
             stroked.append(element)
             painted += fill
@@ -264,8 +141,8 @@ def read_svg_ink(
         else:
             hidden += 1
         stroke_alpha, fill_alpha = values.get("stroke-opacity"), values.get("fill-opacity")
-        covers_stroke = width > 0.0 and _paints(element.stroke, opacity, stroke_alpha)
-        covers_fill = _has_area(element) and _paints(element.fill, opacity, fill_alpha)
+        covers_stroke = width > 0.0 and paints(element.stroke, opacity, stroke_alpha)
+        covers_fill = has_area(element) and paints(element.fill, opacity, fill_alpha)
         if stroke or fill or covers_stroke or covers_fill:
             covering.append((element, covers_stroke, covers_fill))
     outline = fills in ("outline", "hatch")
@@ -280,11 +157,11 @@ def read_svg_ink(
         )
     tolerance = tolerance_per_unit
     if tolerance is None:
-        tolerance = 1e-3 * max(_extent(shapes), 1e-12)
+        tolerance = 1e-3 * max(extent(shapes), 1e-12)
     inks = {id(shape) for shape in shapes}
     by_stroke = {id(shape) for shape in stroked}
     fill_ink = {id(shape) for shape in filled + stroked if outline}
-    fill_ink &= {id(s) for s in filled} | {id(s) for s in stroked if _fill_shows(s)}
+    fill_ink &= {id(s) for s in filled} | {id(s) for s in stroked if fill_shows(s)}
     order = [(e, a, b) for e, a, b in covering if occlusion or id(e) in inks]
     parts = _visible(svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion)
     groups = _top_level_layers(svgelements, document)
@@ -307,8 +184,8 @@ def read_svg_ink(
                 hatched += 1
                 hatch_length += sum(polyline_length_m(row) for row in rows)
                 fill_lines += rows
-        for line, colour in [(x, _hex(shape.stroke)) for x in lines] + [
-            (x, _hex(shape.fill)) for x in fill_lines
+        for line, colour in [(x, hex_colour(shape.stroke)) for x in lines] + [
+            (x, hex_colour(shape.fill)) for x in fill_lines
         ]:
             polylines.append(line)
             layer_of.append(number)
@@ -373,12 +250,12 @@ def _visible(
         rule = str(values.get("fill-rule", "nonzero")).strip().lower()
         painted.append(
             Painted(
-                tuple(_flatten(svgelements, shape, tolerance)),
+                tuple(flatten(svgelements, shape, tolerance)),
                 rule if rule in FILL_RULES else "nonzero",
                 id(shape) in by_stroke, id(shape) in fill_ink, covers_stroke, covers_fill,
                 float(getattr(shape, "stroke_width", 0.0) or 0.0),
                 _clip(svgelements, document, values.get("clip-path"), tolerance, clips),
-                _colour(shape.stroke), _colour(shape.fill),
+                paint_colour(shape.stroke), paint_colour(shape.fill),
             )
         )  # fmt: skip
     return visible_parts(painted, occlusion=occlusion)
@@ -404,7 +281,7 @@ def _clip(
         element = document.get_element_by_id(name)
         shapes = [] if element is None else _shapes_in(svgelements, element)
         areas = [
-            fill_area(_flatten(svgelements, e, tolerance),
+            fill_area(flatten(svgelements, e, tolerance),
                       str(getattr(e, "values", {}).get("clip-rule", "nonzero")))
             for e in shapes
         ]  # fmt: skip
@@ -421,25 +298,6 @@ def _shapes_in(svgelements: Any, element: Any) -> list[Any]:
         for child in element:
             found += _shapes_in(svgelements, child)
     return found
-
-
-def _fill_shows(shape: Any) -> bool:
-    values = getattr(shape, "values", {})
-    return _shows(shape.fill, values.get("opacity"), values.get("fill-opacity")) and _has_area(
-        shape
-    )
-
-
-def _paints(color: Any, *opacities: Any) -> bool:
-    """Whether a paint covers what is beneath it: any colour, white too, not transparent."""
-    return _alpha(color, *opacities) >= OPAQUE
-
-
-def _colour(paint: Any) -> str:
-    """A paint's colour as ``#rrggbb``, or ``"none"``."""
-    if paint is None or getattr(paint, "value", None) is None:
-        return "none"
-    return _hex(paint)
 
 
 def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, str | None]]:
@@ -464,83 +322,5 @@ def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, s
     return found
 
 
-def _hex(color: Any) -> str:
-    """A paint's colour as ``#rrggbb``."""
-    return "#{:02x}{:02x}{:02x}".format(*(int(c) for c in (color.red, color.green, color.blue)))
-
-
-def _has_area(shape: Any) -> bool:
-    """Whether a shape's fill covers anything (a filled line shows nothing)."""
-    box = shape.bbox()
-    return box is not None and box[2] - box[0] > 0.0 and box[3] - box[1] > 0.0
-
-
 def _s(count: int) -> str:
     return "s" if count > 1 else ""
-
-
-def _extent(shapes: list[Any]) -> float:
-    """The largest side of the shapes' bounding box, in the file's units."""
-    boxes = np.array([box for box in (shape.bbox() for shape in shapes) if box is not None])
-    if not boxes.size:
-        return 0.0
-    return float(max(boxes[:, 2].max() - boxes[:, 0].min(), boxes[:, 3].max() - boxes[:, 1].min()))
-
-
-def _flatten(svgelements: Any, shape: Any, tolerance: float) -> list[FloatArray]:
-    """A shape's subpaths as polylines: lines exact, curves bisected to the tolerance."""
-    path = svgelements.Path(shape)
-    lines: list[FloatArray] = []
-    points: list[tuple[float, float]] = []
-    for segment in path:
-        if isinstance(segment, svgelements.Move):
-            if len(points) > 1:
-                lines.append(np.array(points))
-            points = [] if segment.end is None else [(segment.end.x, segment.end.y)]
-            continue
-        if segment.start is None or segment.end is None:
-            continue
-        if not points:
-            points.append((segment.start.x, segment.start.y))
-        if isinstance(segment, svgelements.Line | svgelements.Close):
-            points.append((segment.end.x, segment.end.y))
-        else:
-            points += _bisect(segment, 0.0, 1.0, tolerance, 0)[1:]
-    if len(points) > 1:
-        lines.append(np.array(points))
-    return [_drop_repeats(line) for line in lines if len(_drop_repeats(line)) > 1]
-
-
-def _bisect(
-    segment: Any, a: float, b: float, tolerance: float, depth: int
-) -> list[tuple[float, float]]:
-    """Points of a curve from t = a to t = b whose chords are within ``tolerance`` of it.
-
-    A chord is accepted when the curve's points at a quarter, half and three quarters
-    of it are within the tolerance of the chord.
-    """
-    start, end = segment.point(a), segment.point(b)
-    chord = (end.x - start.x, end.y - start.y)
-    length = math.hypot(*chord)
-    worst = 0.0
-    for share in (0.25, 0.5, 0.75):
-        point = segment.point(a + share * (b - a))
-        dx, dy = point.x - start.x, point.y - start.y
-        if length > 0.0:
-            worst = max(worst, abs(dx * chord[1] - dy * chord[0]) / length)
-        else:
-            worst = max(worst, math.hypot(dx, dy))
-    if worst <= tolerance or depth >= MAX_DEPTH:
-        return [(start.x, start.y), (end.x, end.y)]
-    middle = 0.5 * (a + b)
-    left = _bisect(segment, a, middle, tolerance, depth + 1)
-    return left + _bisect(segment, middle, b, tolerance, depth + 1)[1:]
-
-
-def _drop_repeats(line: FloatArray) -> FloatArray:
-    """The polyline without consecutive repeated points."""
-    if len(line) < 2:
-        return line
-    keep = np.ones(len(line), dtype=bool)
-    keep[1:] = np.linalg.norm(np.diff(line, axis=0), axis=1) > 1e-12
-    return line[keep]
