@@ -21,7 +21,7 @@ DEFAULT_AREA_M = (0.15, 0.1)
 
 def _guess(options: dict[str, Any]) -> tuple[pp.Board, tuple[float, float], Path, str]:
     """The guessed board, the drawing's area on it, where board.json goes, the arm."""
-    from pandapen_cli.draw import board_from_options
+    from pandapen_cli.draw_options import board_from_options
 
     folder = options["folder"]
     if folder is None:

@@ -8,7 +8,7 @@ from typing import Any
 
 import pandapen as pp
 from pandapen.io.outputs import OutputSet, prepare_output_dir
-from pandapen_cli.draw import drawing_from_options, plan_options, timing_from_options
+from pandapen_cli.draw_options import drawing_from_options, plan_options, timing_from_options
 from pandapen_cli.output import Job, board_arguments
 from pandapen_cli.progress import shown, stage_progress
 
