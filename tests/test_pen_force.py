@@ -232,7 +232,7 @@ def test_a_compliant_pen_is_simulated_and_softens_the_push(word: Path) -> None:
 def test_an_offset_along_the_normal_lands_within_a_micrometre_where_one_step_does_not() -> None:
     import pinocchio as pin
 
-    from pandapen.run.pen_force import offset_along_normal
+    from pandapen.run.force_controller import offset_along_normal
 
     model = pp.load_model(0.1, 0.0, {})
     data = model.full.createData()

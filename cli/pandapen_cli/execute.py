@@ -303,7 +303,8 @@ def _force_controller(options: dict[str, Any], plan: Any) -> Any:
     """The pen-force law for this run (``--force-control``), or None."""
     if not options["force_control"]:
         return None
-    from pandapen.run.pen_force import ForceController, PenForceLaw
+    from pandapen.run.force_controller import ForceController
+    from pandapen.run.pen_force import PenForceLaw
 
     if options["playback"] != "references" or options["dry_run"] is not None:
         raise pp.InvalidParameterError(

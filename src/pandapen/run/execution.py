@@ -153,7 +153,7 @@ def play(
             planned force; without a board there, the arm gives way by its compliance.
         on_cycle: Called at each control cycle with the stream's row commanded and the
             measured joints (``journal.Journal.at``); it must return at once.
-        force_control: A ``pen_force.ForceController`` run on the drawing's rows (the
+        force_control: A ``force_controller.ForceController`` run on the drawing's rows (the
             references playback): its offset and torque replace the planned push.
 
     Returns:

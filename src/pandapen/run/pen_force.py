@@ -1,7 +1,7 @@
 """The pen-force law: the planned push on a board that is not quite where it was planned.
 
 One law, stepped at the controller's rate by ``simulate`` (and meant for ``execute``'s
-torque loop): stiff in the board's plane, soft along its normal, the force as
+torque loop, ``force_controller``): stiff in the board's plane, soft along its normal, the force as
 feed-forward, and a slow loop on the measured contact force.
 
 - **Contact** is latched: the measured force, low-passed over ``filter_s``, above
@@ -39,15 +39,7 @@ from typing import Any
 
 from pandapen.drawing.board import Board
 
-__all__ = [
-    "RAISE_RATIO",
-    "ForceController",
-    "PenForceLaw",
-    "PenForceState",
-    "SurfaceFit",
-    "misplaced_board",
-    "offset_along_normal",
-]
+__all__ = ["RAISE_RATIO", "PenForceLaw", "PenForceState", "SurfaceFit", "misplaced_board"]
 
 RAISE_RATIO = 4.0
 """The reference moves away from the board, and a push is let go, this many times faster."""
@@ -292,43 +284,6 @@ class SurfaceFit:
         return float(a + b * along_m[0] + c * along_m[1])
 
 
-def offset_along_normal(
-    model: Any,
-    data: Any,
-    q_plan_rad: Any,
-    normal_in_world: Any,
-    offset_m: float,
-    direction_rad: Any,
-) -> Any:
-    """Joints near ``q_plan_rad`` with the pen tip ``offset_m`` along the normal [rad].
-
-    A step along ``direction_rad`` (the joints' change per metre along the normal, from the
-    position Jacobian's pseudo-inverse), then one more from where that lands (forward
-    kinematics): a millimetres' offset through one linear step misses by tens of
-    micrometres, which a stiff joint controller turns into tens of newtons on the board.
-
-    Args:
-        model: The ``PenModel``.
-        data: Pinocchio data of its ``full`` model (overwritten).
-        q_plan_rad: The plan's joints [rad].
-        normal_in_world: The board's normal.
-        offset_m: The offset along it [m] (positive: away from the board).
-        direction_rad: Joints per metre along the normal, (7,) [rad/m].
-    """
-    import numpy as np
-    import pinocchio as pin
-
-    q = np.asarray(q_plan_rad, dtype=np.float64)
-    pin.framesForwardKinematics(model.full, data, q)
-    start = np.array(data.oMf[model.full_pen_frame_id].translation)
-    moved = q + np.asarray(direction_rad) * offset_m
-    pin.framesForwardKinematics(model.full, data, moved)
-    reached = float(
-        np.asarray(normal_in_world) @ (data.oMf[model.full_pen_frame_id].translation - start)
-    )
-    return moved + np.asarray(direction_rad) * (offset_m - reached)
-
-
 def misplaced_board(board: Board, offset_m: float, tilt_deg: float) -> Board:
     """A board moved ``offset_m`` along its normal and tilted ``tilt_deg`` about its right.
 
@@ -346,76 +301,3 @@ def misplaced_board(board: Board, offset_m: float, tilt_deg: float) -> Board:
         -math.sin(angle) * normal + math.cos(angle) * up,
         board.size_m,
     )
-
-
-class ForceController:
-    """The law as a controller's step: joints measured in, reference offset and torque out.
-
-    For ``execute``: at each control cycle of the drawing, the measured joints and the
-    external force the arm estimates give the offset to add to the planned joints (the
-    pen's offset along the normal, ``offset_along_normal``) and the torque to feed
-    forward (the law's force, -J^T n f).
-
-    Args:
-        model: The model the drawing was planned with.
-        board: The planned board.
-        q_plan_rad: The drawing's planned joints, (N, 7) [rad].
-        contact: The plan's share of the force at each sample, (N,).
-        pen_force_N: The planned force [N].
-        law: The law's constants.
-        dt_s: The control period [s].
-    """
-
-    def __init__(
-        self,
-        model: Any,
-        board: Board,
-        q_plan_rad: Any,
-        contact: Any,
-        pen_force_N: float,
-        law: PenForceLaw | None = None,
-        dt_s: float = 1e-3,
-    ) -> None:
-        import numpy as np
-
-        self.model, self.board, self.q_plan = model, board, np.asarray(q_plan_rad)
-        self.contact, self.force_N, self.dt = np.asarray(contact), float(pen_force_N), dt_s
-        self.state = PenForceState(law or PenForceLaw())
-        tips = model.pen_tip_positions(self.q_plan)
-        self.planned_height = (tips - board.origin_in_world) @ board.normal_in_world
-        self.data = model.full.createData()
-        self.touching = 0
-        self.deepest_m = 0.0
-
-    def __call__(self, k: int, q_measured: Any, external_force_in_world: Any) -> tuple[Any, Any]:
-        """The reference's joint offset and the feed-forward torque at the plan's sample k."""
-        import numpy as np
-        import pinocchio as pin
-
-        model, n = self.model, self.board.normal_in_world
-        full, data, frame = model.full, self.data, model.full_pen_frame_id
-        q = np.asarray(q_measured, dtype=np.float64)
-        pin.framesForwardKinematics(full, data, q)
-        relative = data.oMf[frame].translation - self.board.origin_in_world
-        height = float(n @ relative)
-        along = (
-            float(self.board.right_in_world @ relative),
-            float(self.board.up_in_world @ relative),
-        )
-        measured = max(float(n @ np.asarray(external_force_in_world)[:3]), 0.0)
-        force, free = self.state.step(
-            float(self.contact[k]), self.force_N, height, float(self.planned_height[k]),
-            measured, self.dt, along,
-        )  # fmt: skip
-        self.touching += int(self.state.in_contact)
-        offset = (height - float(self.planned_height[k])) if free else self.state.offset_m
-        self.deepest_m = min(self.deepest_m, offset)
-        jacobian = pin.computeFrameJacobian(
-            full, data, self.q_plan[k], frame, pin.LOCAL_WORLD_ALIGNED
-        )
-        direction = np.linalg.pinv(jacobian[:3]) @ n
-        push = -force * (jacobian[:3].T @ n)
-        if offset == 0.0:
-            return np.zeros(7), push
-        moved = offset_along_normal(model, data, self.q_plan[k], n, offset, direction)
-        return moved - self.q_plan[k], push

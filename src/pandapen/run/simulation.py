@@ -17,8 +17,9 @@ import numpy as np
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.robot.model import PenModel
+from pandapen.run.force_controller import offset_along_normal
 from pandapen.run.mujoco_scene import SimulationSettings, build_mujoco_model, mujoco_package
-from pandapen.run.pen_force import PenForceLaw, PenForceState, offset_along_normal
+from pandapen.run.pen_force import PenForceLaw, PenForceState
 
 __all__ = ["SimulationResult", "simulate"]
 
