@@ -26,7 +26,7 @@ from pandapen.drawing.board import Board
 from pandapen.errors import MissingDependencyError
 from pandapen.robot.model import JOINT_NAMES, PenModel
 
-__all__ = ["SimulationSettings", "build_mujoco_model"]
+__all__ = ["SimulationSettings", "build_mujoco_model", "mujoco_package"]
 
 PEN_RADIUS_M = 0.005
 """The pen's capsule radius [m]."""
