@@ -25,6 +25,10 @@ pytest.importorskip("vpype")
 from pandapen.studio import Studio
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
+VIEW = {"width": 900, "height": 560}
+"""Every page's size: software WebGL renders the scene at every frame, at a cost that grows
+with its pixels; at 1400 x 900 the renderer held a core and, on a loaded machine, a page
+test once stopped answering for over 40 minutes."""
 BOMB = b"""<?xml version="1.0"?>
 <!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;">]>
 <svg xmlns="http://www.w3.org/2000/svg"><text>&lol2;</text></svg>"""
@@ -43,7 +47,7 @@ def studio(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Studio]:
 
 @pytest.fixture
 def page(browser: Any, studio: Studio) -> Iterator[Any]:
-    opened = browser.new_page(viewport={"width": 1400, "height": 900})
+    opened = browser.new_page(viewport=VIEW)
     opened.goto(studio.url)
     opened.get_by_role("button", name="Stop", exact=True).wait_for(timeout=60_000)
     yield opened
@@ -98,7 +102,7 @@ def plan_in_page(page: Any, studio: Studio) -> None:
 
 
 def test_the_page_loads_with_no_request_outside_the_server(browser: Any, studio: Studio) -> None:
-    opened = browser.new_page(viewport={"width": 1400, "height": 900})
+    opened = browser.new_page(viewport=VIEW)
     requests: list[str] = []
     opened.on("request", lambda request: requests.append(request.url))
     opened.on("websocket", lambda socket: requests.append(socket.url))
@@ -170,11 +174,6 @@ def start_run(page: Any, studio: Studio) -> None:
     page.get_by_role("button", name="Move", exact=True).click()
 
 
-SMALL = {"width": 900, "height": 560}
-"""A page seen while the arm moves: software WebGL's cost grows with its pixels, and the
-machine's two cores also run the robot's 1 kHz loop and the simulator."""
-
-
 def test_a_run_on_franky_sim_reaches_100_percent(browser: Any, page: Any, studio: Studio) -> None:
     simulated_robot()
     if studio.session.plan is None:
@@ -183,7 +182,7 @@ def test_a_run_on_franky_sim_reaches_100_percent(browser: Any, page: Any, studio
     # The run is the server's: the page that started it closes, a new one shows the end.
     page.close()
     until(lambda: studio.run.status().state not in ("ready", "running"), 600, "the run's end")
-    again = browser.new_page(viewport=SMALL)
+    again = browser.new_page(viewport=VIEW)
     again.goto(studio.url)
     again.get_by_role("tab", name="Robot").click()
     again.get_by_text("the drawing is done").wait_for(timeout=60_000)
@@ -205,7 +204,7 @@ def test_stop_from_a_page_opened_mid_run_stops_it(browser: Any, page: Any, studi
     page.close()  # the tab closes: the run goes on
     drawing = lambda: studio.run.status().state == "running" and studio.run.status().share > 0.05  # noqa: E731
     until(drawing, 120, "the run drawing", studio.run.status)
-    again = browser.new_page(viewport=SMALL)
+    again = browser.new_page(viewport=VIEW)
     again.goto(studio.url)
     again.get_by_role("tab", name="Robot").click()
     again.get_by_text("running").first.wait_for(timeout=60_000)
