@@ -35,7 +35,9 @@ def normal_line(
         return q_at_lift[None, :]
     position, _ = model.pen_tip_pose(q_at_lift)
     end = position + length_m * board.normal_in_world
-    return straight_line(model, q_at_lift, board, end, 0.1, LINE_ACCELERATION_M_S2, rate_hz)
+    return straight_line(
+        model, q_at_lift, board, end, LINE_SPEED_M_S, LINE_ACCELERATION_M_S2, rate_hz
+    )
 
 
 def straight_line(
