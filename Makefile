@@ -11,7 +11,7 @@ TILTED_BOARD := --board-origin 0.5,0.1,0.45 --board-normal -1,0,1 --board-up 1,0
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[dev,viz,draw,timing,sim,robot,place,plan,docs,studio]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,viz,draw,timing,sim,robot,place,plan,docs,studio,table]"
 	touch $(STAMP)
 
 demo: $(STAMP)

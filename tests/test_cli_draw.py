@@ -13,6 +13,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen.io import SAMPLE_TABLES, read_samples
 from pandapen_cli.main import cli
 
 SHAPES = Path(__file__).parent / "data" / "shapes.svg"
@@ -41,20 +42,19 @@ def test_draw_writes_the_drawing_table_its_figures_and_json(
     out, report = drawn
     assert sorted(p.name for p in out.iterdir()) == [
         "approach.csv",
-        "drawing.csv",
         "drawing.json",
+        "drawing.parquet",
         "drawing.png",
         "feasibility.png",
         "retreat.csv",
     ]
-    header = (out / "drawing.csv").read_text().splitlines()[0].split(",")
+    header, table = read_samples(out / "drawing.parquet")
     names = [f"q{j}" for j in range(1, 8)]
     assert header == [
         "t", *names, *[f"qd{j}" for j in range(1, 8)], "x", "y", "z", "x_des", "y_des", "z_des",
         "pen_down", "stroke", "contact", *[f"tau{j}" for j in range(1, 8)],
         *[f"tau_contact{j}" for j in range(1, 8)],
     ]  # fmt: skip
-    table = np.loadtxt(out / "drawing.csv", delimiter=",", skiprows=1)
     assert report["sample_columns"] == header
     np.testing.assert_allclose(np.array(report["samples"]), table, rtol=1e-11, atol=1e-12)
     down, stroke = table[:, header.index("pen_down")], table[:, header.index("stroke")]
@@ -100,7 +100,7 @@ def test_an_infeasible_drawing_exits_3_and_writes_nothing(tmp_path: Path) -> Non
     assert stdout.startswith("NOT feasible: the drawing is out of reach")
     assert "mm on the board" in stdout
     assert "nothing written" in stdout
-    assert not (tmp_path / "out").exists()
+    assert not any((tmp_path / "out" / name).exists() for name in SAMPLE_TABLES.values())
     code, stdout, _ = run("draw", "--text", "Hi", "--board-origin", "1.5,0,0.5", "--out", out,
                           "--json")  # fmt: skip
     assert code == 3
@@ -126,7 +126,7 @@ def test_a_limit_broken_refuses_the_file_unless_allowed(tmp_path: Path) -> None:
     code, stdout, _ = run(*common, "--allow-infeasible", "--json", "--out", str(tmp_path / "kept"))
     assert code == 3
     assert json.loads(stdout)["feasibility"]["feasible"] is False
-    assert (tmp_path / "kept" / "drawing.csv").is_file()
+    assert (tmp_path / "kept" / "drawing.parquet").is_file()
 
 
 @pytest.mark.parametrize(
@@ -153,7 +153,7 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(
     assert message in stderr
     assert "Traceback" not in stderr
     assert stdout == ""
-    assert not (tmp_path / "out").exists()
+    assert not any((tmp_path / "out" / name).exists() for name in SAMPLE_TABLES.values())
 
 
 def test_snapshot_of_a_drawing_is_written_with_its_files(tmp_path: Path) -> None:
@@ -199,7 +199,7 @@ def test_the_ros2_export_reads_back_as_a_joint_trajectory_message(tmp_path: Path
     name = "trajectory_msgs/msg/JointTrajectory"
     back: Any = store.deserialize_cdr(store.serialize_cdr(message, name), name)
     assert back.joint_names == [f"fr3_joint{j}" for j in range(1, 8)]
-    table = np.loadtxt(tmp_path / "drawing.csv", delimiter=",", skiprows=1)
+    _, table = read_samples(tmp_path / "drawing.parquet")
     positions = np.array([p.positions for p in back.points])
     np.testing.assert_allclose(positions, table[:, 1:8], atol=1e-11)
     times = np.array(
@@ -211,7 +211,7 @@ def test_the_ros2_export_reads_back_as_a_joint_trajectory_message(tmp_path: Path
     central = (table[2:, 1:8] - table[:-2, 1:8]) / 2e-3
     np.testing.assert_allclose(velocities[1:-1], central, atol=1e-6)
     assert not velocities[[0, -1]].any()
-    assert not table[[0, -1], 8:15].any()  # drawing.csv's qd1..qd7 too
+    assert not table[[0, -1], 8:15].any()  # the samples' qd1..qd7 too
 
 
 def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_raised(
@@ -227,11 +227,11 @@ def test_a_board_only_ill_conditioned_starts_reach_says_so_and_the_band_can_be_r
     assert code == 3
     assert "every limit holds but the conditioning" in stdout
     assert "--halt-condition raises the band" in stdout
-    assert not (tmp_path / "drawing.csv").exists()
+    assert not (tmp_path / "drawing.parquet").exists()
     code, stdout, stderr = run(*common, "--halt-condition", "120", "--slowdown-condition", "60")
     assert code == 0, stderr
     assert "FEASIBLE" in stdout
-    assert (tmp_path / "drawing.csv").exists()
+    assert (tmp_path / "drawing.parquet").exists()
     code, _, stderr = run(*common, "--halt-condition", "10")
     assert code == 2
     assert "--slowdown-condition" in stderr
@@ -291,4 +291,4 @@ def test_a_path_that_cannot_be_followed_is_a_refusal_with_what_helps(
     assert result.exit_code == 3, result.output  # infeasible, not "the task failed" (1)
     assert "NOT feasible: tracking failed" in result.stdout
     assert "what helps:" in result.stdout
-    assert not (tmp_path / "out" / "drawing.csv").exists()
+    assert not any((tmp_path / "out" / name).exists() for name in SAMPLE_TABLES.values())

@@ -122,8 +122,8 @@ def test_a_library_call_writes_a_plan_as_the_folder_execute_reads(tmp_path: Path
     files = write_drawing_folder(plan, tmp_path)
     assert sorted(f.name for f in files) == [
         "approach.csv",
-        "drawing.csv",
         "drawing.json",
+        "drawing.parquet",
         "retreat.csv",
     ]
     back = read_planned(tmp_path)
@@ -151,5 +151,5 @@ def test_a_folder_never_mixes_two_runs_files(tmp_path: Path, first: str) -> None
         assert names == ["trace.csv"]
         assert "removed an earlier run's" in stdout or "removed an earlier run's" in stderr
     else:
-        assert names == ["approach.csv", "drawing.csv", "drawing.json", "retreat.csv"]
+        assert names == ["approach.csv", "drawing.json", "drawing.parquet", "retreat.csv"]
         assert "removed an earlier run's trace.csv" in stdout

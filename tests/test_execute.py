@@ -16,6 +16,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
+from pandapen.io import read_samples, samples_path
 from pandapen.io.planned import read_planned
 from pandapen.run.execution import IMPEDANCE_STIFFNESS
 from pandapen_cli.main import cli
@@ -105,7 +106,7 @@ def test_the_pen_never_goes_behind_the_board_but_where_it_draws(fr3_drawing: Pat
     # within the time the arm takes to follow. It lags the command and overshoots a
     # landing by about a millimetre (on a board: it lands a little early), and, with no
     # board to stop it here, comes back from the push once the force has ramped down.
-    table = np.loadtxt(fr3_drawing / "drawing.csv", delimiter=",", skiprows=1)
+    _, table = read_samples(samples_path(fr3_drawing))
     _, planned_height = plan.board.to_board(table[:, 15:18])  # x, y, z: the tip planned
     row = executed[:, 1].astype(int) - start
     inside = (row >= 0) & (row < len(table))

@@ -119,7 +119,7 @@ def test_draw_takes_a_picture_where_it_takes_an_svg(tmp_path: Path) -> None:
     ])  # fmt: skip
     assert result.exit_code == 0, result.output
     assert "hatched by tone" in result.output
-    assert (out / "drawing.csv").is_file()
+    assert (out / "drawing.parquet").is_file()
     refused = CliRunner().invoke(cli, ["draw", str(path), "--size", "document"])
     assert refused.exit_code == 2
     assert "fit for a picture" in refused.output

@@ -133,7 +133,7 @@ def test_a_refusal_names_a_nearby_board_that_then_draws(tmp_path: Path) -> None:
     arguments = shlex.split(line.split("draw it with")[1])
     drawn = runner.invoke(cli, ["draw", *common, *arguments, "--out", str(tmp_path / "b")])
     assert drawn.exit_code == 0, drawn.output
-    assert not (tmp_path / "a" / "drawing.csv").exists()
+    assert not (tmp_path / "a" / "drawing.parquet").exists()
 
 
 def test_progress_shows_on_a_terminal_and_never_in_json(tmp_path: Path) -> None:

@@ -191,7 +191,7 @@ def test_a_run_on_franky_sim_reaches_100_percent(browser: Any, page: Any, studio
     assert status.state == "finished"
     assert status.share == 1.0
     assert studio.folder is not None
-    assert (studio.folder / "drawing.csv").is_file()
+    assert (studio.folder / "drawing.parquet").is_file()
     assert (studio.folder / "executed.csv").is_file()
 
 

@@ -13,6 +13,7 @@ from pandapen.io import (
     files_replaced_by,
     stage_drawing_folder,
 )
+from pandapen.io.sample_table import table_format
 from pandapen.planning.approach import READY_POSE_RAD
 from pandapen_cli.advice import what_helps
 from pandapen_cli.check import collision_lines, feasibility_summary
@@ -60,6 +61,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     if options.get("preview"):
         return _preview(options), True
     out = check_outputs(options, "drawing")
+    table = table_format(options.get("table", "auto"))  # refused before minutes of planning
     from pandapen_cli.progress import Progress, shown
 
     stages = [*pp.PLAN_STAGES, "the checks"]
@@ -130,7 +132,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
         _add_nearby(job, options, drawing, board)
         return job, False
     with OutputSet(replaces=files_replaced_by("drawing")) as outputs:
-        header, table = stage_drawing_folder(plan, outputs, out, metadata=metadata)
+        header, samples = stage_drawing_folder(plan, outputs, out, metadata=metadata, table=table)
         if not options["no_plot"]:
             pp.plot_drawing(plan.model, trace, outputs.stage(out / "drawing.png"))
             pp.plot_feasibility(report, outputs.stage(out / "feasibility.png"))
@@ -149,7 +151,7 @@ def run_draw(options: dict[str, Any]) -> tuple[Job, bool]:
     payload |= {
         "sample_columns": header,
         # Only --json prints them: as Python numbers they take ten times their array's memory.
-        **({"samples": table.tolist()} if options.get("as_json") else {}),
+        **({"samples": samples.tolist()} if options.get("as_json") else {}),
         "files": [str(f) for f in files],
         "replaced": [str(f) for f in outputs.replaced],
     }

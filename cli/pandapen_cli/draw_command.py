@@ -235,9 +235,14 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
 )  # fmt: skip
 @click.option(
     "--out", type=OutputPath(path_type=Path), default=Path("out"), show_default=True,
-    help="Folder for drawing.csv, drawing.png and feasibility.png.",
+    help="Folder for the drawing's samples, drawing.json, drawing.png and feasibility.png.",
 )  # fmt: skip
-@click.option("--no-plot", is_flag=True, help="Write drawing.csv only, no PNG.")
+@click.option(
+    "--table", type=click.Choice(["auto", "parquet", "csv"]), default="auto", show_default=True,
+    help="The samples' file: drawing.parquet (compact and exact; auto, where pyarrow is "
+    "installed) or drawing.csv.",
+)  # fmt: skip
+@click.option("--no-plot", is_flag=True, help="Write the tables only, no PNG.")
 @click.option(
     "--export", type=click.Choice(["ros2"]),
     help="Also write the trajectory for another stack: ros2, drawing.ros2.yaml, a "
@@ -259,9 +264,10 @@ def draw(**options: Any) -> int:
     --height (15 cm wide by default); strokes that touch are merged and ordered for short
     pen-up travel. The pen points into the board along its normal, lifts --lift between
     strokes, and presses with --pen-force while down; the start is searched so that the
-    whole drawing stays inside the joint limits. Writes drawing.csv, drawing.png and
-    feasibility.png; exit 3, with nothing written, when a limit is broken (unless
-    --allow-infeasible). Needs the draw extra (vpype): pip install 'pandapen[draw]'.
+    whole drawing stays inside the joint limits. Writes drawing.parquet (or drawing.csv),
+    drawing.json, drawing.png and feasibility.png; exit 3, with nothing written, when a
+    limit is broken (unless --allow-infeasible). Needs the draw extra (vpype): pip
+    install 'pandapen[draw]'.
     """
     from pandapen_cli.draw import run_draw
     from pandapen_cli.output import emit

@@ -10,7 +10,7 @@ import click
 import numpy as np
 
 import pandapen as pp
-from pandapen.io import OutputSet, new_record_path, write_csv
+from pandapen.io import OutputSet, new_record_path, samples_path, write_csv
 from pandapen_cli.output import Job
 
 __all__ = ["run_execute"]
@@ -176,7 +176,7 @@ def _run_execute(options: dict[str, Any]) -> Job:
         "files": [str(f) for f in files],
     }
     lines = [
-        f"executed {folder / 'drawing.csv'} on the {robot_name} at {options['host']}: "
+        f"executed {samples_path(folder)} on the {robot_name} at {options['host']}: "
         f"{result.cycles} control cycles for {result.planned_samples} planned samples "
         f"(approach {approach.duration_s:.2f} s from where the arm was, the drawing, the "
         "retreat)",

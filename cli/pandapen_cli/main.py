@@ -321,7 +321,7 @@ def compare(**options: Any) -> None:
 def simulate(**options: Any) -> None:
     """Replay OUT_DIR's drawing in MuJoCo and measure the pen's force on the board.
 
-    OUT_DIR holds drawing.csv and drawing.json from 'pandapen draw' (at its 1 kHz default).
+    OUT_DIR holds the samples and drawing.json from 'pandapen draw' (at its 1 kHz default).
     The arm (pandapen's URDF, collision meshes), the pen (a capsule with its mass), the
     board and the floor are built in MuJoCo; position actuators track the planned joints
     while the plan's inverse dynamics with the pen's force is the feed-forward torque.
@@ -360,7 +360,7 @@ def simulate(**options: Any) -> None:
 )  # fmt: skip
 @click.option(
     "--press", is_flag=True,
-    help="Add the planned contact torque -J^T F (drawing.csv's tau_contact) to each "
+    help="Add the planned contact torque -J^T F (the samples' tau_contact) to each "
     "reference as feed-forward, so that the pen pushes on the board with the planned force "
     "(references playback only). Without a board there, the arm gives way by its compliance.",
 )  # fmt: skip

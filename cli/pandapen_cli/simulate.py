@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 import pandapen as pp
-from pandapen.io import OutputSet, write_csv
+from pandapen.io import OutputSet, sample_table_name, write_csv
 from pandapen_cli.output import Job
 
 __all__ = ["run_simulate"]
@@ -128,7 +128,8 @@ def run_simulate(options: dict[str, Any]) -> Job:
         "files": [str(f) for f in files],
     }
     lines = [
-        f"MuJoCo replay of {folder / 'drawing.csv'}: {len(q)} samples at {1 / dt:g} Hz",
+        f"MuJoCo replay of {folder / sample_table_name(metadata)}: {len(q)} samples at "
+        f"{1 / dt:g} Hz",
         f"  pen force while drawing: median {s.force_median_N:.3f} N, min {s.force_min_N:.3f} N, "
         f"max {s.force_max_N:.3f} N (planned {s.planned_force_N:g} N); the whole replay's peak "
         f"{s.force_peak_N:.3f} N (landings included)",

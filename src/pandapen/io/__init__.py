@@ -1,7 +1,8 @@
-"""Files: CSV tables written atomically, a run's outputs together, a drawing folder read back.
+"""Files: tables written atomically, a run's outputs together, a drawing folder read back.
 
 ``outputs`` stages a run's files and renames them together (never over a device or a
 link); ``export`` turns traces and torques into tables, ``payloads`` reports into JSON;
+``sample_table`` writes and reads a drawing's samples (Parquet or CSV);
 ``drawing_folder`` writes a drawing's plan as the folder the robot commands read, and
 ``planned`` reads it back and checks it for the connected arm; ``board_file`` reads and
 writes board.json, a board located by touch; ``ros2`` writes a
@@ -54,6 +55,15 @@ from pandapen.io.planned import (
     touch_speed_of,
 )
 from pandapen.io.ros2 import joint_trajectory_yaml
+from pandapen.io.sample_table import (
+    SAMPLE_TABLES,
+    TABLE_FORMATS,
+    read_samples,
+    sample_table_name,
+    samples_path,
+    table_format,
+    write_samples,
+)
 
 __all__ = [
     "BOARD_SOURCES",
@@ -61,6 +71,8 @@ __all__ = [
     "ROBOT_RATE_HZ",
     "ROBOT_RECORDS",
     "RUN_FILES",
+    "SAMPLE_TABLES",
+    "TABLE_FORMATS",
     "BoardRecord",
     "OutputSet",
     "PlannedPause",
@@ -87,11 +99,16 @@ __all__ = [
     "read_board_file",
     "read_drawing_folder",
     "read_planned",
+    "read_samples",
     "robot_records",
+    "sample_table_name",
+    "samples_path",
     "stage_drawing_folder",
+    "table_format",
     "torque_table",
     "touch_speed_of",
     "trace_table",
     "write_csv",
     "write_drawing_folder",
+    "write_samples",
 ]

@@ -1,9 +1,10 @@
 """A planned drawing as the folder ``simulate``, ``execute`` and ``check`` read.
 
-drawing.csv is the drawing (``export.drawing_table``), approach.csv and retreat.csv the
-checked moves to its start from the rest pose and from its end back (``t``, ``q1..q7``,
-``x, y, z``: the pen tip), drawing.json what it was planned for and the planner's
-verdict. The files are staged on an ``OutputSet`` and appear together.
+drawing.parquet (or drawing.csv, ``sample_table``) is the drawing's samples
+(``export.drawing_table``), approach.csv and retreat.csv the checked moves to its start
+from the rest pose and from its end back (``t``, ``q1..q7``, ``x, y, z``: the pen tip),
+drawing.json what it was planned for and the planner's verdict, with the samples' file
+named. The files are staged on an ``OutputSet`` and appear together.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from pandapen.errors import InvalidParameterError
 from pandapen.io.export import drawing_table, write_csv
 from pandapen.io.outputs import OutputSet
 from pandapen.io.payloads import feasibility_payload, listed, move_payload
+from pandapen.io.sample_table import SAMPLE_TABLES, table_format, write_samples
 from pandapen.path.drawing_path import drawing_path, pause_samples, segments
 from pandapen.planning.approach import Move
 from pandapen.planning.result import Plan
@@ -33,8 +35,8 @@ __all__ = [
     "write_drawing_folder",
 ]
 
-DRAWING_FILES = ("drawing.csv", "drawing.json", "approach.csv", "retreat.csv")
-"""The files of a drawing folder (figures and exports besides)."""
+DRAWING_FILES = ("drawing.json", "approach.csv", "retreat.csv")
+"""The files of a drawing folder besides its samples' (``SAMPLE_TABLES``) and figures."""
 
 
 def move_table(model: PenModel, move: Move) -> tuple[list[str], FloatArray]:
@@ -158,33 +160,44 @@ def stage_drawing_folder(
     folder: Path | str,
     *,
     metadata: dict[str, Any] | None = None,
+    table: str = "auto",
 ) -> tuple[list[str], FloatArray]:
-    """Stage drawing.csv, drawing.json and the moves' tables of ``plan`` in ``folder``.
+    """Stage the samples, drawing.json and the moves' tables of ``plan`` in ``folder``.
 
     Args:
         plan: A drawing's plan.
         outputs: The run's output set (committed by the caller with the run's other files).
         folder: The drawing folder.
         metadata: drawing.json's content (``drawing_metadata(plan)`` by default).
+        table: The samples' format, one of ``sample_table.TABLE_FORMATS``.
 
     Returns:
-        drawing.csv's header and table.
+        The samples' header and table.
+
+    Raises:
+        InvalidParameterError: If the format is unknown or cannot be written here.
     """
     where = Path(folder)
+    name = SAMPLE_TABLES[table_format(table)]
     torques = plan.feasibility.torques if plan.feasibility.torques is not None else plan.torques
-    header, table = drawing_table(plan.trace, torques)
-    write_csv(outputs.stage(where / "drawing.csv"), header, table)
+    header, samples = drawing_table(plan.trace, torques)
+    write_samples(outputs.stage(where / name), header, samples)
     content = drawing_metadata(plan) if metadata is None else metadata
     outputs.stage(where / "drawing.json").write_text(
-        json.dumps({**content, "sample_columns": header}, indent=2) + "\n"
+        json.dumps({**content, "sample_table": name, "sample_columns": header}, indent=2) + "\n"
     )
     for move in plan.moves:
         write_csv(outputs.stage(where / f"{move.name}.csv"), *move_table(plan.model, move))
-    return header, table
+    return header, samples
 
 
-def write_drawing_folder(plan: Plan, folder: Path | str) -> list[Path]:
+def write_drawing_folder(plan: Plan, folder: Path | str, table: str = "auto") -> list[Path]:
     """Write a drawing's plan as a folder ``simulate``, ``execute`` and ``check`` read.
+
+    Args:
+        plan: A drawing's plan.
+        folder: The drawing folder.
+        table: The samples' format, one of ``sample_table.TABLE_FORMATS``.
 
     Returns:
         The files written, which appear together.
@@ -193,5 +206,5 @@ def write_drawing_folder(plan: Plan, folder: Path | str) -> list[Path]:
 
     where = prepare_output_dir(folder)
     with OutputSet() as outputs:
-        stage_drawing_folder(plan, outputs, where)
+        stage_drawing_folder(plan, outputs, where, table=table)
         return outputs.commit()

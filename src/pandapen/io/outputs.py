@@ -50,6 +50,7 @@ RUN_FILES: dict[str, tuple[str, ...]] = {
         "feasibility.png",
     ),
     "drawing": (
+        "drawing.parquet",
         "drawing.csv",
         "drawing.json",
         "approach.csv",

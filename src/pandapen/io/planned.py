@@ -1,7 +1,8 @@
 """A drawing planned for a robot: read back from its folder, and checked for the arm.
 
-``pandapen draw --rate 1000`` writes drawing.csv (the joints at 1 kHz), approach.csv and
-retreat.csv (the moves to and from it) and drawing.json (what it was planned for). Before
+``pandapen draw --rate 1000`` writes drawing.parquet or drawing.csv (the joints at 1 kHz,
+``sample_table``), approach.csv and retreat.csv (the moves to and from it) and
+drawing.json (what it was planned for). Before
 a robot moves, the plan is checked against the connected arm: the arm it was planned for,
 its sample rate, the arm's position limits and Franka's rate limits over 1 ms (velocity,
 with an FR3's position-dependent velocity limits, acceleration, jerk), as the robot's
@@ -11,6 +12,7 @@ controller will see the commands, on the drawing and on both moves.
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -35,6 +37,12 @@ __all__ = [
     "read_planned",
     "touch_speed_of",
 ]
+
+PLANNED_COLUMNS = (
+    "t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "stroke", "contact",
+    *[f"tau_contact{j}" for j in range(1, 8)],
+)  # fmt: skip
+"""The samples' columns a ``PlannedTrajectory`` holds (of the 38 ``pandapen draw`` writes)."""
 
 ROBOT_RATE_HZ = 1000.0
 """The Franka control loop's rate: a trajectory for the robot is sampled at it [Hz]."""
@@ -116,30 +124,46 @@ class PlannedTrajectory:
         return float((len(self.t_s) - 1) / (self.t_s[-1] - self.t_s[0]))
 
 
-def read_drawing_folder(folder: Path | str) -> tuple[dict[str, Any], list[str], FloatArray]:
-    """The metadata (drawing.json), column names and table (drawing.csv) of a drawing.
+def read_drawing_folder(
+    folder: Path | str, columns: Sequence[str] | None = None
+) -> tuple[dict[str, Any], list[str], FloatArray]:
+    """The metadata (drawing.json), column names and samples of a drawing.
+
+    The samples are in the file drawing.json names (``sample_table``): drawing.parquet,
+    or drawing.csv. ``columns`` keeps those of them the table has (all by default): from
+    Parquet only these are read.
 
     Raises:
         InvalidParameterError: If they are missing, unreadable, or not a finite table of
             two or more samples with the columns of ``pandapen draw``.
     """
+    from pandapen.io.sample_table import read_samples, sample_table_name
+
     where = Path(folder)
-    meta_path, table_path = where / "drawing.json", where / "drawing.csv"
-    for needed in (meta_path, table_path):
-        if not needed.is_file():
-            raise InvalidParameterError(
-                "OUT_DIR",
-                str(where),
-                f"a folder written by 'pandapen draw' ({needed.name} missing)",
-            )
+    meta_path = where / "drawing.json"
+    missing = InvalidParameterError(
+        "OUT_DIR", str(where), f"a folder written by 'pandapen draw' ({meta_path.name} missing)"
+    )
+    if not meta_path.is_file():
+        raise missing
     try:
         metadata = json.loads(meta_path.read_text())
-        header = table_path.read_text().split("\n", 1)[0].strip().split(",")
-        table = np.loadtxt(table_path, delimiter=",", skiprows=1, ndmin=2)
     except (OSError, ValueError) as exc:
         raise InvalidParameterError(
-            "OUT_DIR", str(where), f"readable drawing.json and drawing.csv ({exc})"
+            "OUT_DIR", str(where), f"a readable drawing.json ({exc})"
         ) from None
+    if not isinstance(metadata, dict):
+        raise InvalidParameterError("drawing.json", type(metadata).__name__, "a JSON object")
+    name = sample_table_name(metadata)
+    table_path = where / name
+    if not table_path.is_file():
+        raise InvalidParameterError(
+            "OUT_DIR", str(where), f"a folder written by 'pandapen draw' ({name} missing)"
+        )
+    try:
+        header, table = read_samples(table_path, columns)
+    except (OSError, ValueError) as exc:
+        raise InvalidParameterError("OUT_DIR", str(where), f"a readable {name} ({exc})") from None
     needed_columns = ["t", *[f"q{j}" for j in range(1, 8)], "x", "y", "z", "contact"]
     if (
         table.shape[1] != len(header)
@@ -148,7 +172,7 @@ def read_drawing_folder(folder: Path | str) -> tuple[dict[str, Any], list[str], 
         or not np.isfinite(table).all()
     ):
         raise InvalidParameterError(
-            "drawing.csv", table.shape, "two or more finite rows with the columns of pandapen draw"
+            name, table.shape, "two or more finite rows with the columns of pandapen draw"
         )
     return metadata, header, np.asarray(table, dtype=np.float64)
 
@@ -159,7 +183,7 @@ def read_planned(folder: Path | str) -> PlannedTrajectory:
     Raises:
         InvalidParameterError: If its files are missing, unreadable or malformed.
     """
-    metadata, header, table = read_drawing_folder(folder)
+    metadata, header, table = read_drawing_folder(folder, PLANNED_COLUMNS)
     moves = {name: _read_move(Path(folder), name) for name in ("approach", "retreat")}
     approach = metadata.get("approach")
     approach = approach if isinstance(approach, dict) else {}

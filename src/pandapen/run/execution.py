@@ -1,6 +1,6 @@
 """Run a planned drawing on a Franka arm through franky, and record what the robot did.
 
-The plan (drawing.csv at 1 kHz with its moves and drawing.json, from ``pandapen draw
+The plan (its samples at 1 kHz with its moves and drawing.json, from ``pandapen draw
 --rate 1000``) is read and checked against the connected robot first
 (``pandapen.io.planned``), the approach planned again from where the arm is and checked
 (``preflight``). The whole run, approach, drawing and retreat, is then played cycle by
@@ -115,7 +115,7 @@ def check_playback(plan: PlannedTrajectory, playback: str, press: bool) -> None:
         raise InvalidParameterError("press", f"with {playback}", "the references playback")
     if press and plan.contact_torque_Nm is None:
         raise InvalidParameterError(
-            "press", "a drawing.csv without tau_contact1..7", "a drawing planned by draw"
+            "press", "samples without tau_contact1..7", "a drawing planned by draw"
         )
 
 

@@ -68,10 +68,24 @@ class JournalRecord:
 
 
 def drawing_hash(folder: Path | str) -> str:
-    """The SHA-256 of the folder's drawing.csv and drawing.json, together."""
+    """The SHA-256 of the folder's samples (the file drawing.json names) and drawing.json.
+
+    Raises:
+        OSError: If a file cannot be read.
+        ValueError: If drawing.json is not JSON.
+        InvalidParameterError: If it names no samples' file of a drawing.
+    """
+    from pandapen.io.sample_table import sample_table_name
+
+    where = Path(folder)
+    described = (where / "drawing.json").read_bytes()
+    metadata = json.loads(described)
+    name = sample_table_name(metadata if isinstance(metadata, dict) else {})
     digest = hashlib.sha256()
-    for name in ("drawing.csv", "drawing.json"):
-        digest.update((Path(folder) / name).read_bytes())
+    with (where / name).open("rb") as stream:
+        for block in iter(lambda: stream.read(1 << 20), b""):
+            digest.update(block)
+    digest.update(described)
     return digest.hexdigest()
 
 
