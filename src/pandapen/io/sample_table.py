@@ -2,9 +2,9 @@
 
 ``pandapen draw`` writes its 1 kHz samples as drawing.parquet when pyarrow is installed
 (the ``table`` extra): float64 columns, exact, their bytes split into streams and
-compressed with zstd (a quarter of the CSV's size), in row groups a reader can take one
-at a time; ``pen_down`` and ``stroke`` as the integers they are. Any
-Parquet reader opens it (pyarrow, pandas, polars, DuckDB). drawing.csv, the same columns
+compressed with zstd (a quarter to a third of the CSV's size), in row groups a reader
+takes one at a time; ``pen_down`` and ``stroke`` as the integers they are. Any Parquet
+reader opens it (pyarrow, pandas, polars, DuckDB). drawing.csv, the same columns
 as text at 12 significant digits, is what ``--table csv`` asks for and what a machine
 without pyarrow gets. drawing.json names the file (``sample_table``); a folder that does
 not (written before the choice) has drawing.csv.
@@ -163,20 +163,27 @@ def read_samples(
         import pyarrow.parquet as pq
 
         try:
-            names = pq.read_schema(source).names
-            kept = names if columns is None else [n for n in names if n in columns]
-            read = pq.read_table(source, columns=kept)
-        except pa.ArrowException as exc:
+            table = pq.ParquetFile(source)
+            schema = table.schema_arrow
+            kept = [n for n in schema.names if columns is None or n in columns]
+            types = [schema.field(name).type for name in kept]
+            if not kept or not all(
+                pa.types.is_integer(kind) or pa.types.is_floating(kind) for kind in types
+            ):
+                raise ValueError("a Parquet table of numbers expected")
+            # Row group by row group into one array: the file's columns are never held
+            # whole beside it.
+            values = np.empty((table.metadata.num_rows, len(kept)))
+            row = 0
+            for group in range(table.num_row_groups):
+                read = table.read_row_group(group, columns=kept)
+                for j, column in enumerate(read.columns):
+                    values[row : row + read.num_rows, j] = column.to_numpy()
+                row += read.num_rows
+                del read
+        except (pa.ArrowException, KeyError) as exc:  # KeyError: a name given twice
             raise ValueError(f"not a Parquet table: {exc}") from None
-        if read.num_columns == 0 or not all(
-            pa.types.is_integer(column.type) or pa.types.is_floating(column.type)
-            for column in read.columns
-        ):
-            raise ValueError("a Parquet table of numbers expected")
-        values = np.empty((read.num_rows, read.num_columns))
-        for j, column in enumerate(read.columns):
-            values[:, j] = column.to_numpy()
-        return list(read.column_names), values
+        return kept, values
     with source.open() as stream:
         header = stream.readline().strip().split(",")
         first = stream.readline().strip().split(",")
