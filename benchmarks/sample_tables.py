@@ -1,12 +1,12 @@
 """A drawing's samples as Parquet against CSV: their size, and what reading them costs.
 
-One drawing (``--text``, or a disc 100 mm across hatched with ``--lines`` lines) is planned once by ``pandapen
-draw`` at 1 kHz with ``--table csv``; its samples are then written as Parquet beside a
-copy of the folder (the same values, ``sample_table.write_samples``). For each folder:
-the samples' file size, and ``pandapen check FOLDER`` (which reads the samples, the
-moves and drawing.json, and checks them for the robot) run ``--repeats`` times as a
-process of its own: the medians of its wall time, CPU and peak resident memory, and the
-ratios Parquet / CSV, measured in one run.
+One drawing (``--text``, or a disc 100 mm across hatched with ``--lines`` lines) is
+planned once by ``pandapen draw`` at 1 kHz with ``--table csv``; its samples are then
+written as Parquet in a copy of the folder (the same values,
+``sample_table.write_samples``). For each folder: the samples' file size, and ``pandapen
+check FOLDER`` (which reads the samples, the moves and drawing.json, and checks them for
+the robot) run ``--repeats`` times as a process of its own: the medians of its wall time,
+CPU and peak resident memory, and the ratios Parquet / CSV, measured in one run.
 
 Run: ``python benchmarks/sample_tables.py [--text T | --lines N] [--repeats 3]``.
 """
