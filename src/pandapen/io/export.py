@@ -19,6 +19,7 @@ from pandapen.tracking.trace import Trace
 
 __all__ = [
     "atomic_path",
+    "checked_table",
     "drawing_table",
     "torque_table",
     "trace_table",
@@ -55,6 +56,23 @@ def atomic_path(path: Path | str) -> Iterator[Path]:
         temporary.unlink(missing_ok=True)
 
 
+def checked_table(path: Path, header: Sequence[str], table: FloatArray) -> FloatArray:
+    """A table to write to ``path``, as float64, with a value for each column, all finite.
+
+    Raises:
+        InvalidParameterError: If its shape does not match the header.
+        OutputError: If a value is not finite (nothing is written then).
+    """
+    values = np.asarray(table, dtype=np.float64)
+    if values.ndim != 2 or values.shape[1] != len(header):
+        raise InvalidParameterError(
+            "table", values.shape, f"(rows, {len(header)}) values for {len(header)} columns"
+        )
+    if not np.isfinite(values).all():
+        raise OutputError(path, "the table holds values that are not finite: not written")
+    return values
+
+
 def write_csv(path: Path | str, header: Sequence[str], table: FloatArray) -> Path:
     """Write a table with a header row to ``path``, atomically.
 
@@ -67,13 +85,7 @@ def write_csv(path: Path | str, header: Sequence[str], table: FloatArray) -> Pat
         The path written.
     """
     target = Path(path)
-    values = np.asarray(table, dtype=np.float64)
-    if values.ndim != 2 or values.shape[1] != len(header):
-        raise InvalidParameterError(
-            "table", values.shape, f"(rows, {len(header)}) values for {len(header)} columns"
-        )
-    if not np.isfinite(values).all():
-        raise OutputError(target, "the table holds values that are not finite: not written")
+    checked_table(target, header, table)
     with atomic_path(target) as temporary:
         np.savetxt(
             temporary, table, delimiter=",", header=",".join(header), comments="", fmt="%.12g"

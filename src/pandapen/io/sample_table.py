@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 
 from pandapen._validation import FloatArray
-from pandapen.errors import InvalidParameterError, OutputError
-from pandapen.io.export import atomic_path, write_csv
+from pandapen.errors import InvalidParameterError
+from pandapen.io.export import atomic_path, checked_table, write_csv
 
 __all__ = [
     "SAMPLE_TABLES",
@@ -121,13 +121,7 @@ def write_samples(path: Path | str, header: Sequence[str], table: FloatArray) ->
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    values = np.asarray(table, dtype=np.float64)
-    if values.ndim != 2 or values.shape[1] != len(header):
-        raise InvalidParameterError(
-            "table", values.shape, f"(rows, {len(header)}) values for {len(header)} columns"
-        )
-    if not np.isfinite(values).all():
-        raise OutputError(target, "the table holds values that are not finite: not written")
+    values = checked_table(target, header, table)
     columns = {
         name: values[:, j].astype(np.int32) if name in INTEGER_COLUMNS else values[:, j]
         for j, name in enumerate(header)
