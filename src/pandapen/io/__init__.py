@@ -3,11 +3,10 @@
 ``outputs`` stages a run's files and renames them together (never over a device or a
 link); ``export`` turns traces and torques into tables, ``payloads`` reports into JSON;
 ``sample_table`` writes and reads a drawing's samples (Parquet or CSV);
-``drawing_folder`` writes a drawing's plan as the folder the robot commands read, and
-``planned`` reads it back and checks it for the connected arm; ``board_file`` reads and
-writes board.json, a board located by touch; ``ros2`` writes a
-JointTrajectory. Uses
-every part below it, up to ``planning``.
+``drawing_folder`` writes a drawing's plan as the folder the robot commands read,
+``planned`` reads it back and ``robot_checks`` checks it for the connected arm;
+``board_file`` reads and writes board.json, a board located by touch; ``ros2`` writes a
+JointTrajectory. Uses every part below it, up to ``planning``.
 """
 
 from pandapen.io.board_file import (
@@ -49,11 +48,11 @@ from pandapen.io.planned import (
     PlannedPause,
     PlannedTrajectory,
     board_from_metadata,
-    check_for_robot,
     read_drawing_folder,
     read_planned,
     touch_speed_of,
 )
+from pandapen.io.robot_checks import check_for_robot, check_samples_for_robot
 from pandapen.io.ros2 import joint_trajectory_yaml
 from pandapen.io.sample_table import (
     SAMPLE_TABLES,
@@ -85,6 +84,7 @@ __all__ = [
     "check_output_folder",
     "check_planned_board",
     "check_replaceable",
+    "check_samples_for_robot",
     "collision_payload",
     "drawing_metadata",
     "drawing_table",

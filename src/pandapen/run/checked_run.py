@@ -17,7 +17,8 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.errors import InfeasibleError
-from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory, check_for_robot
+from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
+from pandapen.io.robot_checks import check_for_robot
 from pandapen.planning.approach import Move
 from pandapen.run.execution import ExecutionRecord
 from pandapen.run.journal import Journal, along_strokes

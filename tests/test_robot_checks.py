@@ -1,4 +1,5 @@
-"""A drawing planned for a robot, read back and checked for the arm before it connects."""
+"""A drawing planned for a robot, read back and checked for the arm before it connects
+(``io.robot_checks``)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,8 @@ from click.testing import CliRunner
 
 import pandapen as pp
 from conftest import TILTED
-from pandapen.io.planned import PlannedTrajectory, check_for_robot, read_planned
+from pandapen.io.planned import PlannedTrajectory, read_planned
+from pandapen.io.robot_checks import check_for_robot
 from pandapen_cli.main import cli
 
 
