@@ -1,5 +1,4 @@
-"""A drawing planned for a robot, read back and checked for the arm before it connects
-(``io.robot_checks``)."""
+"""A drawing for a robot, read back and checked for the arm before it connects."""
 
 from __future__ import annotations
 
