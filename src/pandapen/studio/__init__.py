@@ -5,7 +5,8 @@ its methods); ``uploads`` checks what a browser sends before any reader sees it;
 ``preview`` joins a plan's motion on one clock; ``scene`` puts the arm, the board and the
 ink in the 3-D view; ``robot_run`` runs a drawing folder on a robot, one run at a time,
 stoppable from any page; ``gate`` lets another interface in only with the token;
-``panel`` and ``app`` are the page itself. viser is the optional ``studio`` extra. The
+``panel`` and ``app`` are the page itself, ``plan_controls``, ``playback`` and
+``run_controls`` what its tabs do. viser is the optional ``studio`` extra. The
 top part: it may use every other.
 """
 

@@ -176,18 +176,19 @@ def build_panel(gui: Any, studio: Any) -> Panel:
     panel.board_origin.on_update(_guarded(studio, typed))
     for control in (law, speed, factor):
         control.on_update(_guarded(studio, set_timing))
-    panel.plan.on_click(_later(studio, "plan", studio.plan))
-    panel.nearby.on_click(_later(studio, "nearby", studio.nearby))
-    panel.place.on_click(_later(studio, "place", studio.place_map))
-    panel.nearby_apply.on_click(_guarded(studio, studio.apply_nearby))
+    panel.plan.on_click(_later(studio, "plan", studio.plan_controls.plan))
+    panel.nearby.on_click(_later(studio, "nearby", studio.plan_controls.nearby))
+    panel.place.on_click(_later(studio, "place", studio.plan_controls.place_map))
+    panel.nearby_apply.on_click(_guarded(studio, studio.plan_controls.apply_nearby))
 
     with tabs.add_tab("Preview"):
         panel.play = gui.add_button("Play", disabled=True)
         panel.slider = gui.add_slider("Time [s]", 0.0, 1.0, 0.01, 0.0, disabled=True)
         panel.speed = gui.add_slider("Playback speed", 0.25, 4.0, 0.25, 1.0)
         panel.where = gui.add_markdown("")
-    panel.play.on_click(_guarded(studio, studio.play))
-    panel.slider.on_update(lambda _e: studio.slid())
+    # The preview's player is made once the panel is: it plays on the panel's controls.
+    panel.play.on_click(_guarded(studio, lambda: studio.playback.play()))
+    panel.slider.on_update(lambda _e: studio.playback.slid())
 
     with tabs.add_tab("Robot"):
         panel.robot_host = gui.add_text("Robot address", studio.robot_host)
@@ -198,12 +199,13 @@ def build_panel(gui: Any, studio: Any) -> Panel:
         panel.resume = gui.add_button("Resume", disabled=True)
         panel.run_progress = gui.add_progress_bar(0.0)
         panel.run_info = gui.add_markdown("")
-    locate.on_click(_later(studio, "locate", studio.prepare_locate))
-    panel.write.on_click(_guarded(studio, studio.write))
+    runs = studio.run_controls
+    locate.on_click(_later(studio, "locate", runs.prepare_locate))
+    panel.write.on_click(_guarded(studio, runs.write))
     panel.run_button.on_click(
-        _later(studio, "prepare", lambda: studio.prepare_run(dry_run=bool(panel.dry_run.value)))
+        _later(studio, "prepare", lambda: runs.prepare_run(dry_run=bool(panel.dry_run.value)))
     )
     panel.resume.on_click(
-        _later(studio, "resume", lambda: studio.prepare_run(dry_run=False, resume=True))
+        _later(studio, "resume", lambda: runs.prepare_run(dry_run=False, resume=True))
     )
     return panel
