@@ -9,16 +9,11 @@ their time laws (``drawing_path``); the seed's circle is one more (``circle_path
 from pandapen._validation import MAX_SAMPLES
 from pandapen.path.circle import circle_path, time_law
 from pandapen.path.circle_spec import TIMINGS, Circle, CirclePath, CircleSpec
-from pandapen.path.drawing_path import (
-    TIME_LAWS,
-    SegmentLaw,
-    StrokeTiming,
-    drawing_path,
-    ramp_law,
-)
+from pandapen.path.drawing_path import SegmentLaw, drawing_path, ramp_law
 from pandapen.path.estimate import DurationEstimate, estimate_duration
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment, drawing_segments
+from pandapen.path.stroke_timing import TIME_LAWS, StrokeTiming
 
 __all__ = [
     "MAX_SAMPLES",

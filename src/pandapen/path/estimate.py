@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
-from pandapen.path.drawing_path import StrokeTiming, force_ramp_s, ramp_profile, segments
+from pandapen.path.drawing_path import force_ramp_s, ramp_profile, segments
+from pandapen.path.stroke_timing import StrokeTiming
 
 __all__ = ["DurationEstimate", "estimate_duration"]
 

@@ -23,14 +23,9 @@ from pandapen.checks.statics import Wrench
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError
-from pandapen.path.drawing_path import (
-    StrokeTiming,
-    drawing_path,
-    force_ramp_s,
-    geometric_path,
-    segments,
-)
+from pandapen.path.drawing_path import drawing_path, force_ramp_s, geometric_path, segments
 from pandapen.path.pen_path import PenPath
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.approach import (
     DEFAULT_HOVER_M,
     READY_POSE_RAD,

@@ -28,9 +28,10 @@ from pandapen.errors import (
     PandapenError,
     TrackingError,
 )
-from pandapen.path.drawing_path import StrokeTiming, geometric_path, grid_count, segments
+from pandapen.path.drawing_path import geometric_path, grid_count, segments
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.start_candidates import (
     LOCK_VALUES_RAD,
     ROLLS_RAD,

@@ -17,7 +17,8 @@ from pandapen._validation import FloatArray, finite_vector
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError
-from pandapen.path.drawing_path import StrokeTiming, drawing_path
+from pandapen.path.drawing_path import drawing_path
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.board_checks import facing_away
 from pandapen.planning.start_search import StartChoice, find_path_start
 from pandapen.robot.model import JOINT_NAMES, PenModel, load_model

@@ -19,7 +19,7 @@ import numpy as np
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError
-from pandapen.path.drawing_path import StrokeTiming
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.placement import Candidate, PlacementRegion, PlacementRow, candidates
 from pandapen.planning.sweep import Sweep
 

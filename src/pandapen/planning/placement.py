@@ -31,7 +31,7 @@ from pandapen._validation import FloatArray, positive_float
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError, PandapenError
-from pandapen.path.drawing_path import StrokeTiming
+from pandapen.path.stroke_timing import StrokeTiming
 
 __all__ = [
     "BOARD_KINDS",

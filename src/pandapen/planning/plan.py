@@ -8,7 +8,7 @@ from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError
 from pandapen.path.circle_spec import CircleSpec
-from pandapen.path.drawing_path import StrokeTiming
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.circle_plan import plan_circle
 from pandapen.planning.drawing_plan import plan_drawing
 from pandapen.planning.result import Plan

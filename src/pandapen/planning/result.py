@@ -13,8 +13,8 @@ from pandapen.checks.feasibility import FeasibilityReport, check_feasibility
 from pandapen.checks.statics import TorqueProfile, Wrench, torque_profile
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
-from pandapen.path.drawing_path import StrokeTiming
 from pandapen.path.pen_path import PenPath
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.approach import Move
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel

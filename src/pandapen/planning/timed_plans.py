@@ -21,9 +21,10 @@ from pandapen.checks.statics import Wrench
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, TrackingError
-from pandapen.path.drawing_path import StrokeTiming, drawing_path, force_ramp_s, segments
+from pandapen.path.drawing_path import drawing_path, force_ramp_s, segments
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.drawing_start import FINE_STEP_M
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice

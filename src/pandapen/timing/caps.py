@@ -23,8 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._validation import FloatArray
-from pandapen.path.drawing_path import SegmentLaw, StrokeTiming, grid_count, ramp_law
+from pandapen.path.drawing_path import SegmentLaw, grid_count, ramp_law
 from pandapen.path.segments import Segment
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds

@@ -25,14 +25,9 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError
-from pandapen.path.drawing_path import (
-    SegmentLaw,
-    StrokeTiming,
-    geometric_path,
-    grid_count,
-    segments,
-)
+from pandapen.path.drawing_path import SegmentLaw, geometric_path, grid_count, segments
 from pandapen.path.pen_path import PenPath
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.timing.constraints import (
