@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 import time
 from typing import Any
 
@@ -11,6 +10,7 @@ import numpy as np
 
 import pandapen as pp
 from pandapen.io import OutputSet, new_record_path, samples_path, write_csv
+from pandapen_cli.execute_terminal import asker, shown_progress
 from pandapen_cli.output import Job
 
 __all__ = ["run_execute"]
@@ -102,9 +102,9 @@ def _run_execute(options: dict[str, Any]) -> Job:
         )  # fmt: skip
 
     journal = run_journal(folder, plan, stream, start, keep=not dry)
-    with journal, _shown(options, plan, journal):
+    with journal, shown_progress(options, plan, journal):
         record, waited = play_with_pauses(
-            robot, stream, pauses, play_part, _asker(options, plan, journal), journal.at
+            robot, stream, pauses, play_part, asker(options, plan, journal), journal.at
         )
         journal.finish(record.stopped)
     wall_s = time.monotonic() - started
@@ -237,33 +237,6 @@ def _mode_lines(options: dict[str, Any]) -> list[str]:
     return lines
 
 
-def _asker(options: dict[str, Any], plan: Any, journal: Any) -> Any:
-    """What a pause asks the user on the terminal: go on (Enter) or stop here (q)."""
-    from pandapen_cli.progress import shown
-
-    lift_mm = 1e3 * _lift_m(plan)
-
-    def ask(pause: Any) -> bool:
-        text = pause.planned.pause.describe()
-        journal.hold(f"before stroke {pause.planned.pause.before_stroke}: {text}")
-        if shown(options["as_json"]):
-            click.echo("", err=True)  # below the progress bar
-        try:
-            answer = click.prompt(
-                f"  paused, the pen {lift_mm:.0f} mm above the board. {text[0].upper()}"
-                f"{text[1:]}. Enter goes on, q stops here (execute --resume goes on later)",
-                default="", show_default=False, err=True,
-            )  # fmt: skip
-        except click.Abort:  # end of input, Ctrl-C
-            answer = "q"
-        if not sys.stdin.isatty():
-            click.echo("", err=True)  # the answer was not echoed: the report's own line
-        journal.hold(None)
-        return str(answer).strip().lower() not in ("q", "quit", "stop")
-
-    return ask
-
-
 def _pause_payload(pauses: Any, waited: list[float]) -> list[dict[str, Any]]:
     """The planned pauses, each with how long it waited (None: the run stopped before)."""
     return [
@@ -289,14 +262,6 @@ def _pause_lines(pauses: Any, waited: list[float]) -> list[str]:
     )
     times = {1: "once"}.get(len(waited), f"{len(waited)} times")
     return [f"  paused {times} of {len(pauses)} (the waits not in the time): {made}"]
-
-
-def _lift_m(plan: Any) -> float:
-    """How far above the board the pen rests at the first pause [m]."""
-    if not plan.pauses or plan.board is None or plan.tip_in_world is None:
-        return 0.0
-    tip = plan.tip_in_world[plan.pauses[0].sample]
-    return float(plan.board.to_board(tip[None, :])[1][0])
 
 
 def _force_controller(options: dict[str, Any], plan: Any) -> Any:
@@ -329,29 +294,6 @@ def _start_sample(options: dict[str, Any], plan: Any) -> int | None:
     if not options["resume"]:
         return None
     return resume_start(options["out_dir"], plan, options["resume_overlap"] * 1e-3)
-
-
-def _shown(options: dict[str, Any], plan: Any, journal: Any) -> Any:
-    """The run's progress on a terminal: stroke k of N, the share drawn, the time left."""
-    from pandapen_cli.progress import shown, watched
-
-    strokes = 0 if plan.stroke is None else int(plan.stroke.max()) + 1
-
-    retreat_s = 0.0 if plan.retreat_q_rad is None else len(plan.retreat_q_rad) / 1000.0
-
-    def stroke() -> str:
-        # The time left by the plan's own clock (the bar's pace says nothing during the
-        # approach, which draws no sample): the drawing's samples left at 1 kHz.
-        k = journal.drawn
-        left_s = (len(plan.q_rad) - max(k, 0)) / 1000.0 + retreat_s
-        now = int(plan.stroke[k]) if plan.stroke is not None and k >= 0 else -1
-        where = f"stroke {now + 1} of {strokes}" if now >= 0 else "pen up"
-        return f"{where}, {left_s:.0f} s left"
-
-    return watched(
-        len(plan.q_rad), "  drawing", shown(options["as_json"]),
-        lambda: max(journal.drawn + 1, 0), stroke, eta=False,
-    )  # fmt: skip
 
 
 def _arm(robot: str | None) -> str:
