@@ -113,7 +113,7 @@ def test_a_drawing_killed_at_40_percent_resumes_to_its_end(word: Path) -> None:
 
 
 def test_a_dry_run_raises_every_sample_along_the_normal(word: Path) -> None:
-    from pandapen.robot.model import load_model
+    from pandapen.robot.loading import load_model
     from pandapen.run.dry_run import raised_plan
 
     plan = read_planned(word)

@@ -133,7 +133,7 @@ def _collision_model(pen_length_m: float, geometry: str) -> tuple[Any, tuple[str
     import pinocchio as pin
 
     from pandapen.errors import InvalidParameterError
-    from pandapen.robot.model import load_model
+    from pandapen.robot.loading import load_model
     from pandapen_urdf import mesh_package_dir, urdf_path
 
     if geometry != "urdf":

@@ -18,7 +18,8 @@ import numpy as np
 
 from pandapen._validation import FloatArray, of_type
 from pandapen.path.circle_spec import CircleSpec
-from pandapen.robot.model import DEFAULT_PEN_LENGTH_M, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import DEFAULT_PEN_LENGTH_M, PenModel
 from pandapen.robot.seed_dh import PANDA_OFFSET_M, URDF_TO_SEED_SIGNS
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import trace_circle

@@ -30,7 +30,8 @@ from pandapen.drawing.board import Board
 from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
 from pandapen.planning.joint_moves import planned_route, routes
 from pandapen.planning.pen_lines import departure, normal_line
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 
 __all__ = [
     "DEFAULT_HOVER_M",

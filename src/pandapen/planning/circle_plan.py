@@ -15,7 +15,7 @@ from pandapen.errors import InvalidParameterError
 from pandapen.path.circle_spec import CircleSpec
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import find_start
-from pandapen.robot.model import load_model
+from pandapen.robot.loading import load_model
 from pandapen.tracking.start import given_start
 from pandapen.tracking.track import trace_circle
 

@@ -38,7 +38,8 @@ from pandapen.planning.locked_start import DEFAULT_ROLLS_RAD, given_drawing_star
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
 from pandapen.planning.timed_plans import capped_plan, followed, optimal_plan
-from pandapen.robot.model import PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import PenModel
 
 if TYPE_CHECKING:
     pass

@@ -21,7 +21,8 @@ from pandapen.path.drawing_path import drawing_path
 from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.board_checks import facing_away
 from pandapen.planning.start_search import StartChoice, find_path_start
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.tracking.start import START_TOLERANCE_M, START_TOLERANCE_RAD, solve_start
 
 __all__ = ["DEFAULT_ROLLS_RAD", "SCREENING_RATE_HZ", "given_drawing_start", "locked_start"]

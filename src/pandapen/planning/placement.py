@@ -225,7 +225,7 @@ def _centred_span(reach: float, step: float) -> FloatArray:
 @functools.cache
 def _models(arm: tuple[float, float, str, str]) -> Any:
     """The seven-joint model, loaded once per process."""
-    from pandapen.robot.model import load_model
+    from pandapen.robot.loading import load_model
 
     length, mass, geometry, robot = arm
     return load_model(length, mass, {}, geometry, robot=robot)

@@ -19,7 +19,8 @@ import numpy as np
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.path.pen_path import PenPath
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.tracking.start import solve_starts
 
 __all__ = ["ROLLS_RAD", "start_candidates", "wider_start_candidates"]

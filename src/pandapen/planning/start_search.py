@@ -25,7 +25,8 @@ from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenErro
 from pandapen.path.circle import circle_path
 from pandapen.path.circle_spec import CircleSpec
 from pandapen.path.pen_path import PenPath
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 from pandapen.robot.velocity_limits import velocity_fraction
 from pandapen.tracking.conditioning import DEFAULT_HALT_CONDITION
 from pandapen.tracking.start import pen_pose_target, solve_start

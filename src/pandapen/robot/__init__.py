@@ -1,13 +1,14 @@
 """The arm and its numbers: the Panda (or FR3) with its pen as a Pinocchio model.
 
-``load_model`` reads the URDF, locks joints and sets the pen; ``PenModel`` is the result.
-The FR3's inertias (``fr3``), the seed's D-H table (``seed_dh``), Franka's published
-limits (``limits``, from the tables in ``data/``) and the FR3's position-dependent
-velocity envelope (``velocity_limits``) live here. The lowest part: it uses only the
-package's ``errors`` and ``_validation``.
+``load_model`` (``loading``) reads the URDF, locks joints and sets the pen; ``PenModel``
+(``model``) is the result. The FR3's inertias (``fr3``), the seed's D-H table
+(``seed_dh``), Franka's published limits (``limits``, from the tables in ``data/``) and
+the FR3's position-dependent velocity envelope (``velocity_limits``) live here. The
+lowest part: it uses only the package's ``errors`` and ``_validation``.
 """
 
 from pandapen.robot.limits import ROBOTS, PublishedLimits, published_limits
+from pandapen.robot.loading import load_model
 from pandapen.robot.model import (
     DEFAULT_PEN_LENGTH_M,
     GEOMETRIES,
@@ -15,7 +16,6 @@ from pandapen.robot.model import (
     PEN_FRAME,
     SEED_START,
     PenModel,
-    load_model,
 )
 from pandapen.robot.seed_dh import URDF_TO_SEED_SIGNS
 from pandapen.robot.velocity_limits import (

@@ -21,7 +21,8 @@ from pandapen.checks.move import check_move
 from pandapen.errors import InfeasibleError, TrackingError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.planning.approach import READY_POSE_RAD, plan_retreat
-from pandapen.robot.model import PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import PenModel
 
 __all__ = ["raised_plan"]
 

@@ -24,7 +24,8 @@ from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.planning.approach import Move, first_feasible, joined_move
 from pandapen.planning.pen_lines import departure
 from pandapen.robot.limits import ROBOTS
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 
 __all__ = ["RunStream", "approach_from", "approach_onto", "connected_arm", "run_stream"]
 

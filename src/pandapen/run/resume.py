@@ -20,7 +20,7 @@ from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.planning.approach import Move, plan_approach
 from pandapen.robot.limits import published_limits
-from pandapen.robot.model import load_model
+from pandapen.robot.loading import load_model
 from pandapen.run.preflight import RunStream
 
 __all__ = ["DWELL_S", "RAMP_S", "resumed_stream", "stroke_start"]

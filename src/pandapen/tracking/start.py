@@ -13,7 +13,8 @@ import numpy as np
 
 from pandapen._validation import FloatArray, finite_vector
 from pandapen.errors import InvalidParameterError
-from pandapen.robot.model import JOINT_NAMES, PenModel, load_model
+from pandapen.robot.loading import load_model
+from pandapen.robot.model import JOINT_NAMES, PenModel
 
 __all__ = ["given_start", "pen_pose_target", "solve_start", "solve_starts"]
 
