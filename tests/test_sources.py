@@ -144,3 +144,8 @@ def test_an_svg_leaves_out_strokes_shorter_than_the_pen_by_default(tmp_path: Pat
     assert len(pp.svg_drawing(source, size="document", min_length_m=0.0).strokes) == 3
     finer = pp.svg_drawing(source, size="document", pen_width_m=1e-4)
     assert len(finer.strokes) == 3
+
+
+def test_a_bad_fills_is_refused_before_the_file_is_read(tmp_path: Path) -> None:
+    with pytest.raises(pp.InvalidParameterError, match="hatch or outline or none"):
+        pp.svg_drawing(tmp_path / "not-there.svg", fills="filled")

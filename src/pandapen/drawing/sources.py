@@ -113,12 +113,14 @@ def svg_drawing(
             nothing visible to draw.
         MissingDependencyError: If vpype or svgelements is not installed.
     """
-    from pandapen.drawing.svg import Hatch, read_svg_ink
+    from pandapen.drawing.svg import FILLS, Hatch, read_svg_ink
     from pandapen.drawing.svg_document import parse_svg
 
     tolerance = positive_float("tolerance", tolerance_m)
     if size not in SIZES:
         raise InvalidParameterError("size", size, " or ".join(SIZES))
+    if fills not in FILLS:  # before the file is parsed, not after
+        raise InvalidParameterError("fills", fills, " or ".join(FILLS))
     from pandapen.drawing.hatching import check_line_width
 
     pen = check_line_width("pen_width", positive_float("pen_width", pen_width_m))
