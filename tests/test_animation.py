@@ -100,8 +100,8 @@ def test_the_browser_draws_the_arm_and_makes_no_request(browser: Any, page: Path
     opened, requests = opened_recording(browser, page)
     try:
         early = first(opened, in_the_middle_the_arm, "the arm and the board")
-        # It plays: the ink trail grows and the arm moves.
-        late = first(
+        # It plays: the ink trail grows and the arm moves (or the wait fails the test).
+        first(
             opened,
             lambda pixels: (
                 in_the_middle_the_arm(pixels)
@@ -112,7 +112,6 @@ def test_the_browser_draws_the_arm_and_makes_no_request(browser: Any, page: Path
         )
     finally:
         opened.close()
-    assert ink(late) > ink(early) + 30
     assert requests, "the page made no request at all"
     assert outside(requests, page) == []
 
