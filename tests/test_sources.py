@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
+from pandapen.drawing.drawing import polyline_length_m
 from pandapen.drawing.order import order_strokes
 
 SHAPES = Path(__file__).parent / "data" / "shapes.svg"
@@ -149,3 +150,27 @@ def test_an_svg_leaves_out_strokes_shorter_than_the_pen_by_default(tmp_path: Pat
 def test_a_bad_fills_is_refused_before_the_file_is_read(tmp_path: Path) -> None:
     with pytest.raises(pp.InvalidParameterError, match="hatch or outline or none"):
         pp.svg_drawing(tmp_path / "not-there.svg", fills="filled")
+
+
+def test_an_icons_dot_is_drawn_as_a_mark_the_pens_width_long(tmp_path: Path) -> None:
+    # Feather's "info": a circle, a line, and the dot as a line 0.01 of 24 units long.
+    source = tmp_path / "info.svg"
+    source.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="24" height="24" viewBox="0 0 24 24" '
+        'fill="none" stroke="currentColor" stroke-width="2" stroke-linecap="round">'
+        '<circle cx="12" cy="12" r="10"/><line x1="12" y1="16" x2="12" y2="12"/>'
+        '<line x1="12" y1="8" x2="12.01" y2="8"/></svg>'
+    )
+    drawing = pp.svg_drawing(source, width_m=0.06)  # 3 mm per unit: the dot 0.03 mm long
+    assert len(drawing.strokes) == 3
+    mark = min(drawing.strokes, key=polyline_length_m)
+    assert polyline_length_m(mark) == pytest.approx(5e-4, rel=1e-9)  # the pen's width
+    np.testing.assert_allclose(mark.mean(axis=0), [0.015e-3, 0.012], atol=1e-9)
+    assert any("1 dot" in note and "0.5 mm long" in note for note in drawing.notes)
+    assert not any("left out" in note for note in drawing.notes)
+    wider = pp.svg_drawing(source, width_m=0.06, pen_width_m=1e-3)
+    assert polyline_length_m(min(wider.strokes, key=polyline_length_m)) == pytest.approx(
+        1e-3, rel=1e-9
+    )
+    fewer = pp.svg_drawing(source, width_m=0.06, min_length_m=1e-3)  # a least length above it
+    assert len(fewer.strokes) == 2

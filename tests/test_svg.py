@@ -196,3 +196,51 @@ def test_a_file_parsed_once_reads_as_the_file_read_anew(name: str) -> None:
         for a, b in zip(again.polylines, anew.polylines, strict=True):
             np.testing.assert_allclose(a, b, rtol=0.0, atol=0.0)
         assert (again.notes, again.layers, again.page_px) == (anew.notes, anew.layers, anew.page_px)
+
+
+ICON = (
+    '<g fill="none" stroke="black" stroke-width="2" stroke-linecap="{cap}">'
+    '<path d="M10 50h80"/><path d="M20 20h.01"/><path d="M50 20v0"/><path d="M80 20z"/>'
+    '<path d="M50 80"/></g>'
+)
+
+
+@pytest.mark.parametrize("cap", ["round", "square"])
+def test_a_round_or_square_capped_line_of_no_length_is_a_dot_at_its_centre(
+    tmp_path: Path, cap: str
+) -> None:
+    # Icon sets draw dots as "h.01", "v0" or "z" subpaths; a lone move shows nothing.
+    ink = read_svg_ink(write(tmp_path, ICON.format(cap=cap)), dot_length=0.4)
+    assert ink.dots == 3
+    marks = [line for line in ink.polylines if np.ptp(line[:, 0]) < 1.0]
+    np.testing.assert_allclose(
+        [line.mean(axis=0) for line in marks], [(20.005, 20.0), (50.0, 20.0), (80.0, 20.0)],
+        atol=1e-12,
+    )  # fmt: skip
+    np.testing.assert_allclose([np.ptp(line[:, 0]) for line in marks], 0.4, rtol=1e-12)
+
+
+def test_butt_caps_show_no_dot_and_a_line_as_long_as_its_width_is_no_dot(
+    tmp_path: Path,
+) -> None:
+    butt = read_svg_ink(write(tmp_path, ICON.format(cap="butt")))
+    assert butt.dots == 0
+    assert len(butt.polylines) == 2  # the line and the 0.01 sliver; no length shows nothing
+    dash = read_svg_ink(write(tmp_path, ICON.format(cap="round").replace("h.01", "h2")))
+    assert dash.dots == 2  # "h2" with a width of 2 reads as a dash, not a dot
+    assert any(np.ptp(line[:, 0]) == pytest.approx(2.0) for line in dash.polylines)
+
+
+def test_a_dot_painted_over_or_clipped_away_is_not_drawn(tmp_path: Path) -> None:
+    over = '<rect x="40" y="10" width="20" height="20" fill="white"/>'
+    clip = (
+        '<clipPath id="c"><rect x="0" y="0" width="30" height="100"/></clipPath>'
+        '<path d="M20 70h.01M60 70h.01" clip-path="url(#c)" stroke="black" stroke-width="2" '
+        'stroke-linecap="round" fill="none"/>'
+    )
+    ink = read_svg_ink(write(tmp_path, ICON.format(cap="round") + over + clip))
+    centres = sorted(
+        tuple(np.round(line.mean(axis=0), 1)) for line in ink.polylines if np.ptp(line[:, 0]) < 1
+    )  # fmt: skip
+    assert centres == [(20.0, 20.0), (20.0, 70.0), (80.0, 20.0)]
+    assert ink.dots == 3

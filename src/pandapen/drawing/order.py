@@ -54,6 +54,8 @@ drawing's time."""
 LARGE_PASSES = 1
 MERGE_TOLERANCE_M = 1e-4
 """Strokes whose ends are closer than this on the board are merged into one [m]."""
+LENGTH_RTOL = 1e-9
+"""A stroke as long as the least length, to this share (rounding), is kept."""
 
 
 def vpype_package() -> Any:
@@ -281,7 +283,8 @@ def _ordered(
     collection = vpype.LineCollection([s[:, 0] + 1j * s[:, 1] for s in strokes])
     collection.merge(tolerance=tolerance_m, flip=True)
     merged_count = len(collection)
-    collection.filter(lambda line: vpype.line_length(line) >= min_length_m)
+    least = min_length_m * (1.0 - LENGTH_RTOL)  # a dot's mark, the pen's width long, stays
+    collection.filter(lambda line: vpype.line_length(line) >= least)
     left_out = merged_count - len(collection)
     lines = list(collection)
     if not lines:

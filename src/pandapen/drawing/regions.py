@@ -48,6 +48,8 @@ class Painted:
         clip: The area its clip path lets show (a shapely geometry), or None.
         stroke_colour: Its stroke's colour (``#rrggbb``).
         fill_colour: Its fill's colour.
+        dots: Where its stroke shows dots (``svg_geometry.split_dots``), (2,) each
+            [user units]; its subpaths hold the rest.
     """
 
     subpaths: tuple[FloatArray, ...]
@@ -60,6 +62,7 @@ class Painted:
     clip: Any = None
     stroke_colour: str = "#000000"
     fill_colour: str = "#000000"
+    dots: tuple[FloatArray, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -71,11 +74,14 @@ class Visible:
         region: Its fill's visible area (a shapely geometry; empty when it is no ink).
         edges: The visible part of its fill's own edge, (n, 2) each: its subpaths where
             nothing covers them (none when its fill is no ink or its stroke draws them).
+        dots: Its stroke's dots that show (inside its clip, their centres not painted
+            over), (2,) each.
     """
 
     lines: tuple[FloatArray, ...]
     region: Any
     edges: tuple[FloatArray, ...] = ()
+    dots: tuple[FloatArray, ...] = ()
 
 
 def fill_area(subpaths: Sequence[FloatArray], rule: str = "nonzero") -> Any:
@@ -138,7 +144,7 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
                 covers.append((index, "fill", shape.fill_colour))
                 boxes.append(shapely.box(*areas[index].bounds))
             if shape.stroke_covers and shape.subpaths and shape.stroke_width > 0.0:
-                points = np.vstack(shape.subpaths)
+                points = np.vstack(shape.subpaths)  # its dots cover next to nothing
                 low, high = points.min(axis=0), points.max(axis=0)
                 half = 0.5 * shape.stroke_width
                 covers.append((index, "stroke", shape.stroke_colour))
@@ -171,12 +177,19 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
     for index, shape in enumerate(shapes):
         area = areas[index]
         lines: tuple[FloatArray, ...] = ()
+        dots: tuple[FloatArray, ...] = ()
         if shape.stroke_ink:
-            ink = shapely.MultiLineString(
+            ink = shapely.GeometryCollection(
                 [shapely.LineString(p) for p in shape.subpaths if len(p) >= 2]
+                + [shapely.Point(dot) for dot in shape.dots]
             )
             cover = hiding(index, ink, shape.stroke_colour)
             lines = _visible_lines(shape.subpaths, cover, shape.clip)
+            dots = tuple(
+                dot for dot in shape.dots
+                if not cover.covers(shapely.Point(dot))
+                and (shape.clip is None or shape.clip.covers(shapely.Point(dot)))
+            )  # fmt: skip
         region: Any = shapely.Polygon()
         edges: tuple[FloatArray, ...] = ()
         if shape.fill_ink:
@@ -187,7 +200,7 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
                 edges = tuple(outline(region))
             elif not shape.stroke_ink:  # a stroke that is ink draws the edge already
                 edges = _visible_lines(shape.subpaths, cover, None)
-        shown.append(Visible(lines, region, edges))
+        shown.append(Visible(lines, region, edges, dots))
     return shown
 
 

@@ -142,9 +142,14 @@ def svg_drawing(
     hatch = Hatch(spacing / scale, -(angle - rotate_deg), crosshatch)
     ink = read_svg_ink(
         parsed, tolerance_per_unit=tolerance / scale, fills=fills, hatch=hatch,
-        occlusion=occlusion,
+        occlusion=occlusion, dot_length=pen / scale,
     )  # fmt: skip
     notes = ink.notes
+    if ink.dots:
+        notes += (
+            f"{ink.dots} dot{'s' if ink.dots > 1 else ''} (a round- or square-capped line of "
+            f"next to no length) drawn as the pen's own: a mark {pen * 1e3:g} mm long",
+        )
     if ink.hatched:
         notes += (
             f"{ink.hatched} filled shape{'s' if ink.hatched > 1 else ''} hatched every "

@@ -11,8 +11,10 @@ Text elements are not drawn (they need converting to paths), and counted.
 
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
 flattened by bisection until every chord is within the tolerance of the curve, on the
-board. The content's extent is that of the ink alone, not the page's nor an invisible
-frame's. Each polyline belongs to a layer, numbered as vpype numbers them
+board. A dot a stroke shows (a subpath of no length with round or square caps:
+``svg_geometry.split_dots``) is drawn as the pen's own dot: a mark ``dot_length`` long.
+The content's extent is that of the ink alone, not the page's nor an invisible frame's.
+Each polyline belongs to a layer, numbered as vpype numbers them
 (``layers``: top-level groups; the shapes outside any group are layer 1).
 """
 
@@ -23,14 +25,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from pandapen._validation import FloatArray
 from pandapen.drawing.drawing import polyline_length_m
 from pandapen.drawing.hatching import hatch as hatch_region
 from pandapen.drawing.layers import Layer, layer_number
-from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
 from pandapen.drawing.svg_document import SvgDocument, parse_svg, svgelements_package
-from pandapen.drawing.svg_geometry import extent, flatten, has_area
-from pandapen.drawing.svg_paint import fill_shows, hex_colour, paint_colour, paints, shows
+from pandapen.drawing.svg_geometry import extent, has_area
+from pandapen.drawing.svg_paint import fill_shows, hex_colour, paints, shows
+from pandapen.drawing.svg_visible import visible_ink
 from pandapen.errors import InvalidParameterError
 
 __all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
@@ -85,6 +89,8 @@ class SvgInk:
     """How many visible fills were hatched."""
     hatch_length: float = 0.0
     """The hatching's ink, in the file's units."""
+    dots: int = 0
+    """How many of the polylines are dots' marks."""
 
 
 def read_svg_ink(
@@ -94,6 +100,7 @@ def read_svg_ink(
     fills: str = "hatch",
     hatch: Hatch | None = None,
     occlusion: bool = True,
+    dot_length: float | None = None,
 ) -> SvgInk:
     """The visible ink of an SVG file as polylines in its user units.
 
@@ -105,6 +112,8 @@ def read_svg_ink(
         hatch: How ``"hatch"`` fills, its spacing in the file's units; None: fills are
             drawn as their outlines only (an extent's first read).
         occlusion: Leave out what a later shape paints over (``regions.visible_parts``).
+        dot_length: The length of the mark a dot is drawn as, along the file's x axis,
+            in its units (the pen's width, on the board); by default the tolerance.
 
     Raises:
         InvalidParameterError: If the file is not an SVG document, ``fills`` is unknown,
@@ -163,17 +172,19 @@ def read_svg_ink(
     fill_ink = {id(shape) for shape in filled + stroked if outline}
     fill_ink &= {id(s) for s in filled} | {id(s) for s in stroked if fill_shows(s)}
     order = [(e, a, b) for e, a, b in covering if occlusion or id(e) in inks]
-    parts = _visible(svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion)
+    parts = visible_ink(svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion)
     groups = _top_level_layers(svgelements, document)
     polylines: list[FloatArray] = []
     layer_of: list[int] = []
     inked: dict[int, dict[str, float]] = {}
-    hatched, hatch_length = 0, 0.0
+    hatched, hatch_length, dots = 0, 0.0, 0
+    mark = np.array([0.5 * (tolerance if dot_length is None else dot_length), 0.0])
     for (shape, _, _), part in zip(order, parts, strict=True):
         if id(shape) not in inks:
             continue
         number = groups.get(id(shape), (1, None))[0]
-        lines = list(part.lines)
+        lines = list(part.lines) + [np.array([dot - mark, dot + mark]) for dot in part.dots]
+        dots += len(part.dots)
         fill_lines: list[FloatArray] = []
         if id(shape) in fill_ink and not part.region.is_empty:
             fill_lines = list(part.edges)
@@ -229,75 +240,8 @@ def read_svg_ink(
         )
     return SvgInk(
         tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
-        tuple(layer_of), layers, page, hatched, hatch_length,
+        tuple(layer_of), layers, page, hatched, hatch_length, dots,
     )  # fmt: skip
-
-
-def _visible(
-    svgelements: Any,
-    document: Any,
-    order: list[tuple[Any, bool, bool]],
-    tolerance: float,
-    by_stroke: set[int],
-    fill_ink: set[int],
-    occlusion: bool,
-) -> list[Visible]:
-    """What of each shape in ``order`` shows (``regions.visible_parts``)."""
-    clips: dict[str, Any] = {}
-    painted = []
-    for shape, covers_stroke, covers_fill in order:
-        values = getattr(shape, "values", {})
-        rule = str(values.get("fill-rule", "nonzero")).strip().lower()
-        painted.append(
-            Painted(
-                tuple(flatten(svgelements, shape, tolerance)),
-                rule if rule in FILL_RULES else "nonzero",
-                id(shape) in by_stroke, id(shape) in fill_ink, covers_stroke, covers_fill,
-                float(getattr(shape, "stroke_width", 0.0) or 0.0),
-                _clip(svgelements, document, values.get("clip-path"), tolerance, clips),
-                paint_colour(shape.stroke), paint_colour(shape.fill),
-            )
-        )  # fmt: skip
-    return visible_parts(painted, occlusion=occlusion)
-
-
-def _clip(
-    svgelements: Any, document: Any, reference: Any, tolerance: float, known: dict[str, Any]
-) -> Any:
-    """The area a ``clip-path: url(#id)`` lets show, or None (none, or not found).
-
-    The clip path's shapes are taken in the document's coordinates, as the reader gives
-    them (a clip path used under a transform of its own is not moved with it).
-    """
-    import re
-
-    found = re.fullmatch(r"\s*url\(\s*['\"]?#([^'\")]+)['\"]?\s*\)\s*", str(reference or ""))
-    if found is None:
-        return None
-    name = found.group(1)
-    if name not in known:
-        import shapely
-
-        element = document.get_element_by_id(name)
-        shapes = [] if element is None else _shapes_in(svgelements, element)
-        areas = [
-            fill_area(flatten(svgelements, e, tolerance),
-                      str(getattr(e, "values", {}).get("clip-rule", "nonzero")))
-            for e in shapes
-        ]  # fmt: skip
-        known[name] = shapely.unary_union(areas) if areas else None
-    return known[name]
-
-
-def _shapes_in(svgelements: Any, element: Any) -> list[Any]:
-    """The shapes an element holds (a clip path's, its groups' too)."""
-    if isinstance(element, svgelements.Shape):
-        return [element]
-    found: list[Any] = []
-    if isinstance(element, list):
-        for child in element:
-            found += _shapes_in(svgelements, child)
-    return found
 
 
 def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, str | None]]:

@@ -1,7 +1,10 @@
-"""An SVG shape's geometry: its subpaths as polylines, its area, its extent.
+"""An SVG shape's geometry: its subpaths as polylines, its dots, its area, its extent.
 
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
-flattened by bisection until every chord is within the tolerance of the curve.
+flattened by bisection until every chord is within the tolerance of the curve. A
+subpath of no length (``M12 8v0``), or much shorter than the stroke is wide
+(``M12 8h.01``, as icon sets draw a dot), shows as a dot where its stroke has round or
+square caps (SVG's rule for zero-length subpaths); with butt caps it shows nothing.
 """
 
 from __future__ import annotations
@@ -13,9 +16,14 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 
-__all__ = ["extent", "flatten", "has_area"]
+__all__ = ["DOT_CAPS", "DOT_SHARE", "extent", "flatten", "has_area", "split_dots"]
 
 
+DOT_CAPS = ("round", "square")
+"""The stroke caps that show a subpath of no length as a dot."""
+DOT_SHARE = 0.5
+"""A subpath shorter than this share of its stroke's width shows as a dot (with
+``DOT_CAPS``): a mark at most 1.5 times as long as it is wide."""
 MAX_DEPTH = 16
 """Bisections at most of one curve (2^16 chords): a bound on a degenerate curve's cost."""
 
@@ -34,8 +42,18 @@ def extent(shapes: list[Any]) -> float:
     return float(max(boxes[:, 2].max() - boxes[:, 0].min(), boxes[:, 3].max() - boxes[:, 1].min()))
 
 
-def flatten(svgelements: Any, shape: Any, tolerance: float) -> list[FloatArray]:
-    """A shape's subpaths as polylines: lines exact, curves bisected to the tolerance."""
+def flatten(
+    svgelements: Any, shape: Any, tolerance: float, *, keep_points: bool = False
+) -> list[FloatArray]:
+    """A shape's subpaths as polylines: lines exact, curves bisected to the tolerance.
+
+    Args:
+        svgelements: The svgelements module.
+        shape: The shape.
+        tolerance: Largest distance of a chord from its curve [user units].
+        keep_points: Keep a subpath of no length as its one point, (1, 2) (a lone move is
+            no subpath); by default it is left out.
+    """
     path = svgelements.Path(shape)
     lines: list[FloatArray] = []
     points: list[tuple[float, float]] = []
@@ -55,7 +73,34 @@ def flatten(svgelements: Any, shape: Any, tolerance: float) -> list[FloatArray]:
             points += _bisect(segment, 0.0, 1.0, tolerance, 0)[1:]
     if len(points) > 1:
         lines.append(np.array(points))
-    return [_drop_repeats(line) for line in lines if len(_drop_repeats(line)) > 1]
+    kept = [_drop_repeats(line) for line in lines]
+    return [line for line in kept if len(line) > 1 or keep_points]
+
+
+def split_dots(
+    subpaths: list[FloatArray], stroke_width: float, linecap: str
+) -> tuple[list[FloatArray], list[FloatArray]]:
+    """A stroke's subpaths that draw lines, and the centres of those that show as dots.
+
+    Args:
+        subpaths: The stroke's subpaths (``flatten`` with ``points``) [user units].
+        stroke_width: The stroke's width [user units].
+        linecap: Its ``stroke-linecap`` (``butt``, ``round`` or ``square``).
+
+    Returns:
+        The subpaths with two points or more that are not dots, and each dot's centre,
+        (2,) [user units], in the subpaths' order.
+    """
+    caps = linecap.strip().lower() in DOT_CAPS and stroke_width > 0.0
+    lines: list[FloatArray] = []
+    dots: list[FloatArray] = []
+    for line in subpaths:
+        steps = np.linalg.norm(np.diff(line, axis=0), axis=1) if len(line) > 1 else np.zeros(0)
+        if caps and float(steps.sum()) < DOT_SHARE * stroke_width:
+            dots.append(0.5 * (line[0] + line[-1]))
+        elif len(line) > 1:
+            lines.append(line)
+    return lines, dots
 
 
 def _bisect(
