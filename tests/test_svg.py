@@ -244,3 +244,21 @@ def test_a_dot_painted_over_or_clipped_away_is_not_drawn(tmp_path: Path) -> None
     )  # fmt: skip
     assert centres == [(20.0, 20.0), (20.0, 70.0), (80.0, 20.0)]
     assert ink.dots == 3
+
+
+PIXEL = (
+    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkYPhf"
+    "DwAChwGA60e6kgAAAABJRU5ErkJggg=="
+)
+
+
+def test_a_raster_image_is_not_drawn_and_the_note_says_how_to_draw_it(tmp_path: Path) -> None:
+    image = f'<image x="0" y="0" width="50" height="50" href="{PIXEL}"/>'
+    ink = read_svg_ink(write(tmp_path, image + '<path d="M10 90h80" stroke="black"/>'))
+    assert len(ink.polylines) == 1
+    assert any(
+        note.startswith("1 image not drawn") and "pandapen draw photo.png" in note
+        for note in ink.notes
+    )  # fmt: skip
+    with pytest.raises(pp.InvalidParameterError, match=r"visible stroke or fill \(2 images not"):
+        read_svg_ink(write(tmp_path, image + image))

@@ -7,7 +7,9 @@ white line on a white board is no line), some opacity (its own, its stroke's, it
 groups'), a width, and not ``visibility: hidden``. A visible fill is ink as ``fills``
 says: ``"hatch"`` (default) fills its area with hatching and draws its outline, as a
 browser shows it filled; ``"outline"`` draws its outline alone; ``"none"`` leaves it out.
-Text elements are not drawn (they need converting to paths), and counted.
+Text elements are not drawn (they need converting to paths), nor raster ``<image>``
+elements (a picture is drawn from its own file: ``picture.picture_drawing``); both are
+counted.
 
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
 flattened by bisection until every chord is within the tolerance of the curve, on the
@@ -39,6 +41,10 @@ from pandapen.errors import InvalidParameterError
 
 __all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
+IMAGE_ADVICE = (
+    "a raster picture is drawn from its own file, hatched by tone: pandapen draw photo.png"
+)
+"""What a raster ``<image>`` in an SVG needs: it is not drawn from the SVG."""
 FILLS = ("hatch", "outline", "none")
 """What a visible fill gives: ``hatch``, hatching at the pen's width and its outline;
 ``outline``, its outline; ``none``, nothing."""
@@ -126,11 +132,14 @@ def read_svg_ink(
         raise InvalidParameterError("fills", fills, " or ".join(FILLS))
     parsed = path if isinstance(path, SvgDocument) else parse_svg(path)
     source, page, document = parsed.source, parsed.page_px, parsed.document
-    stroked, filled, texts, hidden, painted = [], [], 0, 0, 0
+    stroked, filled, texts, images, hidden, painted = [], [], 0, 0, 0, 0
     covering: list[tuple[Any, bool, bool]] = []  # (shape, its stroke covers, its fill covers)
     for element in parsed.elements:
         if isinstance(element, svgelements.Text):
             texts += 1
+            continue
+        if isinstance(element, svgelements.Image):
+            images += 1
             continue
         if not isinstance(element, svgelements.Shape):
             continue
@@ -162,7 +171,8 @@ def read_svg_ink(
             "SVG file",
             str(source),
             "an SVG with a visible stroke or fill"
-            + (f" (its {texts} text elements need converting to paths)" if texts else ""),
+            + (f" (its {texts} text elements need converting to paths)" if texts else "")
+            + (f" ({_count(images, 'image')} not drawn: {IMAGE_ADVICE})" if images else ""),
         )
     tolerance = tolerance_per_unit
     if tolerance is None:
@@ -212,6 +222,8 @@ def read_svg_ink(
         for number, ink in sorted(inked.items())
     )
     notes = []
+    if images:
+        notes.append(f"{_count(images, 'image')} not drawn: {IMAGE_ADVICE}")
     if texts:
         notes.append(
             f"{texts} text element{'s' if texts > 1 else ''} not drawn: convert the text to "
@@ -264,6 +276,11 @@ def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, s
         for element in child.select():
             found[id(element)] = (number, None if name is None else str(name))
     return found
+
+
+def _count(count: int, noun: str) -> str:
+    """``1 image``, ``2 images``."""
+    return f"{count} {noun}{_s(count)}"
 
 
 def _s(count: int) -> str:
