@@ -197,6 +197,11 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
     "a browser would not show is not drawn).",
 )  # fmt: skip
 @click.option(
+    "--solid-dashes", is_flag=True,
+    help="Draw a dashed stroke as one solid line (by default as its dashes, as a browser "
+    "shows it: each dash a stroke of its own, with a hop to the next).",
+)  # fmt: skip
+@click.option(
     "--preview", is_flag=True,
     help="Say the drawing, its ink and its time at constant pen speed at once, without "
     "planning it; nothing is written.",

@@ -123,7 +123,8 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
             hatch_spacing_m=None if spacing is None else spacing * 1e-3,
             hatch_angle_deg=options.get("hatch_angle", 45.0),
             crosshatch=bool(options.get("crosshatch")),
-            occlusion=not options.get("no_occlusion"), **shortest, **place,
+            occlusion=not options.get("no_occlusion"), dashes=not options.get("solid_dashes"),
+            **shortest, **place,
         )  # fmt: skip
     drawing = pp.with_pauses(
         drawing, between_layers=layers, split_every_m=options.get("split_every")

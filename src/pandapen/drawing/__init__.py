@@ -23,9 +23,9 @@ from pandapen.drawing.sources import (
     DEFAULT_FONT,
     circle_drawing,
     font_names,
-    svg_drawing,
     text_drawing,
 )
+from pandapen.drawing.svg_source import svg_drawing
 
 __all__ = [
     "DEFAULT_DRAWING_WIDTH_M",

@@ -50,6 +50,8 @@ class Painted:
         fill_colour: Its fill's colour.
         dots: Where its stroke shows dots (``svg_geometry.split_dots``), (2,) each
             [user units]; its subpaths hold the rest.
+        dashes: Its stroke's lines where they are not its subpaths (a dash pattern:
+            ``svg_dashes.dashed``); None: its subpaths.
     """
 
     subpaths: tuple[FloatArray, ...]
@@ -63,6 +65,12 @@ class Painted:
     stroke_colour: str = "#000000"
     fill_colour: str = "#000000"
     dots: tuple[FloatArray, ...] = ()
+    dashes: tuple[FloatArray, ...] | None = None
+
+    @property
+    def stroke_lines(self) -> tuple[FloatArray, ...]:
+        """The lines its stroke paints: its dashes, or else its subpaths."""
+        return self.subpaths if self.dashes is None else self.dashes
 
 
 @dataclass(frozen=True)
@@ -143,8 +151,8 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
             if shape.fill_covers and not areas[index].is_empty:
                 covers.append((index, "fill", shape.fill_colour))
                 boxes.append(shapely.box(*areas[index].bounds))
-            if shape.stroke_covers and shape.subpaths and shape.stroke_width > 0.0:
-                points = np.vstack(shape.subpaths)  # its dots cover next to nothing
+            if shape.stroke_covers and shape.stroke_lines and shape.stroke_width > 0.0:
+                points = np.vstack(shape.stroke_lines)  # its dots cover next to nothing
                 low, high = points.min(axis=0), points.max(axis=0)
                 half = 0.5 * shape.stroke_width
                 covers.append((index, "stroke", shape.stroke_colour))
@@ -158,7 +166,7 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
             return areas[index]
         if k not in painted:
             shape = shapes[index]
-            band = stroke_area(shape.subpaths, shape.stroke_width)
+            band = stroke_area(shape.stroke_lines, shape.stroke_width)
             painted[k] = band if shape.clip is None else band.intersection(shape.clip)
         return painted[k]
 
@@ -180,11 +188,11 @@ def visible_parts(shapes: Sequence[Painted], *, occlusion: bool = True) -> list[
         dots: tuple[FloatArray, ...] = ()
         if shape.stroke_ink:
             ink = shapely.GeometryCollection(
-                [shapely.LineString(p) for p in shape.subpaths if len(p) >= 2]
+                [shapely.LineString(p) for p in shape.stroke_lines if len(p) >= 2]
                 + [shapely.Point(dot) for dot in shape.dots]
             )
             cover = hiding(index, ink, shape.stroke_colour)
-            lines = _visible_lines(shape.subpaths, cover, shape.clip)
+            lines = _visible_lines(shape.stroke_lines, cover, shape.clip)
             dots = tuple(
                 dot for dot in shape.dots
                 if not cover.covers(shapely.Point(dot))

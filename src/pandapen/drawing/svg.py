@@ -33,6 +33,7 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.drawing import polyline_length_m
 from pandapen.drawing.hatching import hatch as hatch_region
 from pandapen.drawing.layers import Layer, layer_number
+from pandapen.drawing.svg_dashes import dash_pattern
 from pandapen.drawing.svg_document import SvgDocument, parse_svg, svgelements_package
 from pandapen.drawing.svg_geometry import extent, has_area
 from pandapen.drawing.svg_paint import fill_shows, hex_colour, paints, shows
@@ -97,6 +98,8 @@ class SvgInk:
     """The hatching's ink, in the file's units."""
     dots: int = 0
     """How many of the polylines are dots' marks."""
+    dashed: int = 0
+    """How many strokes were cut into their dashes."""
 
 
 def read_svg_ink(
@@ -107,6 +110,7 @@ def read_svg_ink(
     hatch: Hatch | None = None,
     occlusion: bool = True,
     dot_length: float | None = None,
+    dashes: bool = True,
 ) -> SvgInk:
     """The visible ink of an SVG file as polylines in its user units.
 
@@ -120,6 +124,8 @@ def read_svg_ink(
         occlusion: Leave out what a later shape paints over (``regions.visible_parts``).
         dot_length: The length of the mark a dot is drawn as, along the file's x axis,
             in its units (the pen's width, on the board); by default the tolerance.
+        dashes: Draw a dashed stroke (``stroke-dasharray``) as its dashes, as a browser
+            shows it (``svg_dashes``); False: as one solid line.
 
     Raises:
         InvalidParameterError: If the file is not an SVG document, ``fills`` is unknown,
@@ -182,7 +188,10 @@ def read_svg_ink(
     fill_ink = {id(shape) for shape in filled + stroked if outline}
     fill_ink &= {id(s) for s in filled} | {id(s) for s in stroked if fill_shows(s)}
     order = [(e, a, b) for e, a, b in covering if occlusion or id(e) in inks]
-    parts = visible_ink(svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion)
+    parts = visible_ink(
+        svgelements, document, order, tolerance, by_stroke, fill_ink, occlusion, dashes
+    )  # fmt: skip
+    dashed = sum(dash_pattern(svgelements, shape) is not None for shape in stroked) if dashes else 0
     groups = _top_level_layers(svgelements, document)
     polylines: list[FloatArray] = []
     layer_of: list[int] = []
@@ -252,7 +261,7 @@ def read_svg_ink(
         )
     return SvgInk(
         tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
-        tuple(layer_of), layers, page, hatched, hatch_length, dots,
+        tuple(layer_of), layers, page, hatched, hatch_length, dots, dashed,
     )  # fmt: skip
 
 

@@ -1,7 +1,7 @@
-"""What of an SVG's shapes shows: each flattened, its dots found, its clip path applied.
+"""What of an SVG's shapes shows: each flattened, dashed, its dots found, its clip applied.
 
-A shape is handed to ``regions.visible_parts`` as painted: its subpaths (those of a
-stroke that show as dots apart: ``svg_geometry.split_dots``), its fill rule, what of it is
+A shape is handed to ``regions.visible_parts`` as painted: its subpaths, its stroke's
+dashes (``svg_dashes``) and dots (``svg_geometry.split_dots``), its fill rule, what of it is
 ink and what covers, its width, its colours and the area its ``clip-path`` lets show.
 """
 
@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from pandapen.drawing.regions import FILL_RULES, Painted, Visible, fill_area, visible_parts
+from pandapen.drawing.svg_dashes import dash_pattern, dashed
 from pandapen.drawing.svg_geometry import flatten, split_dots
 from pandapen.drawing.svg_paint import paint_colour
 
@@ -24,6 +25,7 @@ def visible_ink(
     by_stroke: set[int],
     fill_ink: set[int],
     occlusion: bool,
+    dashes: bool = True,
 ) -> list[Visible]:
     """What of each shape in ``order`` shows (``regions.visible_parts``).
 
@@ -36,6 +38,7 @@ def visible_ink(
         by_stroke: The ``id()`` of the shapes whose stroke is ink.
         fill_ink: The ``id()`` of the shapes whose fill is ink.
         occlusion: Hide what later shapes paint over.
+        dashes: Cut a dashed stroke into its dashes (False: draw it solid).
     """
     clips: dict[str, Any] = {}
     painted = []
@@ -43,10 +46,14 @@ def visible_ink(
         values = getattr(shape, "values", {})
         rule = str(values.get("fill-rule", "nonzero")).strip().lower()
         width = float(getattr(shape, "stroke_width", 0.0) or 0.0)
-        subpaths, dots = split_dots(
-            flatten(svgelements, shape, tolerance, keep_points=True), width,
-            str(values.get("stroke-linecap", "butt")) if id(shape) in by_stroke else "butt",
-        )  # fmt: skip
+        whole = flatten(svgelements, shape, tolerance, keep_points=True)
+        stroked = id(shape) in by_stroke
+        dashing = dashes and (stroked or covers_stroke)
+        pattern = dash_pattern(svgelements, shape) if dashing else None
+        lines = dashed(whole, *pattern) if pattern else whole
+        cap = str(values.get("stroke-linecap", "butt")) if stroked else "butt"
+        stroke_lines, dots = split_dots(lines, width, cap)
+        subpaths = stroke_lines if pattern is None else [x for x in whole if len(x) > 1]
         painted.append(
             Painted(
                 tuple(subpaths),
@@ -54,6 +61,7 @@ def visible_ink(
                 id(shape) in by_stroke, id(shape) in fill_ink, covers_stroke, covers_fill,
                 width, _clip(svgelements, document, values.get("clip-path"), tolerance, clips),
                 paint_colour(shape.stroke), paint_colour(shape.fill), tuple(dots),
+                None if pattern is None else tuple(stroke_lines),
             )
         )  # fmt: skip
     return visible_parts(painted, occlusion=occlusion)
