@@ -50,7 +50,7 @@ def lower_bound_s(drawing: pp.Drawing, timing: pp.StrokeTiming) -> float:
     The hops rise as high as the timing has them (``hop_height_m``), the first lowering
     and the last lift the whole lift.
     """
-    from pandapen.path.segments import hop_height_m
+    from pandapen.path.hops import hop_height_m
 
     strokes = drawing.strokes
     hops = 0.0

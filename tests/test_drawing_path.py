@@ -42,7 +42,7 @@ def test_pen_down_samples_lie_on_the_strokes_and_the_board(path: pp.PenPath) -> 
 
 
 def test_hops_cross_at_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
-    from pandapen.path.segments import HOP_CORNER_SHARE
+    from pandapen.path.hops import HOP_CORNER_SHARE
 
     uv, height = TILTED.to_board(path.position_in_world)
     assert height.min() >= -1e-15

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from pandapen.path.segments import Segment, drawing_segments, hop_height_m
+from pandapen.path.segments import Segment, drawing_segments
 from pandapen.path.stroke_pieces import DEFAULT_CORNER_TOLERANCE_M
 
 BOARD = pp.Board()
@@ -72,23 +72,6 @@ def test_the_timing_grid_is_finer_where_the_path_bends() -> None:
     coarse = np.diff(piece.grid(4e-3))
     assert coarse.min() >= 0.9e-3  # (the count of points rounds up)
     assert coarse.max() <= 4e-3 + 1e-12
-
-
-@pytest.mark.parametrize(
-    ("jump_mm", "band_mm", "hop_mm", "height_mm"),
-    [
-        (5.0, 0.0, 2.0, 2.0),  # a short jump: the least clearance
-        (50.0, 0.0, 2.0, 5.0),  # a long one: a tenth of it
-        (50.0, 3.0, 2.0, 8.0),  # over the band where the board may be
-        (200.0, 0.0, 2.0, 10.0),  # never above the lift
-        (5.0, 0.0, 0.0, 10.0),  # 0: the lift, whatever the jump
-    ],
-)
-def test_a_hop_sized_to_its_jump_rises_the_band_and_its_clearance(
-    jump_mm: float, band_mm: float, hop_mm: float, height_mm: float
-) -> None:
-    height = hop_height_m(jump_mm * 1e-3, 0.01, band_mm * 1e-3, hop_mm * 1e-3)
-    np.testing.assert_allclose(height, height_mm * 1e-3, rtol=1e-12)
 
 
 def test_sized_hops_rise_to_their_height_and_the_ends_to_the_lift() -> None:

@@ -40,7 +40,7 @@ def pause_lines(pauses: list[dict[str, Any]]) -> list[str]:
 
 def hop_heights(timing: pp.StrokeTiming) -> str:
     """How high the hops rise, where they are sized to their jumps (--hop)."""
-    from pandapen.path.segments import hop_height_m
+    from pandapen.path.hops import hop_height_m
 
     if timing.hop_m <= 0.0:
         return ""

@@ -4,7 +4,7 @@ Each piece is a curve the pen follows from rest to rest. The pen comes down onto
 first stroke and goes up from the last along the board's normal (straight lines).
 Between two strokes it hops: one smooth curve that leaves the board along its normal,
 crosses at the lift height and comes down along the normal onto the next stroke's start
-(its two corners rounded, ``_hop``), so that the arm never stops in the air; before a
+(its two corners rounded, ``hops.hop_curves``), so that the arm never stops in the air; before a
 stroke the drawing pauses at, it goes up, across, rests above its start (the pause),
 then down. A stroke is cut into pieces at its stops, its other corners rounded
 (``stroke_pieces``). Each piece is a C2 cubic spline through its vertices (natural
@@ -26,23 +26,10 @@ from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import MissingDependencyError
-from pandapen.path.stroke_pieces import (
-    BLEND_CHORD_SHARE,
-    DEFAULT_CORNER_TOLERANCE_M,
-    rounded_corner,
-    stroke_pieces,
-)
+from pandapen.path.hops import hop_curves, hop_height_m, up_across_down
+from pandapen.path.stroke_pieces import DEFAULT_CORNER_TOLERANCE_M, stroke_pieces
 
 __all__ = ["DEFAULT_CORNER_TOLERANCE_M", "Segment", "drawing_segments"]
-
-HOP_STEP_M = 5e-4
-"""Spacing of the points a hop's spline is fitted through [m]."""
-HOP_CORNER_SHARE = 0.45
-"""A hop's corners are rounded over this share of the shorter of the lift and the jump."""
-HOP_SHORTEST = 0.2
-"""A jump shorter than this share of the lift goes straight up and down instead."""
-HOP_RISE_SHARE = 0.1
-"""A hop sized to its jump (``hop_m`` > 0) rises at least this share of the jump."""
 
 GRID_RADIUS_SHARE = 0.1
 """``Segment.grid`` spaces its points at most this share of the radius of curvature..."""
@@ -224,7 +211,7 @@ def drawing_segments(
             lower = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([lift_m, touch]))
             segments.append(Segment(lower, travel_speed_m_s, False, -1))
         elif index in paused:
-            up, across, down = _up_across_down(
+            up, across, down = up_across_down(
                 board, drawing.strokes[index - 1][-1], stroke[0], lift_m, touch
             )
             if across is not None:
@@ -236,7 +223,7 @@ def drawing_segments(
         else:
             a, b = drawing.strokes[index - 1][-1], stroke[0]
             height = hop_height_m(float(np.linalg.norm(b - a)), lift_m, touch, hop_m)
-            for hop in _hop(board, a, b, height, touch):
+            for hop in hop_curves(board, a, b, height, touch):
                 segments.append(Segment(hop, travel_speed_m_s, False, -1))
         if touch > 0.0:
             down = board.to_world(np.stack([stroke[0], stroke[0]]), np.array([touch, 0.0]))
@@ -247,72 +234,6 @@ def drawing_segments(
     lift = board.to_world(np.stack([last, last]), np.array([0.0, lift_m]))
     segments.append(Segment(lift, travel_speed_m_s, False, -1))
     return [s for s in segments if s.length_m > 0.0]
-
-
-def hop_height_m(jump_m: float, lift_m: float, touch_band_m: float, hop_m: float) -> float:
-    """How high above the board a hop between two strokes rises [m].
-
-    Sized to its jump: the band where the board may be, plus the larger of ``hop_m`` and
-    ``HOP_RISE_SHARE`` of the jump, at most the lift. A short jump then rises a few
-    millimetres instead of the whole lift: the normal is where the arm accelerates the
-    pen least (joints 2 and 4), so the hop's time is mostly its rise and fall.
-
-    Args:
-        jump_m: The distance between the two strokes' ends on the board [m].
-        lift_m: The highest a hop rises [m].
-        touch_band_m: Where the board may be, either side of the planned one [m].
-        hop_m: The least clearance over the band [m]; 0: the lift, whatever the jump.
-    """
-    if hop_m <= 0.0:
-        return lift_m
-    return min(lift_m, touch_band_m + max(hop_m, HOP_RISE_SHARE * jump_m))
-
-
-def _up_across_down(
-    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float, touch_m: float = 0.0
-) -> tuple[FloatArray, FloatArray | None, FloatArray]:
-    """Up the normal to ``lift_m``, across (None for no jump), down to ``touch_m`` above."""
-    a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
-    up = board.to_world(np.stack([a, a]), np.array([0.0, lift_m]))
-    down = board.to_world(np.stack([b, b]), np.array([lift_m, touch_m]))
-    across = None if np.linalg.norm(b - a) == 0.0 else np.stack([up[1], down[0]])
-    return up, across, down
-
-
-def _hop(
-    board: Board, from_uv: FloatArray, to_uv: FloatArray, lift_m: float, touch_m: float = 0.0
-) -> list[FloatArray]:
-    """The pen's way between two strokes, in the world: one curve, or up and down.
-
-    Straight up the normal to ``lift_m``, across at that height, straight down, its two
-    corners rounded (``rounded_corner``, each taking ``HOP_CORNER_SHARE`` of the shorter of the
-    lift and the jump): the pen never goes higher than the lift, crosses at the lift
-    height but within the roundings, and moves only along the normal below them. A jump
-    shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
-    stops above). It ends ``touch_m`` above the next stroke's start (where a touch-down
-    takes over), the roundings taking their share of the lift above that.
-    """
-    jump = float(np.linalg.norm(np.asarray(to_uv) - np.asarray(from_uv)))
-    up, across, down = _up_across_down(board, from_uv, to_uv, lift_m, touch_m)
-    if across is None:
-        return [up, down]
-    if jump < HOP_SHORTEST * lift_m:
-        return [up, across, down]
-    corners = [up[0], up[1], down[0], down[1]]
-    reach = HOP_CORNER_SHARE * min(lift_m - touch_m, jump)
-    points: list[FloatArray] = [corners[0][None, :]]
-    for k in (1, 2):
-        before, vertex, after = corners[k - 1], corners[k], corners[k + 1]
-        h_in = (vertex - before) / np.linalg.norm(vertex - before)
-        h_out = (after - vertex) / np.linalg.norm(after - vertex)
-        arc = rounded_corner(vertex, h_in, h_out, reach / BLEND_CHORD_SHARE,
-                       reach / BLEND_CHORD_SHARE, math.inf, min_radius_m=0.0)  # fmt: skip
-        if arc is None:  # not for a right angle with room: the corner itself then
-            arc = vertex[None, :]
-        points.append(_line(points[-1][-1], arc[0]))
-        points.append(arc[1:])
-    points.append(_line(points[-1][-1], corners[3]))
-    return [np.concatenate(points)]
 
 
 END_SHARES = (0.01, 0.03, 0.1, 0.3)
@@ -337,9 +258,3 @@ def _with_refined_ends(grid: FloatArray) -> FloatArray:
             grid[-1:],
         ]
     )
-
-
-def _line(start: FloatArray, end: FloatArray) -> FloatArray:
-    """Points from ``start`` (excluded) to ``end`` at most ``HOP_STEP_M`` apart."""
-    count = max(math.ceil(float(np.linalg.norm(end - start)) / HOP_STEP_M), 1)
-    return np.asarray(start + np.outer(np.arange(1, count + 1) / count, end - start))

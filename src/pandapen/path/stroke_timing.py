@@ -45,7 +45,7 @@ class StrokeTiming:
         touch_speed_m_s: The touch-down's speed [m/s].
         hop_m: A hop's least clearance over the touch band [m]: each hop between two
             strokes rises the band plus the larger of this and a tenth of its jump, at
-            most ``lift_m`` (``segments.hop_height_m``); 0: every hop rises ``lift_m``.
+            most ``lift_m`` (``hops.hop_height_m``); 0: every hop rises ``lift_m``.
     """
 
     lift_m: float = 0.01
