@@ -28,7 +28,7 @@ from pandapen.errors import (
     PandapenError,
     TrackingError,
 )
-from pandapen.path.drawing_path import geometric_path, grid_count, segments
+from pandapen.path.drawing_path import geometric_path, segments
 from pandapen.path.pen_path import PenPath
 from pandapen.path.segments import Segment
 from pandapen.path.stroke_timing import StrokeTiming
@@ -39,9 +39,9 @@ from pandapen.planning.start_candidates import (
     start_candidates,
     wider_start_candidates,
 )
+from pandapen.planning.start_scores import StartScore, start_score
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import JOINT_NAMES, PenModel
-from pandapen.robot.velocity_limits import velocity_bounds
 from pandapen.tracking.square import DEFAULT_MAX_POSITION_ERROR_M
 from pandapen.tracking.trace import Trace
 from pandapen.tracking.track import track
@@ -54,10 +54,6 @@ COARSE_ERROR_M = 3e-3
 """How far the pen may stray from the path on the coarse grid, uncorrected [m]."""
 FINE_STEP_M = 1e-3
 """Arc length between the samples the chosen start is confirmed on [m]."""
-MARGIN_SCALE_RAD = 0.5
-"""A position margin this large counts as full: beyond it more margin does not rank [rad]."""
-NEAR_WEIGHT = 0.1
-"""How much each radian from the rest pose costs a start, against its margins."""
 CONFIRMED = 6
 """Candidates confirmed on the fine grid, best first, before settling."""
 SCREEN_BYTES = 2.5e8
@@ -87,34 +83,6 @@ class DrawingStart:
     choice: StartChoice
     geometric: Trace
     feasible: bool
-
-
-@dataclass(frozen=True)
-class _Score:
-    """What the search sees of a candidate's coarse or fine trace."""
-
-    margin_rad: float
-    margin_joint: str
-    speed_use: float
-    condition_max: float
-    distance_rad: float
-
-    def worst(self, halt: float) -> float:
-        """The worst of the normalised margins: position, velocity, conditioning."""
-        return min(
-            min(self.margin_rad, MARGIN_SCALE_RAD) / MARGIN_SCALE_RAD,
-            1.0 - self.speed_use,
-            1.0 - self.condition_max / halt,
-        )
-
-    def key(self, halt: float) -> tuple[bool, bool, float]:
-        """Best first when sorted in reverse: inside the limits, below halt, then margins."""
-        inside = self.margin_rad > 0.0
-        return (
-            inside,
-            self.condition_max < halt,
-            self.worst(halt) - NEAR_WEIGHT * self.distance_rad,
-        )
 
 
 def search_drawing_start(
@@ -209,7 +177,7 @@ def search_drawing_start(
         )
     scored.sort(key=lambda item: item[0], reverse=True)
     fine_path = geometric_path(board, drawing, timing, 0.0, FINE_STEP_M, pieces)
-    best: tuple[tuple[bool, bool, bool, float], FloatArray, float, Trace, _Score] | None = None
+    best: tuple[tuple[bool, bool, bool, float], FloatArray, float, Trace, StartScore] | None = None
     ranked = scored[:CONFIRMED]
     traces = [_trace(model, fine_path, ranked[0][1], correct=True)]  # the best mostly holds
     for index, (_, q, roll) in enumerate(ranked):
@@ -218,7 +186,7 @@ def search_drawing_start(
         trace = traces[index]
         if not isinstance(trace, Trace):
             continue
-        score = _score(model, trace, pieces, FINE_STEP_M, timing, rest)
+        score = start_score(model, trace, pieces, FINE_STEP_M, timing, rest)
         inside, below, margin = score.key(halt_condition)
         clear = inside and below and (moves is None or moves(q, trace.q_rad[-1]) is None)
         key = (inside, below, clear, margin)
@@ -290,7 +258,7 @@ def _screen(
                     furthest = trace
                 continue
             if trace is not None:
-                score = _score(model, trace, pieces, COARSE_STEP_M, timing, rest)
+                score = start_score(model, trace, pieces, COARSE_STEP_M, timing, rest)
                 scored.append((score.key(halt), q, roll))
         del traces  # scored: the next batch's traces replace these
     return scored, furthest, held
@@ -344,37 +312,3 @@ def _traces(
     except PandapenError:
         return [None] * len(starts)
     return [r if isinstance(r, Trace | TrackingError) else None for r in found]
-
-
-def _score(
-    model: PenModel,
-    trace: Trace,
-    pieces: Sequence[Segment],
-    step_m: float,
-    timing: StrokeTiming,
-    rest: FloatArray | None,
-) -> _Score:
-    """Margins of a geometric trace: position, speed at the drawing's speeds, conditioning."""
-    q = trace.q_rad
-    lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    gap = np.minimum(q - lower, upper - q).min(axis=0)
-    worst = int(np.argmin(gap))
-    use = 0.0
-    row = 0
-    for piece in pieces:
-        count = grid_count(piece, step_m)
-        part = q[row : row + count]
-        row += count - 1
-        speed = timing.pen_speed_m_s if piece.pen_down else timing.travel_speed_m_s
-        ds = np.maximum(np.diff(piece.grid(step_m)), 1e-12)[:, None]
-        rate = np.abs(np.diff(part, axis=0)) / ds * speed
-        low, high = velocity_bounds(model, part[:-1])
-        use = max(use, float((rate / np.maximum(high, -low)).max()))
-    distance = 0.0 if rest is None else float(np.abs(q[0] - rest).max())
-    return _Score(
-        float(gap[worst]),
-        JOINT_NAMES[worst],
-        use,
-        float(trace.task_condition_number.max()),
-        distance,
-    )
