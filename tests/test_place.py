@@ -14,7 +14,8 @@ from click.testing import CliRunner
 
 import pandapen as pp
 from conftest import on_a_terminal
-from pandapen.planning.placement import candidates, evaluate
+from pandapen.planning.placement import Candidate, candidates
+from pandapen.planning.placement_screen import evaluate
 from pandapen_cli.main import cli
 
 SMALL = pp.text_drawing("o", height_m=0.02)
@@ -61,7 +62,7 @@ def test_a_region_holds_every_origin_and_tilt_of_its_grid() -> None:
 def test_the_screening_refuses_a_board_out_of_reach_and_passes_one_that_draws() -> None:
     far, near = pp.board_at((1.4, 0.0, 0.5), 0.0), pp.board_at((0.55, 0.0, 0.5), 0.0)
     rows = [
-        evaluate(("screen", SMALL, pp.planning.placement.Candidate(k, (0, 0, 0), 0, b),
+        evaluate(("screen", SMALL, Candidate(k, (0, 0, 0), 0, b),
                   TIMING, {}))
         for k, b in enumerate((far, near))
     ]  # fmt: skip

@@ -1,6 +1,6 @@
 """``place``: the placement map of a region, and the nearest board that works.
 
-``place`` screens every candidate of a region (``placement.screen``), plans the most
+``place`` screens every candidate of a region (``placement_screen.screen``), plans the most
 promising ``full`` of them as ``draw`` does, and returns the table: one row a candidate.
 ``nearest_board`` is the search a refused drawing runs: a few changes of the asked board
 (further or nearer along its normal, up or down, tilted), screened, then planned in the

@@ -1,11 +1,11 @@
 """Running placement jobs: here, on a local process pool, or on a Dask cluster.
 
-The jobs are ``placement.evaluate``'s tuples: the drawing, the board, the timing and the
+The jobs are ``placement_screen.evaluate``'s tuples: the drawing, the board, the timing and the
 plan's options, all small and picklable. ``Sweep`` is opened once for a whole placement
 (its screening and its full plans): a local pool of ``workers`` processes (all cores by
 default; forked, so that they start with the library already imported), or the workers
 of a Dask scheduler (``tcp://HOST:PORT``) through ``distributed.Client``. Each process
-loads its model once (``placement._models``). Results come back in the jobs' order.
+loads its model once (``placement_screen._models``). Results come back in the jobs' order.
 """
 
 from __future__ import annotations
@@ -16,7 +16,8 @@ from types import TracebackType
 from typing import Any
 
 from pandapen.errors import ConnectionFailedError, InvalidParameterError, MissingDependencyError
-from pandapen.planning.placement import PlacementRow, evaluate
+from pandapen.planning.placement import PlacementRow
+from pandapen.planning.placement_screen import evaluate
 
 __all__ = ["CONNECT_TIMEOUT_S", "Sweep"]
 
