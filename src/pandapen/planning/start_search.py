@@ -18,19 +18,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from pandapen._validation import FloatArray, of_type
-from pandapen.checks.feasibility import motion_limit_violations
 from pandapen.checks.limits import LimitViolation
-from pandapen.checks.motion import joint_motion
-from pandapen.errors import InfeasibleError, InvalidParameterError, PandapenError
+from pandapen.errors import InfeasibleError, InvalidParameterError
 from pandapen.path.circle import circle_path
 from pandapen.path.circle_spec import CircleSpec
 from pandapen.path.pen_path import PenPath
+from pandapen.planning.start_screening import screen_start
 from pandapen.robot.loading import load_model
 from pandapen.robot.model import JOINT_NAMES, PenModel
-from pandapen.robot.velocity_limits import velocity_fraction
 from pandapen.tracking.conditioning import DEFAULT_HALT_CONDITION
 from pandapen.tracking.start import pen_pose_target, solve_start
-from pandapen.tracking.track import track
 
 __all__ = ["StartChoice", "find_path_start", "find_start"]
 
@@ -256,7 +253,7 @@ def _search(
                 solutions.append(q)
             for q in solutions:
                 tried += 1
-                screened = _screen(model, path, q, correct=False)
+                screened = screen_start(model, path, q, correct=False)
                 if screened is None:
                     continue
                 if screened.violations:
@@ -269,7 +266,7 @@ def _search(
                 found.append((key, model, index, q))
     # The best candidates first; each is confirmed on the full path.
     for _, model, index, q in sorted(found, key=lambda item: item[0], reverse=True):
-        confirmed = _screen(model, paths[index], q)
+        confirmed = screen_start(model, paths[index], q)
         if confirmed is None or confirmed.violations:
             continue
         reason = (
@@ -295,45 +292,4 @@ def _search(
     raise InfeasibleError(
         f"no start configuration keeps {what} inside the position and velocity limits: "
         f"{tried} configurations reaching the pen pose tried{detail}"
-    )
-
-
-@dataclass(frozen=True)
-class _Screened:
-    """What the search looks at in a trace from one candidate start."""
-
-    violations: tuple[LimitViolation, ...]
-    margin_rad: float
-    margin_joint: str
-    peak_speed_use: float
-    condition_max: float
-
-
-def _screen(
-    model: PenModel, path: PenPath, q: FloatArray, *, correct: bool = True
-) -> _Screened | None:
-    """Trace ``path`` from ``q``; its position and velocity violations, margin, speed.
-
-    Screening traces skip the per-sample correction (``correct=False``): the feedback
-    alone holds a coarse path within a millimetre, enough to rank candidates, and the
-    chosen one is confirmed with it. Returns None when the path cannot be traced from
-    ``q`` at all.
-    """
-    try:
-        trace = track(model, path, q_start=q, correct=correct)
-    except PandapenError:
-        return None
-    motion = joint_motion(model, trace)
-    lower, upper = model.lower_limits_rad, model.upper_limits_rad
-    speed_use = velocity_fraction(model, motion.q_rad, motion.qd_rad_s)  # an FR3's envelope
-    violations = motion_limit_violations(model, motion)
-    free = list(model.free_indices)
-    gap = np.minimum(motion.q_rad - lower, upper - motion.q_rad)[:, free].min(axis=0)
-    worst = int(np.argmin(gap))
-    return _Screened(
-        violations,
-        float(gap[worst]),
-        JOINT_NAMES[free[worst]],
-        float(np.abs(speed_use).max()),
-        float(trace.condition_number.max()),
     )
