@@ -41,7 +41,7 @@ def test_an_svg_s_text_elements_and_fills_are_named_and_only_when_there(tmp_path
     code, _, stderr = run("draw", str(svg), "--width", "0.05", *TILTED, *FAST,
                           "--out", str(tmp_path / "out"))  # fmt: skip
     assert code == 0, stderr
-    assert "2 text elements not drawn: convert the text to paths" in stderr
+    assert "2 text elements drawn in a single-stroke Hershey font" in stderr
     assert "fills" not in stderr  # the one path is not filled
 
 

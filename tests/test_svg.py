@@ -29,7 +29,7 @@ def write(tmp_path: Path, body: str) -> Path:
 def test_only_what_shows_is_drawn_and_placed() -> None:
     # A white background, invisible frames (opacity, stroke-opacity, white, none, hidden,
     # display none, a transparent group) and a mask's rectangle: only the 40 x 20 box shows.
-    ink = read_svg_ink(DATA / "hidden.svg")
+    ink = read_svg_ink(DATA / "hidden.svg", text="none")  # its one label left out
     assert ink.strokes == 1
     assert len(ink.polylines) == 1
     box = ink.polylines[0]
@@ -37,7 +37,7 @@ def test_only_what_shows_is_drawn_and_placed() -> None:
     np.testing.assert_allclose(box.max(axis=0), [90.0, 80.0])
     assert any("1 text element not drawn" in note for note in ink.notes)
     # The drawing is fitted to the visible box, not to the page or the frames.
-    drawing = pp.svg_drawing(DATA / "hidden.svg", width_m=0.1)
+    drawing = pp.svg_drawing(DATA / "hidden.svg", width_m=0.1, text="none")
     assert drawing.size_m == pytest.approx((0.1, 0.05), abs=1e-12)
 
 

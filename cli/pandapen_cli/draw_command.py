@@ -169,6 +169,11 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
     "outlines alone; none leaves them out. Strokes that show are always drawn.",
 )  # fmt: skip
 @click.option(
+    "--svg-text", type=click.Choice(["hershey", "none"]), default="hershey", show_default=True,
+    help="An SVG's text elements: hershey draws each where a browser puts it, in a "
+    "single-stroke font (not the file's own); none leaves them out.",
+)  # fmt: skip
+@click.option(
     "--pen-width", type=click.FloatRange(0.05, 50.0), default=0.5, show_default=True,
     metavar="MM", help="The width of the pen's line on the board [mm], 0.05 to 50: the "
     "hatching's spacing.",

@@ -124,6 +124,7 @@ def drawing_from_options(options: dict[str, Any]) -> pp.Drawing:
             hatch_angle_deg=options.get("hatch_angle", 45.0),
             crosshatch=bool(options.get("crosshatch")),
             occlusion=not options.get("no_occlusion"), dashes=not options.get("solid_dashes"),
+            text=options.get("svg_text", "hershey"),
             **shortest, **place,
         )  # fmt: skip
     drawing = pp.with_pauses(

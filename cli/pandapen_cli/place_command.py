@@ -21,8 +21,8 @@ __all__ = ["PLACE_SHARES", "place"]
 PLACE_SHARES = (
     "board_file", "svg", "text", "font", "width", "height", "size", "rotate", "fills", "pen_width",
     "min_length", "hatch_spacing", "hatch_angle", "crosshatch", "no_occlusion", "solid_dashes",
-    "pause_between_layers", "split_every", "board_size", "lift", "hop", "touch_band", "touch_speed",
-    "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
+    "svg_text", "pause_between_layers", "split_every", "board_size", "lift", "hop", "touch_band",
+    "touch_speed", "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
     "slowdown_condition", "halt_condition",
 )  # fmt: skip

@@ -7,9 +7,9 @@ white line on a white board is no line), some opacity (its own, its stroke's, it
 groups'), a width, and not ``visibility: hidden``. A visible fill is ink as ``fills``
 says: ``"hatch"`` (default) fills its area with hatching and draws its outline, as a
 browser shows it filled; ``"outline"`` draws its outline alone; ``"none"`` leaves it out.
-Text elements are not drawn (they need converting to paths), nor raster ``<image>``
-elements (a picture is drawn from its own file: ``picture.picture_drawing``); both are
-counted.
+Text is drawn in a single-stroke font where a browser puts it (``svg_text``); raster
+``<image>`` elements are not drawn (a picture is drawn from its own file:
+``picture.picture_drawing``), and counted.
 
 Straight segments stay exact (their two ends); curves (arcs, Bezier curves) are
 flattened by bisection until every chord is within the tolerance of the curve, on the
@@ -36,16 +36,14 @@ from pandapen.drawing.layers import Layer, layer_number
 from pandapen.drawing.svg_dashes import dash_pattern
 from pandapen.drawing.svg_document import SvgDocument, parse_svg, svgelements_package
 from pandapen.drawing.svg_geometry import extent, has_area
+from pandapen.drawing.svg_notes import IMAGE_ADVICE, ink_notes
 from pandapen.drawing.svg_paint import fill_shows, hex_colour, paints, shows
+from pandapen.drawing.svg_text import TEXTS, match_text_nodes, text_ink
 from pandapen.drawing.svg_visible import visible_ink
 from pandapen.errors import InvalidParameterError
 
 __all__ = ["FILLS", "Hatch", "SvgInk", "read_svg_ink"]
 
-IMAGE_ADVICE = (
-    "a raster picture is drawn from its own file, hatched by tone: pandapen draw photo.png"
-)
-"""What a raster ``<image>`` in an SVG needs: it is not drawn from the SVG."""
 FILLS = ("hatch", "outline", "none")
 """What a visible fill gives: ``hatch``, hatching at the pen's width and its outline;
 ``outline``, its outline; ``none``, nothing."""
@@ -111,6 +109,7 @@ def read_svg_ink(
     occlusion: bool = True,
     dot_length: float | None = None,
     dashes: bool = True,
+    text: str = "hershey",
 ) -> SvgInk:
     """The visible ink of an SVG file as polylines in its user units.
 
@@ -126,9 +125,13 @@ def read_svg_ink(
             in its units (the pen's width, on the board); by default the tolerance.
         dashes: Draw a dashed stroke (``stroke-dasharray``) as its dashes, as a browser
             shows it (``svg_dashes``); False: as one solid line.
+        text: ``"hershey"``: each ``<text>`` drawn in a single-stroke font where it shows
+            (``svg_text``; drawn over the shapes, neither hiding them nor hidden);
+            ``"none"``: left out and counted (``TEXTS``).
 
     Raises:
-        InvalidParameterError: If the file is not an SVG document, ``fills`` is unknown,
+        InvalidParameterError: If the file is not an SVG document, ``fills`` or ``text``
+            is unknown,
             or nothing in it shows.
         ReaderError: If the SVG reader (svgelements) fails on a well-formed document.
         MissingDependencyError: If svgelements (the draw extra) is not installed.
@@ -136,13 +139,28 @@ def read_svg_ink(
     svgelements = svgelements_package()
     if fills not in FILLS:
         raise InvalidParameterError("fills", fills, " or ".join(FILLS))
+    if text not in TEXTS:
+        raise InvalidParameterError("text", text, " or ".join(TEXTS))
     parsed = path if isinstance(path, SvgDocument) else parse_svg(path)
     source, page, document = parsed.source, parsed.page_px, parsed.document
     stroked, filled, texts, images, hidden, painted = [], [], 0, 0, 0, 0
+    labels: list[Any] = []  # the <text> elements drawn in a Hershey font
     covering: list[tuple[Any, bool, bool]] = []  # (shape, its stroke covers, its fill covers)
     for element in parsed.elements:
         if isinstance(element, svgelements.Text):
-            texts += 1
+            values = getattr(element, "values", {})
+            if values.get("tag", "text") != "text":  # a tspan: read with its <text>
+                continue
+            opacity = values.get("opacity")
+            visible = str(values.get("visibility", "visible")) not in ("hidden", "collapse")
+            if not visible:
+                hidden += 1
+            elif text == "none":
+                texts += 1
+            elif shows(element.fill, opacity, values.get("fill-opacity")) or shows(
+                element.stroke, opacity, values.get("stroke-opacity")
+            ):
+                labels.append(element)
             continue
         if isinstance(element, svgelements.Image):
             images += 1
@@ -172,13 +190,13 @@ def read_svg_ink(
     outline = fills in ("outline", "hatch")
     hatching = fills == "hatch"
     shapes = stroked + (filled if outline else [])
-    if not shapes:
+    if not shapes and not labels:
         raise InvalidParameterError(
             "SVG file",
             str(source),
             "an SVG with a visible stroke or fill"
             + (f" (its {texts} text elements need converting to paths)" if texts else "")
-            + (f" ({_count(images, 'image')} not drawn: {IMAGE_ADVICE})" if images else ""),
+            + (f" ({images} image{_s(images)} not drawn: {IMAGE_ADVICE})" if images else ""),
         )
     tolerance = tolerance_per_unit
     if tolerance is None:
@@ -221,6 +239,17 @@ def read_svg_ink(
             layer_of.append(number)
             ink = inked.setdefault(number, {})
             ink[colour] = ink.get(colour, 0.0) + polyline_length_m(line)
+    nodes = match_text_nodes(labels, parsed.root)
+    missing: set[str] = set()
+    for label in labels:
+        lettering = text_ink(label, nodes.get(id(label)))
+        missing |= set(lettering.missing)
+        number, colour = groups.get(id(label), (1, None))[0], hex_colour(label.fill)
+        for line in lettering.lines:
+            polylines.append(line)
+            layer_of.append(number)
+            ink = inked.setdefault(number, {})
+            ink[colour] = ink.get(colour, 0.0) + polyline_length_m(line)
     if not polylines:
         raise InvalidParameterError(
             "SVG file", str(source), "an SVG whose visible ink is not all painted over"
@@ -230,37 +259,12 @@ def read_svg_ink(
         Layer(number, names.get(number), tuple(sorted(ink, key=lambda c: -ink[c])))
         for number, ink in sorted(inked.items())
     )
-    notes = []
-    if images:
-        notes.append(f"{_count(images, 'image')} not drawn: {IMAGE_ADVICE}")
-    if texts:
-        notes.append(
-            f"{texts} text element{'s' if texts > 1 else ''} not drawn: convert the text to "
-            "paths (in Inkscape: Path > Object to Path) to draw it"
-        )
-    if filled and not outline:
-        notes.append(
-            f"{len(filled)} filled shape{_s(len(filled))} without a stroke not drawn (--fills "
-            "hatch fills them, --fills outline draws their outlines)"
-        )
-    elif filled and not stroked and fills == "outline":
-        notes.append(
-            f"the file has fills and no strokes: the outlines of its {len(filled)} filled "
-            f"shape{_s(len(filled))} are drawn (--fills hatch fills them)"
-        )
-    interiors = painted + (len(filled) if outline and stroked else 0)
-    if interiors and not hatching:
-        notes.append(
-            f"{interiors} filled shape{_s(interiors)}: "
-            + (
-                "its fill is not drawn, only its outline"
-                if interiors == 1
-                else "their fills are not drawn, only their outlines"
-            )
-            + " (--fills hatch fills them)"
-        )
+    notes = ink_notes(
+        images=images, texts=texts, labels=len(labels), missing="".join(sorted(missing)),
+        filled=len(filled), stroked=len(stroked), painted=painted, fills=fills,
+    )  # fmt: skip
     return SvgInk(
-        tuple(polylines), len(stroked), len(filled) if outline else 0, tuple(notes),
+        tuple(polylines), len(stroked), len(filled) if outline else 0, notes,
         tuple(layer_of), layers, page, hatched, hatch_length, dots, dashed,
     )  # fmt: skip
 
@@ -285,11 +289,6 @@ def _top_level_layers(svgelements: Any, document: Any) -> dict[int, tuple[int, s
         for element in child.select():
             found[id(element)] = (number, None if name is None else str(name))
     return found
-
-
-def _count(count: int, noun: str) -> str:
-    """``1 image``, ``2 images``."""
-    return f"{count} {noun}{_s(count)}"
 
 
 def _s(count: int) -> str:

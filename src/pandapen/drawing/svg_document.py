@@ -45,11 +45,12 @@ def _physical_px(length: str | None) -> float | None:
     return value if value is not None and value > 0.0 else None
 
 
-def _check_svg_document(source: Path) -> tuple[float, float] | None:
+def _check_svg_document(source: Path) -> tuple[tuple[float, float] | None, Any]:
     """Raise unless the file is well-formed XML whose root is an ``<svg>`` element.
 
     Returns:
-        The document's physical width and height [px], where both are given.
+        The document's physical width and height [px], where both are given, and its
+        XML root element.
 
     Raises:
         InvalidParameterError: If it is not XML, or not an SVG document.
@@ -68,7 +69,7 @@ def _check_svg_document(source: Path) -> tuple[float, float] | None:
             "SVG file", str(source), f"an SVG document (its root element is <{tag}>)"
         )
     width, height = _physical_px(root.get("width")), _physical_px(root.get("height"))
-    return None if width is None or height is None else (width, height)
+    return (None if width is None or height is None else (width, height)), root
 
 
 @dataclass(frozen=True)
@@ -80,12 +81,14 @@ class SvgDocument:
         page_px: The document's physical size [px], if it says (``SvgInk.page_px``).
         document: svgelements' parsed document.
         elements: Its elements, in the file's order.
+        root: Its XML root element (ElementTree's), where a text's whole content is read.
     """
 
     source: Path
     page_px: tuple[float, float] | None
     document: Any
     elements: tuple[Any, ...]
+    root: Any = None
 
 
 def parse_svg(path: Path | str) -> SvgDocument:
@@ -100,10 +103,10 @@ def parse_svg(path: Path | str) -> SvgDocument:
     source = Path(path)
     if not source.is_file():
         raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
-    page = _check_svg_document(source)
+    page, root = _check_svg_document(source)
     try:
         document = svgelements.SVG.parse(str(source))
         elements = tuple(document.elements())
     except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
         raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
-    return SvgDocument(source, page, document, elements)
+    return SvgDocument(source, page, document, elements, root)

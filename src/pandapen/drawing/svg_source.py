@@ -41,6 +41,7 @@ def svg_drawing(
     occlusion: bool = True,
     min_length_m: float | None = None,
     dashes: bool = True,
+    text: str = "hershey",
 ) -> Drawing:
     """Read an SVG file's visible ink, place it on the board and order it.
 
@@ -77,6 +78,8 @@ def svg_drawing(
             (``order_strokes``); the pen's width by default, 0 keeps every stroke.
         dashes: Draw a dashed stroke as its dashes, as a browser shows it (each a stroke
             of its own); False: as one solid line.
+        text: ``"hershey"``: each text element drawn in a single-stroke font where a
+            browser puts it (``svg_text``); ``"none"``: left out, and said.
 
     Returns:
         The drawing, centred on the board origin, strokes merged and ordered; its notes
@@ -95,6 +98,10 @@ def svg_drawing(
         raise InvalidParameterError("size", size, " or ".join(SIZES))
     if fills not in FILLS:  # before the file is parsed, not after
         raise InvalidParameterError("fills", fills, " or ".join(FILLS))
+    from pandapen.drawing.svg_text import TEXTS
+
+    if text not in TEXTS:
+        raise InvalidParameterError("text", text, " or ".join(TEXTS))
     from pandapen.drawing.hatching import check_line_width
 
     pen = check_line_width("pen_width", positive_float("pen_width", pen_width_m))
@@ -104,7 +111,7 @@ def svg_drawing(
     angle = finite_float("hatch_angle", hatch_angle_deg)
     source = Path(path)
     parsed = parse_svg(source)  # once: its extent's read and its ink's read share it
-    first = read_svg_ink(parsed, fills=fills, occlusion=occlusion, dashes=dashes)
+    first = read_svg_ink(parsed, fills=fills, occlusion=occlusion, dashes=dashes, text=text)
     raw = drawing_from_polylines(_down_to_up(first.polylines), source.name)
     turned = raw.transformed(1.0, math.radians(finite_float("rotate", rotate_deg)), np.zeros(2))
     if size == "document":
@@ -116,7 +123,7 @@ def svg_drawing(
     hatch = Hatch(spacing / scale, -(angle - rotate_deg), crosshatch)
     ink = read_svg_ink(
         parsed, tolerance_per_unit=tolerance / scale, fills=fills, hatch=hatch,
-        occlusion=occlusion, dot_length=pen / scale, dashes=dashes,
+        occlusion=occlusion, dot_length=pen / scale, dashes=dashes, text=text,
     )  # fmt: skip
     notes = ink.notes
     if ink.dashed:
