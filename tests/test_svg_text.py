@@ -121,3 +121,12 @@ def test_draw_svg_text_none_leaves_the_labels_out(tmp_path: Path) -> None:
     assert "written): 1 stroke," in out.output
     bad = CliRunner().invoke(cli, ["draw", str(source), "--preview", "--svg-text", "outline"])
     assert bad.exit_code == 2
+
+
+def test_a_charts_minus_sign_and_curly_quotes_are_drawn_as_their_ascii(tmp_path: Path) -> None:
+    unicode = read_svg_ink(svg(tmp_path, '<text x="10" y="50">\u22120.5 \u2018a\u2019</text>'))
+    ascii_ = read_svg_ink(svg(tmp_path, '<text x="10" y="50">-0.5 \'a\'</text>'))
+    assert len(unicode.polylines) == len(ascii_.polylines)
+    for a, b in zip(unicode.polylines, ascii_.polylines, strict=True):
+        np.testing.assert_allclose(a, b, atol=1e-12)
+    assert not any("no glyph" in note for note in unicode.notes)

@@ -8,7 +8,8 @@ new line does), each chunk aligned by ``text-anchor``, at its ``font-size``, whi
 collapsed, then moved by the element's transforms. The family picks the Hershey font
 (``FAMILY_FONTS``: sans-serif ``futural``, serif ``timesr``, cursive ``scripts``; bold
 the heavier cut), whose letters are about as wide as a browser's sans-serif. Characters
-the font has no glyph for are left out and named.
+the font has no glyph for are drawn as the ASCII they stand for (``SUBSTITUTES``: a minus
+sign as a hyphen) or left out and named.
 """
 
 from __future__ import annotations
@@ -33,6 +34,13 @@ FAMILY_FONTS = {"sans": "futural", "serif": "timesr", "times": "timesr", "cursiv
 before ``serif``: sans-serif is sans); any other is ``futural``."""
 BOLD_FONTS = {"futural": "futuram", "timesr": "timesrb", "scripts": "scriptc"}
 """The heavier cut of a font, for ``font-weight`` bold (600 and up)."""
+SUBSTITUTES = str.maketrans({
+    "\u2212": "-", "\u2010": "-", "\u2011": "-", "\u2012": "-", "\u2013": "-", "\u2014": "-",
+    "\u2018": "'", "\u2019": "'", "\u201a": ",", "\u201c": '"', "\u201d": '"', "\u00a0": " ",
+    "\u2009": " ", "\u202f": " ", "\u2026": "...", "\u00d7": "x", "\u2032": "'", "\u2033": '"',
+})  # fmt: skip
+"""Characters Hershey's fonts lack, as the ASCII they are drawn with (the minus sign that
+charts' tick labels use, dashes, curly quotes, thin and no-break spaces, an ellipsis)."""
 SVG_NS = "{http://www.w3.org/2000/svg}"
 
 
@@ -109,7 +117,8 @@ def text_ink(element: Any, node: Any | None) -> TextInk:
     anchor = str(element.anchor or "start")
     for chunk, start in zip(_collapsed(chunks), starts, strict=True):
         pen, placed = start, []
-        for text, cut, height, baseline, dx in chunk:
+        for raw, cut, height, baseline, dx in chunk:
+            text = raw.translate(SUBSTITUTES)
             pen += dx
             missing |= {c for c in text if not c.isspace() and not len(vpype.text_line(c, cut))}
             drawn = vpype.text_line(text, cut, height)
