@@ -262,3 +262,12 @@ def test_a_raster_image_is_not_drawn_and_the_note_says_how_to_draw_it(tmp_path: 
     )  # fmt: skip
     with pytest.raises(pp.InvalidParameterError, match=r"visible stroke or fill \(2 images not"):
         read_svg_ink(write(tmp_path, image + image))
+
+
+def test_a_skewed_shape_is_drawn_skewed(tmp_path: Path) -> None:
+    # The reader keeps a rectangle's skew as a transform; the ink must carry it.
+    body = '<g transform="matrix(1 0 0.5 1 0 0)"><rect x="20" y="40" width="30" height="20" '
+    ink = read_svg_ink(write(tmp_path, body + 'fill="none" stroke="black"/></g>'))
+    (outline,) = ink.polylines
+    corners = {(round(float(x), 9), round(float(y), 9)) for x, y in outline}
+    assert corners == {(40.0, 40.0), (70.0, 40.0), (80.0, 60.0), (50.0, 60.0)}

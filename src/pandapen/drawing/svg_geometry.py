@@ -55,6 +55,8 @@ def flatten(
             no subpath); by default it is left out.
     """
     path = svgelements.Path(shape)
+    if not path.transform.is_identity():  # a skew the reader could not fold into the shape
+        path = abs(path)
     lines: list[FloatArray] = []
     points: list[tuple[float, float]] = []
     for segment in path:
