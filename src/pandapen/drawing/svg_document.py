@@ -104,8 +104,17 @@ def parse_svg(path: Path | str) -> SvgDocument:
     if not source.is_file():
         raise InvalidParameterError("SVG file", str(source), "an existing, readable file")
     page, root = _check_svg_document(source)
+    from pandapen.drawing.svg_symbols import expand_sized_symbols
+
+    expanded = expand_sized_symbols(root)
     try:
-        document = svgelements.SVG.parse(str(source))
+        if expanded:  # the file as a browser sizes its symbols (``svg_symbols``)
+            import io
+            from xml.etree import ElementTree
+
+            document = svgelements.SVG.parse(io.BytesIO(ElementTree.tostring(root)))
+        else:
+            document = svgelements.SVG.parse(str(source))
         elements = tuple(document.elements())
     except Exception as exc:  # a well-formed SVG the reader fails on: pandapen's limit
         raise ReaderError(source, f"{type(exc).__name__}: {exc}"[:200]) from None
