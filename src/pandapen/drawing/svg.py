@@ -22,6 +22,7 @@ Each polyline belongs to a layer, numbered as vpype numbers them
 
 from __future__ import annotations
 
+import collections
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,6 +37,7 @@ from pandapen.drawing.layers import Layer, layer_number
 from pandapen.drawing.svg_dashes import dash_pattern
 from pandapen.drawing.svg_document import SvgDocument, parse_svg, svgelements_package
 from pandapen.drawing.svg_geometry import extent, has_area
+from pandapen.drawing.svg_markers import marker_nodes, marker_shapes
 from pandapen.drawing.svg_notes import IMAGE_ADVICE, ink_notes
 from pandapen.drawing.svg_paint import fill_shows, hex_colour, paints, shows
 from pandapen.drawing.svg_text import TEXTS, match_text_nodes, text_ink
@@ -146,7 +148,10 @@ def read_svg_ink(
     stroked, filled, texts, images, hidden, painted = [], [], 0, 0, 0, 0
     labels: list[Any] = []  # the <text> elements drawn in a Hershey font
     covering: list[tuple[Any, bool, bool]] = []  # (shape, its stroke covers, its fill covers)
-    for element in parsed.elements:
+    markers, owner = marker_nodes(parsed.root), dict[int, Any]()
+    queue = collections.deque(parsed.elements)
+    while queue:
+        element = queue.popleft()
         if isinstance(element, svgelements.Text):
             values = getattr(element, "values", {})
             if values.get("tag", "text") != "text":  # a tspan: read with its <text>
@@ -178,6 +183,9 @@ def read_svg_ink(
         if stroke:
             stroked.append(element)
             painted += fill
+            drawn = marker_shapes(svgelements, markers, element)  # painted right after it
+            owner |= {id(m): element for m in drawn}
+            queue.extendleft(reversed(drawn))
         elif fill:
             filled.append(element)
         else:
@@ -211,6 +219,7 @@ def read_svg_ink(
     )  # fmt: skip
     dashed = sum(dash_pattern(svgelements, shape) is not None for shape in stroked) if dashes else 0
     groups = _top_level_layers(svgelements, document)
+    groups |= {k: groups[id(path)] for k, path in owner.items() if id(path) in groups}
     polylines: list[FloatArray] = []
     layer_of: list[int] = []
     inked: dict[int, dict[str, float]] = {}
