@@ -12,18 +12,14 @@ from click.testing import CliRunner
 import pandapen as pp
 from pandapen.drawing.svg import Hatch, read_svg_ink
 from pandapen_cli.main import cli
+from svg_files import write_svg
 
 DATA = Path(__file__).parent / "data"
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
 
 
 def write(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "drawing.svg"
-    path.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100" '
-        f'viewBox="0 0 100 100">{body}</svg>'
-    )
-    return path
+    return write_svg(tmp_path, body)
 
 
 def test_only_what_shows_is_drawn_and_placed() -> None:

@@ -11,18 +11,15 @@ from click.testing import CliRunner
 from pandapen.drawing.svg import read_svg_ink
 from pandapen.drawing.svg_dashes import MAX_DASHES, dashed
 from pandapen_cli.main import cli
+from svg_files import write_svg
 
 
 def lengths(lines: list[np.ndarray]) -> list[float]:
     return [float(np.linalg.norm(np.diff(x, axis=0), axis=1).sum()) for x in lines]
 
 
-def svg(tmp_path: Path, body: str, size: str = 'width="100" height="100"') -> Path:
-    path = tmp_path / "dashes.svg"
-    path.write_text(
-        f'<svg xmlns="http://www.w3.org/2000/svg" {size} viewBox="0 0 100 100">{body}</svg>'
-    )
-    return path
+def svg(tmp_path: Path, body: str) -> Path:
+    return write_svg(tmp_path, body, name="dashes.svg")
 
 
 def test_dashes_on_a_line_start_and_end_where_the_pattern_says() -> None:

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from pandapen.drawing.svg import Hatch, read_svg_ink
+from svg_files import write_svg
 
 ARROW = (
     '<defs><marker id="a" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="6" '
@@ -17,12 +18,7 @@ ARROW = (
 
 
 def svg(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "markers.svg"
-    path.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" '
-        f'viewBox="0 0 200 100">{body}</svg>'
-    )
-    return path
+    return write_svg(tmp_path, body, width=200, height=100, name="markers.svg")
 
 
 def triangles(ink_lines: tuple[np.ndarray, ...]) -> list[np.ndarray]:

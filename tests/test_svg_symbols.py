@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from pandapen.drawing.svg import read_svg_ink
+from svg_files import write_svg
 
 SYMBOL = (
     '<defs><symbol id="ring" viewBox="0 0 10 10"{ratio}>'
@@ -16,12 +17,7 @@ SYMBOL = (
 
 
 def svg(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "symbols.svg"
-    path.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
-        f'width="200" height="100" viewBox="0 0 200 100">{body}</svg>'
-    )
-    return path
+    return write_svg(tmp_path, body, width=200, height=100, name="symbols.svg")
 
 
 def extent(line: np.ndarray) -> tuple[float, float, float, float]:

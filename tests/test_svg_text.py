@@ -12,18 +12,14 @@ from click.testing import CliRunner
 import pandapen as pp
 from pandapen.drawing.svg import read_svg_ink
 from pandapen_cli.main import cli
+from svg_files import write_svg
 
 # vpype's Hershey letters at size 1: an H's cap height and where its baseline falls.
 CAP = 0.65625
 
 
 def svg(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "text.svg"
-    path.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" '
-        f'viewBox="0 0 200 100">{body}</svg>'
-    )
-    return path
+    return write_svg(tmp_path, body, width=200, height=100, name="text.svg")
 
 
 def box(lines: tuple[np.ndarray, ...]) -> tuple[float, float, float, float]:
