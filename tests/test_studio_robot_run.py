@@ -16,6 +16,7 @@ import pytest
 
 import pandapen as pp
 from pandapen.io import read_planned, write_drawing_folder
+from pandapen.io.planned import ROBOT_RATE_HZ
 from pandapen.run.journal import read_journal
 from pandapen.studio import RobotRun, StudioSession
 
@@ -23,6 +24,8 @@ pytest.importorskip("vpype")
 pytest.importorskip("defusedxml")
 
 DATA = Path(__file__).resolve().parent / "data"
+HANG_S = 600.0
+"""A thread that has not ended this long after a stop hangs."""
 
 
 def simulated_robot() -> str:
@@ -130,10 +133,46 @@ def test_one_run_at_a_time_and_stop_from_another_thread(layered: Path, robot_run
     assert robot_run.status().state in ("running", "paused")
     with pytest.raises(pp.InfeasibleError, match="a run is on"):
         robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    rows = len(prepared.plan.q_rad)
+    at_stop = robot_run.status().share * rows
     robot_run.stop()
-    thread.join(timeout=30.0)
+    thread.join(timeout=HANG_S)  # a bound on a hang only: a loaded machine runs slower
     assert not thread.is_alive()
     assert done == ["stopped: stopped from the studio"]
     assert robot_run.status().state == "stopped"
-    assert robot_run.status().share < 1.0
+    # The arm stops within its deceleration, not at the next pause: at most a second of
+    # the plan's rows played after the stop (a stop that missed the motion played on).
+    assert robot_run.status().share * rows - at_stop <= ROBOT_RATE_HZ
     assert (layered / "executed-dry-run.csv").is_file()
+
+
+def test_a_stop_that_misses_the_arm_is_sent_again_at_its_next_cycle(
+    layered: Path, robot_run: RobotRun, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The first stop is lost (pressed as a part was starting, or the link dropped it): the
+    # control loop's next cycle sees the stop and tells the arm again.
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True, dry_run=True)
+    sent: list[float] = []
+    real = RobotRun._stop_robot
+
+    def lossy(self: RobotRun) -> None:
+        sent.append(time.monotonic())
+        if len(sent) > 1:
+            real(self)
+
+    monkeypatch.setattr(RobotRun, "_stop_robot", lossy)
+    done: list[str] = []
+    thread = threading.Thread(target=lambda: done.append(robot_run.go(prepared, lambda _t: True)))
+    thread.start()
+    end = time.monotonic() + 60.0
+    while robot_run.status().share < 0.02 and time.monotonic() < end:
+        time.sleep(0.05)
+    rows = len(prepared.plan.q_rad)
+    at_stop = robot_run.status().share * rows
+    robot_run.stop()
+    thread.join(timeout=HANG_S)
+    assert not thread.is_alive()
+    assert done == ["stopped: stopped from the studio"]
+    assert len(sent) >= 2  # the lost one, then the one the control loop sent
+    assert robot_run.status().share * rows - at_stop <= ROBOT_RATE_HZ

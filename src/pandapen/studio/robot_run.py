@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import threading
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +28,7 @@ from pandapen.io import check_for_robot, new_record_path, read_planned, write_cs
 from pandapen.io.planned import PlannedTrajectory
 from pandapen.run import connect, play
 from pandapen.run.checked_run import ARM_NAMES, check_run, record_table, run_journal
+from pandapen.run.execution import ExecutionRecord
 from pandapen.run.journal import Journal, resume_start
 from pandapen.run.pauses import StreamPause, play_with_pauses
 from pandapen.run.preflight import RunStream
@@ -42,6 +44,10 @@ DRY_RUN_M = 0.02
 """How far above the board a dry run keeps the pen [m]."""
 RESUME_OVERLAP_M = 0.002
 """How far back along the stroke a resumed run goes on [m]."""
+RESTOP_S = 0.05
+"""A motion still running after a stop is stopped again at most this often [s]."""
+STOPPED = "stopped from the studio"
+"""Why a run stopped, when Stop was pressed."""
 
 
 @dataclass(frozen=True)
@@ -98,6 +104,7 @@ class RobotRun:
         self._q: FloatArray | None = None
         self._plan: PlannedTrajectory | None = None
         self._stopped = threading.Event()
+        self._stop_sent = 0.0  # when the arm was last told to stop [s, monotonic]
         self.state = "idle"
         self.message = ""
 
@@ -207,6 +214,8 @@ class RobotRun:
         def on_cycle(k: int, q: Any) -> None:
             journal.at(k, q)
             self._q = np.asarray(q)
+            if self._stopped.is_set():  # a cycle after the stop: the arm is told again
+                self._stop_again()
 
         def on_pause(pause: StreamPause) -> bool:
             if self._stopped.is_set():
@@ -223,6 +232,11 @@ class RobotRun:
             return go_on
 
         def play_part(part: RunStream, follow: Any) -> Any:
+            if self._stopped.is_set():  # stopped as a pause was answered: the part never starts
+                none = np.zeros((0, 7))
+                return ExecutionRecord(
+                    np.zeros(0), np.zeros(0, dtype=np.int64), none, none, none, STOPPED
+                )
             return play(robot, part, pen_force_N=plan.pen_force_N, on_cycle=follow)
 
         try:
@@ -230,7 +244,7 @@ class RobotRun:
                 record, _ = play_with_pauses(
                     robot, stream, list(prepared.pauses), play_part, on_pause, on_cycle
                 )
-                stopped = "stopped from the studio" if self._stopped.is_set() else record.stopped
+                stopped = STOPPED if self._stopped.is_set() else record.stopped
                 journal.finish(stopped)
         except PandapenError as error:
             self.state, self.message = "failed", str(error)
@@ -305,6 +319,23 @@ class RobotRun:
             self._host = host
         return self._robot
 
+    def _stop_robot(self) -> None:
+        """Tell the arm to stop its motion (nothing when none runs or the link is gone)."""
+        self._stop_sent = time.monotonic()
+        robot = self._robot
+        if robot is not None:
+            with contextlib.suppress(Exception):  # no motion running, or the link gone
+                robot.stop()
+
+    def _stop_again(self) -> None:
+        """From the control loop: stop the arm again, at most every ``RESTOP_S``.
+
+        From a thread of its own: the control loop must not wait on the arm.
+        """
+        if time.monotonic() - self._stop_sent >= RESTOP_S:
+            self._stop_sent = time.monotonic()
+            threading.Thread(target=self._stop_robot, daemon=True).start()
+
     def close(self) -> None:
         """Stop the arm and let its connection go (a robot server takes one client)."""
         self.stop()
@@ -317,11 +348,13 @@ class RobotRun:
             self.state, self.message = "idle", "cancelled: nothing moved"
 
     def stop(self) -> None:
-        """Stop the arm now, whatever it is doing (safe to call at any time, any thread)."""
+        """Stop the arm now, whatever it is doing (safe to call at any time, any thread).
+
+        A motion that starts or goes on after the stop (it was between its check and its
+        start, or the stop did not reach the arm) is stopped again at its next control
+        cycle; a part of the drawing not begun never starts.
+        """
         self._stopped.set()
-        robot = self._robot
-        if robot is not None:
-            with contextlib.suppress(Exception):  # no motion running, or the link gone
-                robot.stop()
+        self._stop_robot()
         if self.state in ("ready", "connecting"):
             self.state, self.message = "stopped", "stopped before anything moved"
