@@ -8,7 +8,7 @@ import gc
 import os
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +19,7 @@ from pandapen.io import read_planned, write_drawing_folder
 from pandapen.io.planned import ROBOT_RATE_HZ
 from pandapen.run.journal import read_journal
 from pandapen.studio import RobotRun, StudioSession
+from pandapen.studio.robot_run import Prepared
 
 pytest.importorskip("vpype")
 pytest.importorskip("defusedxml")
@@ -120,29 +121,45 @@ def test_resume_goes_on_from_where_a_stopped_run_left_off(
     assert read_journal(layered).status == "finished"
 
 
-def test_one_run_at_a_time_and_stop_from_another_thread(layered: Path, robot_run: RobotRun) -> None:
-    host = simulated_robot()
-    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True, dry_run=True)
-    assert "a dry run, the pen 20 mm above the board" in prepared.question
+def stopped_mid_run(
+    robot_run: RobotRun, prepared: Prepared, while_running: Callable[[], None] = lambda: None
+) -> tuple[list[str], float]:
+    """Start the run in a thread, press Stop once 2% is drawn, wait for the run to end.
+
+    Returns:
+        What ``go`` returned, and how many of the plan's rows played after Stop.
+    """
     done: list[str] = []
     thread = threading.Thread(target=lambda: done.append(robot_run.go(prepared, lambda _t: True)))
     thread.start()
     end = time.monotonic() + 60.0
     while robot_run.status().share < 0.02 and time.monotonic() < end:
         time.sleep(0.05)
-    assert robot_run.status().state in ("running", "paused")
-    with pytest.raises(pp.InfeasibleError, match="a run is on"):
-        robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+    while_running()
     rows = len(prepared.plan.q_rad)
     at_stop = robot_run.status().share * rows
     robot_run.stop()
     thread.join(timeout=HANG_S)  # a bound on a hang only: a loaded machine runs slower
     assert not thread.is_alive()
+    return done, robot_run.status().share * rows - at_stop
+
+
+def test_one_run_at_a_time_and_stop_from_another_thread(layered: Path, robot_run: RobotRun) -> None:
+    host = simulated_robot()
+    prepared = robot_run.prepare(layered, host, ignore_realtime_kernel=True, dry_run=True)
+    assert "a dry run, the pen 20 mm above the board" in prepared.question
+
+    def refused_while_running() -> None:
+        assert robot_run.status().state in ("running", "paused")
+        with pytest.raises(pp.InfeasibleError, match="a run is on"):
+            robot_run.prepare(layered, host, ignore_realtime_kernel=True)
+
+    done, after_stop = stopped_mid_run(robot_run, prepared, refused_while_running)
     assert done == ["stopped: stopped from the studio"]
     assert robot_run.status().state == "stopped"
     # The arm stops within its deceleration, not at the next pause: at most a second of
     # the plan's rows played after the stop (a stop that missed the motion played on).
-    assert robot_run.status().share * rows - at_stop <= ROBOT_RATE_HZ
+    assert after_stop <= ROBOT_RATE_HZ
     assert (layered / "executed-dry-run.csv").is_file()
 
 
@@ -162,17 +179,7 @@ def test_a_stop_that_misses_the_arm_is_sent_again_at_its_next_cycle(
             real(self)
 
     monkeypatch.setattr(RobotRun, "_stop_robot", lossy)
-    done: list[str] = []
-    thread = threading.Thread(target=lambda: done.append(robot_run.go(prepared, lambda _t: True)))
-    thread.start()
-    end = time.monotonic() + 60.0
-    while robot_run.status().share < 0.02 and time.monotonic() < end:
-        time.sleep(0.05)
-    rows = len(prepared.plan.q_rad)
-    at_stop = robot_run.status().share * rows
-    robot_run.stop()
-    thread.join(timeout=HANG_S)
-    assert not thread.is_alive()
+    done, after_stop = stopped_mid_run(robot_run, prepared)
     assert done == ["stopped: stopped from the studio"]
     assert len(sent) >= 2  # the lost one, then the one the control loop sent
-    assert robot_run.status().share * rows - at_stop <= ROBOT_RATE_HZ
+    assert after_stop <= ROBOT_RATE_HZ
