@@ -227,3 +227,63 @@ def test_toppra_loads_without_pyplot_and_pyplot_stays_importable() -> None:
     )
     result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
+
+
+def test_the_prediction_of_some_pieces_is_the_whole_prediction_kept_to_them(
+    optimal: pp.Plan,
+) -> None:
+    from pandapen.path.drawing_path import SegmentLaw, segments
+    from pandapen.timing.optimal import GRID_STEP_M
+    from pandapen.timing.prediction import predicted_breaks
+
+    assert optimal.optimal is not None
+    assert optimal.optimal.q_grid_rad is not None
+    assert optimal.timing is not None
+    pieces = segments(BOARD, DRAWING, optimal.timing)
+    grids = [p.grid(GRID_STEP_M) for p in pieces]
+    wrench = np.concatenate([5.0 * BOARD.normal_in_world, np.zeros(3)])
+    fast = [SegmentLaw(w.s_m[::3], 3.0 * w.rate_m_s[::3], 9.0 * w.acceleration_m_s2[::3])
+            for w in optimal.optimal.laws]  # fmt: skip
+    q = optimal.optimal.q_grid_rad
+    every = predicted_breaks(optimal.model, pieces, grids, q, fast, 1000.0, wrench)
+    some = sorted({b.piece for b in every})[::2]
+    assert some
+    kept = predicted_breaks(optimal.model, pieces, grids, q, fast, 1000.0, wrench, only=some)
+    assert [b.piece for b in kept] == some
+    for b in kept:
+        (whole,) = [w for w in every if w.piece == b.piece]
+        np.testing.assert_array_equal(b.s_m, whole.s_m)
+
+
+def test_laws_found_again_with_the_same_scales_time_no_piece_again(optimal: pp.Plan) -> None:
+    from pandapen.timing.optimal import optimal_laws
+
+    first = optimal.optimal
+    assert first is not None
+    q_grid = first.q_grid_rad
+    assert q_grid is not None
+    assert optimal.timing is not None
+    assert first.retimed  # the plan's last call timed some pieces
+    q_start = optimal.trace.q_rad[0]
+    again = optimal_laws(
+        optimal.model, q_start, BOARD, DRAWING, optimal.timing, 0.0, 5.0,
+        lambda path: q_grid, list(first.scales), first,
+    )  # fmt: skip
+    assert again.retimed == ()
+    assert all(a is b for a, b in zip(again.laws, first.laws, strict=True))
+
+
+def test_a_pool_of_two_processes_plans_the_same_drawing_and_moves(optimal: pp.Plan) -> None:
+    timing = optimal.timing
+    pooled = pp.plan_drawing(DRAWING, BOARD, timing, jobs=2)
+    np.testing.assert_array_equal(pooled.path.t_s, optimal.path.t_s)
+    np.testing.assert_array_equal(pooled.trace.q_rad, optimal.trace.q_rad)
+    assert optimal.approach is not None
+    assert optimal.retreat is not None
+    assert pooled.approach is not None
+    assert pooled.retreat is not None
+    np.testing.assert_array_equal(pooled.approach.q_rad, optimal.approach.q_rad)
+    np.testing.assert_array_equal(pooled.retreat.q_rad, optimal.retreat.q_rad)
+    assert pooled.optimal is not None
+    assert optimal.optimal is not None
+    assert pooled.optimal.toppra_s == optimal.optimal.toppra_s

@@ -240,6 +240,16 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
 )  # fmt: skip
 @drawing_condition_options
 @click.option(
+    "--jobs", type=click.IntRange(1), default=None,
+    help="Local processes to plan on [default: all cores]: the time-optimal law's pieces, "
+    "the approach and the retreat (draw), the boards (place). The plan is the same.",
+)  # fmt: skip
+@click.option(
+    "--scheduler", metavar="tcp://HOST:PORT",
+    help="Plan on this Dask cluster instead of local processes (distributed; the place "
+    "extra).",
+)  # fmt: skip
+@click.option(
     "--allow-infeasible", is_flag=True,
     help="Write the files even when a limit is broken (the JSON says it is infeasible).",
 )  # fmt: skip

@@ -162,6 +162,8 @@ def plan_from_options(
         lock_joint3=_lock(options["lock_joint3"]),
         free_joint3=options["free_joint3"] or options["lock_joint3"] is None,
         progress=progress,
+        jobs=options["jobs"],
+        scheduler=options["scheduler"],
         **plan_options(options),
     )
     return plan, fit

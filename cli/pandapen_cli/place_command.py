@@ -24,7 +24,7 @@ PLACE_SHARES = (
     "svg_text", "pause_between_layers", "split_every", "board_size", "lift", "hop", "touch_band",
     "touch_speed", "pen_speed", "corner_tolerance", "travel_speed", "pen_force", "rate", "timing",
     "speed_factor", "pen_length", "pen_mass", "floor_z", "robot", "from_q", "hover",
-    "slowdown_condition", "halt_condition",
+    "slowdown_condition", "halt_condition", "jobs", "scheduler",
 )  # fmt: skip
 """The options ``place`` takes from ``draw``: the drawing, its timing, the pen and arm."""
 
@@ -54,14 +54,6 @@ PLACE_SHARES = (
 @click.option(
     "--full", type=click.IntRange(0), default=6, show_default=True,
     help="How many of the best screened boards to plan fully, as draw does.",
-)  # fmt: skip
-@click.option(
-    "--jobs", type=click.IntRange(1), default=None,
-    help="Local processes [default: all cores].",
-)  # fmt: skip
-@click.option(
-    "--scheduler", metavar="tcp://HOST:PORT",
-    help="Run the candidates on this Dask cluster (distributed; the place extra) instead.",
 )  # fmt: skip
 @click.option(
     "--out", type=OutputPath(path_type=Path), default=Path("out"), show_default=True,

@@ -1,4 +1,4 @@
-"""Before a drawing is planned: is it on its board, in reach, the board facing the arm?"""
+"""Before a drawing is planned: on its board, in reach, not too long, the board facing the arm."""
 
 from __future__ import annotations
 
@@ -8,12 +8,14 @@ from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InfeasibleError, InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
+from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.robot.model import PenModel
 from pandapen.tracking.checks import check_reach
 
 __all__ = [
     "MILLIMETRE_LOOKING_M",
     "SHOULDER_IN_WORLD",
+    "check_length",
     "check_on_board",
     "check_path_reach",
     "facing_away",
@@ -69,3 +71,27 @@ def check_path_reach(model: PenModel, path: PenPath) -> None:
             f"{uv[1] * 1e3:.1f}) mm on the board ({height * 1e3:.1f} mm above it): "
             f"{exc.reason}{units}"
         ) from None
+
+
+def check_length(board: Board, drawing: Drawing, timing: StrokeTiming, force: float) -> None:
+    """Refuse at once a drawing whose path is sure to be longer than ``MAX_SAMPLES``.
+
+    At constant speed the estimate is the least a plan takes (``path.estimate``), so a
+    drawing it puts beyond the bound is refused before minutes of planning.
+
+    Raises:
+        InvalidParameterError: If it is.
+    """
+    from pandapen._validation import MAX_SAMPLES
+    from pandapen.path.estimate import estimate_duration
+
+    if timing.law != "constant":  # the time-optimal law may be faster than the estimate
+        return
+    least_s = estimate_duration(board, drawing, timing, pen_force_N=force).duration_s
+    if least_s * timing.rate_hz > MAX_SAMPLES:
+        raise InvalidParameterError(
+            "drawing",
+            f"at least {least_s:.0f} s at {timing.rate_hz:g} Hz",
+            f"a path of at most {MAX_SAMPLES} samples (a shorter drawing, a lower rate, a "
+            "faster pen, sparser hatching)",
+        )

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
@@ -29,20 +29,24 @@ from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.approach import (
     DEFAULT_HOVER_M,
     READY_POSE_RAD,
+    Move,
     plan_approach,
     plan_retreat,
 )
-from pandapen.planning.board_checks import check_on_board, check_path_reach, facing_away
+from pandapen.planning.board_checks import (
+    check_length,
+    check_on_board,
+    check_path_reach,
+    facing_away,
+)
 from pandapen.planning.drawing_start import FINE_STEP_M, search_drawing_start
 from pandapen.planning.locked_start import DEFAULT_ROLLS_RAD, given_drawing_start, locked_start
 from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
+from pandapen.planning.sweep import Sweep
 from pandapen.planning.timed_plans import capped_plan, followed, optimal_plan
 from pandapen.robot.loading import load_model
 from pandapen.robot.model import PenModel
-
-if TYPE_CHECKING:
-    pass
 from pandapen.tracking.conditioning import (
     DEFAULT_HALT_CONDITION,
     DEFAULT_SLOWDOWN_CONDITION,
@@ -82,6 +86,8 @@ def plan_drawing(
     from_rad: Sequence[float] | None = READY_POSE_RAD,
     hover_m: float = DEFAULT_HOVER_M,
     progress: Callable[[str], None] | None = None,
+    jobs: int | None = 1,
+    scheduler: str | None = None,
 ) -> Plan:
     """Plan a drawing on a board: its pen path, a start, the trace, forces and checks.
 
@@ -118,6 +124,12 @@ def plan_drawing(
         hover_m: How far above the first and last strokes the moves meet the board's
             normal [m].
         progress: Called with each of ``PLAN_STAGES`` as it begins (a bar's label).
+        jobs: Local processes for the plan's independent jobs, once the start is found:
+            the time-optimal law's pieces (timed, and their rates predicted), the
+            approach and the retreat. 1 runs them here, None on every core; the plan is the
+            same either way.
+        scheduler: A Dask scheduler's address (``tcp://HOST:PORT``) to run them on
+            instead (``planning.sweep``).
 
     Returns:
         The plan (check ``plan.feasible``: the best start found is planned even when it
@@ -125,6 +137,8 @@ def plan_drawing(
 
     Raises:
         InvalidParameterError: On a bad option.
+        ConnectionFailedError: If the scheduler cannot be reached.
+        MissingDependencyError: If a scheduler is given without ``distributed``.
         InfeasibleError: If the drawing is out of reach (naming the first point, in board
             coordinates) or no configuration reaches its first pose.
         TrackingError: If the path cannot be followed from the start.
@@ -149,13 +163,14 @@ def plan_drawing(
     )
     if isinstance(start, str) and start != "auto":
         raise InvalidParameterError("start", start, "auto or seven joint angles [rad]")
+    sweep = Sweep(jobs, scheduler)
     wrench = Wrench(force * board.normal_in_world)
     arm = (pen_length_m, pen_mass_kg, geometry, robot)
     seven = load_model(pen_length_m, pen_mass_kg, {}, geometry, robot=robot)
     check_on_board(board, drawing)
     pieces = segments(board, drawing, timing)
     check_path_reach(seven, geometric_path(board, drawing, timing, 0.0, 0.01, pieces))
-    _check_length(board, drawing, timing, force)
+    check_length(board, drawing, timing, force)
     stage = progress or (lambda _: None)
     stage(PLAN_STAGES[0])
     choice: StartChoice | None = None
@@ -206,71 +221,64 @@ def plan_drawing(
 
     stage(PLAN_STAGES[1])
     bands = (floor, slowdown, halt)
-    if timing.law == "constant" and geometric is not None:
-        from pandapen.timing.caps import piece_speeds
+    with sweep:
+        if timing.law == "constant" and geometric is not None:
+            from pandapen.timing.caps import piece_speeds
 
-        speeds = piece_speeds(
-            model, pieces, geometric.q_rad, geometric.task_condition_number, timing,
-            FINE_STEP_M, (slowdown, halt),
-        )  # fmt: skip
-        grids = [piece.grid(FINE_STEP_M) for piece in pieces]
-        plan = capped_plan(
-            model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll, bands,
-            (grids, geometric.q_rad),
-        )  # fmt: skip
-    elif timing.law == "constant":
-        path = drawing_path(
-            board, drawing, timing, roll, pieces=pieces, force_ramp_s=force_ramp_s(force)
+            speeds = piece_speeds(
+                model, pieces, geometric.q_rad, geometric.task_condition_number, timing,
+                FINE_STEP_M, (slowdown, halt),
+            )  # fmt: skip
+            grids = [piece.grid(FINE_STEP_M) for piece in pieces]
+            plan = capped_plan(
+                model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll,
+                bands, (grids, geometric.q_rad),
+            )  # fmt: skip
+        elif timing.law == "constant":
+            path = drawing_path(
+                board, drawing, timing, roll, pieces=pieces, force_ramp_s=force_ramp_s(force)
+            )
+            trace = followed(follow, path, choice)
+            plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
+        else:
+            known = None if geometric is None else geometric.q_rad
+            plan = optimal_plan(
+                model, q_start, roll, board, drawing, timing, wrench, choice, follow, bands,
+                known, sweep.map,
+            )  # fmt: skip
+        plan = _with(plan, pen_force_N=force)
+        if from_rad is None:
+            return plan
+        stage(PLAN_STAGES[2])
+        used = plan.timing or timing
+        moves = {
+            "lift_m": used.lift_m,
+            "hover_m": hover_m,
+            "speed_factor": used.speed_factor,
+            "rate_hz": used.rate_hz,
+            "floor_z_m": floor,
+        }
+        q = plan.trace.q_rad
+        approach, retreat = sweep.map(
+            planned_move,
+            [
+                (plan_approach, model, from_rad, q[0], board, moves),
+                (plan_retreat, model, q[-1], from_rad, board, moves),
+            ],
         )
-        trace = followed(follow, path, choice)
-        plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
-    else:
-        known = None if geometric is None else geometric.q_rad
-        plan = optimal_plan(
-            model, q_start, roll, board, drawing, timing, wrench, choice, follow, bands, known
-        )
-    plan = _with(plan, pen_force_N=force)
-    if from_rad is None:
-        return plan
-    stage(PLAN_STAGES[2])
-    used = plan.timing or timing
-    moves = {
-        "lift_m": used.lift_m,
-        "hover_m": hover_m,
-        "speed_factor": used.speed_factor,
-        "rate_hz": used.rate_hz,
-        "floor_z_m": floor,
-    }
-    q = plan.trace.q_rad
-    return _with(
-        plan,
-        approach=plan_approach(model, from_rad, q[0], board, **moves),
-        retreat=plan_retreat(model, q[-1], from_rad, board, **moves),
-    )
+    return _with(plan, approach=approach, retreat=retreat)
 
 
-def _check_length(board: Board, drawing: Drawing, timing: StrokeTiming, force: float) -> None:
-    """Refuse at once a drawing whose path is sure to be longer than ``MAX_SAMPLES``.
+Configuration = Sequence[float] | FloatArray
+MoveJob = tuple[Callable[..., Move], PenModel, Configuration, Configuration, Board, dict[str, Any]]
+"""A move to plan: ``plan_approach`` or ``plan_retreat``, its model, its two
+configurations [rad], the board and its options."""
 
-    At constant speed the estimate is the least a plan takes (``path.estimate``), so a
-    drawing it puts beyond the bound is refused before minutes of planning.
 
-    Raises:
-        InvalidParameterError: If it is.
-    """
-    from pandapen._validation import MAX_SAMPLES
-    from pandapen.path.estimate import estimate_duration
-
-    if timing.law != "constant":  # the time-optimal law may be faster than the estimate
-        return
-    least_s = estimate_duration(board, drawing, timing, pen_force_N=force).duration_s
-    if least_s * timing.rate_hz > MAX_SAMPLES:
-        raise InvalidParameterError(
-            "drawing",
-            f"at least {least_s:.0f} s at {timing.rate_hz:g} Hz",
-            f"a path of at most {MAX_SAMPLES} samples (a shorter drawing, a lower rate, a "
-            "faster pen, sparser hatching)",
-        )
+def planned_move(job: MoveJob) -> Move:
+    """The approach or the retreat of a job, wherever it runs."""
+    planner, model, q_from, q_to, board, options = job
+    return planner(model, q_from, q_to, board, **options)
 
 
 KEPT_CHECKS = ("feasibility", "torques")

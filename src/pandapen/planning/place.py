@@ -21,6 +21,7 @@ from pandapen.drawing.drawing import Drawing
 from pandapen.errors import InvalidParameterError
 from pandapen.path.stroke_timing import StrokeTiming
 from pandapen.planning.placement import Candidate, PlacementRegion, PlacementRow, candidates
+from pandapen.planning.placement_screen import evaluate
 from pandapen.planning.sweep import Sweep
 
 __all__ = ["BoardChange", "PlacementTable", "nearest_board", "place"]
@@ -93,11 +94,13 @@ def place(
     tell = progress or (lambda stage, done, total: None)
     with Sweep(jobs, scheduler) as sweep:
         screened = sweep.map(
+            evaluate,
             [("screen", drawing, c, timing, options) for c in found],
             lambda done, total: tell("screening", done, total),
         )
         ranked = sorted((r for r in screened if r.screened), key=lambda r: r.rank, reverse=True)
         planned = sweep.map(
+            evaluate,
             [("plan", drawing, row, timing, options) for row in ranked[:full]],
             lambda done, total: tell("planning", done, total),
         )
@@ -199,11 +202,11 @@ def nearest_board(
         x, y, z = (float(v) for v in changed.origin_in_world)
         tried.append(Candidate(k, (x, y, z), 0.0, changed))
     with Sweep(jobs) as sweep:
-        screened = sweep.map([("screen", drawing, c, timing, options) for c in tried])
+        screened = sweep.map(evaluate, [("screen", drawing, c, timing, options) for c in tried])
         hopeful = [row for row in screened if row.screened and row.traced]
         hopeful.sort(key=lambda row: row.worst_margin_rad < WIDE_MARGIN_RAD)  # stable: by size
         for row in hopeful[:max_plans]:
-            (planned,) = sweep.map([("plan", drawing, row, timing, options)])
+            (planned,) = sweep.map(evaluate, [("plan", drawing, row, timing, options)])
             if planned.feasible:
                 _, changed, words = changes[row.candidate.index]
                 return BoardChange(changed, words, planned)

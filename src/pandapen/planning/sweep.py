@@ -1,11 +1,12 @@
-"""Running placement jobs: here, on a local process pool, or on a Dask cluster.
+"""Running planning's independent jobs: here, on a local process pool, or on a Dask cluster.
 
-The jobs are ``placement_screen.evaluate``'s tuples: the drawing, the board, the timing and the
-plan's options, all small and picklable. ``Sweep`` is opened once for a whole placement
-(its screening and its full plans): a local pool of ``workers`` processes (all cores by
-default; forked, so that they start with the library already imported), or the workers
-of a Dask scheduler (``tcp://HOST:PORT``) through ``distributed.Client``. Each process
-loads its model once (``placement_screen._models``). Results come back in the jobs' order.
+A job is one argument of a module-level function, small and picklable: a placement's
+candidate (``placement_screen.evaluate``: the drawing, the board, the timing and the plan's
+options), or one piece of a drawing to time. ``Sweep`` is opened once for a whole
+placement or plan: a local pool of ``workers`` processes (all cores by default; forked,
+so that they start with the library already imported), or the workers of a Dask
+scheduler (``tcp://HOST:PORT``) through ``distributed.Client``. Results come back in the
+jobs' order, whoever ran them.
 """
 
 from __future__ import annotations
@@ -13,16 +14,17 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from types import TracebackType
-from typing import Any
+from typing import Any, TypeVar
 
 from pandapen.errors import ConnectionFailedError, InvalidParameterError, MissingDependencyError
-from pandapen.planning.placement import PlacementRow
-from pandapen.planning.placement_screen import evaluate
 
 __all__ = ["CONNECT_TIMEOUT_S", "Sweep"]
 
 CONNECT_TIMEOUT_S = 10.0
 """How long a Dask scheduler is waited for [s]."""
+
+Job = TypeVar("Job")
+Result = TypeVar("Result")
 
 
 def _scheduler_address(address: str) -> str:
@@ -40,8 +42,20 @@ def _scheduler_address(address: str) -> str:
     return address
 
 
+def _leave_signals() -> None:
+    """A worker ignores SIGINT and SIGTERM, which the process that opened the pool handles.
+
+    A terminal's Ctrl-C reaches every process of its group; the opener then shuts the
+    pool down, and its workers end with it, without a word of their own.
+    """
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
 class Sweep:
-    """Where jobs run: ``with Sweep(workers, scheduler) as sweep: sweep.map(jobs)``.
+    """Where jobs run: ``with Sweep(workers, scheduler) as sweep: sweep.map(function, jobs)``.
 
     Args:
         workers: Local processes (all cores by default; 1 runs the jobs here, in order).
@@ -81,7 +95,9 @@ class Sweep:
             from concurrent.futures import ProcessPoolExecutor
 
             context = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
-            self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
+            self._pool = ProcessPoolExecutor(
+                max_workers=self.workers, mp_context=context, initializer=_leave_signals
+            )
         return self
 
     def __exit__(
@@ -95,17 +111,29 @@ class Sweep:
         if self._pool is not None:
             self._pool.shutdown(cancel_futures=True)
 
+    @property
+    def parallel(self) -> bool:
+        """Whether the jobs run on other processes (a local pool or a cluster)."""
+        return self._client is not None or self._pool is not None
+
     def map(
-        self, jobs: Sequence[Any], progress: Callable[[int, int], None] | None = None
-    ) -> list[PlacementRow]:
-        """Evaluate the jobs; ``progress`` is called with (done, total) as they finish."""
+        self,
+        function: Callable[[Job], Result],
+        jobs: Sequence[Job],
+        progress: Callable[[int, int], None] | None = None,
+    ) -> list[Result]:
+        """``function`` of each job, the results in the jobs' order.
+
+        ``function`` must be importable by name where it runs (module level);
+        ``progress`` is called with (done, total) as the jobs finish.
+        """
         total = len(jobs)
         tell = progress or (lambda done, total: None)
-        results: list[PlacementRow | None] = [None] * total
+        results: dict[int, Result] = {}
         if self._client is not None:
             from distributed import as_completed
 
-            futures = self._client.map(evaluate, list(jobs), pure=False)
+            futures = self._client.map(function, list(jobs), pure=False)
             index = {future.key: k for k, future in enumerate(futures)}
             finished = as_completed(futures)  # type: ignore[no-untyped-call]
             for done, future in enumerate(finished, start=1):
@@ -114,12 +142,12 @@ class Sweep:
         elif self._pool is not None and total > 1:
             from concurrent.futures import as_completed as completed
 
-            submitted = {self._pool.submit(evaluate, job): k for k, job in enumerate(jobs)}
+            submitted = {self._pool.submit(function, job): k for k, job in enumerate(jobs)}
             for done, future in enumerate(completed(submitted), start=1):
                 results[submitted[future]] = future.result()
                 tell(done, total)
         else:
             for done, job in enumerate(jobs, start=1):
-                results[done - 1] = evaluate(job)
+                results[done - 1] = function(job)
                 tell(done, total)
-        return [row for row in results if row is not None]
+        return [results[k] for k in range(total)]

@@ -30,6 +30,7 @@ from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel
 from pandapen.timing.caps import PieceSpeed
+from pandapen.timing.job_map import JobMap, in_order
 from pandapen.tracking.trace import Trace
 
 if TYPE_CHECKING:
@@ -153,6 +154,7 @@ def optimal_plan(
     track: Callable[[PenPath], Trace],
     bands: tuple[float, float, float],
     geometric_q: FloatArray | None,
+    run: JobMap = in_order,
 ) -> Plan:
     """The time-optimal law, its pieces slowed down where a joint rate breaks at the rate.
 
@@ -162,7 +164,8 @@ def optimal_plan(
     ``MAX_LOCAL_SLOWDOWNS`` times; the others keep their laws.
 
     ``geometric_q``: the joint path already tracked on the drawing's 1 mm grid (the
-    start search's), reused rather than tracked again.
+    start search's), reused rather than tracked again. ``run`` runs the pieces' timings
+    and predictions, which are independent (``timing.job_map``).
     """
     from pandapen.timing.optimal import GRID_STEP_M, optimal_laws, speed_cap_m_s
     from pandapen.timing.prediction import predicted_breaks
@@ -187,20 +190,23 @@ def optimal_plan(
     optimal = None
     for _ in range(MAX_PREDICTED_SLOWDOWNS + 1):
         optimal = optimal_laws(
-            model, q_start, board, drawing, timing, roll, force, joint_path, scales, optimal
-        )
+            model, q_start, board, drawing, timing, roll, force, joint_path, scales, optimal,
+            run,
+        )  # fmt: skip
         assert optimal.q_grid_rad is not None
         breaks = predicted_breaks(
-            model, pieces, grids, optimal.q_grid_rad, optimal.laws, timing.rate_hz, pushed
-        )
+            model, pieces, grids, optimal.q_grid_rad, optimal.laws, timing.rate_hz, pushed,
+            optimal.retimed, run,
+        )  # fmt: skip
         if not breaks:
             break
         scales = _slowed_near(grids, scales, breaks, optimal, caps)
     for slowdowns in range(MAX_LOCAL_SLOWDOWNS + 1):
         if slowdowns:
             optimal = optimal_laws(
-                model, q_start, board, drawing, timing, roll, force, joint_path, scales, optimal
-            )
+                model, q_start, board, drawing, timing, roll, force, joint_path, scales,
+                optimal, run,
+            )  # fmt: skip
         assert optimal is not None
         path = drawing_path(
             board, drawing, timing, roll, optimal.laws, force_ramp_s=force_ramp_s(force),

@@ -37,12 +37,14 @@ from pandapen.timing.constraints import (
     torque_constraint,
     velocity_constraint,
 )
+from pandapen.timing.job_map import JobMap, in_order
 
 __all__ = [
     "OptimalTiming",
     "optimal_laws",
     "scaled_limits",
     "speed_cap_m_s",
+    "timed_piece",
     "toppra_law",
 ]
 
@@ -78,6 +80,7 @@ class OptimalTiming:
         toppra_s: TOPP-RA's own time on each piece [s].
         q_grid_rad: The joint path the laws were found on, the pieces' grids one after
             the other, (K, 7) [rad].
+        retimed: The pieces this call timed (the others kept the laws of the one before).
     """
 
     laws: tuple[SegmentLaw, ...]
@@ -87,6 +90,7 @@ class OptimalTiming:
     scales: tuple[FloatArray, ...] = ()
     toppra_s: tuple[float, ...] = ()
     q_grid_rad: FloatArray | None = None
+    retimed: tuple[int, ...] = ()
 
 
 def optimal_laws(
@@ -100,6 +104,7 @@ def optimal_laws(
     track: Callable[[PenPath], FloatArray],
     scales: Sequence[FloatArray] | None = None,
     previous: OptimalTiming | None = None,
+    run: JobMap = in_order,
 ) -> OptimalTiming:
     """The time-optimal law of every segment of a drawing.
 
@@ -117,6 +122,8 @@ def optimal_laws(
             default.
         previous: The laws found before for the same drawing and timing: the pieces whose
             scale has not changed keep theirs, and the joint path is reused.
+        run: Runs the pieces' TOPP-RA (independent of each other): here in order by
+            default, or on a pool (``planning.sweep.Sweep.map``); the laws are the same.
 
     Returns:
         The laws and their durations.
@@ -139,8 +146,8 @@ def optimal_laws(
     velocity, acceleration, jerk = scaled_limits(model, timing.speed_factor)
     wrench = np.concatenate([pen_force_N * board.normal_in_world, np.zeros(3)])
     free = np.zeros(6)
-    laws: list[SegmentLaw] = []
-    raws: list[float] = []
+    kept: dict[int, tuple[SegmentLaw, float]] = {}
+    jobs: dict[int, PieceJob] = {}
     row = 0
     for index, piece in enumerate(pieces):
         count = grid_count(piece, GRID_STEP_M)
@@ -152,10 +159,9 @@ def optimal_laws(
             and previous.scales
             and np.array_equal(previous.scales[index], share)
         ):
-            laws.append(previous.laws[index])
-            raws.append(previous.toppra_s[index])
+            kept[index] = (previous.laws[index], previous.toppra_s[index])
             continue
-        law, raw = toppra_law(
+        jobs[index] = (
             model,
             grids[index],
             f"stroke {piece.stroke}" if piece.pen_down else "a pen-up move",
@@ -165,16 +171,36 @@ def optimal_laws(
             share * (piece.speed if piece.touch else speed_cap_m_s(piece.pen_down, timing)),
             timing.rate_hz,
         )
-        laws.append(law)
-        raws.append(raw)
+    kept.update(zip(jobs, run(timed_piece, list(jobs.values())), strict=True))
+    laws = [kept[index][0] for index in range(len(pieces))]
+    raws = [kept[index][1] for index in range(len(pieces))]
     rate = timing.rate_hz
     down = [p.pen_down for p in pieces]
     strokes = sum(len(w.s_m) - 1 for w, d in zip(laws, down, strict=True) if d)
     travel = sum(len(w.s_m) - 1 for w, d in zip(laws, down, strict=True) if not d)
     toppra_s = sum(r for r, d in zip(raws, down, strict=True) if d)
     return OptimalTiming(
-        tuple(laws), strokes / rate, toppra_s, travel / rate, tuple(shares), tuple(raws), q
-    )
+        tuple(laws), strokes / rate, toppra_s, travel / rate, tuple(shares), tuple(raws), q,
+        tuple(jobs),
+    )  # fmt: skip
+
+
+PieceJob = tuple[
+    PenModel,
+    FloatArray,
+    str,
+    FloatArray,
+    tuple[FloatArray, FloatArray, FloatArray],
+    FloatArray,
+    "float | FloatArray",
+    float,
+]
+"""One piece's TOPP-RA: ``toppra_law``'s arguments, small and picklable."""
+
+
+def timed_piece(job: PieceJob) -> tuple[SegmentLaw, float]:
+    """``toppra_law`` of one piece's job, wherever it runs."""
+    return toppra_law(*job)
 
 
 def speed_cap_m_s(pen_down: bool, timing: StrokeTiming) -> float:

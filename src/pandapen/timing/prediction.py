@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -24,9 +25,10 @@ from pandapen.path.segments import Segment
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
+from pandapen.timing.job_map import JobMap, in_order
 from pandapen.tracking.along import piece_joint_paths
 
-__all__ = ["RateBreak", "predicted_breaks"]
+__all__ = ["RateBreak", "breaking_arc_lengths", "predicted_breaks"]
 
 MARGIN = 0.9
 """Share of each limit the prediction holds the law to: the tracked path differs from the
@@ -56,6 +58,8 @@ def predicted_breaks(
     laws: Sequence[SegmentLaw],
     rate_hz: float,
     wrench: FloatArray,
+    only: Sequence[int] | None = None,
+    run: JobMap = in_order,
 ) -> list[RateBreak]:
     """The pieces' arc lengths where the laws would break a joint rate at their rate.
 
@@ -68,46 +72,58 @@ def predicted_breaks(
         laws: Each piece's law, sampled at ``rate_hz``.
         rate_hz: The sample rate [Hz].
         wrench: The board's wrench on the pen while it is down, (6,) [N, Nm].
+        only: The pieces to read (every piece by default): those whose laws are new.
+        run: Runs the pieces' readings (independent of each other): here in order by
+            default, or on a pool; the breaks are the same.
 
     Returns:
         One per piece where a rate breaks, in piece order.
     """
+    paths = piece_joint_paths(grids, q_grid_rad)
+    read = range(len(pieces)) if only is None else sorted(only)
+    read = [k for k in read if len(laws[k].s_m) >= 4]
+    jobs = [(model, pieces[k].pen_down, paths[k], laws[k], rate_hz, wrench) for k in read]
+    found = zip(read, run(breaking_arc_lengths, jobs), strict=True)
+    return [RateBreak(k, s_m) for k, s_m in found if s_m.size]
+
+
+BreakJob = tuple[PenModel, bool, Any, SegmentLaw, float, FloatArray]
+"""One piece's reading: the model, whether the pen is down, its joint path q(s), its law,
+the rate [Hz] and the board's wrench."""
+
+
+def breaking_arc_lengths(job: BreakJob) -> FloatArray:
+    """The arc lengths of one piece's law where its samples break a rate [m] (maybe none)."""
     import pinocchio as pin
 
+    model, pen_down, joint_path, law, rate_hz, wrench = job
     limits = published_limits(model.robot)
     full, data, frame = model.full, model.full.createData(), model.full_pen_frame_id
     dt = 1.0 / rate_hz
-    found: list[RateBreak] = []
-    paths = piece_joint_paths(grids, q_grid_rad)
-    for index, (piece, joint_path, law) in enumerate(zip(pieces, paths, laws, strict=True)):
-        if len(law.s_m) < 4:
-            continue
-        q = joint_path(law.s_m)
-        velocity = np.zeros_like(q)
-        velocity[:-1] = np.diff(q, axis=0) / dt
-        acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
-        jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
-        low, high = velocity_bounds(model, q)
-        over = (velocity < MARGIN * low) | (velocity > MARGIN * high)
-        over |= np.abs(acceleration) > MARGIN * limits.qdd_max_rad_s2
-        over |= np.abs(jerk) > MARGIN * limits.jerk_max_rad_s3
-        if model.has_inertia:
-            qd, qdd = np.gradient(q, dt, axis=0), None
-            qdd = np.gradient(qd, dt, axis=0)
-            torque = np.array(
-                [pin.rnea(full, data, a, b, c) for a, b, c in zip(q, qd, qdd, strict=True)]
+    q = joint_path(law.s_m)
+    velocity = np.zeros_like(q)
+    velocity[:-1] = np.diff(q, axis=0) / dt
+    acceleration = np.diff(velocity, axis=0, prepend=0.0) / dt
+    jerk = np.diff(acceleration, axis=0, prepend=0.0) / dt
+    low, high = velocity_bounds(model, q)
+    over = (velocity < MARGIN * low) | (velocity > MARGIN * high)
+    over |= np.abs(acceleration) > MARGIN * limits.qdd_max_rad_s2
+    over |= np.abs(jerk) > MARGIN * limits.jerk_max_rad_s3
+    if model.has_inertia:
+        qd, qdd = np.gradient(q, dt, axis=0), None
+        qdd = np.gradient(qd, dt, axis=0)
+        torque = np.array(
+            [pin.rnea(full, data, a, b, c) for a, b, c in zip(q, qd, qdd, strict=True)]
+        )
+        if pen_down:
+            torque -= np.array(
+                [
+                    pin.computeFrameJacobian(full, data, a, frame, pin.LOCAL_WORLD_ALIGNED).T
+                    @ wrench
+                    for a in q
+                ]
             )
-            if piece.pen_down:
-                torque -= np.array(
-                    [
-                        pin.computeFrameJacobian(full, data, a, frame, pin.LOCAL_WORLD_ALIGNED).T
-                        @ wrench
-                        for a in q
-                    ]
-                )
-            rate = np.diff(torque, axis=0, append=torque[-1:]) / dt
-            over |= np.abs(rate) > TORQUE_RATE_MARGIN * limits.tau_rate_max_Nm_s
-        samples = np.flatnonzero(over.any(axis=1))
-        if samples.size:
-            found.append(RateBreak(index, np.asarray(law.s_m[samples], dtype=np.float64)))
-    return found
+        rate = np.diff(torque, axis=0, append=torque[-1:]) / dt
+        over |= np.abs(rate) > TORQUE_RATE_MARGIN * limits.tau_rate_max_Nm_s
+    samples = np.flatnonzero(over.any(axis=1))
+    return np.asarray(law.s_m[samples], dtype=np.float64)
