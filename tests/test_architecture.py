@@ -28,7 +28,7 @@ ORDER: tuple[tuple[str, ...], ...] = (
 )
 """The parts, lowest first; parts on one rank do not import each other."""
 
-BASE = {"errors", "_validation"}
+BASE = {"errors", "_validation", "_jobs"}
 """Top-level modules every part may use."""
 TOP = {"__init__", "__main__"}
 """Top-level modules that may use every part."""

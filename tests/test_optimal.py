@@ -273,8 +273,13 @@ def test_laws_found_again_with_the_same_scales_time_no_piece_again(optimal: pp.P
     assert all(a is b for a, b in zip(again.laws, first.laws, strict=True))
 
 
-def test_a_pool_of_two_processes_plans_the_same_drawing_and_moves(optimal: pp.Plan) -> None:
+def test_a_pool_of_two_processes_plans_the_same_drawing_and_moves(
+    optimal: pp.Plan, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from pandapen.tracking import along
+
     timing = optimal.timing
+    monkeypatch.setattr(along, "POSE_CHUNK", 300)  # the samples' poses in chunks too
     pooled = pp.plan_drawing(DRAWING, BOARD, timing, jobs=2)
     np.testing.assert_array_equal(pooled.path.t_s, optimal.path.t_s)
     np.testing.assert_array_equal(pooled.trace.q_rad, optimal.trace.q_rad)

@@ -126,8 +126,8 @@ def plan_drawing(
         progress: Called with each of ``PLAN_STAGES`` as it begins (a bar's label).
         jobs: Local processes for the plan's independent jobs, once the start is found:
             the time-optimal law's pieces (timed, and their rates predicted), the
-            approach and the retreat. 1 runs them here, None on every core; the plan is the
-            same either way.
+            samples' poses on the joint path, the approach and the retreat. 1 runs them
+            here, None on every core; the plan is the same either way.
         scheduler: A Dask scheduler's address (``tcp://HOST:PORT``) to run them on
             instead (``planning.sweep``).
 
@@ -232,7 +232,7 @@ def plan_drawing(
             grids = [piece.grid(FINE_STEP_M) for piece in pieces]
             plan = capped_plan(
                 model, pieces, speeds, follow, choice, wrench, drawing, board, timing, roll,
-                bands, (grids, geometric.q_rad),
+                bands, (grids, geometric.q_rad), sweep.map,
             )  # fmt: skip
         elif timing.law == "constant":
             path = drawing_path(

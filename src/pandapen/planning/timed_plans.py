@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import numpy.typing as npt
 
+from pandapen._jobs import JobMap, in_order
 from pandapen._validation import FloatArray
 from pandapen.checks.statics import Wrench
 from pandapen.drawing.board import Board
@@ -30,7 +31,6 @@ from pandapen.planning.result import Plan
 from pandapen.planning.start_search import StartChoice
 from pandapen.robot.model import PenModel
 from pandapen.timing.caps import PieceSpeed
-from pandapen.timing.job_map import JobMap, in_order
 from pandapen.tracking.trace import Trace
 
 if TYPE_CHECKING:
@@ -79,6 +79,7 @@ def capped_plan(
     roll: float,
     bands: tuple[float, float, float],
     joint_path: tuple[Sequence[FloatArray], FloatArray],
+    run: JobMap = in_order,
 ) -> Plan:
     """The constant-speed law at the pieces' capped speeds, slowed where a rate still breaks.
 
@@ -87,7 +88,8 @@ def capped_plan(
     that timing it again costs no step-by-step tracking at the sample rate. Where the
     joint path bends sharply, the joint rates at the path's sample rate can still break
     a limit the 1 mm grid did not show: the pieces where one breaks are slowed by
-    ``SLOWDOWN`` and the drawing timed again, at most ``MAX_SLOWDOWNS`` times.
+    ``SLOWDOWN`` and the drawing timed again, at most ``MAX_SLOWDOWNS`` times. ``run``
+    runs the samples' poses (``tracking.along``).
     """
     from pandapen.timing.caps import capped_laws, slowed
 
@@ -96,7 +98,7 @@ def capped_plan(
     for attempt in range(MAX_SLOWDOWNS + 1):
         laws = capped_laws(pieces, speeds, timing.rate_hz)
         path = drawing_path(board, drawing, timing, roll, laws, pieces=pieces, force_ramp_s=ramp)
-        trace = _along(model, path, *joint_path, lambda timed: followed(follow, timed, choice))
+        trace = _along(model, path, *joint_path, lambda timed: followed(follow, timed, choice), run)
         plan = Plan(model, trace, choice, wrench, drawing, timing, None, None, *bands)
         broken = _pieces_breaking_rates(plan)
         if not broken or attempt == MAX_SLOWDOWNS:
@@ -165,7 +167,7 @@ def optimal_plan(
 
     ``geometric_q``: the joint path already tracked on the drawing's 1 mm grid (the
     start search's), reused rather than tracked again. ``run`` runs the pieces' timings
-    and predictions, which are independent (``timing.job_map``).
+    and predictions, which are independent (``pandapen._jobs``).
     """
     from pandapen.timing.optimal import GRID_STEP_M, optimal_laws, speed_cap_m_s
     from pandapen.timing.prediction import predicted_breaks
@@ -212,7 +214,7 @@ def optimal_plan(
             board, drawing, timing, roll, optimal.laws, force_ramp_s=force_ramp_s(force),
             pieces=pieces,
         )  # fmt: skip
-        trace = _along(model, path, grids, optimal.q_grid_rad, track)
+        trace = _along(model, path, grids, optimal.q_grid_rad, track, run)
         plan = Plan(model, trace, choice, wrench, drawing, timing, optimal, timing, *bands)
         samples = _samples_breaking_rates(plan)
         if not samples.size or slowdowns == MAX_LOCAL_SLOWDOWNS:
@@ -228,6 +230,7 @@ def _along(
     grids: Sequence[FloatArray],
     q_grid_rad: FloatArray | None,
     track: Callable[[PenPath], Trace],
+    run: JobMap = in_order,
 ) -> Trace:
     """The timed path on the joint path its laws were found on (``tracking.along``).
 
@@ -239,7 +242,7 @@ def _along(
     from pandapen.tracking.along import track_along
 
     try:
-        return track_along(model, path, grids, q_grid_rad)
+        return track_along(model, path, grids, q_grid_rad, run=run)
     except TrackingError:
         return track(path)
 

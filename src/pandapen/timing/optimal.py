@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pandapen._jobs import JobMap, in_order
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
@@ -37,7 +38,6 @@ from pandapen.timing.constraints import (
     torque_constraint,
     velocity_constraint,
 )
-from pandapen.timing.job_map import JobMap, in_order
 
 __all__ = [
     "OptimalTiming",

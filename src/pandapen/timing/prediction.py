@@ -19,13 +19,13 @@ from typing import Any
 
 import numpy as np
 
+from pandapen._jobs import JobMap, in_order
 from pandapen._validation import FloatArray
 from pandapen.path.drawing_path import SegmentLaw
 from pandapen.path.segments import Segment
 from pandapen.robot.limits import published_limits
 from pandapen.robot.model import PenModel
 from pandapen.robot.velocity_limits import velocity_bounds
-from pandapen.timing.job_map import JobMap, in_order
 from pandapen.tracking.along import piece_joint_paths
 
 __all__ = ["RateBreak", "breaking_arc_lengths", "predicted_breaks"]

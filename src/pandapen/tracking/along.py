@@ -11,12 +11,14 @@ the same joint motion, and no step-by-step tracking is repeated at the sample ra
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
+from pandapen._jobs import JobMap, in_order
 from pandapen._validation import FloatArray
 from pandapen.errors import InvalidParameterError, TrackingError
 from pandapen.path.pen_path import PenPath
@@ -31,7 +33,16 @@ from pandapen.tracking.square import (
 from pandapen.tracking.task import least_norm_steps, pen_poses, pen_tasks
 from pandapen.tracking.trace import Trace
 
-__all__ = ["joint_path_at", "piece_joint_paths", "track_along"]
+__all__ = ["POSE_CHUNK", "chunk_poses", "joint_path_at", "piece_joint_paths", "track_along"]
+
+POSE_CHUNK = 20_000
+"""Samples whose poses one job computes, when they are many (``track_along``'s ``run``)."""
+
+
+def chunk_poses(job: tuple[PenModel, FloatArray]) -> tuple[FloatArray, ...]:
+    """``task.pen_poses`` of a job's configurations, (B, 7) [rad], wherever it runs."""
+    model, q = job
+    return pen_poses(model, model.reduced.createData(), q)
 
 
 def piece_joint_paths(grids: Sequence[FloatArray], q_grid_rad: FloatArray) -> list[Any]:
@@ -86,6 +97,7 @@ def track_along(
     q_grid_rad: FloatArray,
     *,
     max_condition_number: float = DEFAULT_MAX_CONDITION_NUMBER,
+    run: JobMap = in_order,
 ) -> Trace:
     """A drawing's timed path, its joint positions read on a joint path along its pieces.
 
@@ -95,6 +107,8 @@ def track_along(
         grids: Each piece's grid of arc lengths [m].
         q_grid_rad: The joint path tracked on the grids, (K, 7) [rad].
         max_condition_number: Largest condition number of the task Jacobian accepted.
+        run: Runs the pen's poses of ``POSE_CHUNK`` samples at a time (independent of each
+            other): here in order by default, or on a pool; the trace is the same.
 
     Returns:
         The trace, as ``redundant.track_redundant`` returns one.
@@ -119,7 +133,7 @@ def track_along(
         )
     lower, upper = model.lower_limits_rad, model.upper_limits_rad
     q = np.clip(joint_path_at(grids, q_grid_rad, path.piece, path.piece_s_m), lower, upper)
-    pose = _Pose(model, path)
+    pose = _Pose(model, path, run)
     todo = np.arange(len(q))
     for _ in range(CORRECTION_ITERATIONS + 1):
         pose.measure(q, todo)
@@ -145,9 +159,9 @@ def track_along(
 class _Pose:
     """The pen's Jacobians, task rows and pose errors at every sample, updated in place."""
 
-    def __init__(self, model: PenModel, path: PenPath) -> None:
+    def __init__(self, model: PenModel, path: PenPath, run: JobMap) -> None:
         count, rows = path.samples, 5 if path.roll_free else 6
-        self.model, self.path = model, path
+        self.model, self.path, self.run = model, path, run
         self.data = model.reduced.createData()
         self.jacobian = np.empty((count, 6, 7))
         self.task = np.empty((count, rows, 7))
@@ -156,7 +170,13 @@ class _Pose:
 
     def measure(self, q: FloatArray, samples: npt.NDArray[np.int64]) -> None:
         """The Jacobian, task rows, pen axis and error at each of ``samples``."""
-        jacobian, rotation, position = pen_poses(self.model, self.data, q[samples])
+        if len(samples) < 2 * POSE_CHUNK:
+            jacobian, rotation, position = pen_poses(self.model, self.data, q[samples])
+        else:
+            chunks = np.array_split(q[samples], math.ceil(len(samples) / POSE_CHUNK))
+            found = self.run(chunk_poses, [(self.model, chunk) for chunk in chunks])
+            parts = zip(*found, strict=True)
+            jacobian, rotation, position = (np.concatenate(part) for part in parts)
         self.jacobian[samples] = jacobian
         self.pen_axis[samples] = rotation[:, :, 2]
         self.task[samples], self.error[samples] = pen_tasks(

@@ -1,7 +1,8 @@
 """How independent jobs are run: in order here, or on whatever pool the caller hands in.
 
-The timing's pieces are independent once their joint path is known: each is timed, and
-its samples' rates predicted, on its own. The functions that do so take a ``JobMap``
+A plan's pieces are independent once their joint path is known: each is timed, and its
+samples' rates predicted, on its own, and each sample's pose is computed on its own. The
+functions that do so take a ``JobMap``
 (``planning.sweep.Sweep.map`` runs the jobs on a local pool or a Dask cluster);
 ``in_order`` runs them here, one after the other. Either returns the results in the jobs'
 order, so that a plan is the same however its pieces were run.
