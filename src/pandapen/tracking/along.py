@@ -171,15 +171,16 @@ class _Pose:
     def measure(self, q: FloatArray, samples: npt.NDArray[np.int64]) -> None:
         """The Jacobian, task rows, pen axis and error at each of ``samples``."""
         if len(samples) < 2 * POSE_CHUNK:
-            jacobian, rotation, position = pen_poses(self.model, self.data, q[samples])
-        else:
-            chunks = np.array_split(q[samples], math.ceil(len(samples) / POSE_CHUNK))
-            found = self.run(chunk_poses, [(self.model, chunk) for chunk in chunks])
-            parts = zip(*found, strict=True)
-            jacobian, rotation, position = (np.concatenate(part) for part in parts)
-        self.jacobian[samples] = jacobian
-        self.pen_axis[samples] = rotation[:, :, 2]
-        self.task[samples], self.error[samples] = pen_tasks(
-            jacobian, rotation, position, self.path.position_in_world[samples],
-            np.asarray(self.path.rotation_in_world, dtype=np.float64), bool(self.path.roll_free),
-        )  # fmt: skip
+            blocks = [samples]
+            found = [pen_poses(self.model, self.data, q[samples])]
+        else:  # each block's poses a job; the task rows then made block by block
+            blocks = np.array_split(samples, math.ceil(len(samples) / POSE_CHUNK))
+            found = self.run(chunk_poses, [(self.model, q[rows]) for rows in blocks])
+        rotation_in_world = np.asarray(self.path.rotation_in_world, dtype=np.float64)
+        for rows, (jacobian, rotation, position) in zip(blocks, found, strict=True):
+            self.jacobian[rows] = jacobian
+            self.pen_axis[rows] = rotation[:, :, 2]
+            self.task[rows], self.error[rows] = pen_tasks(
+                jacobian, rotation, position, self.path.position_in_world[rows],
+                rotation_in_world, bool(self.path.roll_free),
+            )  # fmt: skip
