@@ -7,7 +7,8 @@ import signal
 
 import pytest
 
-from pandapen.errors import InvalidParameterError
+import pandapen as pp
+from pandapen.errors import ConnectionFailedError, InvalidParameterError
 from pandapen.planning.sweep import Sweep
 
 
@@ -48,3 +49,14 @@ def test_workers_leave_sigint_and_sigterm_to_the_process_that_opened_the_pool() 
 def test_no_workers_is_refused_with_the_valid_range() -> None:
     with pytest.raises(InvalidParameterError, match="1 or more"):
         Sweep(0)
+
+
+def test_a_plan_on_a_scheduler_not_there_is_refused_before_it_begins() -> None:
+    pytest.importorskip("distributed")
+    stages: list[str] = []
+    with pytest.raises(ConnectionFailedError, match=r"tcp://127\.0\.0\.1:1"):
+        pp.plan_drawing(
+            pp.text_drawing("I", height_m=0.03), scheduler="tcp://127.0.0.1:1",
+            progress=stages.append,
+        )  # fmt: skip
+    assert stages == []

@@ -172,56 +172,56 @@ def plan_drawing(
     check_path_reach(seven, geometric_path(board, drawing, timing, 0.0, 0.01, pieces))
     check_length(board, drawing, timing, force)
     stage = progress or (lambda _: None)
-    stage(PLAN_STAGES[0])
-    choice: StartChoice | None = None
-    geometric: Trace | None = None
-    if locked:
-        model, q_start, roll, choice = _locked(
-            lock_joint3, start, board, drawing, timing, arm, halt
-        )
-        if free_joint3:
-            model = seven
-    elif isinstance(start, str):
+    with sweep:  # entered first: a scheduler that cannot be reached says so at once
+        stage(PLAN_STAGES[0])
+        choice: StartChoice | None = None
+        geometric: Trace | None = None
+        if locked:
+            model, q_start, roll, choice = _locked(
+                lock_joint3, start, board, drawing, timing, arm, halt
+            )
+            if free_joint3:
+                model = seven
+        elif isinstance(start, str):
 
-        def moves_fail(q_first: FloatArray, q_last: FloatArray) -> str | None:
-            """What fails first on the moves to and from a candidate (screened at 50 Hz)."""
-            if from_rad is None:
+            def moves_fail(q_first: FloatArray, q_last: FloatArray) -> str | None:
+                """What fails first on the moves to and from a candidate (screened at 50 Hz)."""
+                if from_rad is None:
+                    return None
+                screen = {"lift_m": timing.lift_m, "hover_m": hover_m, "rate_hz": 50.0,
+                          "speed_factor": timing.speed_factor, "floor_z_m": floor}  # fmt: skip
+                for move in (
+                    plan_approach(seven, from_rad, q_first, board, **screen),
+                    plan_retreat(seven, q_last, from_rad, board, **screen),
+                ):
+                    if not move.feasible:
+                        return move.first_failure
                 return None
-            screen = {"lift_m": timing.lift_m, "hover_m": hover_m, "rate_hz": 50.0,
-                      "speed_factor": timing.speed_factor, "floor_z_m": floor}  # fmt: skip
-            for move in (
-                plan_approach(seven, from_rad, q_first, board, **screen),
-                plan_retreat(seven, q_last, from_rad, board, **screen),
-            ):
-                if not move.feasible:
-                    return move.first_failure
-            return None
 
-        try:
-            found = search_drawing_start(
-                seven, board, drawing, timing, rest_rad=from_rad, halt_condition=halt,
-                moves=moves_fail,
+            try:
+                found = search_drawing_start(
+                    seven, board, drawing, timing, rest_rad=from_rad, halt_condition=halt,
+                    moves=moves_fail,
+                )  # fmt: skip
+            except InfeasibleError as error:
+                raise facing_away(board, error) from None
+            model, q_start, roll, choice, geometric = (
+                seven, found.q_rad, found.roll_rad, found.choice, found.geometric,
             )  # fmt: skip
-        except InfeasibleError as error:
-            raise facing_away(board, error) from None
-        model, q_start, roll, choice, geometric = (
-            seven, found.q_rad, found.roll_rad, found.choice, found.geometric,
-        )  # fmt: skip
-    else:
-        _, q_start, roll = given_drawing_start(
-            start, board, drawing, timing, (pen_length_m, pen_mass_kg), geometry, robot
-        )
-        model = seven
-    if geometric is None and len(model.free_indices) == 7:
-        fine = geometric_path(board, drawing, timing, roll, FINE_STEP_M, pieces)
-        geometric = track(model, fine, q_start=q_start, velocity_limited=False)
+        else:
+            _, q_start, roll = given_drawing_start(
+                start, board, drawing, timing, (pen_length_m, pen_mass_kg), geometry, robot
+            )
+            model = seven
+        if geometric is None and len(model.free_indices) == 7:
+            fine = geometric_path(board, drawing, timing, roll, FINE_STEP_M, pieces)
+            geometric = track(model, fine, q_start=q_start, velocity_limited=False)
 
-    def follow(path: PenPath) -> Trace:
-        return track(model, path, q_start=q_start)
+        def follow(path: PenPath) -> Trace:
+            return track(model, path, q_start=q_start)
 
-    stage(PLAN_STAGES[1])
-    bands = (floor, slowdown, halt)
-    with sweep:
+        stage(PLAN_STAGES[1])
+        bands = (floor, slowdown, halt)
         if timing.law == "constant" and geometric is not None:
             from pandapen.timing.caps import piece_speeds
 
@@ -266,7 +266,7 @@ def plan_drawing(
                 (plan_retreat, model, q[-1], from_rad, board, moves),
             ],
         )
-    return _with(plan, approach=approach, retreat=retreat)
+        return _with(plan, approach=approach, retreat=retreat)
 
 
 Configuration = Sequence[float] | FloatArray
