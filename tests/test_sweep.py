@@ -40,10 +40,11 @@ def test_one_worker_runs_the_jobs_here_in_order() -> None:
 
 
 def test_workers_leave_sigint_and_sigterm_to_the_process_that_opened_the_pool() -> None:
+    mine = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with Sweep(2) as sweep:
         handlers = sweep.map(signal_handlers, [0, 1])
     assert handlers == [(signal.SIG_IGN, signal.SIG_IGN)] * 2
-    assert signal.getsignal(signal.SIGINT) is not signal.SIG_IGN  # this process keeps its own
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == mine
 
 
 def test_no_workers_is_refused_with_the_valid_range() -> None:
