@@ -242,7 +242,8 @@ READY_POSE = (0.0, -0.25 * math.pi, 0.0, -0.75 * math.pi, 0.0, 0.5 * math.pi, 0.
 @click.option(
     "--jobs", type=click.IntRange(1), default=None,
     help="Local processes to plan on [default: all cores]: the time-optimal law's pieces, "
-    "the approach and the retreat (draw), the boards (place). The plan is the same.",
+    "the samples' poses, the approach and the retreat (draw), the boards (place). The plan "
+    "is the same.",
 )  # fmt: skip
 @click.option(
     "--scheduler", metavar="tcp://HOST:PORT",

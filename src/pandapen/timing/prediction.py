@@ -110,7 +110,7 @@ def breaking_arc_lengths(job: BreakJob) -> FloatArray:
     over |= np.abs(acceleration) > MARGIN * limits.qdd_max_rad_s2
     over |= np.abs(jerk) > MARGIN * limits.jerk_max_rad_s3
     if model.has_inertia:
-        qd, qdd = np.gradient(q, dt, axis=0), None
+        qd = np.gradient(q, dt, axis=0)
         qdd = np.gradient(qd, dt, axis=0)
         torque = np.array(
             [pin.rnea(full, data, a, b, c) for a, b, c in zip(q, qd, qdd, strict=True)]
