@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import os
 import shutil
 from collections.abc import Iterator
@@ -134,3 +135,21 @@ def browser() -> Iterator[Any]:
         launched = driver.chromium.launch(executable_path=CHROMIUM, args=BROWSER_ARGS)
         yield launched
         launched.close()
+
+
+def move_arm_to(host: str, q_rad: tuple[float, ...]) -> np.ndarray:
+    """Move franky-sim's arm to a pose, by a joint motion of franky's own; where it is.
+
+    A test module that runs on the simulated arm starts here, not wherever the module
+    before it left the arm.
+    """
+    import franky
+
+    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+    robot.relative_dynamics_factor = 0.3
+    robot.recover_from_errors()
+    robot.move(franky.JointMotion(list(q_rad)))
+    where = np.asarray(robot.state.q, dtype=np.float64)
+    del robot
+    gc.collect()  # the server takes one client at a time: this one closed now
+    return where

@@ -7,7 +7,6 @@ first moved to a pose, then ``execute`` draws "HI" for the FR3 from a folder wri
 
 from __future__ import annotations
 
-import gc
 import json
 from pathlib import Path
 
@@ -15,7 +14,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import drawn_folder
+from conftest import drawn_folder, move_arm_to
 from pandapen.io.planned import read_planned
 from pandapen_cli.main import cli
 from test_execute import SIM, simulated_robot
@@ -33,20 +32,6 @@ POSES_RAD = {
 @pytest.fixture(scope="module")
 def hi(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return drawn_folder(tmp_path_factory.mktemp("hi"), "--robot", "fr3", "--text", "HI")
-
-
-def move_arm_to(host: str, q_rad: tuple[float, ...]) -> np.ndarray:
-    """Move franky-sim's arm to a pose, by a joint motion of franky's own; where it is."""
-    import franky
-
-    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
-    robot.relative_dynamics_factor = 0.3
-    robot.recover_from_errors()
-    robot.move(franky.JointMotion(list(q_rad)))
-    where = np.asarray(robot.state.q, dtype=np.float64)
-    del robot
-    gc.collect()  # the server takes one client at a time: this one closed now
-    return where
 
 
 def test_draw_writes_a_folder_for_the_robot_by_default(hi: Path) -> None:

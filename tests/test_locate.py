@@ -1,6 +1,6 @@
 """``pandapen locate`` on franky-sim with a real board in its scene, a known way off.
 
-The test starts its own franky-sim server (``franky_board_server.py``: the FR3 with a pen
+The test starts its own franky-sim server (``franky_server.py``: the FR3 with a pen
 and a board, the board's push on the pen logged each step) on 127.0.0.3: like the other
 franky-sim tests it runs in CI and skips outside it unless ``PANDAPEN_TEST_ROBOT`` is set.
 Then "HI" is drawn on the located board with ``execute --force-control``.
@@ -19,7 +19,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from franky_board_server import serving
+from franky_server import serving
 from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.run.pen_force import misplaced_board
 from pandapen_cli.main import cli
@@ -99,7 +99,7 @@ def test_locate_finds_a_board_4_mm_off_and_then_the_law_draws_on_it(
 def test_locate_refuses_when_no_board_is_within_the_band(
     board_server: Path, tmp_path: Path
 ) -> None:
-    from test_first_run import move_arm_to
+    from conftest import move_arm_to
 
     gc.collect()
     move_arm_to(HOST, tuple(READY_POSE_RAD))

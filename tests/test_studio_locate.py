@@ -1,6 +1,6 @@
 """The studio's Locate: the board found by touch through the studio's robot connection.
 
-franky-sim with a board in its scene (``franky_board_server.py``) on 127.0.0.4, the board
+franky-sim with a board in its scene (``franky_server.py``) on 127.0.0.4, the board
 5 mm further than the one typed and tilted 1.5 deg: ``RobotRun.locate`` finds it within
 the same bounds as ``pandapen locate``. Runs in CI; skipped outside it without franky-sim.
 """
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import pandapen as pp
-from franky_board_server import serving
+from franky_server import serving
 from pandapen.run.pen_force import misplaced_board
 from pandapen.studio import RobotRun
 

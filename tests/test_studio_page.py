@@ -17,11 +17,12 @@ from typing import Any
 
 import pytest
 
-from conftest import in_ci_or_skip
+from conftest import in_ci_or_skip, move_arm_to
 
 pytest.importorskip("viser")
 pytest.importorskip("vpype")
 
+from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.studio import Studio
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "svg"
@@ -36,6 +37,8 @@ BOMB = b"""<?xml version="1.0"?>
 
 @pytest.fixture(scope="module")
 def studio(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Studio]:
+    if os.environ.get("PANDAPEN_TEST_ROBOT"):
+        move_arm_to(os.environ["PANDAPEN_TEST_ROBOT"], READY_POSE_RAD)
     served = Studio(
         robot="fr3", port=0, robot_host=os.environ.get("PANDAPEN_TEST_ROBOT", ""),
         out_dir=tmp_path_factory.mktemp("studio"), ignore_realtime_kernel=True,

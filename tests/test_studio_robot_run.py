@@ -15,8 +15,10 @@ import numpy as np
 import pytest
 
 import pandapen as pp
+from conftest import move_arm_to
 from pandapen.io import read_planned, write_drawing_folder
 from pandapen.io.planned import ROBOT_RATE_HZ
+from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.run.journal import read_journal
 from pandapen.studio import RobotRun, StudioSession
 from pandapen.studio.robot_run import Prepared
@@ -60,6 +62,9 @@ def layered(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
 
 @pytest.fixture(scope="module")
 def robot_run() -> Iterator[RobotRun]:
+    host = os.environ.get("PANDAPEN_TEST_ROBOT")
+    if host:
+        move_arm_to(host, READY_POSE_RAD)
     run = RobotRun()
     yield run
     run.close()

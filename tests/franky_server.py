@@ -1,0 +1,233 @@
+"""franky-sim's FR3 as the tests run it: the robot's reflex when commands stop, a log of
+what the arm was told, and, for ``locate``, a pen on the flange and a board in the scene.
+
+    python tests/franky_server.py HOST [BOARD_JSON [FORCES_CSV]]
+
+``.ci/run`` starts it on 127.0.0.2 without a board; the ``locate`` tests start their own
+with one. franky-sim goes on applying a torque controller's last command for as long as
+the client stays connected, where the robot stops a motion whose commands stop: a client
+that died mid-motion (a libfranka timeout on a loaded machine) then drove the arm into
+its joint limits, and the next test found it there. Here a motion that gets no command
+for ``SILENCE_STEPS`` simulated steps is stopped (the arm held where it is, the client
+told its motion was preempted), as the robot's communication reflex does after 20. The
+log (stdout) has each connection, motion start and end with the arm's joints, each
+reflex, and each wall-clock gap over 0.1 s in the 1 kHz loop.
+
+With a board (a board file's origin, normal, up and size), the board is a fixed box whose
+surface is the board; the pen a capsule on the hand's body (the flange's frame), its tip
+0.1 m along the flange's z. Only the pen and the board touch (their own collision bits),
+so the hand's fingers never reach the board first. franky-sim leaves the robot's estimate
+of the external wrench (``O_F_ext_hat_K``) at zero; here it is the board's push on the
+pen as MuJoCo computes it (an ideal estimator), and each step's push along the normal is
+appended to FORCES_CSV when given. Prints franky-sim's "Connect to the server" line when
+it listens.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ElementTree
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+PEN_RADIUS_M = 0.005
+BOARD_THICKNESS_M = 0.02
+SILENCE_STEPS = 500
+"""A motion with no command this many steps (1 ms each) is stopped. More than the robot's
+20, so that a client a loaded machine slows is not stopped where the robot would go on
+serving it; less than libfranka's 1 s receive timeout plus the time the arm needs to run
+far on a stale torque."""
+LOOP_GAP_S = 0.1
+"""A wall-clock gap in the 1 kHz loop this long is logged."""
+
+
+def say(text: str) -> None:
+    """One line of the server's log, stamped with the wall clock."""
+    print(f"{time.strftime('%H:%M:%S')}.{int(time.time() * 1000) % 1000:03d} {text}", flush=True)
+
+
+def _joints(robot: Any) -> str:
+    return "[" + ", ".join(f"{v:.3f}" for v in robot.inner_state.q) + "]"
+
+
+def _quaternion(rotation: np.ndarray) -> list[float]:
+    """A rotation matrix's unit quaternion (w, x, y, z), as MuJoCo takes it."""
+    import mujoco
+
+    quaternion = np.zeros(4)
+    mujoco.mju_mat2Quat(quaternion, np.asarray(rotation, dtype=np.float64).flatten())
+    return [float(v) for v in quaternion]
+
+
+def main() -> None:
+    import franky_sim
+    from franky_sim.mujoco_simulator import MujocoSimulator
+
+    host = sys.argv[1]
+    board_path = sys.argv[2] if len(sys.argv) > 2 else None
+    forces_path = sys.argv[3] if len(sys.argv) > 3 else None
+    _watch_the_commands()
+    with MujocoSimulator() as sim:
+        robot = sim.add_robot()
+        if board_path is not None:
+            normal = _add_pen_and_board(sim, board_path)
+            _estimate_the_push(sim, robot, normal, forces_path)
+        with franky_sim.SimulationServer(sim, hostname_candidates=[host]) as server:
+            print(f"Connect to the server using '{host}' as the robot IP address", flush=True)
+            server.running = True
+            last = time.monotonic()
+            while True:
+                server.run_once(True)
+                now = time.monotonic()
+                if now - last > LOOP_GAP_S:
+                    say(f"the loop stalled {now - last:.3f} s")
+                last = now
+
+
+def _add_pen_and_board(sim: Any, board_path: str) -> np.ndarray:
+    """The pen on the hand and the board in the scene; the board's unit normal."""
+    pen_length = 0.1
+    with open(board_path) as file:
+        board = json.load(file)
+    origin, normal, up = (
+        np.asarray(board[k], dtype=np.float64) for k in ("origin", "normal", "up")
+    )
+    normal /= np.linalg.norm(normal)
+    up = up - (up @ normal) * normal
+    up /= np.linalg.norm(up)
+    right = np.cross(up, normal)
+    width, height = board["size"]
+    hand = next(b for b in sim.worldbody.iter("body") if b.get("name", "").endswith("hand"))
+    ElementTree.SubElement(
+        hand, "geom", name="pen", type="capsule", size=f"{PEN_RADIUS_M}",
+        fromto=f"0 0 0 0 0 {pen_length - PEN_RADIUS_M}", density="0",
+        contype="2", conaffinity="2", condim="1", rgba="0.1 0.1 0.6 1",
+    )  # fmt: skip
+    centre = origin - 0.5 * BOARD_THICKNESS_M * normal
+    ElementTree.SubElement(
+        sim.worldbody, "geom", name="board", type="box",
+        size=f"{0.5 * width} {0.5 * height} {0.5 * BOARD_THICKNESS_M}",
+        pos=" ".join(f"{v:.9f}" for v in centre),
+        quat=" ".join(f"{v:.12f}" for v in _quaternion(np.column_stack([right, up, normal]))),
+        contype="2", conaffinity="2", condim="1", rgba="0.9 0.9 0.9 1",
+    )  # fmt: skip
+    return normal
+
+
+def _watch_the_commands() -> None:
+    """Stop a motion whose commands stop, and log the motions (franky-sim's robot server)."""
+    from franky_sim import franka_robot_server
+
+    cls: Any = franka_robot_server.FrankaRobotServer
+    handle, post, start, stop, reset = (
+        cls._handle_udp_command, cls._post_process_commands, cls.start_motion,
+        cls.stop_motion, cls._reset_state,
+    )  # fmt: skip
+    quiet: dict[int, int] = {}  # steps since each server's last command
+
+    def handled(self: Any, data: bytes) -> None:
+        quiet[id(self)] = 0
+        handle(self, data)
+
+    def post_processed(self: Any) -> None:
+        steps = quiet.get(id(self), 0)
+        if self.current_motion_id and steps >= SILENCE_STEPS:
+            say(f"no command for {steps} steps: motion {self.current_motion_id} stopped")
+            self.stop_motion()
+        quiet[id(self)] = steps + 1
+        post(self)
+
+    def started(self: Any, controller: Any, generator: Any, motion_id: int) -> None:
+        quiet[id(self)] = 0
+        kind = f"{controller.name}, {generator.name}"
+        say(f"motion {motion_id} starts ({kind}) at {_joints(self.robot)}")
+        start(self, controller, generator, motion_id)
+
+    def stopped(self: Any, send_preemption_signal: bool = True) -> None:
+        motion = self.current_motion_id
+        how = "preempted" if send_preemption_signal else "finished"
+        say(f"motion {motion} {how}" if motion else "a stop with no motion running")
+        say(f"  the arm held at {_joints(self.robot)}")
+        stop(self, send_preemption_signal)
+
+    def reset_state(self: Any) -> None:
+        say(f"a connection opens or closes; the arm held at {_joints(self.robot)}")
+        reset(self)
+
+    cls._handle_udp_command, cls._post_process_commands = handled, post_processed
+    cls.start_motion, cls.stop_motion, cls._reset_state = started, stopped, reset_state
+
+
+def _estimate_the_push(sim: Any, robot: Any, normal: np.ndarray, forces_path: str | None) -> None:
+    """The robot's state with the board's push on the pen as its external wrench."""
+    import dataclasses
+
+    import mujoco
+
+    original = type(robot).state
+    force = np.zeros(6)
+    log = open(forces_path, "a") if forces_path else None  # noqa: SIM115 (the server's life)
+
+    def push() -> float:
+        model, data = sim.model, sim.data
+        if model is None or data is None:
+            return 0.0
+        pen, board = model.geom("pen").id, model.geom("board").id
+        total = 0.0
+        for i in range(data.ncon):
+            if {data.contact[i].geom1, data.contact[i].geom2} == {pen, board}:
+                mujoco.mj_contactForce(model, data, i, force)
+                total += float(force[0])
+        return total
+
+    def state(self: Any) -> Any:
+        snapshot = original.fget(self)
+        pushed = push()
+        if log is not None:
+            log.write(f"{pushed:.4f}\n")
+        wrench = (*(pushed * normal), 0.0, 0.0, 0.0)
+        return dataclasses.replace(snapshot, O_F_ext_hat_K=tuple(float(v) for v in wrench))
+
+    type(robot).state = property(state)
+
+
+@contextlib.contextmanager
+def serving(folder: Path, host: str, board: Any, forces: Path | None = None) -> Iterator[Path]:
+    """This server on ``host`` with ``board`` (a ``pandapen.Board``) until the block ends.
+
+    Yields:
+        The scene's board file (in ``folder``, beside the server's log).
+    """
+    from pandapen.io import BoardRecord, board_file_text
+
+    path = folder / "true.json"
+    path.write_text(board_file_text(BoardRecord(board, "typed", 0.0)))
+    log = folder / "server.log"
+    arguments = [sys.executable, __file__, host, str(path)]
+    with open(log, "w") as out:
+        server = subprocess.Popen(
+            [*arguments, *([str(forces)] if forces is not None else [])],
+            stdout=out, stderr=subprocess.STDOUT,
+        )  # fmt: skip
+    try:
+        for _ in range(240):
+            if "Connect to the server" in log.read_text() or server.poll() is not None:
+                break
+            time.sleep(0.5)
+        if "Connect to the server" not in log.read_text():
+            raise RuntimeError(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
+        yield path
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+if __name__ == "__main__":
+    main()
