@@ -6,12 +6,13 @@ what the arm was told, and, for ``locate``, a pen on the flange and a board in t
 ``.ci/run`` starts it on 127.0.0.2 without a board; the ``locate`` tests start their own
 with one. franky-sim goes on applying a torque controller's last command for as long as
 the client stays connected, where the robot stops a motion whose commands stop: a client
-that died mid-motion (a libfranka timeout on a loaded machine) then drove the arm into
-its joint limits, and the next test found it there. Here a motion that gets no command
-for ``SILENCE_STEPS`` simulated steps is stopped (the arm held where it is, the client
-told its motion was preempted), as the robot's communication reflex does after 20. The
-log (stdout) has each connection, motion start and end with the arm's joints, each
-reflex, and each wall-clock gap over 0.1 s in the 1 kHz loop.
+that stalled or died mid-motion (a libfranka timeout on a loaded machine) then drove the
+arm into its joint limits, and the next test found it there. Here a motion that gets no
+command for ``HOLD_STEPS`` simulated steps holds the arm where it is until commands come
+again; after ``SILENCE_STEPS`` it is stopped (the client told its motion was preempted),
+as the robot's communication reflex stops it after 20. The log (stdout) has each
+connection, motion start and end with the arm's joints, each silence, and each
+wall-clock gap over 0.1 s in the 1 kHz loop.
 
 With a board (a board file's origin, normal, up and size), the board is a fixed box whose
 surface is the board; the pen a capsule on the hand's body (the flange's frame), its tip
@@ -39,11 +40,13 @@ import numpy as np
 
 PEN_RADIUS_M = 0.005
 BOARD_THICKNESS_M = 0.02
-SILENCE_STEPS = 500
-"""A motion with no command this many steps (1 ms each) is stopped. More than the robot's
-20, so that a client a loaded machine slows is not stopped where the robot would go on
-serving it; less than libfranka's 1 s receive timeout plus the time the arm needs to run
-far on a stale torque."""
+HOLD_STEPS = 100
+"""A motion with no command this many steps (1 ms each) holds the arm where it is instead
+of applying a stale torque (the robot stops it after 20; a loaded machine's client misses
+that many and goes on)."""
+SILENCE_STEPS = 2000
+"""A motion with no command this many steps is stopped: twice libfranka's 1 s receive
+timeout, so that a client a loaded machine slows is held, not stopped."""
 LOOP_GAP_S = 0.1
 """A wall-clock gap in the 1 kHz loop this long is logged."""
 
@@ -131,6 +134,7 @@ def _watch_the_commands() -> None:
         cls.stop_motion, cls._reset_state,
     )  # fmt: skip
     quiet: dict[int, int] = {}  # steps since each server's last command
+    held: dict[int, np.ndarray] = {}  # where each silent motion holds the arm
 
     def handled(self: Any, data: bytes) -> None:
         quiet[id(self)] = 0
@@ -138,11 +142,26 @@ def _watch_the_commands() -> None:
 
     def post_processed(self: Any) -> None:
         steps = quiet.get(id(self), 0)
-        if self.current_motion_id and steps >= SILENCE_STEPS:
-            say(f"no command for {steps} steps: motion {self.current_motion_id} stopped")
-            self.stop_motion()
         quiet[id(self)] = steps + 1
-        post(self)
+        if not self.current_motion_id:
+            held.pop(id(self), None)
+            post(self)
+            return
+        if steps == 0 and id(self) in held:
+            say(f"motion {self.current_motion_id}: commands again after the silence")
+            del held[id(self)]
+        if steps >= SILENCE_STEPS:
+            say(f"no command for {steps} steps: motion {self.current_motion_id} stopped")
+            held.pop(id(self), None)
+            self.stop_motion()
+            post(self)
+        elif steps >= HOLD_STEPS:
+            if id(self) not in held:
+                held[id(self)] = np.array(self.robot.inner_state.q, dtype=np.float64)
+                say(f"no command for {steps} steps: motion {self.current_motion_id} held")
+            self.robot.joint_position_control(held[id(self)])
+        else:
+            post(self)
 
     def started(self: Any, controller: Any, generator: Any, motion_id: int) -> None:
         quiet[id(self)] = 0
