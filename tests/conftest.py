@@ -145,10 +145,12 @@ def move_arm_to(host: str, q_rad: tuple[float, ...]) -> np.ndarray:
     """
     import franky
 
-    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
-    robot.relative_dynamics_factor = 0.3
-    robot.recover_from_errors()
-    robot.move(franky.JointMotion(list(q_rad)))
+    from pandapen.run.execution import connect, run_motion
+
+    robot = connect(host, 0.3, ignore_realtime_kernel=True)
+    stopped = run_motion(robot, franky.JointMotion(list(q_rad)))
+    if stopped is not None:
+        raise RuntimeError(f"franky's joint motion to {q_rad} stopped: {stopped}")
     where = np.asarray(robot.state.q, dtype=np.float64)
     del robot
     gc.collect()  # the server takes one client at a time: this one closed now

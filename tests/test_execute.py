@@ -172,11 +172,11 @@ def test_answering_no_moves_nothing_and_exits_0(fr3_drawing: Path) -> None:
     import subprocess
     import sys
 
-    import franky
+    from pandapen.run.execution import connect
 
     host = simulated_robot()
     gc.collect()  # the server takes one client at a time: no earlier test's robot left
-    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+    robot = connect(host, 0.5, ignore_realtime_kernel=True)
     before = np.array(robot.state.q)
     del robot
     gc.collect()
@@ -189,10 +189,36 @@ def test_answering_no_moves_nothing_and_exits_0(fr3_drawing: Path) -> None:
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().splitlines()[-1] == "nothing moved"
     assert "the FR3 at" in done.stderr  # the prompt names the arm franky reports
-    robot = franky.Robot(host, realtime_config=franky.RealtimeConfig.Ignore)
+    robot = connect(host, 0.5, ignore_realtime_kernel=True)
     np.testing.assert_allclose(np.array(robot.state.q), before, atol=1e-4)
     del robot
     gc.collect()
+
+
+def test_connecting_leaves_the_connecting_threads_scheduling_as_it_was() -> None:
+    # libfranka's Robot makes its thread real-time (as root) for good: every thread and
+    # process it starts after would inherit it. In a thread of its own, not pytest's.
+    import gc
+    import os
+    import threading
+
+    from pandapen.run.execution import connect
+
+    host = simulated_robot()
+    gc.collect()
+    seen: list[tuple[int, int]] = []
+
+    def run() -> None:
+        seen.append((os.sched_getscheduler(0), os.sched_getparam(0).sched_priority))
+        robot = connect(host, 0.5, ignore_realtime_kernel=True)
+        seen.append((os.sched_getscheduler(0), os.sched_getparam(0).sched_priority))
+        del robot
+        gc.collect()
+
+    thread = threading.Thread(target=run)
+    thread.start()
+    thread.join()
+    assert seen[1] == seen[0]
 
 
 class _Arm:

@@ -31,6 +31,7 @@ from pandapen.errors import (
 )
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.run.preflight import RunStream
+from pandapen.run.scheduling import real_time_while, scheduling_kept
 
 __all__ = ["ExecutionRecord", "check_playback", "connect", "follow", "play", "run_motion"]
 DEFAULT_STRIDE_MS = 10
@@ -91,7 +92,8 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
         franky.RealtimeConfig.Ignore if ignore_realtime_kernel else franky.RealtimeConfig.Enforce
     )
     try:
-        robot = franky.Robot(host, realtime_config=realtime)
+        with scheduling_kept():  # libfranka leaves the connecting thread real-time
+            robot = franky.Robot(host, realtime_config=realtime)
         robot.relative_dynamics_factor = speed_factor
         robot.recover_from_errors()
     except Exception as exc:  # franky raises its own exception types for network faults
@@ -314,7 +316,8 @@ def run_motion(robot: Any, motion: Any) -> str | None:
     collecting = gc.isenabled()
     gc.disable()
     try:
-        robot.move(motion)
+        with real_time_while():  # the control loop's thread inherits it
+            robot.move(motion)
     except KeyboardInterrupt:
         robot.stop()
         return "interrupted"
