@@ -218,31 +218,33 @@ def _estimate_the_push(sim: Any, robot: Any, normal: np.ndarray, forces_path: st
 
 
 @contextlib.contextmanager
-def serving(folder: Path, host: str, board: Any, forces: Path | None = None) -> Iterator[Path]:
-    """This server on ``host`` with ``board`` (a ``pandapen.Board``) until the block ends.
+def serving(
+    folder: Path, host: str, board: Any | None, forces: Path | None = None
+) -> Iterator[Path]:
+    """This server on ``host`` with ``board`` (a ``pandapen.Board``, or none) until the
+    block ends.
 
     Yields:
-        The scene's board file (in ``folder``, beside the server's log).
+        The server's log (in ``folder``, beside the scene's board file).
     """
     from pandapen.io import BoardRecord, board_file_text
 
-    path = folder / "true.json"
-    path.write_text(board_file_text(BoardRecord(board, "typed", 0.0)))
     log = folder / "server.log"
-    arguments = [sys.executable, __file__, host, str(path)]
+    arguments = [sys.executable, __file__, host]
+    if board is not None:
+        path = folder / "true.json"
+        path.write_text(board_file_text(BoardRecord(board, "typed", 0.0)))
+        arguments += [str(path), *([str(forces)] if forces is not None else [])]
     with open(log, "w") as out:
-        server = subprocess.Popen(
-            [*arguments, *([str(forces)] if forces is not None else [])],
-            stdout=out, stderr=subprocess.STDOUT,
-        )  # fmt: skip
+        server = subprocess.Popen(arguments, stdout=out, stderr=subprocess.STDOUT)
     try:
         for _ in range(240):
             if "Connect to the server" in log.read_text() or server.poll() is not None:
                 break
             time.sleep(0.5)
         if "Connect to the server" not in log.read_text():
-            raise RuntimeError(f"franky-sim with a board did not start: {log.read_text()[-500:]}")
-        yield path
+            raise RuntimeError(f"franky-sim did not start: {log.read_text()[-500:]}")
+        yield log
     finally:
         server.terminate()
         server.wait(timeout=30)
