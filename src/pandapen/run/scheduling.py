@@ -1,7 +1,7 @@
-"""The connecting thread's scheduling, kept: libfranka makes the thread real-time for good.
+"""The connecting thread's scheduling, kept: connecting makes the thread real-time for good.
 
-libfranka's ``Robot`` constructor sets the thread that creates it to ``SCHED_FIFO`` at
-priority 99, where it can (as root, or with an rtprio limit), even with
+Connecting (``franky.Robot``, libfranka underneath) sets the thread that connects to
+``SCHED_FIFO`` at priority 99 where it can (as root, or with an rtprio limit), even with
 ``RealtimeConfig.Ignore``, and leaves it so. Every thread and process that thread starts
 later inherits the policy. In ``execute`` or the studio that is the thread that then plans
 the approach, the studio's workers and whatever they start: on a machine without a
