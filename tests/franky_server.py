@@ -250,5 +250,28 @@ def serving(
         server.wait(timeout=30)
 
 
+def serving_for_tests(
+    factory: Any, name: str, host: str, board: Any | None, forces: str | None = None
+) -> Iterator[Path]:
+    """``serving`` for a module's fixture (``yield from``): its folder, a new temporary one.
+
+    Skipped outside CI unless ``PANDAPEN_TEST_ROBOT`` is set, or without franky-sim; failed
+    when the server does not start. ``forces`` names the push's log in the folder.
+    """
+    import os
+
+    import pytest
+
+    if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
+        pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
+    pytest.importorskip("franky_sim")
+    folder = factory.mktemp(name)
+    try:
+        with serving(folder, host, board, None if forces is None else folder / forces):
+            yield folder
+    except RuntimeError as error:
+        pytest.fail(str(error))
+
+
 if __name__ == "__main__":
     main()

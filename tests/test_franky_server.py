@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import gc
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -21,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from franky_server import serving
+from franky_server import serving_for_tests
 
 HOST = "127.0.0.7"
 SWING_RAD = 0.3
@@ -49,14 +48,8 @@ time.sleep(600)
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
-    if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
-        pytest.skip("needs franky-sim: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
-    pytest.importorskip("franky_sim")
-    try:
-        with serving(tmp_path_factory.mktemp("silent"), HOST, None) as log:
-            yield log
-    except RuntimeError as error:
-        pytest.fail(str(error))
+    for folder in serving_for_tests(tmp_path_factory, "silent", HOST, None):
+        yield folder / "server.log"
 
 
 def test_an_arm_whose_client_falls_silent_mid_motion_is_held(server: Path) -> None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import gc
 import json
-import os
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -19,7 +18,7 @@ import pytest
 from click.testing import CliRunner
 
 import pandapen as pp
-from franky_server import serving
+from franky_server import serving_for_tests
 from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.run.pen_force import misplaced_board
 from pandapen_cli.main import cli
@@ -38,15 +37,7 @@ FORCES = "forces.csv"
 
 @pytest.fixture(scope="module")
 def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
-    if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
-        pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
-    pytest.importorskip("franky_sim")
-    folder = tmp_path_factory.mktemp("scene")
-    try:
-        with serving(folder, HOST, TRUE, folder / FORCES):
-            yield folder
-    except RuntimeError as error:
-        pytest.fail(str(error))
+    yield from serving_for_tests(tmp_path_factory, "scene", HOST, TRUE, FORCES)
 
 
 def test_locate_finds_a_board_4_mm_off_and_then_the_law_draws_on_it(

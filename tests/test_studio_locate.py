@@ -8,14 +8,14 @@ the same bounds as ``pandapen locate``. Runs in CI; skipped outside it without f
 from __future__ import annotations
 
 import gc
-import os
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import pandapen as pp
-from franky_server import serving
+from franky_server import serving_for_tests
 from pandapen.run.pen_force import misplaced_board
 from pandapen.studio import RobotRun
 
@@ -26,18 +26,11 @@ TRUE = misplaced_board(GUESS, -0.005, 1.5)
 
 
 @pytest.fixture(scope="module")
-def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
-    if not os.environ.get("PANDAPEN_TEST_ROBOT") and os.environ.get("CI") != "true":
-        pytest.skip("needs franky-sim servers: CI (.ci/run) runs it, or set PANDAPEN_TEST_ROBOT")
-    pytest.importorskip("franky_sim")
-    try:
-        with serving(tmp_path_factory.mktemp("studio-scene"), HOST, TRUE):
-            yield
-    except RuntimeError as error:
-        pytest.fail(str(error))
+def board_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
+    yield from serving_for_tests(tmp_path_factory, "studio-scene", HOST, TRUE)
 
 
-def test_locate_through_the_studios_robot_finds_the_board(board_server: None) -> None:
+def test_locate_through_the_studios_robot_finds_the_board(board_server: Path) -> None:
     gc.collect()
     run = RobotRun()
     model = pp.load_model(robot="fr3", locked_joints={})
