@@ -41,29 +41,30 @@ def test_pen_down_samples_lie_on_the_strokes_and_the_board(path: pp.PenPath) -> 
     assert set(np.unique(path.stroke[~down])) == {-1}
 
 
-def test_hops_cross_at_the_lift_height_and_never_cross_the_board(path: pp.PenPath) -> None:
-    from pandapen.path.hops import HOP_CORNER_SHARE
-
+def test_hops_follow_their_curve_to_the_lift_midway_and_never_cross_the_board(
+    path: pp.PenPath,
+) -> None:
     uv, height = TILTED.to_board(path.position_in_world)
     assert height.min() >= -1e-15
     assert height.max() == pytest.approx(0.01, abs=1e-6)  # never above the lift
     np.testing.assert_allclose(height[[0, -1]], 0.01, atol=1e-12)  # starts and ends above
-    hop = np.flatnonzero(~path.pen_down)
-    for a, b in [(s[-1], t[0]) for s, t in itertools.pairwise(SQUARE_AND_LINE.strokes)]:
+    strokes = SQUARE_AND_LINE.strokes
+    for index, (a, b) in enumerate((s[-1], t[0]) for s, t in itertools.pairwise(strokes)):
         jump = float(np.linalg.norm(b - a))
-        reach = HOP_CORNER_SHARE * min(0.01, jump)
-        progress = (uv[hop] - a) @ (b - a) / jump**2
-        lateral = np.linalg.norm(uv[hop] - a - np.outer(progress, b - a), axis=1)
-        mine = hop[(lateral < 1e-5) & (progress > -1e-6) & (progress < 1 + 1e-6)]
-        across = ((uv[mine] - a) @ (b - a)) / jump  # [m] along the jump
-        # At the lift height between the roundings of its corners...
-        middle = (across > reach + 1e-4) & (across < jump - reach - 1e-4)
-        assert middle.any()
-        np.testing.assert_allclose(height[mine][middle], 0.01, atol=2e-5)
-        # ...and straight along the normal below them: no sideways motion near the board.
-        low = height[mine] < 0.01 - reach - 1e-4
-        near = np.minimum(across[low], jump - across[low])
-        assert near.max(initial=0.0) < 2e-5
+        after = np.flatnonzero(path.stroke == index)[-1]
+        mine = np.arange(after + 1, np.flatnonzero(path.stroke == index + 1)[0])
+        assert not path.pen_down[mine].any()
+        lateral = np.cross(np.append(b - a, 0.0), np.column_stack([uv[mine] - a, 0 * mine]))
+        np.testing.assert_allclose(lateral[:, 2] / jump, 0.0, atol=1e-9)  # over the jump
+        across = ((uv[mine] - a) @ (b - a)) / jump
+        # Every sample lies on the cubic Bezier curve over the jump: at t, across
+        # jump (3t^2 - 2t^3) and up 4 lift t (1 - t).
+        t = np.linspace(0.0, 1.0, 20_001)
+        curve = np.column_stack([jump * t * t * (3.0 - 2.0 * t), 0.04 * t * (1.0 - t)])
+        samples = np.column_stack([across, height[mine]])
+        nearest = [float(np.linalg.norm(curve - point, axis=1).min()) for point in samples]
+        assert max(nearest) < 2e-5
+        assert height[mine].max() == pytest.approx(0.01, abs=2e-5)
 
 
 def test_the_path_is_at_rest_at_both_ends_and_its_velocity_is_its_rate(path: pp.PenPath) -> None:

@@ -85,8 +85,10 @@ def test_sized_hops_rise_to_their_height_and_the_ends_to_the_lift() -> None:
     heights = [float(BOARD.to_board(p.points)[1].max()) for p in pieces if not p.pen_down]
     lower, *touches_and_hops, lift = heights
     np.testing.assert_allclose([lower, lift], [0.01, 0.01], rtol=1e-12)
-    touches, hops = touches_and_hops[::2], touches_and_hops[1::2]
+    # Each hop: the rise through the band, the curve over, the touch-down through the band.
+    touches, rises, hops = touches_and_hops[::3], touches_and_hops[1::3], touches_and_hops[2::3]
     np.testing.assert_allclose(touches, [0.001] * 3, rtol=1e-12)
+    np.testing.assert_allclose(rises, [0.001] * 2, rtol=1e-12)
     np.testing.assert_allclose(hops, [0.001 + 0.002, 0.001 + 0.006], rtol=1e-9)  # 4, 60 mm
 
 

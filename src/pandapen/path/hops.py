@@ -1,9 +1,11 @@
-"""The pen's way between two strokes: up the board's normal, across, down, corners rounded.
+"""The pen's way between two strokes: off the board along its normal, over, onto the next.
 
-A hop leaves the board along its normal, crosses at its height and comes down along the
-normal onto the next stroke's start, its two corners rounded so that the arm never stops
-in the air (``hop_curves``); its height is the lift, or sized to the jump
-(``hop_height_m``). Before a pause, the pen goes up, across and down (``up_across_down``).
+A hop is one smooth curve that leaves the board along its normal and lands on the next
+stroke's start along it (``hop_curves``): a Bezier curve whose control points stand on
+the two normals, so that its curvature changes continuously and the arm never stops in
+the air (with a touch band, the pen rises straight through it first); its height is the
+lift, or sized to the jump (``hop_height_m``). Before a
+pause, the pen goes up, across and down (``up_across_down``).
 """
 
 from __future__ import annotations
@@ -14,10 +16,8 @@ import numpy as np
 
 from pandapen._validation import FloatArray
 from pandapen.drawing.board import Board
-from pandapen.path.stroke_pieces import BLEND_CHORD_SHARE, rounded_corner
 
 __all__ = [
-    "HOP_CORNER_SHARE",
     "HOP_RISE_SHARE",
     "HOP_SHORTEST",
     "HOP_STEP_M",
@@ -28,12 +28,12 @@ __all__ = [
 
 HOP_STEP_M = 5e-4
 """Spacing of the points a hop's spline is fitted through [m]."""
-HOP_CORNER_SHARE = 0.45
-"""A hop's corners are rounded over this share of the shorter of the lift and the jump."""
 HOP_SHORTEST = 0.2
 """A jump shorter than this share of the lift goes straight up and down instead."""
 HOP_RISE_SHARE = 0.1
 """A hop sized to its jump (``hop_m`` > 0) rises at least this share of the jump."""
+_FINE = 2000
+"""Points of the curve's parameter its arc length is measured on."""
 
 
 def hop_height_m(jump_m: float, lift_m: float, touch_band_m: float, hop_m: float) -> float:
@@ -71,35 +71,38 @@ def hop_curves(
 ) -> list[FloatArray]:
     """The pen's way between two strokes, in the world: one curve, or up and down.
 
-    Straight up the normal to ``lift_m``, across at that height, straight down, its two
-    corners rounded (``rounded_corner``, each taking ``HOP_CORNER_SHARE`` of the shorter of the
-    lift and the jump): the pen never goes higher than the lift, crosses at the lift
-    height but within the roundings, and moves only along the normal below them. A jump
+    From the board at ``from_uv`` to ``touch_m`` above ``to_uv`` (where a touch-down
+    takes over), never higher than ``lift_m``: a cubic Bezier curve with its inner
+    control points on the two normals. It leaves and lands along the normal, rises to
+    ``lift_m`` midway, and its curvature changes continuously, so the pen slows only as
+    much as the curve's one bend needs. (The rounded right angles this replaces bent
+    over a millimetre or two, where the bend's torque rate held the pen back: at k = 1
+    the 16 characters' hops took 6.8 s, 4.5 s as curves.) With a touch band the pen
+    first rises straight through it, where the board may be, and stops at its top; the
+    curve goes from there to the band's top over the next stroke (two curves). A jump
     shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
-    stops above). It ends ``touch_m`` above the next stroke's start (where a touch-down
-    takes over), the roundings taking their share of the lift above that.
+    stops above).
     """
-    jump = float(np.linalg.norm(np.asarray(to_uv) - np.asarray(from_uv)))
-    up, across, down = up_across_down(board, from_uv, to_uv, lift_m, touch_m)
+    a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
+    jump = float(np.linalg.norm(b - a))
+    up, across, down = up_across_down(board, a, b, lift_m, touch_m)
     if across is None:
         return [up, down]
     if jump < HOP_SHORTEST * lift_m:
         return [up, across, down]
-    corners = [up[0], up[1], down[0], down[1]]
-    reach = HOP_CORNER_SHARE * min(lift_m - touch_m, jump)
-    points: list[FloatArray] = [corners[0][None, :]]
-    for k in (1, 2):
-        before, vertex, after = corners[k - 1], corners[k], corners[k + 1]
-        h_in = (vertex - before) / np.linalg.norm(vertex - before)
-        h_out = (after - vertex) / np.linalg.norm(after - vertex)
-        arc = rounded_corner(vertex, h_in, h_out, reach / BLEND_CHORD_SHARE,
-                       reach / BLEND_CHORD_SHARE, math.inf, min_radius_m=0.0)  # fmt: skip
-        if arc is None:  # not for a right angle with room: the corner itself then
-            arc = vertex[None, :]
-        points.append(_line(points[-1][-1], arc[0]))
-        points.append(arc[1:])
-    points.append(_line(points[-1][-1], corners[3]))
-    return [np.concatenate(points)]
+    t = np.linspace(0.0, 1.0, _FINE + 1)
+    bump = 3.0 * t * (1.0 - t)  # the control points' heights 0, c, c, 0 above the band
+    along = t**2 * (3.0 - 2.0 * t)  # and their shares of the jump 0, 0, 1, 1
+    height = touch_m + (lift_m - touch_m) * bump / bump.max()
+    fine = board.to_world(a + np.outer(along, b - a), height)
+    length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(fine, axis=0), axis=1))])
+    count = max(math.ceil(length[-1] / HOP_STEP_M), 2)
+    picked = np.interp(np.linspace(0.0, length[-1], count + 1), length, np.arange(len(t)))
+    rows = np.unique(np.append(np.round(picked).astype(np.int64), _FINE // 2))  # the top
+    curve = fine[rows]
+    if touch_m > 0.0:
+        return [np.concatenate([up[:1], _line(up[0], curve[0])]), curve]
+    return [curve]
 
 
 def _line(start: FloatArray, end: FloatArray) -> FloatArray:
