@@ -9,9 +9,13 @@ import pytest
 
 import pandapen as pp
 from pandapen.timing.constraints import (
+    BEND_SHARE,
+    TURN_SHARE,
+    bend_caps,
     path_dynamics,
     toppra_package,
     torque_constraint,
+    turning_constraint,
     velocity_constraint,
 )
 
@@ -86,3 +90,49 @@ def test_a_constraint_is_refused_on_another_grid() -> None:
     found = velocity_constraint(model, q, path(s, 1)[:, :7], np.ones(7), np.ones(len(s)))
     with pytest.raises(ValueError, match="gridpoints"):
         found.compute_constraint_params(path, s[:-1])
+
+
+def _mass_matrix(model: pp.PenModel, q: np.ndarray) -> np.ndarray:
+    import pinocchio as pin
+
+    upper = pin.crba(model.full, model.full.createData(), q)
+    return np.asarray(np.triu(upper) + np.triu(upper, 1).T)
+
+
+def test_the_bend_caps_hold_each_sides_torque_rate_to_its_share() -> None:
+    model = pp.load_model(locked_joints={})
+    s, q, path = _path(model)
+    q_ss = path(s, 2)[:, :7]
+    dynamics = path_dynamics(model, q, path(s, 1)[:, :7], q_ss, np.zeros(6))
+    jerk, rate = np.full(7, 1e12), np.full(7, 1000.0)  # the torque rate alone binds
+    caps = bend_caps(model, q, s, q_ss, dynamics, jerk, 10.0, rate)
+    # The spline's own third derivative on each interval (constant there), its signs kept
+    # (toppra's path is scipy's not-a-knot cubic spline).
+    from scipy.interpolate import CubicSpline
+
+    third = CubicSpline(s, q, bc_type="not-a-knot")(0.5 * (s[1:] + s[:-1]), 3)
+    for k in range(len(s)):
+        mass = _mass_matrix(model, q[k])
+        for side in {max(k - 1, 0), min(k, len(s) - 2)}:
+            torque_rate = np.abs(mass @ third[side]) * caps[k] ** 3
+            assert torque_rate.max() <= BEND_SHARE * 1000.0 * (1 + 1e-9)
+    assert caps.min() < 10.0  # the bends bind somewhere
+
+
+def test_the_turning_bound_holds_a_bends_change_of_acceleration_to_its_share() -> None:
+    model = pp.load_model(locked_joints={})
+    s, q, path = _path(model)
+    q_ss = path(s, 2)[:, :7]
+    dynamics = path_dynamics(model, q, path(s, 1)[:, :7], q_ss, np.zeros(6))
+    caps = np.linspace(0.05, 0.3, len(s))
+    jerk, rate = np.full(7, 5000.0), np.full(7, 1000.0)
+    found = turning_constraint(model, q, q_ss, dynamics, caps, jerk, rate)
+    ubound = found.compute_constraint_params(path, s)[5]
+    np.testing.assert_array_equal(ubound[:, 0], -ubound[:, 1])
+    most = ubound[:, 1]
+    for k in range(len(s)):
+        # At the cap's speed and the bound's acceleration, 3 q_ss v a and 3 M q_ss v a.
+        joints = 3.0 * np.abs(q_ss[k]) * caps[k] * most[k]
+        torques = 3.0 * np.abs(_mass_matrix(model, q[k]) @ q_ss[k]) * caps[k] * most[k]
+        share = max((joints / jerk).max(), (torques / rate).max())
+        np.testing.assert_allclose(share, TURN_SHARE, rtol=1e-9)  # the tighter one binds

@@ -34,7 +34,7 @@ def _curvature_per_m(points: np.ndarray) -> np.ndarray:
     a, b, c = points[:-2], points[1:-1], points[2:]
     cross = np.linalg.norm(np.cross(b - a, c - b), axis=1)
     sides = np.prod([np.linalg.norm(x - y, axis=1) for x, y in ((b, a), (c, b), (c, a))], axis=0)
-    return 2.0 * cross / sides
+    return np.asarray(2.0 * cross / sides)
 
 
 @pytest.mark.parametrize("touch_m", [0.0, 0.001])

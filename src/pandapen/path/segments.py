@@ -27,7 +27,12 @@ from pandapen.drawing.board import Board
 from pandapen.drawing.drawing import Drawing
 from pandapen.errors import MissingDependencyError
 from pandapen.path.hops import hop_curves, hop_height_m, up_across_down
-from pandapen.path.stroke_pieces import DEFAULT_CORNER_TOLERANCE_M, stroke_pieces
+from pandapen.path.smoothing import smoothest_curve
+from pandapen.path.stroke_pieces import (
+    DEFAULT_CORNER_TOLERANCE_M,
+    PATH_TOLERANCE_M,
+    stroke_pieces,
+)
 
 __all__ = ["DEFAULT_CORNER_TOLERANCE_M", "Segment", "drawing_segments"]
 
@@ -85,7 +90,11 @@ class Segment:
                 except ImportError:
                     raise MissingDependencyError("scipy", "draw", "drawing curves") from None
 
-                spline = CubicSpline(u, points, bc_type="natural")
+                spline = None
+                if self.pen_down:  # a stroke: the smoothest curve within the tolerance
+                    spline = smoothest_curve(u, points, PATH_TOLERANCE_M)
+                if spline is None:
+                    spline = CubicSpline(u, points, bc_type="natural")
                 # _TABLE_STEPS points evenly along each chord's parameter span, then the end.
                 step = np.diff(u)[:, None] / _TABLE_STEPS
                 along = u[:-1, None] + np.arange(_TABLE_STEPS)[None, :] * step

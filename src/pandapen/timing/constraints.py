@@ -34,6 +34,7 @@ __all__ = [
     "path_dynamics",
     "toppra_package",
     "torque_constraint",
+    "turning_constraint",
     "velocity_constraint",
 ]
 
@@ -107,25 +108,74 @@ def bend_caps(
     q_sss v^3 (a tight corner's rounding passed at speed): a jerk, and through the mass
     matrix M a torque rate M q_sss v^3. Each is held within ``BEND_SHARE`` of the jerk and
     the torque rate given, v <= cbrt(share jerk / |q_sss|) and cbrt(share rate / |M |q_sss||),
-    with q_sss the third derivative of the path's spline along s (M x is
+    with q_sss the third derivative of the path's spline along s on the intervals either
+    side of the point, the torques' rate of each side's signed q_sss (M x is
     ``rnea(q, 0, x) - g``).
     """
     import pinocchio as pin
 
-    third = np.abs(np.diff(q_ss, axis=0) / np.maximum(np.diff(s_grid), 1e-12)[:, None])
-    third = np.vstack([third[:1], np.maximum(third[1:], third[:-1]), third[-1:]])  # (K, 7)
+    # q_sss on each interval (the cubic spline's is constant there), signed: the torques'
+    # rate is M q_sss, whose joints' parts add or cancel by their signs.
+    signed = np.diff(q_ss, axis=0) / np.maximum(np.diff(s_grid), 1e-12)[:, None]  # (K-1, 7)
+    before, after = np.vstack([signed[:1], signed]), np.vstack([signed, signed[-1:]])
+    third = np.maximum(np.abs(before), np.abs(after))  # (K, 7)
     full, data = model.full, model.full.createData()
     zero = np.zeros(7)
-    torque = np.abs(
-        np.array([pin.rnea(full, data, q[k], zero, third[k]) for k in range(len(q))])
-        - dynamics.gravity
-    )
+
+    def rate_of(side: FloatArray) -> FloatArray:
+        torque = [pin.rnea(full, data, q[k], zero, side[k]) for k in range(len(q))]
+        return np.asarray(np.abs(np.array(torque) - dynamics.gravity), dtype=np.float64)
+
+    torque = np.maximum(rate_of(before), rate_of(after))
     tiny = 1e-300
     caps = np.minimum(
         np.cbrt(BEND_SHARE * jerk / np.maximum(third, tiny)).min(axis=1),
         np.cbrt(BEND_SHARE * torque_rate / np.maximum(torque, tiny)).min(axis=1),
     )
     return np.asarray(np.minimum(caps, speed_cap_m_s), dtype=np.float64)
+
+
+TURN_SHARE = 0.5
+"""Share of the jerk and torque-rate limits the pen's speeding up or slowing down in a
+bend may take (``turning_constraint``)."""
+
+
+def turning_constraint(
+    model: PenModel,
+    q: FloatArray,
+    q_ss: FloatArray,
+    dynamics: PathDynamics,
+    caps: FloatArray,
+    jerk: FloatArray,
+    torque_rate: FloatArray,
+) -> Any:
+    """TOPP-RA's bound on the path acceleration where the path bends.
+
+    Along q(s) the joints' jerk is ``q_sss v^3 + 3 q_ss v a + q_s j`` (v, a and j the
+    path's speed, acceleration and jerk): in a bend, the pen speeding up or slowing down
+    changes the joints' acceleration ``q_ss v^2`` at the rate ``3 q_ss v a``, and through
+    the mass matrix the torques at ``3 M q_ss v a``. With v at most its cap there,
+    ``|a| <= share jerk / (3 |q_ss| cap)`` and ``share rate / (3 |M q_ss| cap)`` keep
+    each within ``TURN_SHARE`` of its limit (``bend_caps`` holds the first term, the
+    smoothing the last).
+    """
+    import pinocchio as pin
+
+    full, data = model.full, model.full.createData()
+    zero = np.zeros(7)
+    inertial = np.abs(
+        np.array([pin.rnea(full, data, q[k], zero, q_ss[k]) for k in range(len(q))])
+        - dynamics.gravity
+    )
+    speed = np.maximum(np.asarray(caps, dtype=np.float64), 1e-12)[:, None]
+    tiny = 1e-300
+    most = np.minimum(
+        (TURN_SHARE * jerk / (3.0 * np.maximum(np.abs(q_ss), tiny) * speed)).min(axis=1),
+        (TURN_SHARE * torque_rate / (3.0 * np.maximum(inertial, tiny) * speed)).min(axis=1),
+    )
+    most = np.minimum(most, 1e9)
+    ubound = np.column_stack([-most, most])
+    return _given()(len(q), (None, None, None, None, None, ubound, None))
 
 
 def velocity_constraint(

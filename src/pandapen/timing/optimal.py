@@ -36,6 +36,7 @@ from pandapen.timing.constraints import (
     path_dynamics,
     toppra_package,
     torque_constraint,
+    turning_constraint,
     velocity_constraint,
 )
 
@@ -268,6 +269,7 @@ def toppra_law(
         velocity_constraint(model, q, q_s, velocity, caps),
         toppra.constraint.JointAccelerationConstraint(np.r_[acceleration, 1e9]),
         torque_constraint(dynamics, np.asarray(model.effort_limits_Nm, dtype=np.float64)),
+        turning_constraint(model, q, q_ss, dynamics, caps, jerk, torque_rate),
     ]
     instance = toppra.algorithm.TOPPRA(limits, path, gridpoints=s_grid, solver_wrapper="seidel")
     _, sd, _ = instance.compute_parameterization(0.0, 0.0)  # (sdd, sd, v)
