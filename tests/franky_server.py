@@ -158,7 +158,10 @@ def _watch_the_commands() -> None:
         elif steps >= HOLD_STEPS:
             if id(self) not in held:
                 held[id(self)] = np.array(self.robot.inner_state.q, dtype=np.float64)
-                say(f"no command for {steps} steps: motion {self.current_motion_id} held")
+                say(
+                    f"no command for {steps} steps: motion {self.current_motion_id} held at "
+                    f"{_joints(self.robot)}"
+                )
             self.robot.joint_position_control(held[id(self)])
         else:
             post(self)

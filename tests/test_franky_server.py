@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import gc
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -52,16 +53,37 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
         yield folder / "server.log"
 
 
+def _logged(log: Path, pattern: str, after: int = 0, within_s: float = 300.0) -> re.Match[str]:
+    """The first line of the server's log past ``after`` characters matching ``pattern``.
+
+    The server steps in simulated time: on a loaded machine it gets there later, never
+    otherwise, so the wait is for the line and ``within_s`` only bounds a server that
+    stopped.
+    """
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        found = re.search(pattern, log.read_text()[after:])
+        if found:
+            return found
+        time.sleep(0.05)
+    pytest.fail(f"the server never logged {pattern!r}")
+
+
 def test_an_arm_whose_client_falls_silent_mid_motion_is_held(server: Path) -> None:
     from pandapen.run.execution import connect
 
+    logged = len(server.read_text())
     client = subprocess.Popen([sys.executable, "-c", CLIENT], stdout=subprocess.PIPE, text=True)
     try:
         assert client.stdout is not None
         start = np.array(json.loads(client.stdout.readline()))
-        time.sleep(0.5)  # the motion runs
+        _logged(server, r"motion \d+ starts", logged)
+        time.sleep(0.5)  # the motion swings a while (how far does not matter)
         client.send_signal(signal.SIGSTOP)
-        time.sleep(3.0)
+        held = _logged(server, r"motion (\d+) held at \[([^\]]*)\]", logged)
+        # Silent for 2000 steps the motion is stopped; franky-sim's own server drove the
+        # arm with the stale torque all that while.
+        _logged(server, rf"motion {held.group(1)} stopped", logged)
     finally:
         client.kill()
         client.wait(timeout=30)
@@ -70,9 +92,8 @@ def test_an_arm_whose_client_falls_silent_mid_motion_is_held(server: Path) -> No
     where = np.array(robot.state.q)
     del robot
     gc.collect()
-    # The swing's joint within its swing, the others where they were. franky-sim's own
-    # server, in this test, left joint 2 at 1.783 rad, its limit, as CI once found it.
-    assert abs(where[1] - start[1]) <= SWING_RAD + 0.02
-    others = [0, 2, 3, 4, 5, 6]
-    np.testing.assert_allclose(where[others], start[others], atol=0.01)
-    assert "held" in server.read_text()
+    # Where the silence found it, within its swing; franky-sim's own server, in this
+    # test, left joint 2 at 1.783 rad, its limit, as CI once found it.
+    at_hold = np.array([float(v) for v in held.group(2).split(",")])
+    assert abs(at_hold[1] - start[1]) <= SWING_RAD + 0.02
+    np.testing.assert_allclose(where, at_hold, atol=0.01)
