@@ -51,8 +51,8 @@ def test_the_curve_bends_as_the_circle_the_font_rounded_where_the_spline_through
     assert np.abs(through - 1.0).max() > 0.35
 
 
-def test_a_stroke_of_three_points_has_no_smoothing() -> None:
-    points = np.array([[0.0, 0.0], [0.01, 0.0], [0.02, 0.001]])
+def test_a_stroke_of_four_points_keeps_the_spline_through_them() -> None:
+    points = np.array([[0.0, 0.0], [0.01, 0.0], [0.02, 0.001], [0.03, 0.003]])
     u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     assert smoothest_curve(u, points, TOLERANCE_M) is None
 

@@ -27,6 +27,8 @@ _LAM_RANGE = (-16.0, 2.0)
 """The bisection's range of log10 lam [m^3, for a curve of arc-length parameter]."""
 _BISECTIONS = 10
 """Halvings of the range of log10 lam (then within 0.02 of a decade)."""
+_FEWEST = 5
+"""Points the smoothing spline needs (scipy's); fewer keep the spline through them."""
 _CHORD_SHARES = (0.25, 0.5, 0.75)
 """Where along each chord the curve is held to the tolerance, as well as at the vertices."""
 
@@ -60,20 +62,20 @@ def smoothest_curve(u: FloatArray, points: FloatArray, tolerance_m: float) -> Sm
 
     Args:
         u: The points' parameters (their chord lengths from the first), increasing, (n,) [m].
-        points: The polyline, (n, dims) [m], at least 4 points.
+        points: The polyline, (n, dims) [m].
         tolerance_m: How far the curve may pass from the polyline, at its vertices and at
             a quarter, half and three quarters of each chord [m].
 
     Returns:
-        The curve, or None where no smoothing keeps it within the tolerance (then the
-        spline through the points is the one to use).
+        The curve, or None for fewer than 5 points or where no smoothing keeps it within
+        the tolerance (then the spline through the points is the one to use).
     """
     from scipy.interpolate import make_smoothing_spline
 
     u = np.asarray(u, dtype=np.float64)
     points = np.asarray(points, dtype=np.float64)
     span = float(u[-1])
-    if len(points) < 4 or not span > 0.0:
+    if len(points) < _FEWEST or not span > 0.0:
         return None
     share = np.asarray(_CHORD_SHARES)
     at = np.concatenate([u, (u[:-1, None] + share[None, :] * np.diff(u)[:, None]).ravel()])
