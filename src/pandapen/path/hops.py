@@ -4,8 +4,8 @@ A hop is one smooth curve that leaves the board along its normal and lands on th
 stroke's start along it (``hop_curves``): a Bezier curve whose control points stand on
 the two normals, so that its curvature changes continuously and the arm never stops in
 the air (with a touch band, the pen rises straight through it first); its height is the
-lift, or sized to the jump (``hop_height_m``). Before a
-pause, the pen goes up, across and down (``up_across_down``).
+lift, or sized to the jump (``hop_height_m``). Before a pause, the pen goes up, across and
+down (``up_across_down``).
 """
 
 from __future__ import annotations
@@ -76,12 +76,12 @@ def hop_curves(
     control points on the two normals. It leaves and lands along the normal, rises to
     ``lift_m`` midway, and its curvature changes continuously, so the pen slows only as
     much as the curve's one bend needs. (The rounded right angles this replaces bent
-    over a millimetre or two, where the bend's torque rate held the pen back: at k = 1
-    the 16 characters' hops took 6.8 s, 4.5 s as curves.) With a touch band the pen
-    first rises straight through it, where the board may be, and stops at its top; the
-    curve goes from there to the band's top over the next stroke (two curves). A jump
-    shorter than ``HOP_SHORTEST`` of the lift goes straight up, across and down (the pen
-    stops above).
+    over a millimetre or two, where the bend's torque rate held the pen back: the 16
+    characters' hops at 0.1 m/s, k = 1, ``--hop 2 --corner-tolerance 0.127`` took 7.2 s,
+    4.8 s as curves.) With a touch band the pen first rises straight through it, where
+    the board may be, and stops at its top; the curve goes from there to the band's top
+    over the next stroke (two curves). A jump shorter than ``HOP_SHORTEST`` of the lift
+    goes straight up, across and down (the pen stops above).
     """
     a, b = np.asarray(from_uv, dtype=np.float64), np.asarray(to_uv, dtype=np.float64)
     jump = float(np.linalg.norm(b - a))
