@@ -10,7 +10,20 @@ that stalled or died mid-motion (a libfranka timeout on a loaded machine) then d
 arm into its joint limits, and the next test found it there. Here a motion that gets no
 command for ``HOLD_STEPS`` simulated steps holds the arm where it is until commands come
 again; after ``SILENCE_STEPS`` it is stopped (the client told its motion was preempted),
-as the robot's communication reflex stops it after 20. The log (stdout) has each
+as the robot's communication reflex stops it after 20.
+
+The robot runs its 1 kHz loop on a real-time clock and takes a command only for the
+cycle it answers; franky-sim steps on the wall clock with whatever command came last. On
+a loaded machine the client then answers late, and its joint impedance torque, computed
+from a state several steps old, is applied to an arm that has moved on: delayed feedback
+that grew into an oscillation of joints 1 and 3 at the rest pose and flung the arm to
+joint 1's limit (a CI run of ``test_first_run`` found it 2.744 rad from the plan's end,
+with no gap over 3 ms in the client's own record). So, while a motion runs, each step
+here waits up to ``ANSWER_WAIT_S`` for the client's answer to the state it was sent:
+every command acts on the state it was computed from, one step later, as on the robot,
+however busy the machine; the simulation runs slower than the wall clock instead. A
+client that does not answer in that time is silent, and the steps go on without waiting
+until it answers again. The log (stdout) has each
 connection, motion start and end with the arm's joints, each silence, and each
 wall-clock gap over 0.1 s in the 1 kHz loop.
 
@@ -49,6 +62,11 @@ SILENCE_STEPS = 2000
 timeout, so that a client a loaded machine slows is held, not stopped."""
 LOOP_GAP_S = 0.1
 """A wall-clock gap in the 1 kHz loop this long is logged."""
+ANSWER_WAIT_S = 0.25
+"""While a motion runs, a step waits this long at most for the client's answer to the
+last state [s] (wall clock); a client silent that long is no longer waited for."""
+STEP_S = 0.001
+"""The simulation's step, and the loop's period when nothing is waited for [s]."""
 
 
 def say(text: str) -> None:
@@ -85,13 +103,19 @@ def main() -> None:
         with franky_sim.SimulationServer(sim, hostname_candidates=[host]) as server:
             print(f"Connect to the server using '{host}' as the robot IP address", flush=True)
             server.running = True
-            last = time.monotonic()
+            last = tick = time.monotonic()
             while True:
-                server.run_once(True)
+                for robot_server in server.robot_servers:
+                    _await_the_answer(robot_server)
+                server.run_once(False)
                 now = time.monotonic()
                 if now - last > LOOP_GAP_S:
                     say(f"the loop stalled {now - last:.3f} s")
                 last = now
+                # One step per STEP_S of wall clock at most; a loop behind does not catch
+                # up in a burst.
+                tick = max(tick + STEP_S, now - STEP_S)
+                time.sleep(max(0.0, tick - now))
 
 
 def _add_pen_and_board(sim: Any, board_path: str) -> np.ndarray:
@@ -124,6 +148,30 @@ def _add_pen_and_board(sim: Any, board_path: str) -> np.ndarray:
     return normal
 
 
+_SILENT: set[int] = set()
+"""The robot servers whose client did not answer within ``ANSWER_WAIT_S``."""
+
+
+def _await_the_answer(robot_server: Any) -> None:
+    """Wait for the client's answer to the last state while its motion runs.
+
+    The client answers each state with one command; the step waits until that command
+    is on the socket (or ``ANSWER_WAIT_S``), so that it acts on the state it answers.
+    """
+    import select
+
+    sock = getattr(robot_server, "_FrankaServer__udp_socket", None)
+    if sock is None or not robot_server.current_motion_id or id(robot_server) in _SILENT:
+        return
+    readable, _, _ = select.select([sock], [], [], ANSWER_WAIT_S)
+    if not readable:
+        _SILENT.add(id(robot_server))
+        say(
+            f"no answer within {ANSWER_WAIT_S} s: motion {robot_server.current_motion_id} "
+            "goes on without waiting"
+        )
+
+
 def _watch_the_commands() -> None:
     """Stop a motion whose commands stop, and log the motions (franky-sim's robot server)."""
     from franky_sim import franka_robot_server
@@ -138,6 +186,7 @@ def _watch_the_commands() -> None:
 
     def handled(self: Any, data: bytes) -> None:
         quiet[id(self)] = 0
+        _SILENT.discard(id(self))
         handle(self, data)
 
     def post_processed(self: Any) -> None:

@@ -8,8 +8,9 @@ cycle: each 1 ms the reference (position and velocity) of franky's joint impedan
 tracking controller is the stream's sample, with collision thresholds that allow the
 pen's push (or, with ``playback="waypoints"``, as a ``JointWaypointMotion`` through the
 stream every ``stride_ms``). Every control cycle's measured and commanded
-joints and measured torques are recorded; a reflex, a lost connection or an interrupt
-stops the arm, and the recording so far is kept.
+joints and measured torques are recorded; a reflex, a lost connection, an interrupt or
+an arm that strays from its references (``stray``) stops the arm, and the recording so
+far is kept.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from pandapen.errors import (
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
 from pandapen.run.preflight import RunStream
 from pandapen.run.scheduling import real_time_while, scheduling_kept
+from pandapen.run.stray import StrayGuard
 
 __all__ = ["ExecutionRecord", "check_playback", "connect", "follow", "play", "run_motion"]
 DEFAULT_STRIDE_MS = 10
@@ -252,15 +254,20 @@ def _play_references(
         stiffness=np.array(IMPEDANCE_STIFFNESS), damping=np.array(IMPEDANCE_DAMPING)
     )
     last = len(q_rad) - 1
+    guard = StrayGuard(robot.stop)
+    at_rest = np.zeros(7)
 
     def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
         k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
         tau = None if feedforward is None else feedforward[k]
-        reference = q_rad[k]
+        reference, dq = q_rad[k], velocity[k]
         step = None if law is None else law(k, state)
         if step is not None:  # the pen-force law's offset and push
             reference, tau = q_rad[k] + step[0], step[1]
-        motion.set_reference(franky.JointReference(q=reference, dq=velocity[k], tau_ff=tau))
+        held = guard.watch(relative.to_sec(), state.q, reference)
+        if held is not None:  # strayed: held where it was until the stop reaches the arm
+            reference, dq, tau = held, at_rest, None
+        motion.set_reference(franky.JointReference(q=reference, dq=dq, tau_ff=tau))
         rows.append((relative.to_sec(), k, list(state.q), list(reference), list(state.tau_J)))
         if on_cycle is not None:
             on_cycle(k, rows[-1][2])
@@ -270,7 +277,8 @@ def _play_references(
     end_s = last / ROBOT_RATE_HZ + SETTLE_S
     elapsed = franky.Measure.REL_TIME
     motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
-    return run_motion(robot, motion)
+    stopped = run_motion(robot, motion)
+    return str(guard.stray) if guard.stray is not None else stopped
 
 
 def _play_waypoints(
@@ -297,16 +305,19 @@ def _play_waypoints(
         previous = k
     motion = franky.JointWaypointMotion(waypoints)
     start: list[float] = []
+    guard = StrayGuard(robot.stop)
 
     def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
         start.append(absolute.to_sec()) if not start else None
         k = min(round((absolute.to_sec() - start[0]) * ROBOT_RATE_HZ), len(q_rad) - 1)
         rows.append((absolute.to_sec(), k, list(state.q), list(command.q), list(state.tau_J)))
+        guard.watch(absolute.to_sec() - start[0], state.q, command.q)  # the stop holds it
         if on_cycle is not None:
             on_cycle(k, rows[-1][2])
 
     motion.register_callback(record)
-    return run_motion(robot, motion)
+    stopped = run_motion(robot, motion)
+    return str(guard.stray) if guard.stray is not None else stopped
 
 
 def run_motion(robot: Any, motion: Any) -> str | None:
