@@ -68,3 +68,15 @@ def test_a_wider_tolerance_smooths_more_and_one_no_curve_keeps_gives_none() -> N
     assert spread[1] < spread[0]
     # The arc bows off its chords by 14 um at their middles: no curve keeps within 1e-8.
     assert smoothest_curve(u, points, 1e-8) is None
+
+
+def test_the_same_shape_elsewhere_gets_the_same_curve_moved_there() -> None:
+    u, points = _font_like_arc()
+    flat = np.column_stack([points, np.zeros(len(points))])
+    turn = np.array([[0.0, -0.6, 0.8], [1.0, 0.0, 0.0], [0.0, 0.8, 0.6]])  # a rotation
+    moved = flat @ turn.T + np.array([0.5, 0.1, 0.45])
+    here, there = smoothest_curve(u, flat, TOLERANCE_M), smoothest_curve(u, moved, TOLERANCE_M)
+    assert here is not None
+    assert there is not None
+    at = np.linspace(0.0, u[-1], 500)
+    np.testing.assert_allclose(there(at), here(at) @ turn.T + [0.5, 0.1, 0.45], atol=1e-9)

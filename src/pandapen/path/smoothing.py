@@ -94,6 +94,10 @@ def smoothest_curve(u: FloatArray, points: FloatArray, tolerance_m: float) -> Sm
         stray = np.linalg.norm(curve(at) - held, axis=1)
         return bool(np.all(np.isfinite(stray))) and float(stray.max()) <= tolerance_m
 
+    key = _shape_key(u, points, tolerance_m)
+    known = _KNOWN_LAMS.get(key)
+    if known is not None and within(curve := fitted(known)):
+        return curve  # the same shape on another board: the same weight
     low, high = _LAM_RANGE
     best = fitted(low)
     if not within(best):
@@ -105,4 +109,33 @@ def smoothest_curve(u: FloatArray, points: FloatArray, tolerance_m: float) -> Sm
             low, best = middle, curve
         else:
             high = middle
+    if len(_KNOWN_LAMS) >= _KNOWN_MOST:
+        _KNOWN_LAMS.clear()
+    _KNOWN_LAMS[key] = low
     return best
+
+
+_KNOWN_LAMS: dict[bytes, float] = {}
+"""The weight (log10 lam) found for each shape: a search across boards builds the same
+pieces again in other places, and the fit does not depend on where a shape lies."""
+_KNOWN_MOST = 4096
+"""Shapes kept at most (then forgotten at once)."""
+
+
+def _shape_key(u: FloatArray, points: FloatArray, tolerance_m: float) -> bytes:
+    """What the fit depends on, the same wherever the shape lies (a rigid motion of it).
+
+    The tolerance, the chord lengths, the cosines between consecutive chords and the dot
+    products of consecutive turns (whether the polyline turns on the same way), rounded
+    to 1e-12: a key that misses only costs the search, and a weight is checked against
+    the tolerance before it is used.
+    """
+    steps = np.diff(points, axis=0)
+    if steps.shape[1] == 2:
+        steps = np.column_stack([steps, np.zeros(len(steps))])
+    lengths = np.linalg.norm(steps, axis=1)
+    cosines = np.einsum("ij,ij->i", steps[:-1], steps[1:]) / (lengths[:-1] * lengths[1:])
+    turns = np.cross(steps[:-1], steps[1:])
+    same_way = np.einsum("ij,ij->i", turns[:-1], turns[1:])
+    parts = [np.array([tolerance_m]), np.diff(u), cosines, same_way]
+    return np.round(np.concatenate(parts), 12).tobytes()
