@@ -145,7 +145,8 @@ def move_arm_to(host: str, q_rad: tuple[float, ...]) -> np.ndarray:
     """
     import franky
 
-    from pandapen.run.execution import connect, run_motion
+    from pandapen.run.execution import connect
+    from pandapen.run.playback import run_motion
 
     robot = connect(host, 0.3, ignore_realtime_kernel=True)
     stopped = run_motion(robot, franky.JointMotion(list(q_rad)))

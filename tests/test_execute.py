@@ -18,7 +18,7 @@ from click.testing import CliRunner
 import pandapen as pp
 from pandapen.io import read_samples, samples_path
 from pandapen.io.planned import read_planned
-from pandapen.run.execution import IMPEDANCE_STIFFNESS
+from pandapen.run.playback import IMPEDANCE_STIFFNESS
 from pandapen_cli.main import cli
 
 SIM = ("--yes", "--ignore-realtime-kernel")

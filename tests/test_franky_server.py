@@ -29,7 +29,8 @@ SWING_RAD = 0.3
 CLIENT = f"""
 import json, math, sys, time
 import franky, numpy as np
-from pandapen.run.execution import IMPEDANCE_DAMPING, IMPEDANCE_STIFFNESS, connect
+from pandapen.run.execution import connect
+from pandapen.run.playback import IMPEDANCE_DAMPING, IMPEDANCE_STIFFNESS
 robot = connect("{HOST}", 0.5, ignore_realtime_kernel=True)
 q0 = np.array(robot.state.q)
 motion = franky.JointImpedanceTrackingMotion(

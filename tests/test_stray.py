@@ -71,7 +71,8 @@ def test_a_simulated_arm_told_to_jump_is_held_near_where_it_was_and_stopped() ->
     import gc
 
     from conftest import move_arm_to
-    from pandapen.run.execution import connect, follow
+    from pandapen.run.execution import connect
+    from pandapen.run.playback import follow
     from test_execute import simulated_robot
 
     host = simulated_robot()

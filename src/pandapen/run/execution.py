@@ -7,16 +7,15 @@ The plan (its samples at 1 kHz with its moves and drawing.json, from ``pandapen 
 cycle: each 1 ms the reference (position and velocity) of franky's joint impedance
 tracking controller is the stream's sample, with collision thresholds that allow the
 pen's push (or, with ``playback="waypoints"``, as a ``JointWaypointMotion`` through the
-stream every ``stride_ms``). Every control cycle's measured and commanded
-joints and measured torques are recorded; a reflex, a lost connection, an interrupt or
-an arm that strays from its references (``stray``) stops the arm, and the recording so
-far is kept.
+stream every ``stride_ms``; ``playback`` plays them). Every control cycle's measured and
+commanded joints and measured torques are recorded; a reflex, a lost connection, an
+interrupt or an arm that strays from its references (``stray``) stops the arm, and the
+recording so far is kept.
 """
 
 from __future__ import annotations
 
 import contextlib
-import gc
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -25,26 +24,16 @@ import numpy as np
 import numpy.typing as npt
 
 from pandapen._validation import FloatArray
-from pandapen.errors import (
-    ConnectionFailedError,
-    InvalidParameterError,
-    MissingDependencyError,
-)
+from pandapen.errors import ConnectionFailedError, InvalidParameterError
 from pandapen.io.planned import ROBOT_RATE_HZ, PlannedTrajectory
+from pandapen.run.playback import franky_module, play_references, play_waypoints
 from pandapen.run.preflight import RunStream
-from pandapen.run.scheduling import real_time_while, scheduling_kept
-from pandapen.run.stray import StrayGuard
+from pandapen.run.scheduling import scheduling_kept
 
-__all__ = ["ExecutionRecord", "check_playback", "connect", "follow", "play", "run_motion"]
+__all__ = ["ExecutionRecord", "check_playback", "connect", "play"]
 DEFAULT_STRIDE_MS = 10
 """Waypoints are this far apart along the plan [ms]."""
 PLAYBACKS = ("references", "waypoints")
-IMPEDANCE_STIFFNESS = (600.0, 600.0, 600.0, 600.0, 250.0, 150.0, 50.0)
-IMPEDANCE_DAMPING = (50.0, 50.0, 50.0, 50.0, 30.0, 25.0, 15.0)
-"""Joint impedance gains of the reference playback [Nm/rad], [Nm s/rad]: libfranka's
-joint impedance example's (franky's default is 50 Nm/rad on every joint)."""
-SETTLE_S = 1.0
-"""The last reference is held this long after the run's end while the arm settles [s]."""
 
 
 @dataclass(frozen=True)
@@ -68,14 +57,6 @@ class ExecutionRecord:
     stopped: str | None
 
 
-def _franky() -> Any:
-    try:
-        import franky
-    except ImportError:
-        raise MissingDependencyError("franky-control", "robot", "running on a robot") from None
-    return franky
-
-
 def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = False) -> Any:
     """Connect to the robot at ``host`` (franky), at ``speed_factor`` of its dynamics.
 
@@ -89,7 +70,7 @@ def connect(host: str, speed_factor: float, *, ignore_realtime_kernel: bool = Fa
     Raises:
         ConnectionFailedError: If the connection fails (the message says why).
     """
-    franky = _franky()
+    franky = franky_module()
     realtime = (
         franky.RealtimeConfig.Ignore if ignore_realtime_kernel else franky.RealtimeConfig.Enforce
     )
@@ -172,7 +153,7 @@ def play(
         raise InvalidParameterError("playback", playback, " or ".join(PLAYBACKS))
     if press and (playback != "references" or stream.contact_torque_Nm is None):
         raise InvalidParameterError("press", playback, "the references playback of a drawing")
-    franky = _franky()
+    franky = franky_module()
     force = 30.0 + contact_allowance_N + pen_force_N
     robot.set_collision_behavior([40.0] * 7, [force] * 6)
     dt = 1.0 / ROBOT_RATE_HZ
@@ -191,11 +172,11 @@ def play(
                 sample = int(stream.plan_sample[k])  # type: ignore[index]
                 return force_control(sample, state.q, state.O_F_ext_hat_K)  # type: ignore[no-any-return]
 
-        stopped = _play_references(
+        stopped = play_references(
             franky, robot, stream.q_rad, velocity, feedforward, rows, on_cycle, law
         )
     else:
-        stopped = _play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows, on_cycle)
+        stopped = play_waypoints(franky, robot, stream.q_rad, velocity, stride_ms, rows, on_cycle)
     if stopped is not None:
         # The connection may be gone; the record is what matters now.
         with contextlib.suppress(Exception):
@@ -217,124 +198,3 @@ def play(
         np.array([row[4] for row in taken]),
         stopped,
     )
-
-
-def follow(robot: Any, q_rad: FloatArray) -> str | None:
-    """Stream a checked joint path, sampled at 1 kHz, as the robot's references.
-
-    Returns:
-        Why the motion stopped early, in words (None when it reached the end).
-    """
-    q = np.asarray(q_rad, dtype=np.float64)
-    if len(q) < 2:
-        return None
-    velocity = np.gradient(q, 1.0 / ROBOT_RATE_HZ, axis=0)
-    velocity[[0, -1]] = 0.0
-    rows: list[tuple[float, int, list[float], list[float], list[float]]] = []
-    return _play_references(_franky(), robot, q, velocity, None, rows)
-
-
-def _play_references(
-    franky: Any,
-    robot: Any,
-    q_rad: FloatArray,
-    velocity: FloatArray,
-    feedforward: FloatArray | None,
-    rows: list[tuple[float, int, list[float], list[float], list[float]]],
-    on_cycle: Callable[[int, Any], None] | None = None,
-    law: Callable[[int, Any], tuple[Any, Any] | None] | None = None,
-) -> str | None:
-    """Stream the references cycle by cycle as the joint impedance controller's reference.
-
-    Each 1 ms the reference is the stream's sample (position, velocity and, to press, the
-    feed-forward torque); after the end, the last one while the arm settles, then a
-    graceful torque stop.
-    """
-    motion = franky.JointImpedanceTrackingMotion(
-        stiffness=np.array(IMPEDANCE_STIFFNESS), damping=np.array(IMPEDANCE_DAMPING)
-    )
-    last = len(q_rad) - 1
-    guard = StrayGuard(robot.stop)
-    at_rest = np.zeros(7)
-
-    def next_reference(state: Any, _step: Any, relative: Any, _absolute: Any, _signal: Any) -> None:
-        k = min(round(relative.to_sec() * ROBOT_RATE_HZ) + 1, last)
-        tau = None if feedforward is None else feedforward[k]
-        reference, dq = q_rad[k], velocity[k]
-        step = None if law is None else law(k, state)
-        if step is not None:  # the pen-force law's offset and push
-            reference, tau = q_rad[k] + step[0], step[1]
-        held = guard.watch(relative.to_sec(), state.q, reference)
-        if held is not None:  # strayed: held where it was until the stop reaches the arm
-            reference, dq, tau = held, at_rest, None
-        motion.set_reference(franky.JointReference(q=reference, dq=dq, tau_ff=tau))
-        rows.append((relative.to_sec(), k, list(state.q), list(reference), list(state.tau_J)))
-        if on_cycle is not None:
-            on_cycle(k, rows[-1][2])
-
-    motion.register_callback(next_reference)
-    # When the run and the settling time are over, a graceful torque stop ends it.
-    end_s = last / ROBOT_RATE_HZ + SETTLE_S
-    elapsed = franky.Measure.REL_TIME
-    motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
-    stopped = run_motion(robot, motion)
-    return str(guard.stray) if guard.stray is not None else stopped
-
-
-def _play_waypoints(
-    franky: Any,
-    robot: Any,
-    q_rad: FloatArray,
-    velocity: FloatArray,
-    stride_ms: int,
-    rows: list[tuple[float, int, list[float], list[float], list[float]]],
-    on_cycle: Callable[[int, Any], None] | None = None,
-) -> str | None:
-    """The stream as a waypoint motion: a waypoint every ``stride_ms`` with its velocity."""
-    dt = 1.0 / ROBOT_RATE_HZ
-    stride = max(int(stride_ms), 1)
-    picks = list(range(stride, len(q_rad), stride))
-    if not picks or picks[-1] != len(q_rad) - 1:
-        picks.append(len(q_rad) - 1)
-    waypoints = []
-    previous = 0
-    for k in picks:
-        state = franky.JointState(q_rad[k].tolist(), velocity[k].tolist())
-        duration = franky.Duration(round((k - previous) * dt * 1000))
-        waypoints.append(franky.JointWaypoint(state, minimum_time=duration))
-        previous = k
-    motion = franky.JointWaypointMotion(waypoints)
-    start: list[float] = []
-    guard = StrayGuard(robot.stop)
-
-    def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
-        start.append(absolute.to_sec()) if not start else None
-        k = min(round((absolute.to_sec() - start[0]) * ROBOT_RATE_HZ), len(q_rad) - 1)
-        rows.append((absolute.to_sec(), k, list(state.q), list(command.q), list(state.tau_J)))
-        guard.watch(absolute.to_sec() - start[0], state.q, command.q)  # the stop holds it
-        if on_cycle is not None:
-            on_cycle(k, rows[-1][2])
-
-    motion.register_callback(record)
-    stopped = run_motion(robot, motion)
-    return str(guard.stray) if guard.stray is not None else stopped
-
-
-def run_motion(robot: Any, motion: Any) -> str | None:
-    """Run ``motion`` to its end; why it stopped early, in words (None when it did not)."""
-    # The cyclic garbage collector's full passes over a run's growing record stall the
-    # control callback for tens to hundreds of milliseconds: off while the arm moves.
-    collecting = gc.isenabled()
-    gc.disable()
-    try:
-        with real_time_while():  # the control loop's thread inherits it
-            robot.move(motion)
-    except KeyboardInterrupt:
-        robot.stop()
-        return "interrupted"
-    except Exception as exc:  # a reflex or a lost connection: franky's own exceptions
-        return f"{type(exc).__name__}: {exc}"
-    finally:
-        if collecting:
-            gc.enable()
-    return None

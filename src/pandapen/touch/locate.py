@@ -25,7 +25,7 @@ from pandapen.errors import InfeasibleError, ProbeError
 from pandapen.io.board_file import BoardRecord
 from pandapen.planning.approach import READY_POSE_RAD
 from pandapen.robot.model import PenModel
-from pandapen.run.execution import IMPEDANCE_DAMPING, IMPEDANCE_STIFFNESS, follow, run_motion
+from pandapen.run.playback import IMPEDANCE_DAMPING, IMPEDANCE_STIFFNESS, follow, run_motion
 from pandapen.touch.contact import PushEstimator
 from pandapen.touch.plane import fit_board, probe_points
 from pandapen.touch.probe import RATE_HZ, ProbeSettings, probe_path
