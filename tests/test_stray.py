@@ -66,9 +66,25 @@ def test_a_stop_that_fails_leaves_the_hold_in_place() -> None:
     assert guard.stray.joint == 1
 
 
+def test_a_released_guard_holds_no_robot_and_sends_no_stop() -> None:
+    import gc
+    import weakref
+
+    stops = _Stops()
+    guard = StrayGuard(stops)
+    let_go = weakref.ref(stops)
+    guard.release()
+    del stops
+    gc.collect()
+    assert let_go() is None
+    # A stray after the motion's end holds the reference and tells nobody.
+    assert guard.watch(0.0, np.ones(7), np.zeros(7)) is not None
+
+
 def test_a_simulated_arm_told_to_jump_is_held_near_where_it_was_and_stopped() -> None:
     """On franky-sim: a reference that leaps 0.3 rad in 5 ms on joint 1 (no arm follows it)."""
     import gc
+    import weakref
 
     from conftest import move_arm_to
     from pandapen.run.execution import connect
@@ -82,8 +98,12 @@ def test_a_simulated_arm_told_to_jump_is_held_near_where_it_was_and_stopped() ->
     robot = connect(host, 0.5, ignore_realtime_kernel=True)
     stopped = follow(robot, start + leap)
     where = np.asarray(robot.state.q, dtype=np.float64)
+    # Once its motion is over nothing holds the robot (the guard let it go), so that it
+    # is collected and its connection closed: the server takes one client at a time.
+    let_go = weakref.ref(robot)
     del robot
     gc.collect()
+    assert let_go() is None
     assert stopped is not None
     assert stopped.startswith("the arm strayed ")
     assert "(joint 1, " in stopped

@@ -112,7 +112,10 @@ def play_references(
     end_s = last / ROBOT_RATE_HZ + SETTLE_S
     elapsed = franky.Measure.REL_TIME
     motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
-    stopped = run_motion(robot, motion)
+    try:
+        stopped = run_motion(robot, motion)
+    finally:
+        guard.release()
     return str(guard.stray) if guard.stray is not None else stopped
 
 
@@ -151,7 +154,10 @@ def play_waypoints(
             on_cycle(k, rows[-1][2])
 
     motion.register_callback(record)
-    stopped = run_motion(robot, motion)
+    try:
+        stopped = run_motion(robot, motion)
+    finally:
+        guard.release()
     return str(guard.stray) if guard.stray is not None else stopped
 
 

@@ -62,7 +62,7 @@ class StrayGuard:
     """
 
     def __init__(self, stop: Callable[[], object], limit_rad: float = STRAY_LIMIT_RAD) -> None:
-        self._stop = stop
+        self._stop: Callable[[], object] | None = stop
         self.limit_rad = float(limit_rad)
         self.stray: Stray | None = None
 
@@ -88,6 +88,17 @@ class StrayGuard:
         threading.Thread(target=self._stop_quietly, daemon=True).start()
         return self.stray.at_rad
 
+    def release(self) -> None:
+        """Let the robot go once its motion is over (a stop not yet sent is not sent).
+
+        The motion's control callback holds the guard and franky's robot holds the
+        motion: the guard must not hold the robot in turn, or the robot is never
+        collected and its connection never closed (a robot server takes one client).
+        """
+        self._stop = None
+
     def _stop_quietly(self) -> None:
-        with contextlib.suppress(Exception):  # no motion running any more, or the link gone
-            self._stop()
+        stop = self._stop
+        if stop is not None:
+            with contextlib.suppress(Exception):  # no motion running, or the link gone
+                stop()
