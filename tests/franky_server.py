@@ -23,7 +23,8 @@ here waits up to ``ANSWER_WAIT_S`` for the client's answer to the state it was s
 every command acts on the state it was computed from, one step later, as on the robot,
 however busy the machine; the simulation runs slower than the wall clock instead. A
 client that does not answer in that time is silent, and the steps go on without waiting
-until it answers again. The log (stdout) has each
+until it answers again; so is a motion's client until its first command (libfranka reads
+the first states of a motion without answering them). The log (stdout) has each
 connection, motion start and end with the arm's joints, each silence, and each
 wall-clock gap over 0.1 s in the 1 kHz loop.
 
@@ -149,7 +150,8 @@ def _add_pen_and_board(sim: Any, board_path: str) -> np.ndarray:
 
 
 _SILENT: set[int] = set()
-"""The robot servers whose client did not answer within ``ANSWER_WAIT_S``."""
+"""The robot servers not waited for: their client did not answer within ``ANSWER_WAIT_S``,
+or has not answered since its motion started."""
 
 
 def _await_the_answer(robot_server: Any) -> None:
@@ -217,6 +219,7 @@ def _watch_the_commands() -> None:
 
     def started(self: Any, controller: Any, generator: Any, motion_id: int) -> None:
         quiet[id(self)] = 0
+        _SILENT.add(id(self))  # not waited for until its first command
         kind = f"{controller.name}, {generator.name}"
         say(f"motion {motion_id} starts ({kind}) at {_joints(self.robot)}")
         start(self, controller, generator, motion_id)
