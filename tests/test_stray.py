@@ -40,12 +40,14 @@ def test_the_first_cycle_past_the_limit_holds_the_arm_there_and_stops_it_once() 
     measured[2] = -(STRAY_LIMIT_RAD + 0.01)
     measured[0] = 0.05
     held = guard.watch(1.25, measured, reference)
+    assert held is not None
     np.testing.assert_allclose(held, measured, rtol=0.0, atol=0.0)
     assert guard.stray is not None
     assert guard.stray.joint == 3
     np.testing.assert_allclose(guard.stray.by_rad, STRAY_LIMIT_RAD + 0.01, rtol=1e-12)
     # Later cycles keep the hold, wherever the arm and the plan's references go.
     later = guard.watch(1.3, np.ones(7), np.full(7, 5.0))
+    assert later is not None
     np.testing.assert_allclose(later, measured, rtol=0.0, atol=0.0)
     assert stops.called.wait(5.0)
     assert stops.calls == 1
@@ -61,6 +63,7 @@ def test_a_stop_that_fails_leaves_the_hold_in_place() -> None:
 
     guard = StrayGuard(broken, limit_rad=0.01)
     held = guard.watch(0.0, np.full(7, 0.02), np.zeros(7))
+    assert held is not None
     np.testing.assert_allclose(held, np.full(7, 0.02), rtol=0.0, atol=0.0)
     assert guard.stray is not None
     assert guard.stray.joint == 1
