@@ -112,11 +112,7 @@ def play_references(
     end_s = last / ROBOT_RATE_HZ + SETTLE_S
     elapsed = franky.Measure.REL_TIME
     motion.add_reaction(franky.TorqueReaction(elapsed > end_s, franky.TorqueStopMotion()))
-    try:
-        stopped = run_motion(robot, motion)
-    finally:
-        guard.release()
-    return str(guard.stray) if guard.stray is not None else stopped
+    return run_motion(robot, motion, guard)
 
 
 def play_waypoints(
@@ -147,22 +143,32 @@ def play_waypoints(
 
     def record(state: Any, _step: Any, _relative: Any, absolute: Any, command: Any) -> None:
         start.append(absolute.to_sec()) if not start else None
-        k = min(round((absolute.to_sec() - start[0]) * ROBOT_RATE_HZ), len(q_rad) - 1)
+        t = absolute.to_sec() - start[0]
+        k = min(round(t * ROBOT_RATE_HZ), len(q_rad) - 1)
         rows.append((absolute.to_sec(), k, list(state.q), list(command.q), list(state.tau_J)))
-        guard.watch(absolute.to_sec() - start[0], state.q, command.q)  # the stop holds it
+        guard.watch(t, state.q, command.q)  # the stop holds it
         if on_cycle is not None:
             on_cycle(k, rows[-1][2])
 
     motion.register_callback(record)
+    return run_motion(robot, motion, guard)
+
+
+def run_motion(robot: Any, motion: Any, guard: StrayGuard | None = None) -> str | None:
+    """Run ``motion`` to its end; why it stopped early, in words (None when it did not).
+
+    With the ``guard`` its callback watches, a stray is the reason, and the guard lets
+    the robot go once the motion is over.
+    """
     try:
-        stopped = run_motion(robot, motion)
+        stopped = _run(robot, motion)
     finally:
-        guard.release()
-    return str(guard.stray) if guard.stray is not None else stopped
+        if guard is not None:
+            guard.release()
+    return str(guard.stray) if guard is not None and guard.stray is not None else stopped
 
 
-def run_motion(robot: Any, motion: Any) -> str | None:
-    """Run ``motion`` to its end; why it stopped early, in words (None when it did not)."""
+def _run(robot: Any, motion: Any) -> str | None:
     # The cyclic garbage collector's full passes over a run's growing record stall the
     # control callback for tens to hundreds of milliseconds: off while the arm moves.
     collecting = gc.isenabled()
